@@ -1,0 +1,36 @@
+// huygens: render glTF scenes with wave-optical light transport (see docs/cli.md).
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+#include "huygens/error.hpp"
+
+int main(int argc, char** argv) {
+    using namespace huygens;
+    CLI::App app{"huygens: wave-optical Physical Light Transport renderer for glTF scenes", "huygens"};
+    app.set_version_flag("--version", versionString());
+    app.require_subcommand(1);
+    app.failure_message(CLI::FailureMessage::help);
+    const cli::Command render = cli::addRenderCommand(app);
+    const cli::Command devices = cli::addDevicesCommand(app);
+    const cli::Command bench = cli::addBenchCommand(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    }
+    try {
+        if (app.got_subcommand("render")) return render();
+        if (app.got_subcommand("devices")) return devices();
+        if (app.got_subcommand("bench")) return bench();
+    } catch (const Error& e) {
+        std::fprintf(stderr, "huygens: error: %s\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "huygens: internal error: %s\n", e.what());
+        return 2;
+    }
+    return 0;
+}

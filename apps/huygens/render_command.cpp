@@ -1,0 +1,144 @@
+// `huygens render` and `huygens devices`.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "commands.hpp"
+#include "huygens/huygens.hpp"
+#include "progress.hpp"
+
+namespace huygens::cli {
+
+void DeviceOptions::add(CLI::App& command) {
+    command.add_option("--device", device, "Vulkan device index from `huygens devices` (default: best)")
+        ->check(CLI::NonNegativeNumber);
+    command.add_flag("--validation", validation,
+                     "Enable VK_LAYER_KHRONOS_validation; any message makes the exit status 3");
+}
+
+EngineOptions DeviceOptions::engineOptions() const {
+    EngineOptions options = EngineOptions::fromEnvironment();
+    if (device >= 0) options.device = device;
+    if (validation) options.validation = Validation::On;
+    return options;
+}
+
+int validationStatus(const Engine& engine, int status) {
+    const auto messages = engine.validationMessages();
+    if (messages.empty()) return status;
+    std::fprintf(stderr, "huygens: error: %zu Vulkan validation message(s)\n", messages.size());
+    return 3;
+}
+
+namespace {
+
+struct RenderArgs {
+    std::string scene;
+    std::string output = "render.exr";
+    std::string preview;
+    RenderOptions render;
+    std::string camera;
+    std::vector<std::string> aovs;
+    bool halfFloat = false;
+    bool quiet = false;
+    DeviceOptions device;
+};
+
+// Fails before a long render, not after it: the output must be writable EXR.
+void checkOutputPath(const std::filesystem::path& path, const char* what, const char* extension) {
+    if (path.extension() != extension)
+        throw InputError(std::string(what) + " '" + path.string() + "' must end in " + extension);
+    const auto parent = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(parent, ec))
+        throw InputError(std::string(what) + " '" + path.string() + "': directory '" + parent.string() +
+                         "' does not exist");
+    if (access(parent.c_str(), W_OK) != 0)
+        throw InputError(std::string(what) + " '" + path.string() + "': directory '" + parent.string() +
+                         "' is not writable");
+}
+
+Scene loadScene(const std::string& argument) {
+    if (argument.empty()) return Scene::builtin(Scene::defaultBuiltin());
+    const std::string prefix = "builtin:";
+    if (argument.rfind(prefix, 0) == 0) return Scene::builtin(argument.substr(prefix.size()));
+    return Scene::load(argument);
+}
+
+int runRender(RenderArgs& args) {
+    for (const std::string& name : args.aovs) {
+        const auto aov = parseAov(name);
+        if (!aov) throw InputError("unknown --aov '" + name + "'; known: albedo, normal, depth, position, motion");
+        args.render.aovs.push_back(*aov);
+    }
+    if (!args.camera.empty()) args.render.camera = args.camera;
+    args.render.validate();
+    checkOutputPath(args.output, "output", ".exr");
+    if (!args.preview.empty()) checkOutputPath(args.preview, "preview", ".png");
+
+    Scene scene = loadScene(args.scene);
+    for (const std::string& warning : scene.warnings)
+        if (!args.quiet) std::fprintf(stderr, "huygens: warning: %s\n", warning.c_str());
+    Engine engine(args.device.engineOptions());
+    Renderer renderer(engine, scene, args.render);
+    {
+        ProgressBar bar("render", !args.quiet);
+        renderer.renderFrame([&](int done, int total) { bar.update(done, total); });
+    }
+    const Image image = renderer.image();
+    writeExr(args.output, image, renderer.metadata(), {args.halfFloat});
+    if (!args.preview.empty()) writePngPreview(args.preview, image);
+    if (!args.quiet) {
+        std::fprintf(stderr, "huygens: %s: %dx%d, %d spp on %s in %.2fs -> %s\n", scene.name.c_str(),
+                     image.width, image.height, args.render.samplesPerPixel, engine.device().name.c_str(),
+                     renderer.statistics().wallSeconds, args.output.c_str());
+    }
+    return validationStatus(engine, 0);
+}
+
+}  // namespace
+
+Command addRenderCommand(CLI::App& app) {
+    auto args = std::make_shared<RenderArgs>();
+    CLI::App* cmd = app.add_subcommand("render", "Render a glTF scene (default: the built-in Cornell box) to EXR");
+    cmd->add_option("scene", args->scene, "Scene file (.gltf or .glb), or builtin:NAME");
+    cmd->add_option("-o,--outfile", args->output, "Output EXR file")->capture_default_str();
+    cmd->add_option("--width", args->render.width, "Image width in pixels")->capture_default_str();
+    cmd->add_option("--height", args->render.height, "Image height in pixels")->capture_default_str();
+    cmd->add_option("--spp", args->render.samplesPerPixel, "Samples per pixel (one dispatch round each)")
+        ->capture_default_str();
+    cmd->add_option("--seed", args->render.seed, "Random seed")->capture_default_str();
+    cmd->add_option("--camera", args->camera, "glTF camera by name or index (default: first, else framed)");
+    cmd->add_option("--aov", args->aovs, "Extra EXR layers: albedo, normal, depth, position, motion")
+        ->delimiter(',');
+    cmd->add_flag("--half", args->halfFloat, "Store half floats instead of 32-bit floats");
+    cmd->add_option("--preview", args->preview, "Also write a tone-mapped PNG preview");
+    cmd->add_flag("-q,--quiet", args->quiet, "No progress bar or summary");
+    args->device.add(*cmd);
+    return [cmd, args]() -> int { return cmd->parsed() ? runRender(*args) : 0; };
+}
+
+Command addDevicesCommand(CLI::App& app) {
+    CLI::App* cmd = app.add_subcommand("devices", "List the Vulkan devices and whether huygens can use them");
+    return [cmd]() -> int {
+        if (!cmd->parsed()) return 0;
+        const auto devices = listDevices();
+        if (devices.empty()) {
+            std::fprintf(stderr, "huygens: error: no Vulkan device found\n");
+            return 1;
+        }
+        for (const DeviceInfo& d : devices) {
+            std::printf("%d: %s (%s), Vulkan %s, %s\n   max storage buffer range %llu MiB, device memory %llu MiB%s\n",
+                        d.index, d.name.c_str(), deviceTypeName(d.type), d.apiVersion.c_str(), d.driver.c_str(),
+                        (unsigned long long)(d.maxStorageBufferRange >> 20),
+                        (unsigned long long)(d.deviceMemoryBytes >> 20),
+                        d.unsupported.empty() ? "" : ("\n   unusable: lacks " + d.unsupported).c_str());
+        }
+        return 0;
+    };
+}
+
+}  // namespace huygens::cli

@@ -1,0 +1,7 @@
+// Everything a host application needs: #include <huygens/huygens.hpp>.
+#pragma once
+#include "huygens/engine.hpp"
+#include "huygens/error.hpp"
+#include "huygens/image.hpp"
+#include "huygens/renderer.hpp"
+#include "huygens/scene.hpp"

@@ -1,0 +1,143 @@
+// The scene as the host sees it: flattened triangles in world space, materials with
+// every glTF parameter we parse (the wave-optics passes use more of them than the
+// g-buffer does), textures, punctual lights, cameras and emissive triangles.
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace huygens {
+
+struct Vertex {
+    glm::vec3 position{0.0f};
+    glm::vec3 normal{0.0f, 0.0f, 1.0f};  // world space, unit length
+    glm::vec2 uv{0.0f};
+};
+
+// Index into Scene::textures, or -1 when the material has no such texture.
+// texCoord other than 0 is recorded but only UV0 is loaded.
+struct TextureRef {
+    int index = -1;
+    int texCoord = 0;
+    bool valid() const { return index >= 0; }
+};
+
+struct ThinFilm {  // KHR_materials_iridescence
+    float factor = 0.0f;
+    TextureRef texture;           // factor multiplier, red channel
+    float ior = 1.3f;             // film IOR (iridescenceIor / iridescenceIOR)
+    float thicknessMin_nm = 100.0f;
+    float thicknessMax_nm = 400.0f;
+    TextureRef thicknessTexture;  // green channel lerps min..max
+};
+
+struct Material {
+    std::string name;
+    glm::vec4 baseColorFactor{1.0f};  // linear RGBA
+    TextureRef baseColorTexture;      // sRGB-encoded
+    float metallicFactor = 1.0f;      // glTF defaults
+    float roughnessFactor = 1.0f;
+    TextureRef metallicRoughnessTexture;
+    TextureRef normalTexture;
+    glm::vec3 emissiveFactor{0.0f};
+    float emissiveStrength = 1.0f;  // KHR_materials_emissive_strength
+    TextureRef emissiveTexture;
+    float ior = 1.5f;                // KHR_materials_ior
+    float transmissionFactor = 0.0f; // KHR_materials_transmission
+    TextureRef transmissionTexture;
+    ThinFilm thinFilm;
+    bool doubleSided = false;
+    std::string extrasJson;  // the material's glTF "extras" as JSON text ("" if none)
+
+    glm::vec3 emission() const { return emissiveFactor * emissiveStrength; }
+    bool isEmissive() const { return glm::any(glm::greaterThan(emission(), glm::vec3(0.0f))); }
+};
+
+// 8-bit RGBA texels, row 0 at the top (as glTF images are stored).
+struct Texture {
+    std::string name;
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgba8;  // width*height*4
+};
+
+enum class LightType : std::uint32_t { Point = 0, Spot = 1, Directional = 2 };
+
+struct PunctualLight {  // KHR_lights_punctual, in world space
+    std::string name;
+    LightType type = LightType::Point;
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;  // candela (point/spot) or lux (directional)
+    float range = 0.0f;      // 0: infinite
+    float innerConeAngle = 0.0f;
+    float outerConeAngle = 0.7853982f;
+    glm::vec3 position{0.0f};
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};  // the direction light travels, unit length
+};
+
+struct Camera {
+    std::string name;
+    glm::mat4 worldFromCamera{1.0f};  // camera looks down -Z, +Y up (glTF convention)
+    float yfov = 0.8f;                // radians
+    float aspectRatio = 0.0f;         // 0: take the image's
+    float znear = 0.01f;
+    float zfar = 0.0f;                // 0: infinite
+};
+
+// An emissive triangle, and the table that picks one with probability ∝ its power.
+struct EmissiveTriangle {
+    std::uint32_t triangle = 0;
+    float power = 0.0f;  // luminance(emission) * area * π
+};
+struct AliasSlot {
+    float probability = 1.0f;  // keep this slot with this probability, else take alias
+    std::uint32_t alias = 0;
+};
+
+struct Bounds {
+    glm::vec3 min{std::numeric_limits<float>::max()};
+    glm::vec3 max{-std::numeric_limits<float>::max()};
+    void extend(const glm::vec3& p) { min = glm::min(min, p); max = glm::max(max, p); }
+    bool empty() const { return min.x > max.x; }
+    glm::vec3 center() const { return 0.5f * (min + max); }
+    glm::vec3 extent() const { return max - min; }
+};
+
+struct Scene {
+    std::string name;  // file name or built-in name
+    std::vector<Vertex> vertices;
+    std::vector<glm::uvec3> triangles;           // indices into vertices
+    std::vector<std::uint32_t> triangleMaterial; // index into materials, per triangle
+    std::vector<Material> materials;             // never empty: [0] may be the default
+    std::vector<Texture> textures;
+    std::vector<PunctualLight> lights;
+    std::vector<Camera> cameras;
+    std::vector<EmissiveTriangle> emissiveTriangles;
+    std::vector<AliasSlot> emissiveAlias;  // one slot per emissive triangle
+    float emissivePowerTotal = 0.0f;
+    Bounds bounds;
+    std::vector<std::string> warnings;  // things skipped while loading, one line each
+
+    // Loads a .gltf (external or embedded buffers) or .glb. Throws InputError with one
+    // line naming the file and the problem.
+    static Scene load(const std::filesystem::path& path);
+    // Scenes authored in code; "cornell-box" is the default. Throws InputError if unknown.
+    static Scene builtin(const std::string& name);
+    static std::vector<std::string> builtinNames();
+    static std::string defaultBuiltin() { return "cornell-box"; }
+
+    // Fills emissiveTriangles / emissiveAlias / emissivePowerTotal and bounds.
+    void finalize();
+    // A camera framing the bounds (looking along -Z from +Z), for scenes without one.
+    Camera framingCamera(float aspect) const;
+    // Picks a camera by name or by index ("0", "1", ...); none given: the first glTF
+    // camera, else framingCamera. Throws InputError naming the available cameras.
+    Camera selectCamera(const std::optional<std::string>& which, float aspect) const;
+};
+
+}  // namespace huygens

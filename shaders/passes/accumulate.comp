@@ -1,0 +1,56 @@
+#version 460
+// Accumulate pass: folds this round's g-buffer sample into the per-pixel running means
+// of every output layer. Until the PLT passes land, the beauty layer is a preview
+// shading (emission plus albedo lit from the camera), never a physical result.
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_scalar_block_layout : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+
+#define SCENE_BINDING 4
+#include "shared/frame_layout.h"
+#include "lib/dispatch.glsl"
+#include "lib/scene_buffers.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+layout(set = 0, binding = 0, scalar) readonly buffer FrameBuffer { FrameConstants frame; };
+layout(set = 0, binding = 1, scalar) readonly buffer GBuffer { GBufferTexel gbuffer[]; };
+layout(set = 0, binding = 2, scalar) readonly buffer AlbedoBuffer { vec4 albedo[]; };
+layout(set = 0, binding = 3, scalar) buffer AccumBuffer { AccumTexel accum[]; };
+layout(push_constant, scalar) uniform Push { SamplePush push; };
+
+vec3 previewShading(GBufferTexel g, vec3 surfaceAlbedo) {
+    if (g.material == kInvalidIndex) return vec3(0.0);
+    vec3 toCamera = normalize(frame.worldFromCamera[3].xyz - g.position);
+    float headlight = max(dot(g.shadingNormal, toCamera), 0.0);
+    return materials[g.material].emission + surfaceAlbedo * (0.1 + 0.9 * headlight);
+}
+
+void main() {
+    uvec2 pixel;
+    if (!tilePixel(frame.dispatch, pixel)) return;
+    uint index = pixel.y * frame.dispatch.imageSize.x + pixel.x;
+    GBufferTexel g = gbuffer[index];
+    vec4 a = albedo[index];
+    bool covered = g.material != kInvalidIndex;
+
+    AccumTexel sampleValue;
+    sampleValue.beauty = vec4(previewShading(g, a.rgb), covered ? 1.0 : 0.0);
+    sampleValue.albedo = vec4(a.rgb, covered ? 1.0 : 0.0);
+    sampleValue.normal = vec4(g.shadingNormal, 0.0);
+    sampleValue.position = vec4(g.position, 0.0);
+    sampleValue.depthMotion = vec4(g.depth, g.prevPixel - (vec2(pixel) + 0.5), 0.0);
+
+    // Running mean: exact for any sample count, no final divide pass needed.
+    float weight = 1.0 / float(push.sampleIndex + 1u);
+    AccumTexel mean = sampleValue;
+    if (push.sampleIndex > 0u) {
+        mean = accum[index];  // (a ?: between buffer and local structs miscompiles in glslang 11)
+        mean.beauty += (sampleValue.beauty - mean.beauty) * weight;
+        mean.albedo += (sampleValue.albedo - mean.albedo) * weight;
+        mean.normal += (sampleValue.normal - mean.normal) * weight;
+        mean.position += (sampleValue.position - mean.position) * weight;
+        mean.depthMotion += (sampleValue.depthMotion - mean.depthMotion) * weight;
+    }
+    accum[index] = mean;
+}

@@ -1,0 +1,74 @@
+#version 460
+// G-buffer pass: one camera ray per pixel and dispatch round; writes the visible point
+// x1 (position, normals, material, depth, previous-frame pixel) and the albedo.
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_scalar_block_layout : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+
+#define SCENE_BINDING 4
+#include "shared/frame_layout.h"
+#include "lib/dispatch.glsl"
+#include "lib/random.glsl"
+#include "lib/camera.glsl"
+#include "lib/textures.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+layout(set = 0, binding = 0, scalar) readonly buffer FrameBuffer { FrameConstants frame; };
+layout(set = 0, binding = 1, scalar) writeonly buffer GBuffer { GBufferTexel gbuffer[]; };
+layout(set = 0, binding = 2, scalar) writeonly buffer AlbedoBuffer { vec4 albedo[]; };
+layout(set = 0, binding = 3, scalar) buffer StatsBuffer { FrameStats stats; };
+layout(push_constant, scalar) uniform Push { SamplePush push; };
+
+void main() {
+    uvec2 pixel;
+    if (!tilePixel(frame.dispatch, pixel)) return;
+    uint index = pixel.y * frame.dispatch.imageSize.x + pixel.x;
+
+    RandomStream rng = randomStream(pixel, push.sampleIndex, frame.seed);
+    vec2 jitter = push.sampleCount > 1u ? vec2(nextRandom(rng), nextRandom(rng)) : vec2(0.5);
+    Ray ray = cameraRay(frame, vec2(pixel) + jitter);
+    Hit hit = traceClosest(ray, 1.0 / 0.0);
+    if (hit.truncated) atomicAdd(stats.truncatedRays, 1u);
+
+    GBufferTexel texel;
+    texel.position = vec3(0.0);
+    texel.depth = 0.0;
+    texel.shadingNormal = vec3(0.0);
+    texel.material = kInvalidIndex;
+    texel.geometricNormal = vec3(0.0);
+    texel.triangle = kInvalidIndex;
+    texel.prevPixel = vec2(pixel) + 0.5;
+    texel.uv = vec2(0.0);
+    vec4 surfaceAlbedo = vec4(0.0);
+
+    if (hit.triangle != kInvalidIndex) {
+        GpuTriangle tri = triangles[hit.triangle];
+        GpuTriangleShading sh = triangleShading[hit.triangle];
+        float w0 = 1.0 - hit.u - hit.v;
+        vec3 geometric = normalize(cross(tri.edge1, tri.edge2));
+        if (dot(geometric, ray.direction) > 0.0) geometric = -geometric;
+        vec3 shading = w0 * sh.normalU0.xyz + hit.u * sh.normalU1.xyz + hit.v * sh.normalU2.xyz;
+        shading = dot(shading, shading) > 0.0 ? normalize(shading) : geometric;
+        if (dot(shading, geometric) < 0.0) shading = -shading;  // back side: mirror with the face
+        vec2 uv = w0 * vec2(sh.normalU0.w, sh.v012.x) + hit.u * vec2(sh.normalU1.w, sh.v012.y) +
+                  hit.v * vec2(sh.normalU2.w, sh.v012.z);
+
+        texel.position = ray.origin + hit.t * ray.direction;
+        vec3 forward = -frame.worldFromCamera[2].xyz;
+        texel.depth = dot(texel.position - ray.origin, normalize(forward));
+        texel.shadingNormal = shading;
+        texel.material = tri.material;
+        texel.geometricNormal = geometric;
+        texel.triangle = hit.triangle;
+        texel.prevPixel = previousPixel(frame, texel.position);
+        texel.uv = uv;
+
+        GpuMaterial material = materials[tri.material];
+        surfaceAlbedo = material.baseColor;
+        if (material.baseColorTexture != kInvalidIndex)
+            surfaceAlbedo *= sampleTexture(material.baseColorTexture, uv, true);
+    }
+    gbuffer[index] = texel;
+    albedo[index] = surfaceAlbedo;
+}

@@ -1,0 +1,69 @@
+// Per-frame constants and the g-buffer.
+#ifndef HUYGENS_FRAME_LAYOUT_H
+#define HUYGENS_FRAME_LAYOUT_H
+#include "host_device.h"
+#include "dispatch.h"
+
+HD_BEGIN_NAMESPACE
+
+struct FrameConstants {
+    mat4 worldFromCamera;    // camera looks down -Z
+    mat4 prevWorldToClip;    // previous frame's view-projection, for motion vectors
+    vec2 tanHalfFov;         // x: horizontal, y: vertical
+    uint frameIndex;
+    uint seed;
+    uint triangleCount;
+    uint nodeCount;
+    uint materialCount;
+    uint textureCount;
+    TileDispatch dispatch;
+};
+HD_CHECK_SIZE(FrameConstants, 192);
+HD_CHECK_OFFSET(FrameConstants, tanHalfFov, 128);
+HD_CHECK_OFFSET(FrameConstants, dispatch, 160);
+
+// Changes every dispatch round (one sample per round).
+struct SamplePush {
+    uint sampleIndex;
+    uint sampleCount;   // total rounds, for the running average
+    uint pad0;
+    uint pad1;
+};
+HD_CHECK_SIZE(SamplePush, 16);
+
+// The visible point x1 of one pixel sample: 64 bytes.
+struct GBufferTexel {
+    vec3 position;        // world space
+    float depth;          // view-space distance along -Z; 0 where nothing was hit
+    vec3 shadingNormal;   // interpolated, facing the camera
+    uint material;        // kInvalidIndex where nothing was hit
+    vec3 geometricNormal; // facing the camera
+    uint triangle;        // GPU order; kInvalidIndex where nothing was hit
+    vec2 prevPixel;       // where x1 was in the previous frame (pixel coordinates)
+    vec2 uv;
+};
+HD_CHECK_SIZE(GBufferTexel, 64);
+HD_CHECK_OFFSET(GBufferTexel, shadingNormal, 16);
+HD_CHECK_OFFSET(GBufferTexel, prevPixel, 48);
+
+// Running averages of the output layers, one per pixel: 80 bytes.
+struct AccumTexel {
+    vec4 beauty;    // rgb, a = coverage
+    vec4 albedo;    // rgb, a unused
+    vec4 normal;    // xyz shading normal
+    vec4 position;  // xyz
+    vec4 depthMotion;  // x depth, yz motion (prevPixel - pixel), w unused
+};
+HD_CHECK_SIZE(AccumTexel, 80);
+
+// Counters the host reads after a frame, to catch lost work.
+struct FrameStats {
+    uint truncatedRays;   // rays that ran out of kTraversalBudget
+    uint pad0;
+    uint pad1;
+    uint pad2;
+};
+HD_CHECK_SIZE(FrameStats, 16);
+
+HD_END_NAMESPACE
+#endif

@@ -1,0 +1,117 @@
+// Scene buffers as the GPU reads them. Triangles are stored in BVH leaf order.
+#ifndef HUYGENS_SCENE_LAYOUT_H
+#define HUYGENS_SCENE_LAYOUT_H
+#include "host_device.h"
+
+HD_BEGIN_NAMESPACE
+
+HD_CONST(uint, kInvalidIndex, 0xffffffffu);
+HD_CONST(uint, kBvhMaxDepth, 48u);       // build depth cap = traversal stack size
+HD_CONST(uint, kBvhMaxLeafSize, 8u);     // SAH may stop splitting below this
+// Loop budget of one ray (node visits + triangle tests). A ray that runs out is counted
+// as truncated, never silently shortened. Far below lavapipe's 65,535 total loop cap.
+HD_CONST(uint, kTraversalBudget, 4096u);
+
+// Geometry for intersection: 48 bytes.
+struct GpuTriangle {
+    vec3 v0;
+    uint material;
+    vec3 edge1;          // v1 - v0
+    uint sourceIndex;    // index in Scene::triangles
+    vec3 edge2;          // v2 - v0
+    uint flags;          // kTriangleDoubleSided, ...
+};
+HD_CHECK_SIZE(GpuTriangle, 48);
+HD_CHECK_OFFSET(GpuTriangle, edge1, 16);
+HD_CHECK_OFFSET(GpuTriangle, edge2, 32);
+
+HD_CONST(uint, kTriangleDoubleSided, 1u);
+HD_CONST(uint, kTriangleEmissive, 2u);
+
+// Shading attributes, same order as GpuTriangle: 64 bytes.
+struct GpuTriangleShading {
+    vec4 normalU0;  // vertex 0 normal (xyz), u (w)
+    vec4 normalU1;
+    vec4 normalU2;
+    vec4 v012;      // v of the three vertices, then padding
+};
+HD_CHECK_SIZE(GpuTriangleShading, 64);
+
+// Two-child node holding both children's boxes: one fetch decides which to visit.
+// A child is internal when count == 0, a leaf of `count` triangles from `index` when
+// count > 0, and absent when index == kInvalidIndex.
+struct GpuBvhNode {
+    vec3 min0;
+    uint index0;
+    vec3 max0;
+    uint count0;
+    vec3 min1;
+    uint index1;
+    vec3 max1;
+    uint count1;
+};
+HD_CHECK_SIZE(GpuBvhNode, 64);
+HD_CHECK_OFFSET(GpuBvhNode, index1, 44);
+
+// Every material parameter the passes read: 96 bytes. Texture fields index GpuTexture
+// entries or are kInvalidIndex.
+struct GpuMaterial {
+    vec4 baseColor;          // linear RGBA factor
+    vec3 emission;           // emissive factor * strength
+    uint baseColorTexture;
+    float metallic;
+    float roughness;
+    float ior;
+    float transmission;
+    uint metallicRoughnessTexture;
+    uint emissiveTexture;
+    uint transmissionTexture;
+    uint flags;
+    float filmFactor;        // KHR_materials_iridescence
+    float filmIor;
+    float filmThicknessMin_nm;
+    float filmThicknessMax_nm;
+    uint filmTexture;
+    uint filmThicknessTexture;
+    uint normalTexture;
+    uint pad0;
+};
+HD_CHECK_SIZE(GpuMaterial, 96);
+HD_CHECK_OFFSET(GpuMaterial, metallic, 32);
+HD_CHECK_OFFSET(GpuMaterial, filmFactor, 64);
+
+// Textures are packed by hand into one texel buffer (lavapipe has no descriptor
+// indexing): RGBA8 texels, one uint each, rows top to bottom.
+struct GpuTexture {
+    uint firstTexel;
+    uint width;
+    uint height;
+    uint flags;
+};
+HD_CHECK_SIZE(GpuTexture, 16);
+
+// Power-proportional emissive triangle choice (Vose alias table): 16 bytes.
+struct GpuEmissiveTriangle {
+    uint triangle;      // index in GPU (BVH) order
+    float probability;  // of keeping this slot
+    uint alias;         // slot taken otherwise
+    float pdf;          // probability of choosing this triangle = power / total
+};
+HD_CHECK_SIZE(GpuEmissiveTriangle, 16);
+
+struct GpuPunctualLight {
+    vec3 position;
+    uint type;           // 0 point, 1 spot, 2 directional
+    vec3 direction;      // direction the light travels
+    float range;         // 0: infinite
+    vec3 intensity;      // colour * intensity (cd or lux)
+    float cosInner;
+    float cosOuter;
+    uint pad0;
+    uint pad1;
+    uint pad2;
+};
+HD_CHECK_SIZE(GpuPunctualLight, 64);
+
+HD_END_NAMESPACE
+#endif

@@ -1,0 +1,34 @@
+// Binned-SAH BVH built on the CPU and flattened into the GPU node format of
+// shaders/shared/scene_layout.h.
+#pragma once
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "shared/scene_layout.h"
+
+namespace huygens {
+
+struct BvhTriangle {
+    glm::vec3 v0, v1, v2;
+};
+
+struct Bvh {
+    std::vector<gpu::GpuBvhNode> nodes;         // nodes[0] is the root
+    std::vector<std::uint32_t> triangleOrder;   // GPU slot i holds input triangle triangleOrder[i]
+    std::uint32_t depth = 0;                    // levels of internal nodes
+    std::uint32_t largestLeaf = 0;
+};
+
+struct BvhBuildOptions {
+    std::uint32_t bins = 16;
+    std::uint32_t maxLeafSize = gpu::kBvhMaxLeafSize;
+    float traversalCost = 1.0f;     // relative to one triangle test
+};
+
+// Throws std::invalid_argument for an empty triangle list.
+Bvh buildBvh(std::span<const BvhTriangle> triangles, const BvhBuildOptions& options = {});
+
+}  // namespace huygens

@@ -1,0 +1,369 @@
+#include "scene/gltf_materials.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <optional>
+
+#include "huygens/error.hpp"
+
+namespace huygens::detail {
+namespace {
+
+[[noreturn]] void fail(const std::string& what, const std::string& problem) {
+    throw InputError(what + ": " + problem);
+}
+
+std::string materialLabel(const tinygltf::Material& material, std::size_t index) {
+    return material.name.empty() ? "material " + std::to_string(index)
+                                 : "material '" + material.name + "'";
+}
+
+float finiteNumber(double value, const std::string& what) {
+    if (!std::isfinite(value)) fail(what, "must be a finite number");
+    return float(value);
+}
+
+// ---- reading extension objects (tinygltf keeps them as generic Values) ----------------
+
+const tinygltf::Value* findExtension(const tinygltf::ExtensionMap& extensions,
+                                     const std::string& name, const std::string& what) {
+    auto it = extensions.find(name);
+    if (it == extensions.end()) return nullptr;
+    if (!it->second.IsObject()) fail(what + " " + name, "must be an object");
+    return &it->second;
+}
+
+float numberOr(const tinygltf::Value& object, const std::string& key, float fallback,
+               const std::string& what) {
+    if (!object.Has(key)) return fallback;
+    const tinygltf::Value& value = object.Get(key);
+    if (!value.IsNumber()) fail(what + "." + key, "must be a number");
+    return finiteNumber(value.GetNumberAsDouble(), what + "." + key);
+}
+
+// ---- images ---------------------------------------------------------------------------
+
+std::uint8_t channelToByte(const std::vector<unsigned char>& pixels, std::size_t sample,
+                           int bits) {
+    if (bits == 8) return pixels[sample];
+    if (bits == 16) {
+        std::uint16_t value;
+        std::memcpy(&value, pixels.data() + 2 * sample, 2);
+        return std::uint8_t(value >> 8);  // keep the high byte
+    }
+    float value;
+    std::memcpy(&value, pixels.data() + 4 * sample, 4);
+    if (!(value > 0.0f)) return 0;  // also NaN
+    return std::uint8_t(std::min(value, 1.0f) * 255.0f + 0.5f);
+}
+
+// Decoded pixels of any channel count and depth as RGBA8; "" or the reason it failed.
+std::string toRgba8(const tinygltf::Image& image, Texture& texture) {
+    const int channels = image.component;
+    const int bits = image.bits;
+    if (image.width <= 0 || image.height <= 0) return "has no size";
+    if (channels < 1 || channels > 4) return "has " + std::to_string(channels) + " channels";
+    if (bits != 8 && bits != 16 && bits != 32)
+        return "has " + std::to_string(bits) + " bits per channel";
+    const std::size_t texels = std::size_t(image.width) * std::size_t(image.height);
+    if (image.image.size() != texels * std::size_t(channels) * std::size_t(bits / 8))
+        return "pixel data does not match its size";
+
+    texture.width = image.width;
+    texture.height = image.height;
+    texture.rgba8.resize(texels * 4);
+    for (std::size_t t = 0; t < texels; ++t) {
+        const std::size_t first = t * std::size_t(channels);
+        std::uint8_t rgba[4] = {0, 0, 0, 255};
+        if (channels <= 2) {  // grey (+ alpha), as stb expands it
+            rgba[0] = rgba[1] = rgba[2] = channelToByte(image.image, first, bits);
+            if (channels == 2) rgba[3] = channelToByte(image.image, first + 1, bits);
+        } else {
+            for (int c = 0; c < channels; ++c)
+                rgba[c] = channelToByte(image.image, first + std::size_t(c), bits);
+        }
+        std::memcpy(texture.rgba8.data() + 4 * t, rgba, 4);
+    }
+    return {};
+}
+
+// Decodes images on first use. Scene::load leaves the encoded bytes in the model
+// (as_is), so images that no material references are never decoded.
+class TextureTable {
+public:
+    TextureTable(const tinygltf::Model& model, Scene& scene) : model_(model), scene_(scene) {}
+
+    TextureRef reference(int textureIndex, int texCoord, const std::string& what) {
+        TextureRef ref;
+        ref.texCoord = texCoord;
+        if (textureIndex < 0 || std::size_t(textureIndex) >= model_.textures.size())
+            fail(what, "texture " + std::to_string(textureIndex) + " does not exist");
+        if (texCoord != 0)
+            scene_.warnings.push_back(what + " uses TEXCOORD_" + std::to_string(texCoord) +
+                                      "; only TEXCOORD_0 is loaded");
+        const int source = model_.textures[std::size_t(textureIndex)].source;
+        if (source < 0) {
+            scene_.warnings.push_back(what + ": texture " + std::to_string(textureIndex) +
+                                      " has no image source we can read, ignored");
+            return ref;
+        }
+        if (std::size_t(source) >= model_.images.size())
+            fail(what, "texture " + std::to_string(textureIndex) + " refers to image " +
+                           std::to_string(source) + ", which does not exist");
+        auto known = sceneIndexOfImage_.find(source);
+        if (known == sceneIndexOfImage_.end())
+            known = sceneIndexOfImage_.emplace(source, decode(source)).first;
+        ref.index = known->second;
+        return ref;
+    }
+
+private:
+    int decode(int imageIndex) {
+        const tinygltf::Image& image = model_.images[std::size_t(imageIndex)];
+        std::string label = "image " + std::to_string(imageIndex);
+        if (!image.name.empty()) label += " '" + image.name + "'";
+        else if (!image.uri.empty() && image.uri.rfind("data:", 0) != 0)
+            label += " '" + image.uri + "'";
+
+        tinygltf::Image decoded;
+        const tinygltf::Image* pixels = &image;
+        if (image.as_is) {
+            if (image.image.empty()) {
+                scene_.warnings.push_back(label + " could not be read, texture ignored");
+                return -1;
+            }
+            std::string err, warn;
+            if (!tinygltf::LoadImageData(&decoded, imageIndex, &err, &warn, 0, 0,
+                                         image.image.data(), int(image.image.size()),
+                                         nullptr)) {
+                scene_.warnings.push_back(label + " could not be decoded (" + oneLine(err) +
+                                          "), texture ignored");
+                return -1;
+            }
+            pixels = &decoded;
+        }
+        Texture texture;
+        if (std::string problem = toRgba8(*pixels, texture); !problem.empty()) {
+            scene_.warnings.push_back(label + " " + problem + ", texture ignored");
+            return -1;
+        }
+        texture.name = !image.name.empty() ? image.name
+                       : (!image.uri.empty() && image.uri.rfind("data:", 0) != 0)
+                           ? image.uri
+                           : "image " + std::to_string(imageIndex);
+        scene_.textures.push_back(std::move(texture));
+        return int(scene_.textures.size() - 1);
+    }
+
+    const tinygltf::Model& model_;
+    Scene& scene_;
+    std::map<int, int> sceneIndexOfImage_;  // glTF image -> Scene::textures index or -1
+};
+
+// A textureInfo object inside an extension: {"index": n, "texCoord": m}.
+TextureRef extensionTexture(TextureTable& textures, const tinygltf::Value& extension,
+                            const std::string& key, const std::string& what) {
+    if (!extension.Has(key)) return {};
+    const tinygltf::Value& info = extension.Get(key);
+    const std::string where = what + "." + key;
+    if (!info.IsObject()) fail(where, "must be an object");
+    const tinygltf::Value& index = info.Get("index");
+    if (!index.IsInt() || index.GetNumberAsInt() < 0)
+        fail(where + ".index", "must be a non-negative integer");
+    int texCoord = 0;
+    if (info.Has("texCoord")) {
+        const tinygltf::Value& value = info.Get("texCoord");
+        if (!value.IsInt() || value.GetNumberAsInt() < 0)
+            fail(where + ".texCoord", "must be a non-negative integer");
+        texCoord = value.GetNumberAsInt();
+    }
+    return textures.reference(index.GetNumberAsInt(), texCoord, where);
+}
+
+TextureRef coreTexture(TextureTable& textures, int index, int texCoord,
+                       const std::string& what) {
+    if (index < 0) return {};  // absent
+    return textures.reference(index, texCoord, what);
+}
+
+Material convertMaterial(const tinygltf::Material& source, const std::string& what,
+                         TextureTable& textures) {
+    Material material;
+    material.name = source.name;
+    const tinygltf::PbrMetallicRoughness& pbr = source.pbrMetallicRoughness;
+    if (pbr.baseColorFactor.size() != 4) fail(what, "baseColorFactor must have 4 numbers");
+    for (int c = 0; c < 4; ++c)
+        material.baseColorFactor[c] = finiteNumber(pbr.baseColorFactor[std::size_t(c)],
+                                                   what + " baseColorFactor");
+    material.baseColorTexture = coreTexture(textures, pbr.baseColorTexture.index,
+                                            pbr.baseColorTexture.texCoord,
+                                            what + " baseColorTexture");
+    material.metallicFactor = finiteNumber(pbr.metallicFactor, what + " metallicFactor");
+    material.roughnessFactor = finiteNumber(pbr.roughnessFactor, what + " roughnessFactor");
+    material.metallicRoughnessTexture =
+        coreTexture(textures, pbr.metallicRoughnessTexture.index,
+                    pbr.metallicRoughnessTexture.texCoord, what + " metallicRoughnessTexture");
+    material.normalTexture = coreTexture(textures, source.normalTexture.index,
+                                         source.normalTexture.texCoord, what + " normalTexture");
+
+    if (!source.emissiveFactor.empty()) {
+        if (source.emissiveFactor.size() != 3) fail(what, "emissiveFactor must have 3 numbers");
+        for (int c = 0; c < 3; ++c)
+            material.emissiveFactor[c] = finiteNumber(source.emissiveFactor[std::size_t(c)],
+                                                      what + " emissiveFactor");
+    }
+    material.emissiveTexture = coreTexture(textures, source.emissiveTexture.index,
+                                           source.emissiveTexture.texCoord,
+                                           what + " emissiveTexture");
+    material.doubleSided = source.doubleSided;
+    material.extrasJson = toJsonText(source.extras);
+
+    const tinygltf::ExtensionMap& extensions = source.extensions;
+    if (auto* strength = findExtension(extensions, "KHR_materials_emissive_strength", what)) {
+        material.emissiveStrength = numberOr(*strength, "emissiveStrength", 1.0f,
+                                             what + " KHR_materials_emissive_strength");
+    }
+    if (auto* ior = findExtension(extensions, "KHR_materials_ior", what)) {
+        material.ior = numberOr(*ior, "ior", 1.5f, what + " KHR_materials_ior");
+    }
+    if (auto* transmission = findExtension(extensions, "KHR_materials_transmission", what)) {
+        const std::string where = what + " KHR_materials_transmission";
+        material.transmissionFactor = numberOr(*transmission, "transmissionFactor", 0.0f, where);
+        material.transmissionTexture =
+            extensionTexture(textures, *transmission, "transmissionTexture", where);
+    }
+    if (auto* film = findExtension(extensions, "KHR_materials_iridescence", what)) {
+        const std::string where = what + " KHR_materials_iridescence";
+        ThinFilm& thinFilm = material.thinFilm;
+        thinFilm.factor = numberOr(*film, "iridescenceFactor", 0.0f, where);
+        thinFilm.texture = extensionTexture(textures, *film, "iridescenceTexture", where);
+        // The specification spells it iridescenceIor; some exporters wrote iridescenceIOR.
+        thinFilm.ior = numberOr(*film, "iridescenceIor",
+                                numberOr(*film, "iridescenceIOR", 1.3f, where), where);
+        thinFilm.thicknessMin_nm = numberOr(*film, "iridescenceThicknessMinimum", 100.0f, where);
+        thinFilm.thicknessMax_nm = numberOr(*film, "iridescenceThicknessMaximum", 400.0f, where);
+        thinFilm.thicknessTexture =
+            extensionTexture(textures, *film, "iridescenceThicknessTexture", where);
+    }
+    return material;
+}
+
+// ---- JSON text ------------------------------------------------------------------------
+
+void appendJsonString(const std::string& text, std::string& out) {
+    out += '"';
+    for (unsigned char c : text) {
+        switch (c) {
+        case '"': out += "\\\""; break;
+        case '\\': out += "\\\\"; break;
+        case '\b': out += "\\b"; break;
+        case '\f': out += "\\f"; break;
+        case '\n': out += "\\n"; break;
+        case '\r': out += "\\r"; break;
+        case '\t': out += "\\t"; break;
+        default:
+            if (c < 0x20) {
+                static const char hex[] = "0123456789abcdef";
+                out += "\\u00";
+                out += hex[c >> 4];
+                out += hex[c & 15];
+            } else {
+                out += char(c);  // UTF-8 passes through unchanged
+            }
+        }
+    }
+    out += '"';
+}
+
+void appendJson(const tinygltf::Value& value, std::string& out) {
+    switch (value.Type()) {
+    case tinygltf::BOOL_TYPE: out += value.Get<bool>() ? "true" : "false"; break;
+    case tinygltf::INT_TYPE: out += std::to_string(value.Get<int>()); break;
+    case tinygltf::REAL_TYPE: {
+        const double number = value.Get<double>();
+        if (!std::isfinite(number)) {
+            out += "null";  // JSON has no infinities
+            break;
+        }
+        char buffer[32];
+        auto result = std::to_chars(buffer, buffer + sizeof buffer, number);
+        out.append(buffer, result.ptr);
+        break;
+    }
+    case tinygltf::STRING_TYPE: appendJsonString(value.Get<std::string>(), out); break;
+    case tinygltf::ARRAY_TYPE: {
+        out += '[';
+        const auto& array = value.Get<tinygltf::Value::Array>();
+        for (std::size_t i = 0; i < array.size(); ++i) {
+            if (i) out += ',';
+            appendJson(array[i], out);
+        }
+        out += ']';
+        break;
+    }
+    case tinygltf::OBJECT_TYPE: {
+        out += '{';
+        bool first = true;
+        for (const auto& [key, member] : value.Get<tinygltf::Value::Object>()) {
+            if (!first) out += ',';
+            first = false;
+            appendJsonString(key, out);
+            out += ':';
+            appendJson(member, out);
+        }
+        out += '}';
+        break;
+    }
+    default: out += "null"; break;  // null, and binary (which JSON parsing never yields)
+    }
+}
+
+}  // namespace
+
+std::string toJsonText(const tinygltf::Value& value) {
+    if (value.Type() == tinygltf::NULL_TYPE) return {};
+    std::string out;
+    appendJson(value, out);
+    return out;
+}
+
+std::string oneLine(const std::string& text) {
+    std::string result;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        std::size_t end = text.find_first_of("\r\n", start);
+        if (end == std::string::npos) end = text.size();
+        std::string line = text.substr(start, end - start);
+        std::replace(line.begin(), line.end(), '\t', ' ');
+        const auto first = line.find_first_not_of(' ');
+        if (first != std::string::npos) {
+            line = line.substr(first, line.find_last_not_of(' ') - first + 1);
+            if (!result.empty()) result += "; ";
+            result += line;
+        }
+        start = end + 1;
+    }
+    return result;
+}
+
+Material defaultMaterial() {
+    Material material;
+    material.name = "default";
+    material.baseColorFactor = glm::vec4(1.0f);
+    material.metallicFactor = 0.0f;
+    material.roughnessFactor = 1.0f;
+    return material;
+}
+
+void convertMaterials(const tinygltf::Model& model, Scene& scene) {
+    TextureTable textures(model, scene);
+    for (std::size_t i = 0; i < model.materials.size(); ++i) {
+        scene.materials.push_back(
+            convertMaterial(model.materials[i], materialLabel(model.materials[i], i), textures));
+    }
+}
+
+}  // namespace huygens::detail

@@ -1,0 +1,140 @@
+#include "scene/gpu_scene.hpp"
+
+#include <cmath>
+
+#include "vk/context.hpp"
+
+namespace huygens {
+namespace {
+
+std::uint32_t textureIndex(const TextureRef& ref) {
+    return ref.valid() ? static_cast<std::uint32_t>(ref.index) : gpu::kInvalidIndex;
+}
+
+gpu::GpuMaterial packMaterial(const Material& m) {
+    gpu::GpuMaterial g{};
+    g.baseColor = m.baseColorFactor;
+    g.emission = m.emission();
+    g.baseColorTexture = textureIndex(m.baseColorTexture);
+    g.metallic = m.metallicFactor;
+    g.roughness = m.roughnessFactor;
+    g.ior = m.ior;
+    g.transmission = m.transmissionFactor;
+    g.metallicRoughnessTexture = textureIndex(m.metallicRoughnessTexture);
+    g.emissiveTexture = textureIndex(m.emissiveTexture);
+    g.transmissionTexture = textureIndex(m.transmissionTexture);
+    g.flags = m.doubleSided ? gpu::kTriangleDoubleSided : 0u;
+    g.filmFactor = m.thinFilm.factor;
+    g.filmIor = m.thinFilm.ior;
+    g.filmThicknessMin_nm = m.thinFilm.thicknessMin_nm;
+    g.filmThicknessMax_nm = m.thinFilm.thicknessMax_nm;
+    g.filmTexture = textureIndex(m.thinFilm.texture);
+    g.filmThicknessTexture = textureIndex(m.thinFilm.thicknessTexture);
+    g.normalTexture = textureIndex(m.normalTexture);
+    return g;
+}
+
+gpu::GpuPunctualLight packLight(const PunctualLight& l) {
+    gpu::GpuPunctualLight g{};
+    g.position = l.position;
+    g.type = static_cast<std::uint32_t>(l.type);
+    g.direction = l.direction;
+    g.range = l.range;
+    g.intensity = l.color * l.intensity;
+    g.cosInner = std::cos(l.innerConeAngle);
+    g.cosOuter = std::cos(l.outerConeAngle);
+    return g;
+}
+
+template <typename T>
+vk::Buffer uploadArray(vk::Context& context, const char* name, const std::vector<T>& values) {
+    // Never zero-sized: an empty list still binds a one-element buffer the shader ignores.
+    const std::size_t bytes = std::max<std::size_t>(values.size() * sizeof(T), sizeof(T));
+    vk::Buffer buffer(context, name, bytes, vk::MemoryUse::Device);
+    if (!values.empty()) buffer.upload(values.data(), values.size() * sizeof(T));
+    else buffer.fillZero();
+    return buffer;
+}
+
+}  // namespace
+
+PackedScene packScene(const Scene& scene) {
+    std::vector<BvhTriangle> input(scene.triangles.size());
+    for (std::size_t i = 0; i < scene.triangles.size(); ++i) {
+        const glm::uvec3 t = scene.triangles[i];
+        input[i] = {scene.vertices[t.x].position, scene.vertices[t.y].position, scene.vertices[t.z].position};
+    }
+    const Bvh bvh = buildBvh(input);
+
+    std::vector<std::uint32_t> gpuSlotOf(scene.triangles.size());
+    PackedScene packed;
+    packed.nodes = bvh.nodes;
+    packed.bvhDepth = bvh.depth;
+    packed.triangles.resize(bvh.triangleOrder.size());
+    packed.shading.resize(bvh.triangleOrder.size());
+    for (std::size_t slot = 0; slot < bvh.triangleOrder.size(); ++slot) {
+        const std::uint32_t source = bvh.triangleOrder[slot];
+        gpuSlotOf[source] = static_cast<std::uint32_t>(slot);
+        const glm::uvec3 t = scene.triangles[source];
+        const Vertex& a = scene.vertices[t.x];
+        const Vertex& b = scene.vertices[t.y];
+        const Vertex& c = scene.vertices[t.z];
+        const std::uint32_t materialIndex = scene.triangleMaterial[source];
+        const Material& material = scene.materials[materialIndex];
+        gpu::GpuTriangle& g = packed.triangles[slot];
+        g.v0 = a.position;
+        g.edge1 = b.position - a.position;
+        g.edge2 = c.position - a.position;
+        g.material = materialIndex;
+        g.sourceIndex = source;
+        g.flags = (material.doubleSided ? gpu::kTriangleDoubleSided : 0u) |
+                  (material.isEmissive() ? gpu::kTriangleEmissive : 0u);
+        packed.shading[slot] = {glm::vec4(a.normal, a.uv.x), glm::vec4(b.normal, b.uv.x),
+                                glm::vec4(c.normal, c.uv.x), glm::vec4(a.uv.y, b.uv.y, c.uv.y, 0.0f)};
+    }
+    for (const Material& m : scene.materials) packed.materials.push_back(packMaterial(m));
+    for (const Texture& t : scene.textures) {
+        packed.textures.push_back({static_cast<std::uint32_t>(packed.texels.size()), static_cast<std::uint32_t>(t.width),
+                                   static_cast<std::uint32_t>(t.height), 0u});
+        for (std::size_t i = 0; i < t.rgba8.size(); i += 4)
+            packed.texels.push_back(std::uint32_t(t.rgba8[i]) | std::uint32_t(t.rgba8[i + 1]) << 8 |
+                                    std::uint32_t(t.rgba8[i + 2]) << 16 | std::uint32_t(t.rgba8[i + 3]) << 24);
+    }
+    for (std::size_t i = 0; i < scene.emissiveTriangles.size(); ++i) {
+        const EmissiveTriangle& e = scene.emissiveTriangles[i];
+        const AliasSlot& slot = scene.emissiveAlias[i];
+        packed.emissive.push_back({gpuSlotOf[e.triangle], slot.probability, slot.alias,
+                                   scene.emissivePowerTotal > 0 ? e.power / scene.emissivePowerTotal : 0.0f});
+    }
+    for (const PunctualLight& l : scene.lights) packed.lights.push_back(packLight(l));
+    return packed;
+}
+
+GpuScene::GpuScene(vk::Context& context, const Scene& scene) {
+    const PackedScene packed = packScene(scene);
+    triangles_ = uploadArray(context, "scene triangles", packed.triangles);
+    shading_ = uploadArray(context, "scene shading", packed.shading);
+    nodes_ = uploadArray(context, "scene bvh nodes", packed.nodes);
+    materials_ = uploadArray(context, "scene materials", packed.materials);
+    textures_ = uploadArray(context, "scene textures", packed.textures);
+    texels_ = uploadArray(context, "scene texels", packed.texels);
+    emissive_ = uploadArray(context, "scene emissive table", packed.emissive);
+    lights_ = uploadArray(context, "scene punctual lights", packed.lights);
+    triangleCount_ = static_cast<std::uint32_t>(packed.triangles.size());
+    nodeCount_ = static_cast<std::uint32_t>(packed.nodes.size());
+    materialCount_ = static_cast<std::uint32_t>(packed.materials.size());
+    textureCount_ = static_cast<std::uint32_t>(packed.textures.size());
+    emissiveCount_ = static_cast<std::uint32_t>(packed.emissive.size());
+    lightCount_ = static_cast<std::uint32_t>(packed.lights.size());
+    bvhDepth_ = packed.bvhDepth;
+}
+
+std::vector<const vk::Buffer*> GpuScene::bindings() const {
+    return {&triangles_, &shading_, &nodes_, &materials_, &textures_, &texels_};
+}
+
+const std::vector<const vk::Buffer*> GpuScene::allBuffers() const {
+    return {&triangles_, &shading_, &nodes_, &materials_, &textures_, &texels_, &emissive_, &lights_};
+}
+
+}  // namespace huygens

@@ -1,0 +1,53 @@
+// The scene uploaded to the device: BVH-ordered triangles, shading attributes, nodes,
+// materials, packed textures, the emissive alias table and punctual lights.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "huygens/scene.hpp"
+#include "scene/bvh.hpp"
+#include "shared/scene_layout.h"
+#include "vk/buffer.hpp"
+
+namespace huygens {
+
+namespace vk {
+class Context;
+}
+
+// Host-side packing, separate from the upload so tests can check it without a device.
+struct PackedScene {
+    std::vector<gpu::GpuTriangle> triangles;
+    std::vector<gpu::GpuTriangleShading> shading;
+    std::vector<gpu::GpuBvhNode> nodes;
+    std::vector<gpu::GpuMaterial> materials;
+    std::vector<gpu::GpuTexture> textures;
+    std::vector<std::uint32_t> texels;
+    std::vector<gpu::GpuEmissiveTriangle> emissive;
+    std::vector<gpu::GpuPunctualLight> lights;
+    std::uint32_t bvhDepth = 0;
+};
+PackedScene packScene(const Scene& scene);
+
+class GpuScene {
+public:
+    GpuScene(vk::Context& context, const Scene& scene);
+
+    // In the order of lib/scene_buffers.glsl (bindings SCENE_BINDING + 0..5).
+    std::vector<const vk::Buffer*> bindings() const;
+    const std::vector<const vk::Buffer*> allBuffers() const;
+    std::uint32_t triangleCount() const { return triangleCount_; }
+    std::uint32_t nodeCount() const { return nodeCount_; }
+    std::uint32_t materialCount() const { return materialCount_; }
+    std::uint32_t textureCount() const { return textureCount_; }
+    std::uint32_t emissiveCount() const { return emissiveCount_; }
+    std::uint32_t lightCount() const { return lightCount_; }
+    std::uint32_t bvhDepth() const { return bvhDepth_; }
+
+private:
+    vk::Buffer triangles_, shading_, nodes_, materials_, textures_, texels_, emissive_, lights_;
+    std::uint32_t triangleCount_ = 0, nodeCount_ = 0, materialCount_ = 0, textureCount_ = 0;
+    std::uint32_t emissiveCount_ = 0, lightCount_ = 0, bvhDepth_ = 0;
+};
+
+}  // namespace huygens

@@ -1,0 +1,134 @@
+// Scene::finalize (bounds, emissive triangles and their alias table), the cameras a
+// scene offers, and Image::find.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "huygens/error.hpp"
+#include "huygens/image.hpp"
+#include "huygens/scene.hpp"
+
+namespace huygens {
+namespace {
+
+float luminance(const glm::vec3& rgb) {  // Rec. 709 Y
+    return 0.2126f * rgb.r + 0.7152f * rgb.g + 0.0722f * rgb.b;
+}
+
+// Vose's alias method: slot i keeps i with probability[i], else yields alias[i]; every
+// slot is picked with probability 1/n, so entry i comes out with weight[i] / Σ weight.
+std::vector<AliasSlot> buildAliasTable(const std::vector<double>& weights, double total) {
+    const std::size_t n = weights.size();
+    std::vector<AliasSlot> table(n);
+    std::vector<double> scaled(n);
+    std::vector<std::uint32_t> small, large;
+    for (std::size_t i = 0; i < n; ++i) {
+        scaled[i] = weights[i] * double(n) / total;
+        (scaled[i] < 1.0 ? small : large).push_back(std::uint32_t(i));
+    }
+    while (!small.empty() && !large.empty()) {
+        const std::uint32_t less = small.back();
+        small.pop_back();
+        const std::uint32_t more = large.back();
+        table[less].probability = float(scaled[less]);
+        table[less].alias = more;
+        scaled[more] = (scaled[more] + scaled[less]) - 1.0;
+        if (scaled[more] < 1.0) {
+            large.pop_back();
+            small.push_back(more);
+        }
+    }
+    // What is left has scaled weight 1 up to rounding: keep it always.
+    for (std::uint32_t i : large) table[i] = {1.0f, i};
+    for (std::uint32_t i : small) table[i] = {1.0f, i};
+    return table;
+}
+
+}  // namespace
+
+void Scene::finalize() {
+    bounds = Bounds{};
+    for (const glm::uvec3& t : triangles)
+        for (std::uint32_t v : {t.x, t.y, t.z}) bounds.extend(vertices.at(v).position);
+
+    emissiveTriangles.clear();
+    emissiveAlias.clear();
+    emissivePowerTotal = 0.0f;
+    std::vector<double> powers;
+    double total = 0.0;
+    for (std::size_t i = 0; i < triangles.size(); ++i) {
+        const std::uint32_t m = triangleMaterial.at(i);
+        if (m >= materials.size())
+            throw Error(name + ": triangle " + std::to_string(i) + " uses material " +
+                        std::to_string(m) + ", which does not exist");
+        const Material& material = materials[m];
+        if (!material.isEmissive()) continue;
+        const glm::uvec3 t = triangles[i];
+        const glm::dvec3 a(vertices[t.x].position), b(vertices[t.y].position),
+            c(vertices[t.z].position);
+        const double area = 0.5 * glm::length(glm::cross(b - a, c - a));
+        const double power = double(luminance(material.emission())) * area * std::numbers::pi;
+        if (!(power > 0.0) || !std::isfinite(power)) continue;  // black or zero-area emitters
+        emissiveTriangles.push_back({std::uint32_t(i), float(power)});
+        powers.push_back(power);
+        total += power;
+    }
+    if (!emissiveTriangles.empty()) emissiveAlias = buildAliasTable(powers, total);
+    emissivePowerTotal = float(total);
+}
+
+Camera Scene::framingCamera(float aspect) const {
+    const bool usableAspect = aspect > 0.0f && std::isfinite(aspect);
+    const float effectiveAspect = usableAspect ? aspect : 1.0f;
+    glm::vec3 center(0.0f);
+    float radius = 1.0f;
+    if (!bounds.empty()) {
+        center = bounds.center();
+        radius = 0.5f * glm::length(bounds.extent());
+        if (!(radius > 0.0f)) radius = 1.0f;  // a single point: any sensible distance
+    }
+    Camera camera;
+    camera.name = "framing";
+    camera.yfov = 40.0f * std::numbers::pi_v<float> / 180.0f;
+    camera.aspectRatio = usableAspect ? aspect : 0.0f;
+    // The bounding sphere fits inside a view cone of half-angle h at distance r / sin(h);
+    // take the narrower of the vertical and horizontal half-angles.
+    const float halfVertical = 0.5f * camera.yfov;
+    const float halfHorizontal = std::atan(std::tan(halfVertical) * effectiveAspect);
+    const float distance = radius / std::sin(std::min(halfVertical, halfHorizontal));
+    camera.worldFromCamera = glm::mat4(1.0f);
+    camera.worldFromCamera[3] = glm::vec4(center + glm::vec3(0.0f, 0.0f, distance), 1.0f);
+    camera.znear = 0.5f * (distance - radius);  // the sphere starts at distance - radius
+    camera.zfar = 2.0f * (distance + radius);
+    return camera;
+}
+
+Camera Scene::selectCamera(const std::optional<std::string>& which, float aspect) const {
+    if (!which) return cameras.empty() ? framingCamera(aspect) : cameras.front();
+    for (const Camera& camera : cameras)
+        if (camera.name == *which) return camera;
+    const bool isNumber = !which->empty() && which->size() <= 9 &&
+                          std::all_of(which->begin(), which->end(),
+                                      [](char c) { return c >= '0' && c <= '9'; });
+    if (isNumber) {
+        const std::size_t index = std::stoul(*which);
+        if (index < cameras.size()) return cameras[index];
+    }
+    if (cameras.empty())
+        throw InputError("unknown camera '" + *which + "'; the scene has no cameras");
+    std::string available;
+    for (const Camera& camera : cameras) {
+        if (!available.empty()) available += ", ";
+        available += camera.name;
+    }
+    throw InputError("unknown camera '" + *which + "'; the scene has: " + available);
+}
+
+const ImageLayer* Image::find(const std::string& firstChannel) const {
+    for (const ImageLayer& layer : layers)
+        if (!layer.channelNames.empty() && layer.channelNames.front() == firstChannel)
+            return &layer;
+    return nullptr;
+}
+
+}  // namespace huygens
