@@ -1,1 +1,68 @@
-# tests added below
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(HUYGENS_TEST_INCLUDES ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/shaders ${CMAKE_CURRENT_SOURCE_DIR}
+    /usr/include/stb)
+# Every test runs with the validation layers on; GPU fixtures also fail on any message.
+set(HUYGENS_TEST_ENV "HUYGENS_VALIDATION=1")
+
+function(huygens_gtest name label)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${HUYGENS_TEST_INCLUDES})
+  target_link_libraries(${name} PRIVATE huygens::huygens GTest::gtest_main Vulkan::Vulkan
+                        TinyGLTF::TinyGLTF OpenEXR::OpenEXR ${STB_LIBRARY})
+  target_compile_definitions(${name} PRIVATE
+    HUYGENS_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+    HUYGENS_SHARED_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/scenes")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
+    PROPERTIES LABELS ${label} ENVIRONMENT "${HUYGENS_TEST_ENV}")
+endfunction()
+
+# CPU-only units: scene loading, BVH build, EXR/PNG, workgroup mapping.
+huygens_gtest(huygens_unit_tests unit
+  scene/gltf_loader_test.cpp
+  scene/builtin_scenes_test.cpp
+  scene/bvh_test.cpp
+  scene/scene_files_test.cpp
+  io/exr_test.cpp
+  vk/workgroups_test.cpp)
+
+# Everything that runs on the Vulkan device (lavapipe in CI).
+huygens_gtest(huygens_gpu_tests gpu
+  vk/context_test.cpp
+  vk/bvh_traversal_test.cpp
+  vk/big_buffer_test.cpp
+  vk/loop_cap_test.cpp
+  passes/gbuffer_pass_test.cpp)
+
+huygens_gtest(huygens_cli_tests cli apps/cli_test.cpp)
+target_compile_definitions(huygens_cli_tests PRIVATE HUYGENS_CLI="$<TARGET_FILE:huygens_cli>")
+add_dependencies(huygens_cli_tests huygens_cli)
+
+# Every embedded SPIR-V module passes spirv-val.
+if(SPIRV_VAL)
+  foreach(spv ${HUYGENS_SPIRV_FILES})
+    get_filename_component(stem ${spv} NAME_WE)
+    add_test(NAME spirv_val.${stem}
+             COMMAND ${SPIRV_VAL} --target-env vulkan1.2 --scalar-block-layout ${spv})
+    set_tests_properties(spirv_val.${stem} PROPERTIES LABELS unit)
+  endforeach()
+else()
+  message(WARNING "spirv-val not found (apt-get install spirv-tools): SPIR-V validation tests missing")
+endif()
+
+# The committed scenes/ are exactly what the scene generator writes.
+add_test(NAME scenes.generated_files_are_current
+         COMMAND ${CMAKE_COMMAND} -DSCENEGEN=$<TARGET_FILE:huygens_scenegen>
+                 -DSCENES_DIR=${PROJECT_SOURCE_DIR}/scenes -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/scenegen
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/scene/check_generated_scenes.cmake)
+set_tests_properties(scenes.generated_files_are_current PROPERTIES LABELS unit)
+
+# Install into a temporary prefix and build apps/embed_example against the package.
+add_test(NAME install.consumer_builds_against_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/apps/embed_example
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.cmake)
+set_tests_properties(install.consumer_builds_against_package PROPERTIES
+  LABELS "install;gpu" ENVIRONMENT "${HUYGENS_TEST_ENV}" TIMEOUT 600)

@@ -22,7 +22,7 @@ std::string materialLabel(const tinygltf::Material& material, std::size_t index)
 }
 
 float finiteNumber(double value, const std::string& what) {
-    if (!std::isfinite(value)) fail(what, "must be a finite number");
+    if (!std::isfinite(value)) throw InputError(what + " must be a finite number");
     return float(value);
 }
 
@@ -32,7 +32,7 @@ const tinygltf::Value* findExtension(const tinygltf::ExtensionMap& extensions,
                                      const std::string& name, const std::string& what) {
     auto it = extensions.find(name);
     if (it == extensions.end()) return nullptr;
-    if (!it->second.IsObject()) fail(what + " " + name, "must be an object");
+    if (!it->second.IsObject()) throw InputError(what + " " + name + " must be an object");
     return &it->second;
 }
 
@@ -40,7 +40,7 @@ float numberOr(const tinygltf::Value& object, const std::string& key, float fall
                const std::string& what) {
     if (!object.Has(key)) return fallback;
     const tinygltf::Value& value = object.Get(key);
-    if (!value.IsNumber()) fail(what + "." + key, "must be a number");
+    if (!value.IsNumber()) throw InputError(what + "." + key + " must be a number");
     return finiteNumber(value.GetNumberAsDouble(), what + "." + key);
 }
 
@@ -128,13 +128,13 @@ private:
         else if (!image.uri.empty() && image.uri.rfind("data:", 0) != 0)
             label += " '" + image.uri + "'";
 
+        if (image.image.empty()) {  // tinygltf could not read the file or data
+            scene_.warnings.push_back(label + " could not be read, texture ignored");
+            return -1;
+        }
         tinygltf::Image decoded;
         const tinygltf::Image* pixels = &image;
         if (image.as_is) {
-            if (image.image.empty()) {
-                scene_.warnings.push_back(label + " could not be read, texture ignored");
-                return -1;
-            }
             std::string err, warn;
             if (!tinygltf::LoadImageData(&decoded, imageIndex, &err, &warn, 0, 0,
                                          image.image.data(), int(image.image.size()),
@@ -169,15 +169,15 @@ TextureRef extensionTexture(TextureTable& textures, const tinygltf::Value& exten
     if (!extension.Has(key)) return {};
     const tinygltf::Value& info = extension.Get(key);
     const std::string where = what + "." + key;
-    if (!info.IsObject()) fail(where, "must be an object");
+    if (!info.IsObject()) throw InputError(where + " must be an object");
     const tinygltf::Value& index = info.Get("index");
     if (!index.IsInt() || index.GetNumberAsInt() < 0)
-        fail(where + ".index", "must be a non-negative integer");
+        throw InputError(where + ".index must be a non-negative integer");
     int texCoord = 0;
     if (info.Has("texCoord")) {
         const tinygltf::Value& value = info.Get("texCoord");
         if (!value.IsInt() || value.GetNumberAsInt() < 0)
-            fail(where + ".texCoord", "must be a non-negative integer");
+            throw InputError(where + ".texCoord must be a non-negative integer");
         texCoord = value.GetNumberAsInt();
     }
     return textures.reference(index.GetNumberAsInt(), texCoord, where);

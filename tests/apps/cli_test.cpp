@@ -1,0 +1,124 @@
+// The huygens CLI as a user runs it: the default scene to EXR, and bad input giving one
+// clear line and a non-zero exit.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "huygens/image.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+    int status = -1;
+    std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& arguments) {
+    const std::string command = std::string(HUYGENS_CLI) + " " + arguments + " 2>&1";
+    Result result;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return result;
+    std::array<char, 4096> buffer;
+    while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) result.output.append(buffer.data(), n);
+    const int status = pclose(pipe);
+    result.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+    return result;
+}
+
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("huygens-cli-test-" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    return dir / name;
+}
+
+// The error is one line, starts with "huygens: error:", and names what is wrong.
+void expectOneLineError(const Result& r, const std::string& mentions) {
+    EXPECT_NE(r.status, 0) << r.output;
+    EXPECT_NE(r.status, 2) << "internal error instead of a clear one: " << r.output;
+    std::istringstream lines(r.output);
+    std::string line, errorLine;
+    int errorLines = 0;
+    while (std::getline(lines, line))
+        if (line.rfind("huygens: error:", 0) == 0) ++errorLines, errorLine = line;
+    EXPECT_EQ(errorLines, 1) << r.output;
+    EXPECT_NE(errorLine.find(mentions), std::string::npos) << "'" << errorLine << "' should mention " << mentions;
+}
+
+TEST(Cli, DefaultSceneRendersToAValidExr) {
+    const fs::path out = scratch("default.exr");
+    const Result r = run("render --width 64 --height 64 --validation -o " + out.string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    huygens::ImageMetadata meta;
+    const huygens::Image image = huygens::readExr(out, &meta);
+    EXPECT_EQ(image.width, 64);
+    EXPECT_EQ(image.height, 64);
+    double sum = 0.0;
+    for (float v : image.layers.at(0).pixels) {
+        ASSERT_TRUE(std::isfinite(v));
+        sum += v;
+    }
+    EXPECT_GT(sum, 0.0) << "black image";
+    EXPECT_EQ(meta.samplesPerPixel, 1);
+    EXPECT_NE(meta.software.find("huygens"), std::string::npos);
+    EXPECT_EQ(meta.scene, "cornell-box");
+    for (const auto& entry : fs::directory_iterator(out.parent_path()))
+        EXPECT_EQ(entry.path().string().find(".tmp-"), std::string::npos) << "left a temporary file";
+}
+
+TEST(Cli, AovsHalfFloatAndPreview) {
+    const fs::path out = scratch("aovs.exr"), png = scratch("aovs.png");
+    const Result r = run("render --width 32 --height 24 --spp 2 --seed 7 --half --aov albedo,normal --aov depth "
+                         "--aov position --validation --quiet -o " + out.string() + " --preview " + png.string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(r.output.empty()) << "--quiet prints nothing: " << r.output;
+    const huygens::Image image = huygens::readExr(out);
+    EXPECT_NE(image.find("albedo.R"), nullptr);
+    EXPECT_NE(image.find("normal.X"), nullptr);
+    EXPECT_NE(image.find("depth.Z"), nullptr);
+    EXPECT_NE(image.find("position.X"), nullptr);
+    EXPECT_TRUE(fs::exists(png));
+}
+
+TEST(Cli, VersionHelpAndDevices) {
+    EXPECT_NE(run("--version").output.find("huygens 0."), std::string::npos);
+    const Result help = run("render --help");
+    EXPECT_EQ(help.status, 0);
+    EXPECT_NE(help.output.find("--spp"), std::string::npos);
+    const Result devices = run("devices");
+    EXPECT_EQ(devices.status, 0) << devices.output;
+    EXPECT_NE(devices.output.find("0: "), std::string::npos);
+}
+
+TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
+    const std::string out = " -o " + scratch("bad.exr").string();
+    expectOneLineError(run("render /no/such/scene.gltf" + out), "/no/such/scene.gltf");
+    expectOneLineError(run("render --width 0" + out), "0x512");
+    expectOneLineError(run("render --spp 0" + out), "--spp");
+    expectOneLineError(run("render --camera nope" + out), "nope");
+    expectOneLineError(run("render --aov shininess" + out), "shininess");
+    expectOneLineError(run("render -o /no/such/dir/x.exr"), "/no/such/dir");
+    expectOneLineError(run("render -o " + scratch("x.png").string()), ".exr");
+    expectOneLineError(run("render builtin:nope" + out), "nope");
+    expectOneLineError(run("render --device 42" + out), "--device 42");
+
+    const fs::path broken = scratch("broken.gltf");
+    std::ofstream(broken) << "{ \"asset\": { \"version\": \"2.0\" }, \"meshes\": [ ";
+    expectOneLineError(run("render " + broken.string() + out), "broken.gltf");
+    EXPECT_FALSE(fs::exists(scratch("bad.exr"))) << "no output after a failure";
+}
+
+TEST(Cli, UnknownFlagIsRejected) {
+    const Result r = run("render --no-such-flag");
+    EXPECT_NE(r.status, 0);
+}
+
+}  // namespace

@@ -1,0 +1,17 @@
+# Regenerates the built-in scenes and compares them with the committed scenes/ files.
+file(REMOVE_RECURSE ${WORK_DIR})
+execute_process(COMMAND ${SCENEGEN} ${WORK_DIR} RESULT_VARIABLE rc OUTPUT_QUIET)
+if(rc)
+  message(FATAL_ERROR "huygens-scenegen failed: ${rc}")
+endif()
+file(GLOB generated RELATIVE ${WORK_DIR} ${WORK_DIR}/*.gltf)
+if(NOT generated)
+  message(FATAL_ERROR "huygens-scenegen wrote no scenes")
+endif()
+foreach(name ${generated})
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/${name} ${SCENES_DIR}/${name}
+                  RESULT_VARIABLE differ)
+  if(differ)
+    message(FATAL_ERROR "scenes/${name} is stale: run `huygens-scenegen scenes` and commit")
+  endif()
+endforeach()

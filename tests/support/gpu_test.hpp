@@ -1,0 +1,34 @@
+// Base fixture of every test that touches Vulkan: validation layers on, and any
+// validation message fails the test.
+#pragma once
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "huygens/engine.hpp"
+#include "vk/context.hpp"
+
+namespace huygens::testing {
+
+class GpuTest : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        EngineOptions options;
+        options.validation = Validation::On;
+        engine_ = std::make_unique<Engine>(options);
+    }
+    static void TearDownTestSuite() { engine_.reset(); }
+    void SetUp() override { messagesBefore_ = engine_->validationMessages().size(); }
+    void TearDown() override {
+        const auto messages = engine_->validationMessages();
+        for (std::size_t i = messagesBefore_; i < messages.size(); ++i) ADD_FAILURE() << "validation: " << messages[i];
+    }
+    Engine& engine() { return *engine_; }
+    vk::Context& context() { return engine_->context(); }
+
+private:
+    static inline std::unique_ptr<Engine> engine_;
+    std::size_t messagesBefore_ = 0;
+};
+
+}  // namespace huygens::testing
