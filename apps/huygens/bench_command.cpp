@@ -69,6 +69,7 @@ namespace {
 
 struct BenchArgs {
     bool traversal = false;
+    bool tiles = false;
     int width = 512;
     int height = 512;
     int triangles = 100000;
@@ -150,12 +151,43 @@ GpuTraceResult traceOnDevice(vk::Context& context, const GpuScene& scene, const 
     return out;
 }
 
+// G-buffer pass time with scan-order vs interleaved workgroup→tile mapping, on a view
+// whose upper half is empty sky (the case lavapipe's contiguous thread blocks handle worst).
+void benchTiles(Engine& engine, const BenchArgs& args) {
+    Scene scene = makeTraversalScene(args.triangles);
+    Camera horizon;
+    horizon.name = "horizon";
+    horizon.worldFromCamera = glm::inverse(glm::lookAt(glm::vec3(0.0f, 0.6f, 6.0f), glm::vec3(0.0f, 0.6f, 0.0f), glm::vec3(0, 1, 0)));
+    horizon.yfov = 0.9f;
+    scene.cameras.push_back(horizon);
+    std::printf("tile mapping: %zu triangles, %dx%d, 8 spp, upper half sky\n", scene.triangles.size(), args.width, args.height);
+    double ms[2] = {0.0, 0.0};
+    for (int repeat = 0; repeat < args.repeats; ++repeat) {
+        for (int interleave = 0; interleave < 2; ++interleave) {
+            RenderOptions options;
+            options.width = args.width;
+            options.height = args.height;
+            options.samplesPerPixel = 8;
+            options.interleaveTiles = interleave == 1;
+            Renderer renderer(engine, scene, options);
+            renderer.renderFrame();
+            for (const PassTiming& t : renderer.statistics().passes)
+                if (t.pass == "gbuffer") ms[interleave] = repeat == 0 ? t.milliseconds : std::min(ms[interleave], t.milliseconds);
+        }
+    }
+    std::printf("gbuffer pass, scan order   %8.2f ms\n", ms[0]);
+    std::printf("gbuffer pass, interleaved  %8.2f ms\n", ms[1]);
+    std::printf("speed-up                   %8.2fx\n", ms[0] / ms[1]);
+}
+
 int runBench(const BenchArgs& args) {
-    if (!args.traversal) {
-        std::fprintf(stderr, "huygens: error: choose a benchmark: --traversal\n");
+    if (!args.traversal && !args.tiles) {
+        std::fprintf(stderr, "huygens: error: choose a benchmark: --traversal and/or --tiles\n");
         return 1;
     }
     Engine engine(args.device.engineOptions());
+    if (args.tiles) benchTiles(engine, args);
+    if (!args.traversal) return validationStatus(engine, 0);
     vk::Context& context = engine.context();
     const Scene scene = makeTraversalScene(args.triangles);
     const auto buildStart = std::chrono::steady_clock::now();
@@ -202,8 +234,9 @@ Command addBenchCommand(CLI::App& app) {
     auto args = std::make_shared<BenchArgs>();
     CLI::App* cmd = app.add_subcommand("bench", "Benchmarks (GPU timestamps); see docs/performance.md");
     cmd->add_flag("--traversal", args->traversal, "BVH traversal throughput, primary and secondary rays");
-    cmd->add_option("--width", args->width, "Primary ray grid width")->check(CLI::Range(1, 8192))->capture_default_str();
-    cmd->add_option("--height", args->height, "Primary ray grid height")->check(CLI::Range(1, 8192))->capture_default_str();
+    cmd->add_flag("--tiles", args->tiles, "G-buffer time with scan-order vs interleaved workgroup tiles");
+    cmd->add_option("--width", args->width, "Primary ray grid / image width")->check(CLI::Range(1, 8192))->capture_default_str();
+    cmd->add_option("--height", args->height, "Primary ray grid / image height")->check(CLI::Range(1, 8192))->capture_default_str();
     cmd->add_option("--triangles", args->triangles, "Scene size")->check(CLI::Range(1000, 10000000))->capture_default_str();
     cmd->add_option("--repeats", args->repeats, "Timed repeats (best is reported)")->check(CLI::Range(1, 100))->capture_default_str();
     cmd->add_option("--threads", args->threads, "Embree threads (default: all cores)")->check(CLI::NonNegativeNumber);

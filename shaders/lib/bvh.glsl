@@ -62,51 +62,55 @@ Hit traverse(Ray ray, float tMax, bool anyHit) {
     // Deferred children: (index, count, entry distance bits); count > 0 marks a leaf.
     uvec3 stack[kBvhMaxDepth];
     uint stackSize = 0u;
-    uint node = 0u;       // node to open next, kInvalidIndex when none
-    uint leafFirst = 0u;  // leaf range being tested, one triangle per step
-    uint leafCount = 0u;
-    for (uint step = 0u; step < kTraversalBudget; ++step) {
-        if (leafCount > 0u) {
-            if (intersectTriangle(triangles[leafFirst], ray, hit)) {
-                hit.triangle = leafFirst;
+    uvec2 child = uvec2(0u, 0u);  // (index, count) being processed; starts at the root
+    // The budget counts node visits and triangle tests: lavapipe's cap counts every trip.
+    uint spent = 0u;
+    while (spent < kTraversalBudget) {
+        // Descend through internal nodes until this ray holds a leaf (or nothing).
+        while (child.y == 0u && child.x != kInvalidIndex && spent < kTraversalBudget) {
+            ++spent;
+            GpuBvhNode n = bvhNodes[child.x];
+            float t0 = n.index0 == kInvalidIndex ? 1.0 / 0.0 : boxEntry(n.min0, n.max0, ray.origin, invDirection, hit.t);
+            float t1 = n.index1 == kInvalidIndex ? 1.0 / 0.0 : boxEntry(n.min1, n.max1, ray.origin, invDirection, hit.t);
+            bool hit0 = !isinf(t0);
+            bool hit1 = !isinf(t1);
+            bool nearIs0 = hit0 && (!hit1 || t0 <= t1);
+            if (hit0 && hit1) {
+                uvec2 farChild = nearIs0 ? uvec2(n.index1, n.count1) : uvec2(n.index0, n.count0);
+                stack[stackSize++] = uvec3(farChild, floatBitsToUint(nearIs0 ? t1 : t0));
+            }
+            if (hit0 || hit1) {
+                child = nearIs0 ? uvec2(n.index0, n.count0) : uvec2(n.index1, n.count1);
+            } else {
+                child = uvec2(kInvalidIndex, 0u);
+                // Pop until an entry that is still in front of the closest hit.
+                while (stackSize > 0u) {
+                    uvec3 entry = stack[--stackSize];
+                    if (uintBitsToFloat(entry.z) <= hit.t) {
+                        child = entry.xy;
+                        break;
+                    }
+                }
+            }
+        }
+        if (child.x == kInvalidIndex) return hit;
+        // Test the leaf's triangles.
+        for (uint k = 0u; k < child.y; ++k) {
+            if (intersectTriangle(triangles[child.x + k], ray, hit)) {
+                hit.triangle = child.x + k;
                 if (anyHit) return hit;
             }
-            ++leafFirst;
-            --leafCount;
-            continue;
         }
-        if (node == kInvalidIndex) {
-            if (stackSize == 0u) return hit;
+        spent += child.y;
+        child = uvec2(kInvalidIndex, 0u);
+        while (stackSize > 0u) {
             uvec3 entry = stack[--stackSize];
-            if (uintBitsToFloat(entry.z) > hit.t) continue;  // a closer hit was found since
-            if (entry.y > 0u) {
-                leafFirst = entry.x;
-                leafCount = entry.y;
-            } else {
-                node = entry.x;
+            if (uintBitsToFloat(entry.z) <= hit.t) {
+                child = entry.xy;
+                break;
             }
-            continue;
         }
-        GpuBvhNode n = bvhNodes[node];
-        float t0 = n.index0 == kInvalidIndex ? 1.0 / 0.0 : boxEntry(n.min0, n.max0, ray.origin, invDirection, hit.t);
-        float t1 = n.index1 == kInvalidIndex ? 1.0 / 0.0 : boxEntry(n.min1, n.max1, ray.origin, invDirection, hit.t);
-        bool hit0 = !isinf(t0);
-        bool hit1 = !isinf(t1);
-        node = kInvalidIndex;
-        if (!hit0 && !hit1) continue;
-        // Open the nearer child next; defer the other.
-        bool nearIs0 = hit0 && (!hit1 || t0 <= t1);
-        uvec2 nearChild = nearIs0 ? uvec2(n.index0, n.count0) : uvec2(n.index1, n.count1);
-        if (hit0 && hit1) {
-            uvec2 farChild = nearIs0 ? uvec2(n.index1, n.count1) : uvec2(n.index0, n.count0);
-            stack[stackSize++] = uvec3(farChild, floatBitsToUint(nearIs0 ? t1 : t0));
-        }
-        if (nearChild.y > 0u) {
-            leafFirst = nearChild.x;
-            leafCount = nearChild.y;
-        } else {
-            node = nearChild.x;
-        }
+        if (child.x == kInvalidIndex) return hit;
     }
     hit.truncated = true;
     return hit;

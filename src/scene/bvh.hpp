@@ -25,7 +25,7 @@ struct Bvh {
 struct BvhBuildOptions {
     std::uint32_t bins = 16;
     std::uint32_t maxLeafSize = gpu::kBvhMaxLeafSize;
-    float traversalCost = 1.0f;     // relative to one triangle test
+    float traversalCost = 4.0f;     // relative to one triangle test
 };
 
 // Throws std::invalid_argument for an empty triangle list.

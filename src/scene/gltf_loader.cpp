@@ -91,7 +91,7 @@ public:
     SceneBuilder(const tinygltf::Model& model, Scene& scene) : model_(model), scene_(scene) {}
 
     void build() {
-        warnAboutExtensions();
+        checkExtensions();
         convertMaterials(model_, scene_);
         for (int root : rootNodes()) addNodeTree(root);
         // Zero-area triangles are common (sphere poles), so one line for the scene.
@@ -300,7 +300,7 @@ private:
         scene_.lights.push_back(light);
     }
 
-    void warnAboutExtensions() {
+    void checkExtensions() {
         requireSupportedExtensions(model_.extensionsRequired);
         for (const std::string& extension : model_.extensionsUsed)
             if (!isSupportedExtension(extension))

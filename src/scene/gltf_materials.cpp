@@ -101,9 +101,8 @@ public:
         ref.texCoord = texCoord;
         if (textureIndex < 0 || std::size_t(textureIndex) >= model_.textures.size())
             fail(what, "texture " + std::to_string(textureIndex) + " does not exist");
-        if (texCoord != 0)
-            scene_.warnings.push_back(what + " uses TEXCOORD_" + std::to_string(texCoord) +
-                                      "; only TEXCOORD_0 is loaded");
+        if (texCoord != 0 && otherTexCoords_++ == 0)
+            firstOtherTexCoord_ = what + " uses TEXCOORD_" + std::to_string(texCoord);
         const int source = model_.textures[std::size_t(textureIndex)].source;
         if (source < 0) {
             scene_.warnings.push_back(what + ": texture " + std::to_string(textureIndex) +
@@ -118,6 +117,15 @@ public:
             known = sceneIndexOfImage_.emplace(source, decode(source)).first;
         ref.index = known->second;
         return ref;
+    }
+
+    // One line for all textures on other UV sets: lightmapped files have hundreds.
+    void warnAboutOtherTexCoords() {
+        if (otherTexCoords_ == 0) return;
+        std::string warning = firstOtherTexCoord_ + "; only TEXCOORD_0 is loaded";
+        if (otherTexCoords_ > 1)
+            warning += " (" + std::to_string(otherTexCoords_ - 1) + " more such textures)";
+        scene_.warnings.push_back(warning);
     }
 
 private:
@@ -161,6 +169,8 @@ private:
     const tinygltf::Model& model_;
     Scene& scene_;
     std::map<int, int> sceneIndexOfImage_;  // glTF image -> Scene::textures index or -1
+    std::size_t otherTexCoords_ = 0;
+    std::string firstOtherTexCoord_;
 };
 
 // A textureInfo object inside an extension: {"index": n, "texCoord": m}.
@@ -364,6 +374,7 @@ void convertMaterials(const tinygltf::Model& model, Scene& scene) {
         scene.materials.push_back(
             convertMaterial(model.materials[i], materialLabel(model.materials[i], i), textures));
     }
+    textures.warnAboutOtherTexCoords();
 }
 
 }  // namespace huygens::detail

@@ -153,7 +153,8 @@ private:
 // One triangle in the z = 0 plane facing +Z, with `material` (if any) as material 0.
 GltfBuilder triangleWithMaterial(const std::optional<json>& material) {
     GltfBuilder gltf;
-    json primitive = {{"attributes", {{"POSITION", gltf.addPositions({0, 0, 0, 1, 0, 0, 0, 1, 0})}}}};
+    const int positions = gltf.addPositions({0, 0, 0, 1, 0, 0, 0, 1, 0});
+    json primitive = {{"attributes", {{"POSITION", positions}}}};
     if (material) {
         gltf.doc["materials"].push_back(*material);
         primitive["material"] = 0;
@@ -229,7 +230,8 @@ TEST(GltfCorpus, PrimitiveModes) {
     // Triangles, strips and fans, indexed or not: the same front-facing unit square.
     for (const char* file : {"04", "05", "06", "11", "12", "13", "14", "15"}) {
         SCOPED_TRACE(file);
-        const Scene scene = Scene::load(dir / ("Mesh_PrimitiveMode_" + std::string(file) + ".gltf"));
+        const Scene scene =
+            Scene::load(dir / ("Mesh_PrimitiveMode_" + std::string(file) + ".gltf"));
         ASSERT_EQ(scene.triangles.size(), 2u);
         for (std::size_t t = 0; t < 2; ++t) EXPECT_GT(geometricNormal(scene, t).z, 0.99f);
         EXPECT_NEAR(scene.bounds.extent().x, 1.0f, 1e-6f);
@@ -339,6 +341,17 @@ TEST_F(TempDirTest, MissingDirectoryBadJsonEmptyAndFakeGlb) {
     expectLoadFails(file("fake.glb"), "magic");
     std::ofstream(file("noasset.gltf")) << "{\"scenes\": []}";
     expectLoadFails(file("noasset.gltf"), "asset is required");
+    // A GLB header that promises more bytes than the file has.
+    const unsigned char header[20] = {'g', 'l', 'T', 'F', 2, 0, 0, 0, 0xe8, 3, 0, 0,
+                                      0,   0,   0,   0,   'J', 'S', 'O', 'N'};
+    std::ofstream(file("short.glb"), std::ios::binary)
+        .write(reinterpret_cast<const char*>(header), sizeof header);
+    expectLoadFails(file("short.glb"), "invalid GLB");
+    if (::geteuid() != 0) {  // root reads anything
+        std::ofstream(file("locked.gltf")) << "{}";
+        fs::permissions(file("locked.gltf"), fs::perms::none);
+        expectLoadFails(file("locked.gltf"), "cannot open");
+    }
 }
 
 // ---- materials, lights, cameras and geometry from small written files ----------------
@@ -429,7 +442,8 @@ TEST_F(TempDirTest, DefaultMaterialAndGeneratedNormals) {
 TEST_F(TempDirTest, MirroringNodeKeepsNormalsAndWindingAgreeing) {
     GltfBuilder gltf;
     const int positions = gltf.addPositions({0, 0, 0, 1, 0, 0, 0, 1, 0});
-    const int normals = gltf.addAccessor(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1}, 5126, 3, "VEC3");
+    const int normals =
+        gltf.addAccessor(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1}, 5126, 3, "VEC3");
     const int mesh = gltf.addMesh({{"attributes", {{"POSITION", positions}, {"NORMAL", normals}}}});
     gltf.addNode({{"mesh", mesh}, {"scale", {1, 1, -1}}, {"translation", {0, 0, 2}}});
     const Scene scene = loadBuilt(gltf);
@@ -518,15 +532,54 @@ TEST_F(TempDirTest, ScaledCameraIsOrthonormalized) {
     EXPECT_EQ(scene.selectCamera("Main", 1.0f).name, "Main");
 }
 
+TEST_F(TempDirTest, ExtensionTexturesDecodedOnceEachAsRgba8) {
+    // 2x1 PNGs: RGBA8 (255,0,0,255) (0,128,255,64); 16-bit grey 0x1234 0xABCD.
+    const std::string rgba8Png =
+        "iVBORw0KGgoAAAANSUhEUgAAAAIAAAABCAYAAAD0In+KAAAAEUlEQVR4nGP4z8Dwn6HhvwMAELoDvkeW"
+        "IKAAAAAASUVORK5CYII=";
+    const std::string grey16Png =
+        "iVBORw0KGgoAAAANSUhEUgAAAAIAAAABEAAAAACB2fwVAAAADUlEQVR4nGMQMll9FgADDAG/brnG"
+        "XQAAAABJRU5ErkJggg==";
+    GltfBuilder gltf = triangleWithMaterial(json{
+        {"extensions",
+         {{"KHR_materials_iridescence",
+           {{"iridescenceFactor", 1},
+            {"iridescenceTexture", {{"index", 0}}},
+            {"iridescenceThicknessTexture", {{"index", 1}}}}},
+          {"KHR_materials_transmission", {{"transmissionTexture", {{"index", 2}}}}}}}});
+    gltf.doc["textures"] = {{{"source", 0}}, {{"source", 1}}, {{"source", 0}}};
+    gltf.doc["images"] = {{{"name", "colour"}, {"uri", "data:image/png;base64," + rgba8Png}},
+                          {{"name", "thickness"}, {"uri", "data:image/png;base64," + grey16Png}},
+                          {{"name", "unused"}, {"uri", "data:image/png;base64," + rgba8Png}}};
+    const Scene scene = loadBuilt(gltf);
+    ASSERT_EQ(scene.textures.size(), 2u);  // texture 2 shares image 0; image 2 is unused
+    const huygens::Material& m = scene.materials[0];
+    EXPECT_EQ(m.thinFilm.texture.index, 0);
+    EXPECT_EQ(m.transmissionTexture.index, 0);
+    EXPECT_EQ(m.thinFilm.thicknessTexture.index, 1);
+    EXPECT_EQ(scene.textures[0].name, "colour");
+    EXPECT_EQ(scene.textures[0].rgba8,
+              (std::vector<std::uint8_t>{255, 0, 0, 255, 0, 128, 255, 64}));
+    EXPECT_EQ(scene.textures[1].width, 2);
+    EXPECT_EQ(scene.textures[1].height, 1);
+    EXPECT_EQ(scene.textures[1].rgba8,  // high byte, grey expanded, opaque
+              (std::vector<std::uint8_t>{0x12, 0x12, 0x12, 255, 0xAB, 0xAB, 0xAB, 255}));
+}
+
 TEST_F(TempDirTest, MissingImageIsAWarningNotAFailure) {
     GltfBuilder gltf = triangleWithMaterial(
-        json{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}});
-    gltf.doc["textures"] = {{{"source", 0}}};
-    gltf.doc["images"] = {{{"uri", "nowhere.png"}}, {{"uri", "unused.png"}}};
+        json{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}},
+             {"emissiveTexture", {{"index", 1}}}});
+    gltf.doc["textures"] = {{{"source", 0}}, {{"source", 2}}};
+    gltf.doc["images"] = {{{"uri", "nowhere.png"}},
+                          {{"uri", "unused.png"}},
+                          {{"name", "garbage"}, {"uri", "data:image/png;base64,AAECAwQFBgc="}}};
     const Scene scene = loadBuilt(gltf);
     EXPECT_FALSE(scene.materials[0].baseColorTexture.valid());
+    EXPECT_FALSE(scene.materials[0].emissiveTexture.valid());
     EXPECT_TRUE(scene.textures.empty());
     EXPECT_TRUE(hasWarning(scene, "image 0 'nowhere.png' could not be read"));
+    EXPECT_TRUE(hasWarning(scene, "image 2 'garbage' could not be decoded"));
 }
 
 TEST_F(TempDirTest, MalformedAccessorsAreErrors) {
@@ -535,7 +588,8 @@ TEST_F(TempDirTest, MalformedAccessorsAreErrors) {
         const int positions = gltf.addAccessor(std::vector<std::uint16_t>(9, 1), 5123, 3, "VEC3");
         gltf.addNode({{"mesh", gltf.addMesh({{"attributes", {{"POSITION", positions}}}}, "Q")}});
         gltf.write(file("ushort.gltf"));
-        expectLoadFails(file("ushort.gltf"), "mesh 'Q' primitive 0 POSITION: accessor must be float");
+        expectLoadFails(file("ushort.gltf"),
+                        "mesh 'Q' primitive 0 POSITION: accessor must be float");
     }
     {  // more elements than the bufferView holds
         GltfBuilder gltf;
