@@ -12,12 +12,9 @@
 #include "commands.hpp"
 #include "huygens/huygens.hpp"
 #include "scene/gpu_scene.hpp"
+#include "scene/trace_kernel.hpp"
 #include "traversal_bench.hpp"
-#include "vk/buffer.hpp"
-#include "vk/commands.hpp"
 #include "vk/context.hpp"
-#include "vk/pipeline.hpp"
-#include "vk/timer.hpp"
 
 namespace huygens::cli {
 
@@ -115,40 +112,11 @@ struct GpuTraceResult {
 };
 
 GpuTraceResult traceOnDevice(vk::Context& context, const GpuScene& scene, const RaySet& set, int repeats) {
-    const auto count = static_cast<std::uint32_t>(set.rays.size());
-    vk::Buffer rays(context, "bench rays", count * sizeof(gpu::TraceRay));
-    vk::Buffer results(context, "bench results", count * sizeof(gpu::TraceResult));
-    rays.upload(set.rays.data(), count * sizeof(gpu::TraceRay));
-    vk::ComputePipeline pipeline(context, {"bvh_trace", 8, sizeof(gpu::TracePush), {}});
-    std::vector<const vk::Buffer*> bindings = {&rays, &results};
-    for (const vk::Buffer* b : scene.bindings()) bindings.push_back(b);
-    pipeline.bind(bindings);
-    vk::CommandSequence sequence(context);
-    vk::PassTimer timer(context);
-    const gpu::TracePush push{count, 0, 0, 0};
-    GpuTraceResult out;
-    double best = 1e30;
-    for (int r = 0; r < repeats; ++r) {
-        VkCommandBuffer cmd = sequence.begin();
-        timer.reset(cmd);
-        timer.clearTotals();
-        timer.begin(cmd, "trace");
-        pipeline.dispatch(cmd, (count + 63) / 64, 1, 1, &push);
-        timer.end(cmd);
-        vk::computeBarrier(cmd);
-        const auto start = std::chrono::steady_clock::now();
-        sequence.submitAndWait();
-        const double wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-        timer.collect();
-        const double ms = timer.enabled() ? timer.totals().front().milliseconds : wallMs;
-        best = std::min(best, ms);
-    }
-    out.mraysPerSecond = count / (best * 1e-3) * 1e-6;
-    out.hits.resize(count);
-    results.download(out.hits.data(), count * sizeof(gpu::TraceResult));
-    for (const auto& h : out.hits)
+    TraceKernel kernel(context, scene);
+    TraceKernel::Run run = kernel.trace(set.rays, repeats);
+    for (const auto& h : run.results)
         if (h.truncated) throw Error("bench: a ray ran out of the traversal budget");
-    return out;
+    return {set.rays.size() / (run.bestMilliseconds * 1e-3) * 1e-6, std::move(run.results)};
 }
 
 // G-buffer pass time with scan-order vs interleaved workgroup→tile mapping, on a view

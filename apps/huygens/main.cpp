@@ -1,6 +1,7 @@
 // huygens: render glTF scenes with wave-optical light transport (see docs/cli.md).
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -12,7 +13,10 @@ int main(int argc, char** argv) {
     CLI::App app{"huygens: wave-optical Physical Light Transport renderer for glTF scenes", "huygens"};
     app.set_version_flag("--version", versionString());
     app.require_subcommand(1);
-    app.failure_message(CLI::FailureMessage::help);
+    // One line, like every other error; --help has the details.
+    app.failure_message([](const CLI::App*, const CLI::Error& e) {
+        return std::string("huygens: error: ") + e.what() + " (see --help)\n";
+    });
     const cli::Command render = cli::addRenderCommand(app);
     const cli::Command devices = cli::addDevicesCommand(app);
     const cli::Command bench = cli::addBenchCommand(app);

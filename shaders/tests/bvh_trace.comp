@@ -8,7 +8,8 @@
 #include "shared/test_layout.h"
 #include "lib/bvh.glsl"
 
-layout(local_size_x = 64) in;
+// Workgroup size is a specialization constant (constant_id 0), set by the host.
+layout(local_size_x_id = 0) in;
 layout(set = 0, binding = 0, scalar) readonly buffer Rays { TraceRay rays[]; };
 layout(set = 0, binding = 1, scalar) writeonly buffer Results { TraceResult results[]; };
 layout(push_constant, scalar) uniform Push { TracePush push; };

@@ -22,8 +22,7 @@ struct Result {
     std::string output;  // stdout and stderr
 };
 
-Result run(const std::string& arguments) {
-    const std::string command = std::string(HUYGENS_CLI) + " " + arguments + " 2>&1";
+Result runCommand(const std::string& command) {
     Result result;
     FILE* pipe = popen(command.c_str(), "r");
     if (!pipe) return result;
@@ -33,6 +32,8 @@ Result run(const std::string& arguments) {
     result.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
     return result;
 }
+
+Result run(const std::string& arguments) { return runCommand(std::string(HUYGENS_CLI) + " " + arguments + " 2>&1"); }
 
 fs::path scratch(const std::string& name) {
     const fs::path dir = fs::temp_directory_path() / ("huygens-cli-test-" + std::to_string(getpid()));
@@ -116,9 +117,19 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
     EXPECT_FALSE(fs::exists(scratch("bad.exr"))) << "no output after a failure";
 }
 
-TEST(Cli, UnknownFlagIsRejected) {
-    const Result r = run("render --no-such-flag");
-    EXPECT_NE(r.status, 0);
+TEST(Cli, UnknownFlagOrMalformedValueIsOneLine) {
+    expectOneLineError(run("render --no-such-flag"), "--no-such-flag");
+    expectOneLineError(run("render --seed -1"), "--seed");
+    expectOneLineError(run("render --width abc"), "--width");
+}
+
+TEST(Cli, NoVulkanDriverIsAClearError) {
+    // Point the loader at a driver manifest that does not exist: as on a machine without
+    // mesa-vulkan-drivers.
+    const std::string noDriver = "VK_ICD_FILENAMES=/nonexistent/icd.json VK_DRIVER_FILES=/nonexistent/icd.json ";
+    const Result r = runCommand(noDriver + HUYGENS_CLI + " render -o " + scratch("nodriver.exr").string() + " 2>&1");
+    expectOneLineError(r, "Vulkan");
+    EXPECT_FALSE(fs::exists(scratch("nodriver.exr")));
 }
 
 }  // namespace

@@ -163,7 +163,7 @@ GltfBuilder triangleWithMaterial(const std::optional<json>& material) {
     return gltf;
 }
 
-class TempDirTest : public ::testing::Test {
+class GltfFileTest : public ::testing::Test {
 protected:
     void SetUp() override {
         static std::atomic<int> counter{0};
@@ -329,7 +329,7 @@ TEST(GltfCorpus, CamerasWithoutDefaultScene) {
 
 // ---- files that do not get as far as glTF ---------------------------------------------
 
-TEST_F(TempDirTest, MissingDirectoryBadJsonEmptyAndFakeGlb) {
+TEST_F(GltfFileTest, MissingDirectoryBadJsonEmptyAndFakeGlb) {
     expectLoadFails(file("does-not-exist.gltf"), "file not found");
     fs::create_directories(file("folder.gltf"));
     expectLoadFails(file("folder.gltf"), "directory");
@@ -356,7 +356,7 @@ TEST_F(TempDirTest, MissingDirectoryBadJsonEmptyAndFakeGlb) {
 
 // ---- materials, lights, cameras and geometry from small written files ----------------
 
-TEST_F(TempDirTest, IridescenceBothIorSpellingsAndDefaults) {
+TEST_F(GltfFileTest, IridescenceBothIorSpellingsAndDefaults) {
     GltfBuilder gltf = triangleWithMaterial(json{
         {"name", "Film"},
         {"extensions",
@@ -394,7 +394,7 @@ TEST_F(TempDirTest, IridescenceBothIorSpellingsAndDefaults) {
     expectLoadFails(file("wrong.gltf"), "iridescenceIor must be a number");
 }
 
-TEST_F(TempDirTest, EveryMaterialField) {
+TEST_F(GltfFileTest, EveryMaterialField) {
     GltfBuilder gltf = triangleWithMaterial(json{
         {"name", "Glass"},
         {"doubleSided", true},
@@ -427,7 +427,7 @@ TEST_F(TempDirTest, EveryMaterialField) {
     EXPECT_NEAR(scene.emissivePowerTotal, luminance * 0.5f * std::numbers::pi_v<float>, 1e-4f);
 }
 
-TEST_F(TempDirTest, DefaultMaterialAndGeneratedNormals) {
+TEST_F(GltfFileTest, DefaultMaterialAndGeneratedNormals) {
     GltfBuilder gltf = triangleWithMaterial(std::nullopt);
     const Scene scene = loadBuilt(gltf);
     ASSERT_EQ(scene.materials.size(), 1u);
@@ -439,7 +439,7 @@ TEST_F(TempDirTest, DefaultMaterialAndGeneratedNormals) {
     for (const auto& v : scene.vertices) EXPECT_NEAR(v.normal.z, 1.0f, 1e-6f);
 }
 
-TEST_F(TempDirTest, MirroringNodeKeepsNormalsAndWindingAgreeing) {
+TEST_F(GltfFileTest, MirroringNodeKeepsNormalsAndWindingAgreeing) {
     GltfBuilder gltf;
     const int positions = gltf.addPositions({0, 0, 0, 1, 0, 0, 0, 1, 0});
     const int normals =
@@ -453,7 +453,7 @@ TEST_F(TempDirTest, MirroringNodeKeepsNormalsAndWindingAgreeing) {
     EXPECT_NEAR(scene.vertices[0].position.z, 2.0f, 1e-6f);
 }
 
-TEST_F(TempDirTest, UnsupportedModeIsAWarning) {
+TEST_F(GltfFileTest, UnsupportedModeIsAWarning) {
     GltfBuilder gltf;
     const int positions = gltf.addPositions({0, 0, 0, 1, 0, 0, 0, 1, 0});
     gltf.doc["meshes"].push_back(
@@ -466,7 +466,7 @@ TEST_F(TempDirTest, UnsupportedModeIsAWarning) {
     EXPECT_TRUE(hasWarning(scene, "mesh 'M' primitive 1: mode 0 not supported, skipped"));
 }
 
-TEST_F(TempDirTest, NodeThatIsItsOwnChild) {
+TEST_F(GltfFileTest, NodeThatIsItsOwnChild) {
     GltfBuilder gltf = triangleWithMaterial(std::nullopt);
     gltf.doc["nodes"][0]["children"] = {0};
     gltf.write(file("self.gltf"));
@@ -480,7 +480,7 @@ TEST_F(TempDirTest, NodeThatIsItsOwnChild) {
     expectLoadFails(file("cycle.gltf"), "no root node: it is recursive");
 }
 
-TEST_F(TempDirTest, RootNodesWithoutScenes) {
+TEST_F(GltfFileTest, RootNodesWithoutScenes) {
     GltfBuilder gltf = triangleWithMaterial(std::nullopt);
     gltf.addNode({{"children", {0}}, {"translation", {0, 0, 5}}});  // node 1 is the root
     gltf.write(file("noscene.gltf"), false);
@@ -489,7 +489,7 @@ TEST_F(TempDirTest, RootNodesWithoutScenes) {
     EXPECT_NEAR(scene.bounds.min.z, 5.0f, 1e-6f);
 }
 
-TEST_F(TempDirTest, PunctualLightsFromNodes) {
+TEST_F(GltfFileTest, PunctualLightsFromNodes) {
     GltfBuilder gltf = triangleWithMaterial(std::nullopt);
     gltf.doc["extensionsUsed"] = {"KHR_lights_punctual"};
     gltf.doc["extensions"]["KHR_lights_punctual"]["lights"] = {
@@ -517,7 +517,7 @@ TEST_F(TempDirTest, PunctualLightsFromNodes) {
     EXPECT_NEAR(glm::distance(scene.lights[1].direction, glm::vec3(0, 0, -1)), 0.0f, 1e-6f);
 }
 
-TEST_F(TempDirTest, ScaledCameraIsOrthonormalized) {
+TEST_F(GltfFileTest, ScaledCameraIsOrthonormalized) {
     GltfBuilder gltf = triangleWithMaterial(std::nullopt);
     gltf.doc["cameras"] = {{{"type", "perspective"}, {"name", "Main"},
                             {"perspective", {{"yfov", 0.5}, {"znear", 0.1}}}}};
@@ -532,7 +532,7 @@ TEST_F(TempDirTest, ScaledCameraIsOrthonormalized) {
     EXPECT_EQ(scene.selectCamera("Main", 1.0f).name, "Main");
 }
 
-TEST_F(TempDirTest, ExtensionTexturesDecodedOnceEachAsRgba8) {
+TEST_F(GltfFileTest, ExtensionTexturesDecodedOnceEachAsRgba8) {
     // 2x1 PNGs: RGBA8 (255,0,0,255) (0,128,255,64); 16-bit grey 0x1234 0xABCD.
     const std::string rgba8Png =
         "iVBORw0KGgoAAAANSUhEUgAAAAIAAAABCAYAAAD0In+KAAAAEUlEQVR4nGP4z8Dwn6HhvwMAELoDvkeW"
@@ -566,7 +566,7 @@ TEST_F(TempDirTest, ExtensionTexturesDecodedOnceEachAsRgba8) {
               (std::vector<std::uint8_t>{0x12, 0x12, 0x12, 255, 0xAB, 0xAB, 0xAB, 255}));
 }
 
-TEST_F(TempDirTest, MissingImageIsAWarningNotAFailure) {
+TEST_F(GltfFileTest, MissingImageIsAWarningNotAFailure) {
     GltfBuilder gltf = triangleWithMaterial(
         json{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}},
              {"emissiveTexture", {{"index", 1}}}});
@@ -582,7 +582,7 @@ TEST_F(TempDirTest, MissingImageIsAWarningNotAFailure) {
     EXPECT_TRUE(hasWarning(scene, "image 2 'garbage' could not be decoded"));
 }
 
-TEST_F(TempDirTest, MalformedAccessorsAreErrors) {
+TEST_F(GltfFileTest, MalformedAccessorsAreErrors) {
     {  // POSITION must be float
         GltfBuilder gltf;
         const int positions = gltf.addAccessor(std::vector<std::uint16_t>(9, 1), 5123, 3, "VEC3");

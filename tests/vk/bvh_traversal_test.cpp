@@ -7,10 +7,9 @@
 
 #include "huygens/scene.hpp"
 #include "scene/gpu_scene.hpp"
+#include "scene/trace_kernel.hpp"
 #include "shared/test_layout.h"
 #include "support/gpu_test.hpp"
-#include "vk/buffer.hpp"
-#include "vk/pipeline.hpp"
 
 namespace huygens {
 namespace {
@@ -82,20 +81,14 @@ TEST_F(BvhTraversalTest, MatchesBruteForceOnRandomRays) {
         const float tMax = i % 5 == 0 ? 0.5f : 1e30f;  // some bounded segments too
         rays[i] = {origin, tMax, glm::normalize(direction), std::uint32_t(i % 7 == 0)};  // every 7th: any-hit
     }
-    vk::Buffer rayBuffer(context(), "rays", rays.size() * sizeof(gpu::TraceRay));
-    vk::Buffer resultBuffer(context(), "results", rays.size() * sizeof(gpu::TraceResult));
-    rayBuffer.upload(rays.data(), rays.size() * sizeof(gpu::TraceRay));
-    vk::ComputePipeline pipeline(context(), {"bvh_trace", 8, sizeof(gpu::TracePush), {}});
-    std::vector<const vk::Buffer*> bindings = {&rayBuffer, &resultBuffer};
-    for (const vk::Buffer* b : gpuScene.bindings()) bindings.push_back(b);
-    pipeline.bind(bindings);
-    const gpu::TracePush push{kRays, 0, 0, 0};
-    vk::submitNow(context(), [&](VkCommandBuffer cmd) {
-        pipeline.dispatch(cmd, (kRays + 63) / 64, 1, 1, &push);
-        vk::computeBarrier(cmd);
-    });
-    std::vector<gpu::TraceResult> results(kRays);
-    resultBuffer.download(results.data(), results.size() * sizeof(gpu::TraceResult));
+    // Two workgroup sizes through the specialization constant: same answers.
+    const std::vector<gpu::TraceResult> results = TraceKernel(context(), gpuScene, 64).trace(rays).results;
+    const std::vector<gpu::TraceResult> results32 = TraceKernel(context(), gpuScene, 32).trace(rays).results;
+    ASSERT_EQ(results.size(), results32.size());
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        ASSERT_EQ(results[i].triangle, results32[i].triangle) << i;
+        ASSERT_EQ(results[i].t, results32[i].t) << i;
+    }
 
     int hits = 0, compared = 0, edgeAmbiguous = 0;
     for (int i = 0; i < kRays; ++i) {
@@ -129,17 +122,7 @@ TEST_F(BvhTraversalTest, SingleTriangleSceneHasLeafRoot) {
     const GpuScene gpuScene(context(), scene);
     EXPECT_EQ(gpuScene.nodeCount(), 1u);
     std::vector<gpu::TraceRay> rays = {{{0.2f, 0.2f, 1.0f}, 1e30f, {0, 0, -1}, 0u}, {{2.0f, 2.0f, 1.0f}, 1e30f, {0, 0, -1}, 0u}};
-    vk::Buffer rayBuffer(context(), "rays", rays.size() * sizeof(gpu::TraceRay));
-    vk::Buffer resultBuffer(context(), "results", rays.size() * sizeof(gpu::TraceResult));
-    rayBuffer.upload(rays.data(), rays.size() * sizeof(gpu::TraceRay));
-    vk::ComputePipeline pipeline(context(), {"bvh_trace", 8, sizeof(gpu::TracePush), {}});
-    std::vector<const vk::Buffer*> bindings = {&rayBuffer, &resultBuffer};
-    for (const vk::Buffer* b : gpuScene.bindings()) bindings.push_back(b);
-    pipeline.bind(bindings);
-    const gpu::TracePush push{2, 0, 0, 0};
-    vk::submitNow(context(), [&](VkCommandBuffer cmd) { pipeline.dispatch(cmd, 1, 1, 1, &push); });
-    gpu::TraceResult results[2];
-    resultBuffer.download(results, sizeof(results));
+    const std::vector<gpu::TraceResult> results = TraceKernel(context(), gpuScene).trace(rays).results;
     EXPECT_EQ(results[0].triangle, 0u);
     EXPECT_NEAR(results[0].t, 1.0f, 1e-6f);
     EXPECT_EQ(results[1].triangle, gpu::kInvalidIndex);
