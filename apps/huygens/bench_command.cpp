@@ -168,14 +168,17 @@ int runBench(const BenchArgs& args) {
     const GpuTraceResult primaryResult = traceOnDevice(context, gpuScene, primary, args.repeats);
     const RaySet secondary = secondaryRays(primary, primaryResult.hits);
     const GpuTraceResult secondaryResult = traceOnDevice(context, gpuScene, secondary, args.repeats);
-    std::printf("%-10s %10s %14s", "rays", "count", "huygens Mray/s");
+    std::printf("%-10s %10s %14s %6s", "rays", "count", "huygens Mray/s", "steps");
 #ifdef HUYGENS_HAVE_EMBREE
     const int threads = args.threads > 0 ? args.threads : int(std::max(1u, std::thread::hardware_concurrency()));
     std::printf(" %14s %8s", "embree Mray/s", "ratio");
 #endif
     std::printf("\n");
     for (const auto& [set, result] : {std::pair{&primary, &primaryResult}, std::pair{&secondary, &secondaryResult}}) {
-        std::printf("%-10s %10zu %14.2f", set->name, set->rays.size(), result->mraysPerSecond);
+        double steps = 0.0;
+        for (const auto& h : result->hits) steps += h.steps;
+        std::printf("%-10s %10zu %14.2f %6.1f", set->name, set->rays.size(), result->mraysPerSecond,
+                    steps / double(result->hits.size()));
 #ifdef HUYGENS_HAVE_EMBREE
         std::vector<float> embreeT;
         const double embree = embreeMraysPerSecond(scene, *set, threads, embreeT);

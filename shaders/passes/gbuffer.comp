@@ -43,7 +43,7 @@ void main() {
     vec4 surfaceAlbedo = vec4(0.0);
 
     if (hit.triangle != kInvalidIndex) {
-        GpuTriangle tri = triangles[hit.triangle];
+        GpuTriangle tri = loadTriangle(hit.triangle);
         GpuTriangleShading sh = triangleShading[hit.triangle];
         float w0 = 1.0 - hit.u - hit.v;
         vec3 geometric = normalize(cross(tri.edge1, tri.edge2));

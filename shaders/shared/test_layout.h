@@ -17,7 +17,7 @@ struct TraceResult {
     float t;
     uint triangle;  // GPU order; kInvalidIndex on a miss
     uint truncated;
-    uint pad0;
+    uint steps;     // node visits + triangle tests (closest-hit queries)
 };
 HD_CHECK_SIZE(TraceResult, 16);
 

@@ -22,7 +22,7 @@ void main() {
     ray.origin = r.origin;
     ray.direction = r.direction;
     TraceResult result;
-    result.pad0 = 0u;
+    result.steps = 0u;
     if (r.anyHit != 0u) {
         bool truncated;
         bool blocked = traceAny(ray, r.tMax, truncated);
@@ -34,6 +34,7 @@ void main() {
         result.t = hit.t;
         result.triangle = hit.triangle;
         result.truncated = hit.truncated ? 1u : 0u;
+        result.steps = hit.steps;
     }
     results[i] = result;
 }

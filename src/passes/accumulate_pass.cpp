@@ -5,7 +5,7 @@
 namespace huygens::passes {
 
 AccumulatePass::AccumulatePass(vk::Context& context, const Inputs& in, const vk::Buffer* accum)
-    : pipeline_(context, {"accumulate", 10, sizeof(gpu::SamplePush), {}}) {
+    : pipeline_(context, {"accumulate", 10, sizeof(gpu::SamplePush), {}, GpuScene::texelBindings(4)}) {
     std::vector<const vk::Buffer*> bindings = {in.frame, in.gbuffer, in.albedo, accum};
     for (const vk::Buffer* b : in.scene->bindings()) bindings.push_back(b);
     pipeline_.bind(bindings);

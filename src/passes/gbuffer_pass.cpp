@@ -5,7 +5,7 @@
 namespace huygens::passes {
 
 GBufferPass::GBufferPass(vk::Context& context, const Inputs& in, const Outputs& out)
-    : pipeline_(context, {"gbuffer", 10, sizeof(gpu::SamplePush), {}}) {
+    : pipeline_(context, {"gbuffer", 10, sizeof(gpu::SamplePush), {}, GpuScene::texelBindings(4)}) {
     std::vector<const vk::Buffer*> bindings = {in.frame, out.gbuffer, out.albedo, out.stats};
     for (const vk::Buffer* b : in.scene->bindings()) bindings.push_back(b);
     pipeline_.bind(bindings);

@@ -35,6 +35,10 @@ public:
 
     // In the order of lib/scene_buffers.glsl (bindings SCENE_BINDING + 0..5).
     std::vector<const vk::Buffer*> bindings() const;
+    // Which of those are texel buffers (triangles, nodes), for a scene at `firstBinding`.
+    static std::vector<std::uint32_t> texelBindings(std::uint32_t firstBinding) {
+        return {firstBinding + 0, firstBinding + 2};
+    }
     const std::vector<const vk::Buffer*> allBuffers() const;
     std::uint32_t triangleCount() const { return triangleCount_; }
     std::uint32_t nodeCount() const { return nodeCount_; }

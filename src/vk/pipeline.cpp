@@ -10,8 +10,13 @@
 namespace huygens::vk {
 
 ComputePipeline::ComputePipeline(Context& context, const PipelineDesc& desc)
-    : context_(&context), name_(desc.shader), bindings_(desc.storageBuffers),
+    : context_(&context), name_(desc.shader), bindings_(desc.bindings), isTexel_(desc.bindings, false),
       pushConstantBytes_(desc.pushConstantBytes) {
+    for (std::uint32_t b : desc.texelBuffers) {
+        if (b >= bindings_) throw std::logic_error(name_ + ": texel buffer binding out of range");
+        isTexel_[b] = true;
+    }
+    const auto texelCount = static_cast<std::uint32_t>(desc.texelBuffers.size());
     VkDevice device = context.device();
     const auto code = embeddedSpirv(desc.shader);
     VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
@@ -23,7 +28,8 @@ ComputePipeline::ComputePipeline(Context& context, const PipelineDesc& desc)
 
     std::vector<VkDescriptorSetLayoutBinding> layoutBindings(bindings_);
     for (std::uint32_t i = 0; i < bindings_; ++i)
-        layoutBindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+        layoutBindings[i] = {i, isTexel_[i] ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                             1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
     VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     setInfo.bindingCount = bindings_;
     setInfo.pBindings = layoutBindings.data();
@@ -59,11 +65,13 @@ ComputePipeline::ComputePipeline(Context& context, const PipelineDesc& desc)
     pipeline_ = UniquePipeline(device, pipeline);
 
     if (bindings_ > 0) {
-        VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, bindings_};
+        std::vector<VkDescriptorPoolSize> sizes;
+        if (bindings_ > texelCount) sizes.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, bindings_ - texelCount});
+        if (texelCount > 0) sizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, texelCount});
         VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
         poolInfo.maxSets = 1;
-        poolInfo.poolSizeCount = 1;
-        poolInfo.pPoolSizes = &size;
+        poolInfo.poolSizeCount = static_cast<std::uint32_t>(sizes.size());
+        poolInfo.pPoolSizes = sizes.data();
         VkDescriptorPool pool = VK_NULL_HANDLE;
         HUYGENS_VK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
         pool_ = UniqueDescriptorPool(device, pool);
@@ -79,20 +87,42 @@ void ComputePipeline::bind(std::span<const Buffer* const> buffers) {
     if (buffers.size() != bindings_)
         throw std::logic_error(name_ + ": " + std::to_string(buffers.size()) + " buffers bound, " +
                                std::to_string(bindings_) + " expected");
+    constexpr VkDeviceSize kTexelBytes = 16;  // VK_FORMAT_R32G32B32A32_UINT
     const VkDeviceSize maxRange = context_->limits().maxStorageBufferRange;
+    const VkDeviceSize maxTexels = context_->limits().maxTexelBufferElements;
     std::vector<VkDescriptorBufferInfo> infos(bindings_);
+    std::vector<VkBufferView> viewHandles(bindings_, VK_NULL_HANDLE);
     std::vector<VkWriteDescriptorSet> writes(bindings_);
+    views_.clear();
     for (std::uint32_t i = 0; i < bindings_; ++i) {
         const Buffer* buffer = buffers[i];
         if (!buffer || !*buffer) throw std::logic_error(name_ + ": binding " + std::to_string(i) + " has no buffer");
-        if (buffer->size() > maxRange)
-            throw std::logic_error(name_ + ": buffer '" + buffer->name() +
-                                   "' exceeds maxStorageBufferRange; reach it by device address");
-        infos[i] = {buffer->handle(), 0, VK_WHOLE_SIZE};
         writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         writes[i].dstSet = set_;
         writes[i].dstBinding = i;
         writes[i].descriptorCount = 1;
+        if (isTexel_[i]) {
+            const VkDeviceSize texels = buffer->size() / kTexelBytes;
+            if (texels > maxTexels)
+                throw DeviceError("buffer '" + buffer->name() + "' has " + std::to_string(texels) +
+                                  " texels, more than this device's maxTexelBufferElements (" +
+                                  std::to_string(maxTexels) + "): the scene is too large");
+            VkBufferViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+            viewInfo.buffer = buffer->handle();
+            viewInfo.format = VK_FORMAT_R32G32B32A32_UINT;
+            viewInfo.range = texels * kTexelBytes;
+            VkBufferView view = VK_NULL_HANDLE;
+            HUYGENS_VK(vkCreateBufferView(context_->device(), &viewInfo, nullptr, &view));
+            views_.emplace_back(context_->device(), view);
+            viewHandles[i] = view;
+            writes[i].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+            writes[i].pTexelBufferView = &viewHandles[i];
+            continue;
+        }
+        if (buffer->size() > maxRange)
+            throw std::logic_error(name_ + ": buffer '" + buffer->name() +
+                                   "' exceeds maxStorageBufferRange; reach it by device address");
+        infos[i] = {buffer->handle(), 0, VK_WHOLE_SIZE};
         writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
         writes[i].pBufferInfo = &infos[i];
     }

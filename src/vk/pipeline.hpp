@@ -20,9 +20,12 @@ std::span<const std::uint32_t> embeddedSpirv(const std::string& name);
 
 struct PipelineDesc {
     std::string shader;                       // embedded shader name (file stem)
-    std::uint32_t storageBuffers = 0;         // bindings 0..n-1 of set 0
+    std::uint32_t bindings = 0;               // bindings 0..n-1 of set 0 (storage buffers)
     std::uint32_t pushConstantBytes = 0;
     std::vector<std::uint32_t> specialization;  // constant_id i gets specialization[i]
+    // Bindings that are uniform texel buffers of RGBA32UI texels (usamplerBuffer) instead:
+    // on lavapipe a texel fetch is one vector gather, a storage-buffer load a per-lane loop.
+    std::vector<std::uint32_t> texelBuffers;
 };
 
 class ComputePipeline {
@@ -30,7 +33,8 @@ public:
     ComputePipeline() = default;
     ComputePipeline(Context& context, const PipelineDesc& desc);
 
-    // Points binding i at buffers[i] (whole buffer). Call again when buffers change.
+    // Points binding i at buffers[i] (whole buffer; a texel-buffer binding gets a view of
+    // it). Call again when buffers change.
     void bind(std::span<const Buffer* const> buffers);
     void bind(std::initializer_list<const Buffer*> buffers) {
         bind(std::span<const Buffer* const>(buffers.begin(), buffers.size()));
@@ -44,6 +48,8 @@ private:
     Context* context_ = nullptr;
     std::string name_;
     std::uint32_t bindings_ = 0;
+    std::vector<bool> isTexel_;
+    std::vector<UniqueBufferView> views_;
     std::uint32_t pushConstantBytes_ = 0;
     UniqueShaderModule module_;
     UniqueDescriptorSetLayout setLayout_;
