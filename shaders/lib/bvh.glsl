@@ -63,8 +63,8 @@ Hit traverse(Ray ray, float tMax, bool anyHit) {
     vec3 invDirection = 1.0 / safeDirection;
     vec3 originScaled = ray.origin * invDirection;
 
-    // Deferred children: (index, count, entry distance bits); count > 0 marks a leaf.
-    uvec3 stack[kBvhMaxDepth];
+    // Deferred children: (index | count << kBvhIndexBits, entry distance bits); count > 0 marks a leaf.
+    uvec2 stack[kBvhMaxDepth];
     uint stackSize = 0u;
     uvec2 child = uvec2(0u, 0u);  // (index, count) to process next; starts at the root
     const uvec2 none = uvec2(kInvalidIndex, 0u);
@@ -84,7 +84,7 @@ Hit traverse(Ray ray, float tMax, bool anyHit) {
             bool nearIs0 = hit0 && (!hit1 || t0 <= t1);
             uvec2 nearChild = nearIs0 ? uvec2(n.index0, n.count0) : uvec2(n.index1, n.count1);
             uvec2 farChild = nearIs0 ? uvec2(n.index1, n.count1) : uvec2(n.index0, n.count0);
-            if (hit0 && hit1) stack[stackSize++] = uvec3(farChild, floatBitsToUint(nearIs0 ? t1 : t0));
+            if (hit0 && hit1) stack[stackSize++] = uvec2(farChild.x | (farChild.y << kBvhIndexBits), floatBitsToUint(nearIs0 ? t1 : t0));
             child = (hit0 || hit1) ? nearChild : none;
             if (child.x != kInvalidIndex) continue;
         } else if (child.y > 0u) {
@@ -103,9 +103,9 @@ Hit traverse(Ray ray, float tMax, bool anyHit) {
             hit.steps = spent;
             return hit;
         }
-        uvec3 entry = stack[--stackSize];
+        uvec2 entry = stack[--stackSize];
         // Skip a deferred child that lies behind the closest hit found since.
-        child = uintBitsToFloat(entry.z) <= hit.t ? entry.xy : none;
+        child = uintBitsToFloat(entry.y) <= hit.t ? uvec2(entry.x & ((1u << kBvhIndexBits) - 1u), entry.x >> kBvhIndexBits) : none;
     }
     hit.truncated = true;
     hit.steps = spent;

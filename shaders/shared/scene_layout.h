@@ -8,6 +8,9 @@ HD_BEGIN_NAMESPACE
 HD_CONST(uint, kInvalidIndex, 0xffffffffu);
 HD_CONST(uint, kBvhMaxDepth, 48u);       // build depth cap = traversal stack size
 HD_CONST(uint, kBvhMaxLeafSize, 8u);     // SAH may stop splitting below this
+// The traversal stack packs a child as index | count << kBvhIndexBits.
+HD_CONST(uint, kBvhIndexBits, 27u);      // at most 134M triangles and nodes
+HD_CONST(uint, kBvhMaxLeafCount, 31u);   // what the 5 remaining bits can hold
 // Loop budget of one ray (node visits + triangle tests). A ray that runs out is counted
 // as truncated, never silently shortened. Far below lavapipe's 65,535 total loop cap.
 HD_CONST(uint, kTraversalBudget, 4096u);

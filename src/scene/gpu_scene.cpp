@@ -1,7 +1,9 @@
 #include "scene/gpu_scene.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
+#include "huygens/error.hpp"
 #include "vk/context.hpp"
 
 namespace huygens {
@@ -64,7 +66,12 @@ PackedScene packScene(const Scene& scene) {
         const glm::uvec3 t = scene.triangles[i];
         input[i] = {scene.vertices[t.x].position, scene.vertices[t.y].position, scene.vertices[t.z].position};
     }
-    const Bvh bvh = buildBvh(input);
+    Bvh bvh;
+    try {
+        bvh = buildBvh(input);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(scene.name + ": " + e.what());
+    }
 
     std::vector<std::uint32_t> gpuSlotOf(scene.triangles.size());
     PackedScene packed;
