@@ -38,6 +38,9 @@ huygens_add_shaders(huygens_shaders
     shaders/tests/bvh_trace.comp
     shaders/tests/loop_counter.comp
     shaders/tests/big_buffer.comp
+    shaders/tests/optics_probe.comp
+    shaders/tests/spectrum_probe.comp
+    shaders/tests/coherence_probe.comp
   INCLUDE_DIRS shaders)
 
 # ---- the library ------------------------------------------------------------------------

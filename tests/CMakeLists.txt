@@ -35,6 +35,12 @@ huygens_gtest(huygens_gpu_tests gpu
   vk/loop_cap_test.cpp
   passes/gbuffer_pass_test.cpp)
 
+# Analytic checks of the GLSL optics libraries (PHYSICS.md), one binary per library so
+# each can be built alone.
+huygens_gtest(huygens_optics_tests physics physics/optics_test.cpp)
+huygens_gtest(huygens_spectrum_tests physics physics/spectrum_test.cpp)
+huygens_gtest(huygens_coherence_tests physics physics/coherence_test.cpp)
+
 huygens_gtest(huygens_cli_tests cli apps/cli_test.cpp)
 target_compile_definitions(huygens_cli_tests PRIVATE HUYGENS_CLI="$<TARGET_FILE:huygens_cli>")
 add_dependencies(huygens_cli_tests huygens_cli)

@@ -1,0 +1,4 @@
+#version 460
+// Test kernel for the spectrum GLSL library (placeholder until it lands).
+layout(local_size_x = 1) in;
+void main() {}

@@ -1,0 +1,1 @@
+// coherence analytic checks (placeholder)

@@ -1,0 +1,1 @@
+// optics analytic checks (placeholder)
