@@ -24,6 +24,7 @@ huygens_gtest(huygens_unit_tests unit
   scene/builtin_scenes_test.cpp
   scene/bvh_test.cpp
   scene/scene_files_test.cpp
+  scene/grating_extras_test.cpp
   io/exr_test.cpp
   vk/workgroups_test.cpp)
 
@@ -33,7 +34,8 @@ huygens_gtest(huygens_gpu_tests gpu
   vk/bvh_traversal_test.cpp
   vk/big_buffer_test.cpp
   vk/loop_cap_test.cpp
-  passes/gbuffer_pass_test.cpp)
+  passes/gbuffer_pass_test.cpp
+  passes/real_scenes_test.cpp)
 
 # Analytic checks of the GLSL optics libraries (PHYSICS.md), one binary per library so
 # each can be built alone.

@@ -95,6 +95,13 @@ int runRender(RenderArgs& args) {
         std::fprintf(stderr, "huygens: %s: %dx%d, %d spp on %s in %.2fs -> %s\n", scene.name.c_str(),
                      image.width, image.height, args.render.samplesPerPixel, engine.device().name.c_str(),
                      renderer.statistics().wallSeconds, args.output.c_str());
+        std::string passes;
+        for (const PassTiming& t : renderer.statistics().passes) {
+            char entry[96];
+            std::snprintf(entry, sizeof(entry), "%s%s %.2f ms", passes.empty() ? "" : ", ", t.pass.c_str(), t.milliseconds);
+            passes += entry;
+        }
+        if (!passes.empty()) std::fprintf(stderr, "huygens: GPU time: %s\n", passes.c_str());
     }
     return validationStatus(engine, 0);
 }

@@ -1,0 +1,1 @@
+// grating extras tests (placeholder)
