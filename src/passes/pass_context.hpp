@@ -2,6 +2,10 @@
 #pragma once
 #include <vulkan/vulkan.h>
 
+#include <cstdint>
+#include <vector>
+
+#include "vk/buffer.hpp"
 #include "vk/pipeline.hpp"
 #include "vk/timer.hpp"
 
@@ -19,5 +23,18 @@ void timed(const RecordContext& rc, const char* pass, Record&& record) {
     record();
     if (rc.timer) rc.timer->end(rc.commands);
 }
+
+}  // namespace huygens::passes
+
+namespace huygens {
+class GpuScene;
+}
+
+namespace huygens::passes {
+
+// A pass pipeline whose first bindings are the pass's own buffers and whose next six
+// are the scene's (lib/scene_buffers.glsl with SCENE_BINDING = own.size()).
+vk::ComputePipeline scenePipeline(vk::Context& context, const char* shader, std::uint32_t pushConstantBytes,
+                                  std::vector<const vk::Buffer*> own, const GpuScene& scene);
 
 }  // namespace huygens::passes

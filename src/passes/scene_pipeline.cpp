@@ -1,0 +1,16 @@
+#include "passes/pass_context.hpp"
+#include "scene/gpu_scene.hpp"
+
+namespace huygens::passes {
+
+vk::ComputePipeline scenePipeline(vk::Context& context, const char* shader, std::uint32_t pushConstantBytes,
+                                  std::vector<const vk::Buffer*> own, const GpuScene& scene) {
+    const auto sceneBinding = static_cast<std::uint32_t>(own.size());
+    for (const vk::Buffer* b : scene.bindings()) own.push_back(b);
+    vk::ComputePipeline pipeline(context, {shader, static_cast<std::uint32_t>(own.size()), pushConstantBytes, {},
+                                           GpuScene::texelBindings(sceneBinding)});
+    pipeline.bind(own);
+    return pipeline;
+}
+
+}  // namespace huygens::passes
