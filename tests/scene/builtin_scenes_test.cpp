@@ -50,7 +50,7 @@ TEST(BuiltinScenes, DefaultComesFirstAndNamesAreListed) {
     EXPECT_NE(std::find(names.begin(), names.end(), "cornell-box-empty"), names.end());
 }
 
-TEST(BuiltinScenes, EveryBuiltinBuildsWithCameraLightAndUnitBounds) {
+TEST(BuiltinScenes, EveryBuiltinBuildsCleanlyWithCameraAndLight) {
     for (const std::string& name : Scene::builtinNames()) {
         SCOPED_TRACE(name);
         const Scene scene = Scene::builtin(name);
@@ -58,6 +58,18 @@ TEST(BuiltinScenes, EveryBuiltinBuildsWithCameraLightAndUnitBounds) {
         EXPECT_FALSE(scene.triangles.empty());
         EXPECT_EQ(scene.triangleMaterial.size(), scene.triangles.size());
         EXPECT_TRUE(scene.warnings.empty()) << scene.warnings.front();
+        EXPECT_FALSE(scene.cameras.empty());
+        EXPECT_FALSE(scene.emissiveTriangles.empty());
+        EXPECT_GT(scene.emissivePowerTotal, 0.0f);
+    }
+}
+
+// The Cornell-box family (everything but the Brewster plate) shares the box's frame.
+TEST(BuiltinScenes, CornellFamilyHasFrontCameraLightAndUnitBounds) {
+    for (const std::string& name : Scene::builtinNames()) {
+        if (name == "brewster") continue;
+        SCOPED_TRACE(name);
+        const Scene scene = Scene::builtin(name);
 
         const auto front = std::find_if(scene.cameras.begin(), scene.cameras.end(),
                                         [](const huygens::Camera& c) { return c.name == "front"; });
@@ -74,7 +86,7 @@ TEST(BuiltinScenes, EveryBuiltinBuildsWithCameraLightAndUnitBounds) {
         EXPECT_GT(scene.emissivePowerTotal, 0.0f);
         const huygens::Material* light = materialNamed(scene, "light");
         ASSERT_NE(light, nullptr);
-        EXPECT_GT(light->emissiveStrength, 1.0f);  // KHR_materials_emissive_strength read
+        EXPECT_NE(light->emissiveStrength, 1.0f);  // KHR_materials_emissive_strength read
 
         ASSERT_FALSE(scene.bounds.empty());
         const glm::vec3 extent = scene.bounds.extent();
@@ -161,4 +173,41 @@ TEST(BuiltinScenes, ModelsDeclareExtensionsAndSurviveAGltfRoundTrip) {
         EXPECT_EQ(fromFile.materials.size(), original.materials.size());
     }
     std::filesystem::remove_all(directory);
+}
+
+TEST(BuiltinScenes, WaveScenesCarryTheirOptics) {
+    const Scene film = Scene::builtin("thin-film-sphere");
+    const huygens::Material* soap = materialNamed(film, "soap-film");
+    ASSERT_NE(soap, nullptr);
+    EXPECT_FLOAT_EQ(soap->thinFilm.factor, 1.0f);
+    EXPECT_FLOAT_EQ(soap->thinFilm.ior, 1.33f);
+    EXPECT_FLOAT_EQ(soap->thinFilm.thicknessMax_nm, 450.0f);
+    // The two thin-film scenes differ in the light's size, not its power.
+    const Scene large = Scene::builtin("thin-film-sphere-large-light");
+    EXPECT_NEAR(large.emissivePowerTotal / film.emissivePowerTotal, 1.0f, 1e-3f);
+
+    const huygens::Material* grating = materialNamed(Scene::builtin("grating"), "grating");
+    ASSERT_NE(grating, nullptr);
+    EXPECT_NE(grating->extrasJson.find("pitch_um"), std::string::npos);
+    EXPECT_FLOAT_EQ(grating->metallicFactor, 1.0f);
+}
+
+TEST(BuiltinScenes, BrewsterCameraSeesTheLightsMirrorImageAtBrewstersAngle) {
+    const Scene scene = Scene::builtin("brewster");
+    ASSERT_EQ(scene.cameras.size(), 1u);
+    const glm::vec3 eye = glm::vec3(scene.cameras[0].worldFromCamera[3]);
+    const glm::vec3 forward = -glm::normalize(glm::vec3(scene.cameras[0].worldFromCamera[2]));
+    EXPECT_NEAR(glm::length(glm::cross(forward, -glm::normalize(eye))), 0.0f, 1e-4f) << "camera looks at the plate centre";
+    const float incidence = std::acos(glm::normalize(eye).y);
+    EXPECT_NEAR(incidence, std::atan(1.5f), 1e-4f);
+    // The light's centre is the mirror image of the camera in the plate.
+    glm::vec3 lightCenter(0.0f);
+    int lightVertices = 0;
+    for (std::size_t i = 0; i < scene.triangles.size(); ++i) {
+        if (!scene.materials[scene.triangleMaterial[i]].isEmissive()) continue;
+        for (int k = 0; k < 3; ++k) lightCenter += scene.vertices[scene.triangles[i][k]].position, ++lightVertices;
+    }
+    lightCenter /= float(lightVertices);
+    EXPECT_NEAR(lightCenter.y, eye.y, 1e-3f);
+    EXPECT_NEAR(lightCenter.z, -eye.z, 1e-3f);
 }

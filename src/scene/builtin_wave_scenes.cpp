@@ -1,0 +1,152 @@
+// Built-in scenes that each show one wave-optical effect (issue #3): thin-film
+// iridescence under a small and a large source, a diffraction grating throwing coloured
+// orders, and a dielectric seen at Brewster's angle for the detector polarizer.
+#include <cmath>
+
+#include <glm/gtc/constants.hpp>
+
+#include "scene/builtin_scenes.hpp"
+#include "scene/gltf_builder.hpp"
+
+namespace huygens::detail {
+namespace {
+
+using Object = tinygltf::Value::Object;
+
+// A smooth dielectric with a soap-film-like coating (KHR_materials_iridescence). The
+// dark base keeps the film's reflection the dominant colour.
+int addThinFilmMaterial(tinygltf::Model& model, const std::string& name) {
+    const int index = addDiffuseMaterial(model, name, {0.02, 0.02, 0.02});
+    model.materials[std::size_t(index)].pbrMetallicRoughness.roughnessFactor = 0.02;
+    setMaterialExtension(model, index, "KHR_materials_ior", Object{{"ior", tinygltf::Value(1.5)}});
+    setMaterialExtension(model, index, "KHR_materials_iridescence",
+                         Object{{"iridescenceFactor", tinygltf::Value(1.0)},
+                                {"iridescenceIor", tinygltf::Value(1.33)},
+                                {"iridescenceThicknessMinimum", tinygltf::Value(250.0)},
+                                {"iridescenceThicknessMaximum", tinygltf::Value(450.0)}});
+    return index;
+}
+
+// A silvered sinusoidal phase grating, CD-like pitch; phase 1.84 rad maximises J1².
+// Schema: docs/physics.md ("glTF extras schema").
+int addGratingMaterial(tinygltf::Model& model, const std::string& name) {
+    const int index = addDiffuseMaterial(model, name, {0.95, 0.95, 0.95});
+    tinygltf::Material& material = model.materials[std::size_t(index)];
+    material.pbrMetallicRoughness.metallicFactor = 1.0;
+    material.pbrMetallicRoughness.roughnessFactor = 0.0;
+    material.extras = tinygltf::Value(Object{
+        {"huygens", tinygltf::Value(Object{
+                        {"grating", tinygltf::Value(Object{{"pitch_um", tinygltf::Value(1.6)},
+                                                           {"profile", tinygltf::Value(std::string("sinusoidal"))},
+                                                           {"phase_rad", tinygltf::Value(1.84)},
+                                                           {"orders", tinygltf::Value(3)},
+                                                           {"orientation_deg", tinygltf::Value(0.0)}})}})}});
+    return index;
+}
+
+// A flat horizontal plate (top face only) centred at `center`.
+MeshData plateMesh(float halfX, float halfZ) {
+    MeshData mesh;
+    mesh.addQuad({{{-halfX, 0, -halfZ}, {halfX, 0, -halfZ}, {halfX, 0, halfZ}, {-halfX, 0, halfZ}}}, {0, 1, 0});
+    return mesh;
+}
+
+// A square emitter of side `side`, centred at `center`, facing `normal`.
+int addPanelLight(tinygltf::Model& model, const std::string& name, const glm::vec3& center,
+                  const glm::vec3& normal, float side, int material) {
+    const glm::vec3 n = glm::normalize(normal);
+    const glm::vec3 helper = std::abs(n.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+    const glm::vec3 u = 0.5f * side * glm::normalize(glm::cross(helper, n));
+    const glm::vec3 v = 0.5f * side * glm::normalize(glm::cross(n, u));
+    MeshData quad;
+    quad.addQuad({{center - u - v, center + u - v, center + u + v, center - u + v}}, n);
+    return addMeshNode(model, name, addMesh(model, name, quad, material));
+}
+
+// Cornell box walls (no blocks, no light), the camera, and a ceiling light of `side`
+// whose strength keeps the emitted power of the classic 0.24 x 0.19 panel at strength 15.
+std::vector<int> cornellShell(tinygltf::Model& model, float lightSide) {
+    const int white = addDiffuseMaterial(model, "white", {0.73, 0.73, 0.73});
+    const int red = addDiffuseMaterial(model, "red", {0.63, 0.065, 0.05});
+    const int green = addDiffuseMaterial(model, "green", {0.14, 0.45, 0.091});
+    const double strength = 15.0 * (0.24 * 0.19) / (double(lightSide) * lightSide);
+    const int light = addEmissiveMaterial(model, "light", {0.78, 0.78, 0.78}, {1.0, 1.0, 1.0}, strength);
+    constexpr float h = 0.5f;
+    std::vector<int> nodes;
+    auto wall = [&](const std::string& name, const std::array<glm::vec3, 4>& corners, const glm::vec3& inward,
+                    int material) {
+        MeshData quad;
+        quad.addQuad(corners, inward);
+        nodes.push_back(addMeshNode(model, name, addMesh(model, name, quad, material)));
+    };
+    wall("floor", {{{-h, 0, -h}, {h, 0, -h}, {h, 0, h}, {-h, 0, h}}}, {0, 1, 0}, white);
+    wall("ceiling", {{{-h, 1, -h}, {h, 1, -h}, {h, 1, h}, {-h, 1, h}}}, {0, -1, 0}, white);
+    wall("back-wall", {{{-h, 0, -h}, {h, 0, -h}, {h, 1, -h}, {-h, 1, -h}}}, {0, 0, 1}, white);
+    wall("left-wall", {{{-h, 0, -h}, {-h, 0, h}, {-h, 1, h}, {-h, 1, -h}}}, {1, 0, 0}, red);
+    wall("right-wall", {{{h, 0, -h}, {h, 0, h}, {h, 1, h}, {h, 1, -h}}}, {-1, 0, 0}, green);
+    nodes.push_back(addPanelLight(model, "light", {0.0f, 0.995f, 0.0f}, {0, -1, 0}, lightSide, light));
+    nodes.push_back(addCameraNode(model, "front", {0.0, 0.5, 1.94}, 0.686));
+    return nodes;
+}
+
+// An iridescent sphere in the Cornell box. A small (6 cm) light is spatially coherent
+// over the film's shear and shows fringes; the large (90 cm) one washes them out.
+tinygltf::Model thinFilmSphere(float lightSide) {
+    tinygltf::Model model;
+    std::vector<int> nodes = cornellShell(model, lightSide);
+    const int film = addThinFilmMaterial(model, "soap-film");
+    const int sphere = addMesh(model, "sphere", sphereMesh(0.22f, 48), film);
+    nodes.push_back(addMeshNode(model, "sphere", sphere, {0.0, 0.22, 0.0}));
+    finishScene(model, "thin-film-sphere", nodes);
+    return model;
+}
+
+// A grating plate on the floor of the box, lit by a small light near the front of the
+// ceiling: the specular order lands on the back wall with the coloured orders ±1, ±2
+// spread vertically above and below it (grooves along x, grating vector along z).
+tinygltf::Model gratingPlate() {
+    tinygltf::Model model;
+    std::vector<int> nodes = cornellShell(model, 0.06f);
+    const int grating = addGratingMaterial(model, "grating");
+    const int plate = addMesh(model, "grating-plate", plateMesh(0.2f, 0.15f), grating);
+    nodes.push_back(addMeshNode(model, "grating-plate", plate, {0.0, 0.002, 0.05}));
+    finishScene(model, "grating", nodes);
+    return model;
+}
+
+// A black glass plate (n = 1.5) and a light panel placed so that the camera sees the
+// light's mirror image at Brewster's angle atan(1.5) = 56.31° from the plate's normal.
+// The reflection is s-polarized there: a polarizer along the plane of incidence blocks it.
+tinygltf::Model brewsterPlate() {
+    tinygltf::Model model;
+    const double brewster = std::atan(1.5);
+    const glm::dvec3 center{0.0, 0.0, 0.0};
+    const double distance = 1.2;
+    const glm::dvec3 toCamera{0.0, std::cos(brewster), std::sin(brewster)};
+    const glm::dvec3 toLight{0.0, std::cos(brewster), -std::sin(brewster)};
+
+    const int ground = addDiffuseMaterial(model, "ground", {0.3, 0.3, 0.3});
+    const int glass = addDiffuseMaterial(model, "black-glass", {0.0, 0.0, 0.0});
+    model.materials[std::size_t(glass)].pbrMetallicRoughness.roughnessFactor = 0.0;
+    setMaterialExtension(model, glass, "KHR_materials_ior", Object{{"ior", tinygltf::Value(1.5)}});
+    const int light = addEmissiveMaterial(model, "light", {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}, 20.0);
+
+    std::vector<int> nodes;
+    nodes.push_back(addMeshNode(model, "ground", addMesh(model, "ground", plateMesh(3.0f, 3.0f), ground),
+                                {0.0, -0.01, 0.0}));
+    nodes.push_back(addMeshNode(model, "glass", addMesh(model, "glass", plateMesh(0.3f, 0.3f), glass)));
+    const glm::dvec3 lightCenter = center + distance * toLight;
+    nodes.push_back(addPanelLight(model, "light", glm::vec3(lightCenter), glm::vec3(-toLight), 0.25f, light));
+    nodes.push_back(addLookAtCameraNode(model, "brewster", center + distance * toCamera, center, 0.5));
+    finishScene(model, "brewster", nodes);
+    return model;
+}
+
+}  // namespace
+
+tinygltf::Model thinFilmSphereSmallLight() { return thinFilmSphere(0.06f); }
+tinygltf::Model thinFilmSphereLargeLight() { return thinFilmSphere(0.9f); }
+tinygltf::Model gratingScene() { return gratingPlate(); }
+tinygltf::Model brewsterScene() { return brewsterPlate(); }
+
+}  // namespace huygens::detail
