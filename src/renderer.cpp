@@ -9,6 +9,7 @@
 #include "passes/accumulate_pass.hpp"
 #include "passes/gbuffer_pass.hpp"
 #include "scene/gpu_scene.hpp"
+#include "shared/plt_layout.h"
 #include "vk/commands.hpp"
 #include "vk/context.hpp"
 #include "vk/timer.hpp"
@@ -27,6 +28,14 @@ const char* aovName(Aov aov) {
     return "?";
 }
 
+const char* modeName(Mode mode) { return mode == Mode::Plt ? "plt" : "preview"; }
+
+std::optional<Mode> parseMode(const std::string& name) {
+    for (Mode mode : {Mode::Preview, Mode::Plt})
+        if (name == modeName(mode)) return mode;
+    return std::nullopt;
+}
+
 std::optional<Aov> parseAov(const std::string& name) {
     for (Aov aov : {Aov::Albedo, Aov::Normal, Aov::Depth, Aov::Position, Aov::Motion})
         if (name == aovName(aov)) return aov;
@@ -42,6 +51,16 @@ void RenderOptions::validate() const {
                          std::to_string(kMaxSide) + " pixels per side");
     if (samplesPerPixel <= 0) throw InputError("--spp " + std::to_string(samplesPerPixel) + " must be at least 1");
     if (samplesPerPixel > (1 << 24)) throw InputError("--spp " + std::to_string(samplesPerPixel) + " is absurd");
+    if (maxDepth < 0 || maxDepth > int(gpu::kMaxPathVertices))
+        throw InputError("--max-depth " + std::to_string(maxDepth) + " must be in 0.." +
+                         std::to_string(gpu::kMaxPathVertices));
+    if (tileSize < int(gpu::kTileSize) || tileSize > 4096 || tileSize % int(gpu::kTileSize) != 0)
+        throw InputError("--tile " + std::to_string(tileSize) + " must be a multiple of " +
+                         std::to_string(gpu::kTileSize) + " in " + std::to_string(gpu::kTileSize) + "..4096");
+    if (polarizer && !(polarizer->strength >= 0.0f && polarizer->strength <= 1.0f))
+        throw InputError("--polarizer-strength " + std::to_string(polarizer->strength) + " must be in [0, 1]");
+    if (polarizer && !std::isfinite(polarizer->angle_deg))
+        throw InputError("--polarizer angle must be a finite number of degrees");
 }
 
 struct Renderer::Impl {
@@ -198,7 +217,7 @@ ImageMetadata Renderer::metadata() const {
     m.worldToNDC = impl_->worldToClip();
     m.extra["camera"] = impl_->camera.name;
     m.extra["device"] = impl_->context.info().name;
-    m.extra["mode"] = "preview";
+    m.extra["mode"] = modeName(impl_->options.mode);
     return m;
 }
 

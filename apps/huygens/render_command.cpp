@@ -42,6 +42,9 @@ struct RenderArgs {
     RenderOptions render;
     std::string camera;
     std::vector<std::string> aovs;
+    std::string mode = "preview";
+    std::optional<float> polarizerAngle;
+    float polarizerStrength = 1.0f;
     bool halfFloat = false;
     bool quiet = false;
     DeviceOptions device;
@@ -75,6 +78,10 @@ int runRender(RenderArgs& args) {
         args.render.aovs.push_back(*aov);
     }
     if (!args.camera.empty()) args.render.camera = args.camera;
+    const auto mode = parseMode(args.mode);
+    if (!mode) throw InputError("unknown --mode '" + args.mode + "'; known: preview, plt");
+    args.render.mode = *mode;
+    if (args.polarizerAngle) args.render.polarizer = Polarizer{*args.polarizerAngle, args.polarizerStrength};
     args.render.validate();
     checkOutputPath(args.output, "output", ".exr");
     if (!args.preview.empty()) checkOutputPath(args.preview, "preview", ".png");
@@ -121,6 +128,16 @@ Command addRenderCommand(CLI::App& app) {
     cmd->add_option("--camera", args->camera, "glTF camera by name or index (default: first, else framed)");
     cmd->add_option("--aov", args->aovs, "Extra EXR layers: albedo, normal, depth, position, motion")
         ->delimiter(',');
+    cmd->add_option("--mode", args->mode, "preview (no light transport) or plt (Physical Light Transport)")
+        ->capture_default_str();
+    cmd->add_option("--max-depth", args->render.maxDepth, "PLT: scattering vertices after the visible point")
+        ->capture_default_str();
+    cmd->add_option("--tile", args->render.tileSize, "PLT: sample/solve tile size in pixels (bounds the vertex buffer)")
+        ->capture_default_str();
+    cmd->add_option("--polarizer", args->polarizerAngle,
+                    "PLT: linear polarizer in front of the detector, transmission axis in degrees from +x");
+    cmd->add_option("--polarizer-strength", args->polarizerStrength, "PLT: polarizer strength in [0, 1]")
+        ->capture_default_str();
     cmd->add_flag("--half", args->halfFloat, "Store half floats instead of 32-bit floats");
     cmd->add_option("--preview", args->preview, "Also write a tone-mapped PNG preview");
     cmd->add_flag("-q,--quiet", args->quiet, "No progress bar or summary");

@@ -13,6 +13,20 @@
 
 namespace huygens {
 
+// How the beauty image is made.
+//   Preview: emission + albedo lit from the camera (no light transport; instant).
+//   Plt:     Physical Light Transport (Steinberg et al. 2024), the baseline estimator:
+//            spectral, polarimetric, coherent beams; sample + solve passes.
+enum class Mode { Preview, Plt };
+const char* modeName(Mode mode);
+std::optional<Mode> parseMode(const std::string& name);
+
+// A linear polarizer in front of the detector: M = (1 - s) I + s Mpol(angle).
+struct Polarizer {
+    float angle_deg = 0.0f;  // transmission axis, from the image's +x axis toward +y (up)
+    float strength = 1.0f;   // s in [0, 1]
+};
+
 // Output layers besides the beauty image.
 enum class Aov { Albedo, Normal, Depth, Position, Motion };
 const char* aovName(Aov aov);
@@ -26,6 +40,10 @@ struct RenderOptions {
     std::optional<std::string> camera;  // name or index; none: first camera or framing
     std::vector<Aov> aovs;              // extra layers in the image
     bool interleaveTiles = true;        // spread workgroups over lavapipe's threads
+    Mode mode = Mode::Preview;
+    int maxDepth = 5;                   // PLT: scattering vertices after the visible point
+    int tileSize = 256;                 // PLT: sample/solve work on tiles of this many pixels square
+    std::optional<Polarizer> polarizer; // PLT: none = an ideal unpolarized detector
 
     // Throws InputError naming the first absurd value.
     void validate() const;

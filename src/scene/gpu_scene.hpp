@@ -40,6 +40,8 @@ public:
         return {firstBinding + 0, firstBinding + 2};
     }
     const std::vector<const vk::Buffer*> allBuffers() const;
+    const vk::Buffer* emissiveBuffer() const { return &emissive_; }  // GpuEmissiveTriangle
+    const vk::Buffer* lightBuffer() const { return &lights_; }       // GpuPunctualLight
     std::uint32_t triangleCount() const { return triangleCount_; }
     std::uint32_t nodeCount() const { return nodeCount_; }
     std::uint32_t materialCount() const { return materialCount_; }

@@ -1,0 +1,213 @@
+// 1D diffraction grating on a surface (docs/physics/coherence_and_gratings.md).
+//
+// Geometry: the grating vector ĝ (unit, tangent to the surface) is the surface tangent
+// turned by `orientation_rad` about the normal (right-handed: toward n × t). Grooves run
+// along n × ĝ. With unit propagation directions, the tangential part of the outgoing
+// wave vector is (ni k_in,t + m λ/Λ ĝ) / no, its normal part follows from |k| = 1; an order
+// with |k_out,t| > 1 is evanescent (absent). Order m > 0 is deflected toward +ĝ: in the
+// plane of incidence sin θm = sin θi + m λ/Λ with sin θ = ω·ĝ for both directions.
+//
+// Efficiencies (fraction of the power the base reflects that goes into order m):
+//   sinusoidal phase φ(x) = φ0 sin(2πx/Λ):  ηm = Jm²(φ0)
+//   binary phase (φ on a fraction f of the period):
+//       η0 = 1 − 4 f (1 − f) sin²(φ/2),   ηm≠0 = [2 sin(φ/2) sin(π m f) / (π m)]²
+// Both are lossless: Σ_all m ηm = 1. The orders we trace (|m| ≤ M, propagating) are
+// renormalised to sum to 1, then mixed with the specular order by the beam's coherence
+// across one period (gratingCoherenceWeight). Reflection orders only are sampled.
+#ifndef HUYGENS_GRATING_GLSL
+#define HUYGENS_GRATING_GLSL
+
+#include "shared/grating_layout.h"
+#include "lib/coherence.glsl"
+
+const int kGratingMaxOrder = int(kMaxGratingOrder);
+const int kGratingSlots = int(kGratingOrderSlots);
+const float kGratingPi = 3.14159265358979;
+
+// ---- Bessel functions of the first kind ------------------------------------------------
+
+// Miller's backward recurrence starts here (even); accurate for |x| ≲ 25.
+const int kBesselStartOrder = 48;
+
+// J_0(x) .. J_10(x). Backward recurrence J_{n−1} = (2n/x) J_n − J_{n+1} from an arbitrary
+// tiny J_48 (it converges to the minimal solution Jn), normalised by the identity
+// J_0 + 2 Σ_{k≥1} J_{2k} = 1. |x| < 1e-4: two-term series Jm ≈ (x/2)^m/m! (1 − (x/2)²/(m+1)).
+// Negative x: Jm(−x) = (−1)^m Jm(x). 48 loop trips (plus rare rescaling).
+void besselJTable(float x, out float J[kGratingMaxOrder + 1]) {
+    float ax = abs(x);
+    for (int m = 0; m <= kGratingMaxOrder; ++m) J[m] = 0.0;
+    if (ax < 1e-4) {
+        float h = 0.5 * ax;
+        float term = 1.0;  // (x/2)^m / m!
+        for (int m = 0; m <= kGratingMaxOrder; ++m) {
+            J[m] = term * (1.0 - h * h / float(m + 1));
+            term *= h / float(m + 1);
+        }
+    } else {
+        float above = 0.0;    // J_{n+1}
+        float current = 1e-30;  // J_n, n = kBesselStartOrder
+        float norm = 2.0 * current;  // J_0 + 2 Σ J_2k, accumulated on the way down
+        for (int n = kBesselStartOrder; n > 0; --n) {
+            float below = (2.0 * float(n) / ax) * current - above;  // J_{n−1}
+            above = current;
+            current = below;
+            int k = n - 1;
+            if (k <= kGratingMaxOrder) J[k] = current;
+            if ((k & 1) == 0) norm += (k == 0 ? 1.0 : 2.0) * current;
+            if (abs(current) > 1e20) {  // keep the unnormalised values in float range
+                above *= 1e-20;
+                current *= 1e-20;
+                norm *= 1e-20;
+                for (int m = 0; m <= kGratingMaxOrder; ++m) J[m] *= 1e-20;
+            }
+        }
+        for (int m = 0; m <= kGratingMaxOrder; ++m) J[m] /= norm;
+    }
+    if (x < 0.0)
+        for (int m = 1; m <= kGratingMaxOrder; m += 2) J[m] = -J[m];
+}
+
+// J_m(x) for integer |m| ≤ 10 (0 beyond): J_{−m} = (−1)^m J_m.
+float besselJ(int m, float x) {
+    int am = abs(m);
+    if (am > kGratingMaxOrder) return 0.0;
+    float J[kGratingMaxOrder + 1];
+    besselJTable(x, J);
+    return (m < 0 && (am & 1) == 1) ? -J[am] : J[am];
+}
+
+// ---- geometry ----------------------------------------------------------------------------
+
+// ĝ: the surface tangent (made ⟂ normal) turned by orientation about the normal, toward
+// n × t for positive angles.
+vec3 gratingVector(vec3 normal, vec3 tangent, float orientation_rad) {
+    vec3 t = transverseTangent(normal, tangent);
+    return cos(orientation_rad) * t + sin(orientation_rad) * cross(normal, t);
+}
+
+// Direction of order m: k_out,t = (nIncident k_in,t + m (λ/Λ) ĝ) / nOutgoing,
+// k_out = k_out,t ± √(1 − |k_out,t|²) n̂ (+ on the incident side for reflection, − for
+// transmission), n̂ the normal on the incident side (either sign of `normal` works).
+// λ is the vacuum wavelength. Returns false (order absent) when |k_out,t| > 1.
+bool gratingOrderDirection(vec3 incident, vec3 normal, vec3 gHat, int order, float lambda_nm,
+                           float pitch_um, float nIncident, float nOutgoing, bool transmit,
+                           out vec3 outgoing) {
+    vec3 n = dot(incident, normal) < 0.0 ? normal : -normal;
+    vec3 kInT = incident - dot(incident, n) * n;
+    float lambdaOverPitch = lambda_nm * 1e-3 / pitch_um;
+    vec3 kOutT = (nIncident * kInT + float(order) * lambdaOverPitch * gHat) / nOutgoing;
+    float t2 = dot(kOutT, kOutT);
+    if (t2 > 1.0) {
+        outgoing = vec3(0.0);
+        return false;
+    }
+    float kN = sqrt(1.0 - t2);
+    outgoing = kOutT + (transmit ? -kN : kN) * n;
+    return true;
+}
+
+// Reflected order m into the incident medium (index nIncident).
+bool gratingReflectedOrder(vec3 incident, vec3 normal, vec3 gHat, int order, float lambda_nm,
+                           float pitch_um, float nIncident, out vec3 outgoing) {
+    return gratingOrderDirection(incident, normal, gHat, order, lambda_nm, pitch_um, nIncident,
+                                 nIncident, false, outgoing);
+}
+
+// ---- efficiencies --------------------------------------------------------------------------
+
+// Binary phase grating, phase step φ on a fraction f of the period (Fourier coefficient of
+// the transmission 1 + (e^{iφ} − 1)·rect): η0 = 1 − 4f(1−f) sin²(φ/2),
+// ηm = [2 sin(φ/2) sin(π m f)/(π m)]². sin²(π m f) uses fract(m f): same value, small
+// argument.
+float binaryGratingEfficiency(int m, float phase_rad, float duty) {
+    float f = clamp(duty, 0.0, 1.0);
+    float s = sin(0.5 * phase_rad);
+    if (m == 0) return 1.0 - 4.0 * f * (1.0 - f) * s * s;
+    float a = 2.0 * s * sin(kGratingPi * fract(float(abs(m)) * f)) / (kGratingPi * float(m));
+    return a * a;
+}
+
+// The profile's ηm for m = −10..10 (slot m + 10), before truncation and evanescence.
+// Profile none: everything in the specular order.
+void gratingProfileEfficiencies(GpuGrating g, out float eta[kGratingSlots]) {
+    for (int s = 0; s < kGratingSlots; ++s) eta[s] = 0.0;
+    if (g.profile == kGratingProfileSinusoidal) {
+        float J[kGratingMaxOrder + 1];
+        besselJTable(g.phaseAmplitude_rad, J);
+        for (int m = 0; m <= kGratingMaxOrder; ++m) {
+            eta[kGratingMaxOrder + m] = J[m] * J[m];  // J²_{−m} = J²_m
+            eta[kGratingMaxOrder - m] = J[m] * J[m];
+        }
+    } else if (g.profile == kGratingProfileBinary) {
+        for (int s = 0; s < kGratingSlots; ++s)
+            eta[s] = binaryGratingEfficiency(s - kGratingMaxOrder, g.phaseAmplitude_rad, g.duty);
+    } else {
+        eta[kGratingMaxOrder] = 1.0;
+    }
+}
+
+// Coherence of the incident beam across one grating period: μ at the transverse
+// separation of two surface points Λ apart along ĝ, v = Λ (ĝ − (ĝ·ωi) ωi), expressed in the
+// beam frame in which D is given. 1: sharp orders; 0: no orders (all light specular).
+float gratingCoherenceWeight(Coherence c, float lambda_nm, float pitch_um, vec3 gHat,
+                             BeamFrame incidentFrame) {
+    vec3 d = incidentFrame.direction;
+    vec3 separation_m = (pitch_um * 1e-6) * (gHat - dot(gHat, d) * d);
+    vec2 v = vec2(dot(separation_m, incidentFrame.tangent), dot(separation_m, frameBitangent(incidentFrame)));
+    return mutualCoherence(c, lambda_nm, v);
+}
+
+// Fraction of the reflected power that leaves in each order (slot m + 10); sums to 1.
+// 1. profile ηm, zero for |m| > maxOrder and for evanescent orders;
+// 2. renormalised over what is left (a lossless grating puts the power of evanescent
+//    orders into propagating ones; proportional sharing is the simplest energy-conserving
+//    rule; it also absorbs the truncated |m| > M tail); if nothing is left (η0 = 0 and all
+//    other orders evanescent) everything goes specular, as for a sub-wavelength grating;
+// 3. coherent fraction w: weight_m = w η'_m + (1 − w) δ_m0.
+void gratingReflectionWeights(GpuGrating g, vec3 incident, vec3 normal, vec3 gHat, float lambda_nm,
+                              float nIncident, float coherenceWeight, out float weight[kGratingSlots]) {
+    gratingProfileEfficiencies(g, weight);
+    int maxOrder = min(int(g.maxOrder), kGratingMaxOrder);
+    float total = 0.0;
+    for (int s = 0; s < kGratingSlots; ++s) {
+        int m = s - kGratingMaxOrder;
+        vec3 unused;
+        bool traced = abs(m) <= maxOrder &&
+                      gratingReflectedOrder(incident, normal, gHat, m, lambda_nm, g.pitch_um, nIncident, unused);
+        if (!traced) weight[s] = 0.0;
+        total += weight[s];
+    }
+    if (total > 0.0) {
+        for (int s = 0; s < kGratingSlots; ++s) weight[s] /= total;
+    } else {
+        weight[kGratingMaxOrder] = 1.0;
+    }
+    float w = clamp(coherenceWeight, 0.0, 1.0);
+    for (int s = 0; s < kGratingSlots; ++s) weight[s] *= w;
+    weight[kGratingMaxOrder] += 1.0 - w;
+}
+
+// Chooses an order with probability ∝ weight (u uniform in [0, 1)); pmf is the discrete
+// probability of the returned order (the lobe itself is a delta in direction).
+int sampleGratingOrder(float weight[kGratingSlots], float u, out float pmf) {
+    float total = 0.0;
+    int last = kGratingMaxOrder;
+    for (int s = 0; s < kGratingSlots; ++s) {
+        total += weight[s];
+        if (weight[s] > 0.0) last = s;
+    }
+    float target = u * total;
+    float cdf = 0.0;
+    int chosen = last;  // u·total rounding past the last bin
+    for (int s = 0; s < kGratingSlots; ++s) {
+        cdf += weight[s];
+        if (weight[s] > 0.0 && target < cdf) {
+            chosen = s;
+            break;
+        }
+    }
+    pmf = total > 0.0 ? weight[chosen] / total : 1.0;
+    return chosen - kGratingMaxOrder;
+}
+
+#endif

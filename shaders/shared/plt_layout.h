@@ -1,0 +1,64 @@
+// Physical Light Transport: what the sample pass records per path vertex and what the
+// solve pass reads (issue #3). The sample pass works on one tile of pixels at a time, so
+// the vertex buffer is tile pixels x kMaxPathVertices x 24 bytes at any resolution.
+#ifndef HUYGENS_PLT_LAYOUT_H
+#define HUYGENS_PLT_LAYOUT_H
+#include "host_device.h"
+#include "scene_layout.h"
+
+HD_BEGIN_NAMESPACE
+
+// Vertices after the visible point x1 that a path may record (x2 .. x_{1+k}).
+HD_CONST(uint, kMaxPathVertices, 8u);
+// Rays one solve invocation may trace: one shadow ray per vertex including x1. Each ray
+// may take kTraversalBudget loop trips, and lavapipe ends an invocation after 65,535.
+HD_CONST(uint, kMaxRaysPerInvocation, 9u);
+
+// Lobe kinds a vertex's outgoing direction was sampled from.
+HD_CONST(uint, kLobeDiffuse, 0u);
+HD_CONST(uint, kLobeGlossyReflection, 1u);
+HD_CONST(uint, kLobeSpecularReflection, 2u);   // delta
+HD_CONST(uint, kLobeSpecularTransmission, 3u); // delta
+HD_CONST(uint, kLobeGratingOrder, 4u);         // delta, dispersive
+HD_CONST(uint, kLobeGlossyTransmission, 5u);
+
+// PathVertex.lobe bits: kind (8 bits) | (order + 128) << 8 | flags.
+HD_CONST(uint, kVertexDelta, 1u << 16);          // sampled lobe is a delta: pdf is a probability
+HD_CONST(uint, kVertexDispersive, 1u << 17);     // collapse to the hero wavelength here
+HD_CONST(uint, kVertexNextIsEmitter, 1u << 18);  // the sampled ray hit an emitter
+HD_CONST(uint, kVertexLast, 1u << 19);           // path ends after this vertex
+
+// One scattering vertex of a backward path: 24 bytes. The position and normals are
+// rebuilt from the triangle and barycentrics, exactly as the intersection found them.
+struct PathVertex {
+    uint triangle;      // GPU order
+    uint barycentrics;  // packUnorm2x16(u, v)
+    uint direction;     // octahedral packSnorm2x16: the sampled direction to the next vertex
+    float pdf;          // solid-angle pdf of that direction (a probability for delta lobes)
+    uint lobe;          // kind | order | flags, as above
+    float survival;     // Russian-roulette probability of continuing past this vertex
+};
+HD_CHECK_SIZE(PathVertex, 24);
+
+// Per pixel of the tile: how many vertices the path recorded and its first direction.
+struct PathHeader {
+    uint vertexCount;    // recorded vertices after x1
+    uint x1Direction;    // octahedral: the direction sampled at x1 (toward x2)
+    float x1Pdf;
+    uint x1Lobe;
+};
+HD_CHECK_SIZE(PathHeader, 16);
+
+// Which pixels a tile covers, pushed per dispatch.
+struct TilePush {
+    uvec2 origin;       // first pixel of the tile
+    uvec2 size;         // tile size in pixels (clipped at the image edge)
+    uint sampleIndex;
+    uint sampleCount;
+    uint maxDepth;      // --max-depth: vertices after x1, <= kMaxPathVertices
+    uint pad0;
+};
+HD_CHECK_SIZE(TilePush, 32);
+
+HD_END_NAMESPACE
+#endif

@@ -1,0 +1,49 @@
+// The two PLT passes (issue #3), run tile by tile after the g-buffer:
+//   sample (shaders/passes/sample.comp): backward path from each visible point x1 at the
+//          hero wavelength, recording PathVertex records;
+//   solve  (shaders/passes/solve.comp): forward beams from the lights along those
+//          records to the detector (NEE at every vertex + emitter hits, MIS), writing
+//          this round's RGB per pixel.
+#pragma once
+#include "passes/pass_context.hpp"
+#include "shared/frame_layout.h"
+#include "shared/plt_layout.h"
+#include "vk/buffer.hpp"
+#include "vk/pipeline.hpp"
+
+namespace huygens {
+class GpuScene;
+}
+
+namespace huygens::passes {
+
+// Buffers both passes share: the tile's path records.
+struct PathBuffers {
+    const vk::Buffer* vertices;     // PathVertex, (kMaxPathVertices + 1) per tile pixel
+    const vk::Buffer* vertexCount;  // uint per tile pixel
+};
+
+class SamplePass {
+public:
+    SamplePass(vk::Context& context, const vk::Buffer* frame, const vk::Buffer* gbuffer, const PathBuffers& paths,
+               const vk::Buffer* stats, const GpuScene& scene);
+    void record(const RecordContext& rc, const gpu::TilePush& tile) const;
+
+private:
+    vk::ComputePipeline pipeline_;
+};
+
+class SolvePass {
+public:
+    SolvePass(vk::Context& context, const vk::Buffer* frame, const vk::Buffer* gbuffer, const PathBuffers& paths,
+              const vk::Buffer* stats, const vk::Buffer* radiance, const GpuScene& scene);
+    void record(const RecordContext& rc, const gpu::TilePush& tile) const;
+
+private:
+    vk::ComputePipeline pipeline_;
+};
+
+// Workgroups of one tile (8x8 pixels each).
+std::uint32_t tileWorkgroups(const gpu::TilePush& tile);
+
+}  // namespace huygens::passes

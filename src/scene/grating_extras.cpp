@@ -1,0 +1,125 @@
+// Parses huygens.grating from a material's glTF extras (schema in
+// docs/physics/coherence_and_gratings.md). Strict inside "grating" (an unknown field is
+// most likely a typo), tolerant outside it (extras belong to every tool).
+#include "scene/grating_extras.hpp"
+
+#include <cmath>
+#include <initializer_list>
+#include <numbers>
+
+#include <nlohmann/json.hpp>
+
+#include "huygens/error.hpp"
+
+namespace huygens {
+namespace {
+
+using Json = nlohmann::json;
+
+class FieldReader {
+public:
+    FieldReader(const Json& grating, const std::string& materialName)
+        : grating_(grating), where_("material \"" + materialName + "\": extras huygens.grating") {}
+
+    [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
+        throw InputError(where_ + (field.empty() ? "" : "." + field) + " " + problem);
+    }
+
+    const Json* find(const char* field) const {
+        auto it = grating_.find(field);
+        return it == grating_.end() ? nullptr : &*it;
+    }
+
+    // A finite number for which `valid` holds; `range` says which, for the message.
+    template <typename Valid>
+    float number(const char* field, float fallback, Valid valid, const char* range) const {
+        const Json* value = find(field);
+        if (!value) return fallback;
+        const bool ok = value->is_number() && std::isfinite(value->get<double>()) && valid(value->get<double>());
+        if (!ok) fail(field, "must be a number " + std::string(range) + " (got " + value->dump() + ")");
+        return static_cast<float>(value->get<double>());
+    }
+
+    void checkKnownFields(std::initializer_list<const char*> known) const {
+        for (auto it = grating_.begin(); it != grating_.end(); ++it) {
+            bool isKnown = false;
+            for (const char* name : known) isKnown = isKnown || it.key() == name;
+            if (!isKnown) fail(it.key(), "is not a grating field (known: pitch_um, profile, phase_rad, orders, orientation_deg, duty)");
+        }
+    }
+
+private:
+    const Json& grating_;
+    std::string where_;
+};
+
+GratingProfile readProfile(const FieldReader& reader) {
+    const Json* value = reader.find("profile");
+    if (!value) return GratingProfile::Sinusoidal;
+    if (!value->is_string()) reader.fail("profile", "must be a string (got " + value->dump() + ")");
+    const auto& name = value->get_ref<const std::string&>();
+    if (name == "sinusoidal") return GratingProfile::Sinusoidal;
+    if (name == "binary") return GratingProfile::Binary;
+    reader.fail("profile", "must be \"sinusoidal\" or \"binary\" (got \"" + name + "\")");
+}
+
+std::uint32_t readOrders(const FieldReader& reader) {
+    const Json* value = reader.find("orders");
+    if (!value) return 3;
+    const auto max = gpu::kMaxGratingOrder;
+    const std::string expected = "must be an integer 0.." + std::to_string(max);
+    if (!value->is_number()) reader.fail("orders", expected + " (got " + value->dump() + ")");
+    const double x = value->get<double>();
+    if (!(x >= 0.0 && x <= double(max)) || x != std::floor(x))
+        reader.fail("orders", expected + " (got " + value->dump() + ")");
+    return static_cast<std::uint32_t>(x);
+}
+
+}  // namespace
+
+std::optional<GratingParams> parseGratingExtras(std::string_view extrasJson, const std::string& materialName) {
+    if (extrasJson.empty()) return std::nullopt;
+    const Json extras = Json::parse(extrasJson, nullptr, /*allow_exceptions=*/false);
+    if (extras.is_discarded())
+        throw InputError("material \"" + materialName + "\": extras are not valid JSON");
+    if (!extras.is_object()) return std::nullopt;  // extras belong to everyone: not ours
+    const auto huygens = extras.find("huygens");
+    if (huygens == extras.end()) return std::nullopt;
+    if (!huygens->is_object())
+        throw InputError("material \"" + materialName + "\": extras huygens must be an object (got " +
+                         huygens->dump() + ")");
+    const auto grating = huygens->find("grating");
+    if (grating == huygens->end()) return std::nullopt;
+    FieldReader reader(*grating, materialName);
+    if (!grating->is_object()) reader.fail("", "must be an object (got " + grating->dump() + ")");
+    reader.checkKnownFields({"pitch_um", "profile", "phase_rad", "orders", "orientation_deg", "duty"});
+
+    GratingParams params;
+    if (!reader.find("pitch_um")) reader.fail("pitch_um", "is required (the grating period in micrometres)");
+    params.pitch_um = reader.number("pitch_um", 0.0f, [](double x) { return x > 0.0; }, "> 0");
+    params.profile = readProfile(reader);
+    // Default phase: the first-order maximum of each profile (J1² peaks at φ0 = 1.841;
+    // the binary grating's first order at φ = π).
+    const float defaultPhase = params.profile == GratingProfile::Sinusoidal ? 1.841f : std::numbers::pi_v<float>;
+    params.phase_rad = reader.number(
+        "phase_rad", defaultPhase, [](double x) { return x >= 0.0 && x <= kMaxGratingPhase_rad; }, "in [0, 10]");
+    params.orders = readOrders(reader);
+    params.orientation_deg = reader.number("orientation_deg", 0.0f, [](double) { return true; }, "(degrees)");
+    if (reader.find("duty") && params.profile != GratingProfile::Binary)
+        reader.fail("duty", "applies to the binary profile only");
+    params.duty = reader.number("duty", 0.5f, [](double x) { return x > 0.0 && x < 1.0; }, "in (0, 1)");
+    return params;
+}
+
+gpu::GpuGrating packGrating(const GratingParams& params) {
+    gpu::GpuGrating g{};
+    g.pitch_um = params.pitch_um;
+    g.profile = static_cast<std::uint32_t>(params.profile);
+    g.maxOrder = params.orders;
+    g.orientation_rad = params.orientation_deg * (std::numbers::pi_v<float> / 180.0f);
+    g.phaseAmplitude_rad = params.phase_rad;
+    g.duty = params.duty;
+    return g;
+}
+
+}  // namespace huygens
