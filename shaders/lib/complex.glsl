@@ -31,11 +31,18 @@ vec2 csquare(vec2 a) { return cmul(a, a); }
 // Principal square root: Re ≥ 0, and Im has the sign of Im(z). A negative real z (also
 // with Im = −0) gives +i√|z|, the evanescent branch Fresnel needs under total internal
 // reflection (the wave decays away from the interface).
+// Only the component without cancellation comes from √((|z| ± Re z)/2); the other is
+// Im z / (2 × that one), so a metal's small Re √(n² − sin²θ) keeps its digits.
 vec2 csqrt(vec2 z) {
     float r = length(z);
-    float re = sqrt(max(0.5 * (r + z.x), 0.0));
-    float im = sqrt(max(0.5 * (r - z.x), 0.0));
-    return vec2(re, z.y < 0.0 ? -im : im);
+    if (r == 0.0) return vec2(0.0);
+    if (z.x >= 0.0) {
+        float re = sqrt(0.5 * (r + z.x));
+        return vec2(re, z.y / (2.0 * re));
+    }
+    float im = sqrt(0.5 * (r - z.x));
+    if (z.y < 0.0) im = -im;
+    return vec2(z.y / (2.0 * im), im);
 }
 
 // e^{i phase} = cos(phase) + i sin(phase). The phase is first reduced to [−π, π]:

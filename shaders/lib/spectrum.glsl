@@ -129,10 +129,15 @@ float illuminantD65(float lambda_nm) {
 
 // ---- RGB → spectrum uplift (Jakob & Hanika 2019, coefficients solved on the host) -----
 
-// S(x) = ½ + x / (2√(1 + x²)) maps R onto (0, 1). |x| is capped so x² stays finite.
+// S(x) = ½ + x / (2√(1 + x²)) maps R onto (0, 1). For x < 0 it is written as
+// 1 / (2r(r − x)), r = √(1 + x²), which has no cancellation; beyond x = 4096, 1 − S is
+// below float resolution and S is exactly 1 (so white is exactly flat 1).
 float upliftSigmoid(float x) {
-    const float xc = clamp(x, -1.0e9, 1.0e9);
-    return 0.5 + 0.5 * xc * inversesqrt(1.0 + xc * xc);
+    if (x >= 4096.0) return 1.0;
+    const float xc = max(x, -1.0e18);  // keeps r(r − x) finite
+    const float r = sqrt(1.0 + xc * xc);
+    const float s = xc >= 0.0 ? 0.5 + 0.5 * xc / r : 0.5 / (r * (r - xc));
+    return clamp(s, 0.0, 1.0);
 }
 
 // Reflectance ρ(λ) = S(c0 t² + c1 t + c2), t = (λ − 380 nm)/340 nm ∈ [0, 1]. Always in

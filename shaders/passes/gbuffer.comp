@@ -11,6 +11,7 @@
 #include "lib/random.glsl"
 #include "lib/camera.glsl"
 #include "lib/textures.glsl"
+#include "lib/surface.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -39,32 +40,26 @@ void main() {
     texel.geometricNormal = vec3(0.0);
     texel.triangle = kInvalidIndex;
     texel.prevPixel = vec2(pixel) + 0.5;
-    texel.uv = vec2(0.0);
+    texel.barycentrics = vec2(0.0);
     vec4 surfaceAlbedo = vec4(0.0);
 
     if (hit.triangle != kInvalidIndex) {
-        GpuTriangle tri = loadTriangle(hit.triangle);
-        GpuTriangleShading sh = triangleShading[hit.triangle];
-        float w0 = 1.0 - hit.u - hit.v;
-        vec3 geometric = normalize(cross(tri.edge1, tri.edge2));
-        if (dot(geometric, ray.direction) > 0.0) geometric = -geometric;
-        vec3 shading = w0 * sh.normalU0.xyz + hit.u * sh.normalU1.xyz + hit.v * sh.normalU2.xyz;
-        shading = dot(shading, shading) > 0.0 ? normalize(shading) : geometric;
-        if (dot(shading, geometric) < 0.0) shading = -shading;  // back side: mirror with the face
-        vec2 uv = w0 * vec2(sh.normalU0.w, sh.v012.x) + hit.u * vec2(sh.normalU1.w, sh.v012.y) +
-                  hit.v * vec2(sh.normalU2.w, sh.v012.z);
-
-        texel.position = ray.origin + hit.t * ray.direction;
+        SurfacePoint surface = surfaceAt(hit.triangle, vec2(hit.u, hit.v));
+        // The g-buffer's normals face the camera (the side the path continues from).
+        bool backFacing = dot(surface.geometricNormal, ray.direction) > 0.0;
+        texel.position = surface.position;
         vec3 forward = -frame.worldFromCamera[2].xyz;
         texel.depth = dot(texel.position - ray.origin, normalize(forward));
-        texel.shadingNormal = shading;
-        texel.material = tri.material;
-        texel.geometricNormal = geometric;
+        texel.shadingNormal = backFacing ? -surface.shadingNormal : surface.shadingNormal;
+        texel.material = surface.material;
+        texel.geometricNormal = backFacing ? -surface.geometricNormal : surface.geometricNormal;
         texel.triangle = hit.triangle;
         texel.prevPixel = previousPixel(frame, texel.position);
-        texel.uv = uv;
+        texel.barycentrics = vec2(hit.u, hit.v);
+        vec2 uv = surface.uv;
+        uint materialIndex = surface.material;
 
-        GpuMaterial material = materials[tri.material];
+        GpuMaterial material = materials[materialIndex];
         surfaceAlbedo = material.baseColor;
         if (material.baseColorTexture != kInvalidIndex)
             surfaceAlbedo *= sampleTexture(material.baseColorTexture, uv, true);
