@@ -35,6 +35,8 @@ huygens_add_shaders(huygens_shaders
   SOURCES
     shaders/passes/gbuffer.comp
     shaders/passes/accumulate.comp
+    shaders/passes/sample.comp
+    shaders/passes/solve.comp
     shaders/tests/bvh_trace.comp
     shaders/tests/loop_counter.comp
     shaders/tests/big_buffer.comp

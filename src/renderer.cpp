@@ -8,6 +8,7 @@
 #include "huygens/error.hpp"
 #include "passes/accumulate_pass.hpp"
 #include "passes/gbuffer_pass.hpp"
+#include "passes/plt_passes.hpp"
 #include "scene/gpu_scene.hpp"
 #include "shared/plt_layout.h"
 #include "vk/commands.hpp"
@@ -74,11 +75,50 @@ struct Renderer::Impl {
           albedo(context, "albedo", pixelCount * sizeof(glm::vec4)),
           stats(context, "frame stats", sizeof(gpu::FrameStats), vk::MemoryUse::Readback),
           accum(context, "accumulation", pixelCount * sizeof(gpu::AccumTexel)),
+          radiance(context, "plt radiance", opts.mode == Mode::Plt ? pixelCount * sizeof(glm::vec4) : sizeof(glm::vec4)),
           gbufferPass(context, {&frame, &gpuScene}, {&gbuffer, &albedo, &stats}),
-          accumulatePass(context, {&frame, &gbuffer, &albedo, &gpuScene}, &accum),
+          accumulatePass(context, {&frame, &gbuffer, &albedo, &radiance, &gpuScene}, &accum),
           sequence(context), timer(context) {
         dispatch = vk::tileDispatch(opts.width, opts.height, opts.interleaveTiles);
         uploadFrameConstants();
+        if (opts.mode == Mode::Plt) createPlt();
+    }
+
+    // The PLT passes and their tile-sized path buffers.
+    void createPlt() {
+        const std::size_t side = std::size_t(options.tileSize);
+        const std::size_t tilePixels = std::min(side * side, pixelCount);
+        pathVertices = vk::Buffer(context, "plt path vertices", tilePixels * gpu::kPathSlots * sizeof(gpu::PathVertex));
+        pathCounts = vk::Buffer(context, "plt path vertex counts", tilePixels * sizeof(std::uint32_t));
+        const passes::PathBuffers paths{&pathVertices, &pathCounts};
+        samplePass = std::make_unique<passes::SamplePass>(context, &frame, &gbuffer, paths, &stats, gpuScene);
+        solvePass = std::make_unique<passes::SolvePass>(context, &frame, &gbuffer, paths, &stats, &radiance, gpuScene);
+    }
+
+    // One dispatch round of sample + solve over every tile of the image.
+    void recordPlt(const passes::RecordContext& rc, std::uint32_t round, std::uint32_t rounds) {
+        gpu::TilePush tile{};
+        tile.sampleIndex = round;
+        tile.sampleCount = rounds;
+        tile.maxDepth = std::uint32_t(options.maxDepth);
+        tile.emissiveCount = gpuScene.emissiveCount();
+        tile.lightCount = gpuScene.lightCount();
+        if (options.polarizer) {
+            tile.polarizer = 1;
+            tile.polarizerAngle_rad = glm::radians(options.polarizer->angle_deg);
+            tile.polarizerStrength = options.polarizer->strength;
+        }
+        const auto side = std::uint32_t(options.tileSize);
+        for (std::uint32_t y = 0; y < std::uint32_t(options.height); y += side)
+            for (std::uint32_t x = 0; x < std::uint32_t(options.width); x += side) {
+                // Tiles reuse the path buffers: the barrier orders them.
+                tile.origin = {x, y};
+                tile.size = {std::min(side, std::uint32_t(options.width) - x), std::min(side, std::uint32_t(options.height) - y)};
+                samplePass->record(rc, tile);
+                vk::computeBarrier(rc.commands);
+                solvePass->record(rc, tile);
+                vk::computeBarrier(rc.commands);
+            }
     }
 
     glm::mat4 projection() const {
@@ -112,12 +152,14 @@ struct Renderer::Impl {
         const int rounds = options.samplesPerPixel;
         for (int round = 0; round < rounds; ++round) {
             // One sample per dispatch round: no sample loop inside an invocation.
-            const gpu::SamplePush push{std::uint32_t(round), std::uint32_t(rounds), 0, 0};
+            const bool plt = options.mode == Mode::Plt;
+            const gpu::SamplePush push{std::uint32_t(round), std::uint32_t(rounds), plt ? 1u : 0u, 0};
             VkCommandBuffer commands = sequence.begin();
             timer.reset(commands);
             const passes::RecordContext rc{commands, &timer};
             gbufferPass.record(rc, dispatch, push);
             vk::computeBarrier(commands);
+            if (plt) recordPlt(rc, std::uint32_t(round), std::uint32_t(rounds));
             accumulatePass.record(rc, dispatch, push);
             vk::computeBarrier(commands);
             sequence.submitAndWait();
@@ -187,9 +229,12 @@ struct Renderer::Impl {
     Camera camera;
     GpuScene gpuScene;
     std::size_t pixelCount;
-    vk::Buffer frame, gbuffer, albedo, stats, accum;
+    vk::Buffer frame, gbuffer, albedo, stats, accum, radiance;
+    vk::Buffer pathVertices, pathCounts;  // PLT only
     passes::GBufferPass gbufferPass;
     passes::AccumulatePass accumulatePass;
+    std::unique_ptr<passes::SamplePass> samplePass;  // PLT only
+    std::unique_ptr<passes::SolvePass> solvePass;
     vk::CommandSequence sequence;
     vk::PassTimer timer;
     gpu::TileDispatch dispatch{};
@@ -224,8 +269,9 @@ ImageMetadata Renderer::metadata() const {
 std::vector<BufferInfo> Renderer::buffers() const {
     std::vector<BufferInfo> list;
     for (const vk::Buffer* b : impl_->gpuScene.allBuffers()) list.push_back({b->name(), b->size()});
-    for (const vk::Buffer* b : {&impl_->frame, &impl_->gbuffer, &impl_->albedo, &impl_->stats, &impl_->accum})
-        list.push_back({b->name(), b->size()});
+    for (const vk::Buffer* b : {&impl_->frame, &impl_->gbuffer, &impl_->albedo, &impl_->stats, &impl_->accum,
+                                &impl_->radiance, &impl_->pathVertices, &impl_->pathCounts})
+        if (*b) list.push_back({b->name(), b->size()});
     return list;
 }
 

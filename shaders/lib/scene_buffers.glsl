@@ -1,5 +1,6 @@
 // Scene storage buffers, declared once for every pass. Define SCENE_BINDING before
-// including: the scene takes bindings SCENE_BINDING .. SCENE_BINDING+5 of set 0.
+// including: the scene takes bindings SCENE_BINDING .. SCENE_BINDING+8 of set 0
+// (GpuScene::bindings()).
 #ifndef HUYGENS_SCENE_BUFFERS_GLSL
 #define HUYGENS_SCENE_BUFFERS_GLSL
 #include "shared/scene_layout.h"
@@ -14,6 +15,9 @@ layout(set = 0, binding = SCENE_BINDING + 2) uniform usamplerBuffer nodeTexels;
 layout(set = 0, binding = SCENE_BINDING + 3, scalar) readonly buffer MaterialBuffer { GpuMaterial materials[]; };
 layout(set = 0, binding = SCENE_BINDING + 4, scalar) readonly buffer TextureBuffer { GpuTexture textures[]; };
 layout(set = 0, binding = SCENE_BINDING + 5, scalar) readonly buffer TexelBuffer { uint texels[]; };
+layout(set = 0, binding = SCENE_BINDING + 6, scalar) readonly buffer SpectrumBuffer { GpuMaterialSpectrum materialSpectra[]; };
+layout(set = 0, binding = SCENE_BINDING + 7, scalar) readonly buffer EmissiveBuffer { GpuEmissiveTriangle emissiveTriangles[]; };
+layout(set = 0, binding = SCENE_BINDING + 8, scalar) readonly buffer LightBuffer { GpuPunctualLight punctualLights[]; };
 
 GpuTriangle loadTriangle(uint index) {
     int base = int(3u * index);

@@ -47,23 +47,13 @@ mat4 muellerFromAmplitudes(vec2 as, vec2 ap) {
 // about k (positive: from x toward y = k × x). A field linear at angle α from x is at
 // α − psi in the new frame, so (S1, S2) turn by −2 psi:
 //   S1' = cos2ψ S1 + sin2ψ S2,  S2' = −sin2ψ S1 + cos2ψ S2,  S0, S3 unchanged.
-// R(a) R(b) = R(a + b); R(π) = I.
+// R(a) R(b) = R(a + b); R(π) = I. The angle between two frames' tangents comes from
+// frameRotationAngle in lib/frames.glsl (same sign).
 mat4 muellerRotator(float psi_rad) {
     float c = cos(2.0 * psi_rad);
     float s = sin(2.0 * psi_rad);
     return muellerFromRows(vec4(1.0, 0.0, 0.0, 0.0), vec4(0.0, c, s, 0.0), vec4(0.0, -s, c, 0.0),
                            vec4(0.0, 0.0, 0.0, 1.0));
-}
-
-// Signed angle (rad) that turns the unit tangent `fromTangent` into `toTangent` about the
-// unit direction k (both tangents ⊥ k): the psi to pass to muellerRotator.
-float frameRotationAngle(vec3 fromTangent, vec3 toTangent, vec3 k) {
-    return atan(dot(cross(fromTangent, toTangent), k), dot(fromTangent, toTangent));
-}
-
-// The Stokes vector s (tangent fromTangent) expressed with the tangent toTangent.
-vec4 rotateStokesFrame(vec4 s, vec3 fromTangent, vec3 toTangent, vec3 k) {
-    return muellerRotator(frameRotationAngle(fromTangent, toTangent, k)) * s;
 }
 
 // Ideal linear polarizer with its transmission axis at axis_rad from the frame tangent

@@ -12,6 +12,7 @@ struct SurfacePoint {
     uint material;
     uint triangle;
     uint flags;            // GpuTriangle flags
+    vec2 barycentrics;     // what surfaceAt was given
 };
 
 // u, v: the barycentric weights of vertices 1 and 2.
@@ -30,6 +31,7 @@ SurfacePoint surfaceAt(uint triangleIndex, vec2 barycentrics) {
     p.material = tri.material;
     p.triangle = triangleIndex;
     p.flags = tri.flags;
+    p.barycentrics = barycentrics;
     return p;
 }
 

@@ -1,12 +1,12 @@
 #version 460
-// Accumulate pass: folds this round's g-buffer sample into the per-pixel running means
-// of every output layer. Until the PLT passes land, the beauty layer is a preview
-// shading (emission plus albedo lit from the camera), never a physical result.
+// Accumulate pass: folds this round's sample into the per-pixel running means of every
+// output layer. The beauty comes from the PLT solve pass (push.beautySource = 1) or, in
+// preview mode, from a preview shading (emission plus albedo lit from the camera).
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 
-#define SCENE_BINDING 4
+#define SCENE_BINDING 5
 #include "shared/frame_layout.h"
 #include "lib/dispatch.glsl"
 #include "lib/scene_buffers.glsl"
@@ -17,6 +17,7 @@ layout(set = 0, binding = 0, scalar) readonly buffer FrameBuffer { FrameConstant
 layout(set = 0, binding = 1, scalar) readonly buffer GBuffer { GBufferTexel gbuffer[]; };
 layout(set = 0, binding = 2, scalar) readonly buffer AlbedoBuffer { vec4 albedo[]; };
 layout(set = 0, binding = 3, scalar) buffer AccumBuffer { AccumTexel accum[]; };
+layout(set = 0, binding = 4, scalar) readonly buffer RadianceBuffer { vec4 radiance[]; };
 layout(push_constant, scalar) uniform Push { SamplePush push; };
 
 vec3 previewShading(GBufferTexel g, vec3 surfaceAlbedo) {
@@ -35,7 +36,8 @@ void main() {
     bool covered = g.material != kInvalidIndex;
 
     AccumTexel sampleValue;
-    sampleValue.beauty = vec4(previewShading(g, a.rgb), covered ? 1.0 : 0.0);
+    vec3 beauty = push.beautySource == 1u ? radiance[index].rgb : previewShading(g, a.rgb);
+    sampleValue.beauty = vec4(beauty, covered ? 1.0 : 0.0);
     sampleValue.albedo = vec4(a.rgb, covered ? 1.0 : 0.0);
     sampleValue.normal = vec4(g.shadingNormal, 0.0);
     sampleValue.position = vec4(g.position, 0.0);

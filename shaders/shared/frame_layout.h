@@ -26,8 +26,8 @@ HD_CHECK_OFFSET(FrameConstants, dispatch, 160);
 struct SamplePush {
     uint sampleIndex;
     uint sampleCount;   // total rounds, for the running average
+    uint beautySource;  // accumulate: 0 preview shading, 1 the PLT radiance buffer
     uint pad0;
-    uint pad1;
 };
 HD_CHECK_SIZE(SamplePush, 16);
 

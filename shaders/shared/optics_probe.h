@@ -25,10 +25,7 @@ HD_CONST(uint, kProbeConductorFromReflectance, 11u);  // params.x = R → a0.xy 
 HD_CONST(uint, kProbeThinFilmAmplitudes, 12u);      // cosTheta, n0, filmIndex, n2, thickness, lambda → a0, a1
 HD_CONST(uint, kProbeThinFilmReflection, 13u);      // … + mu → mueller, stokes = M·stokesIn
 HD_CONST(uint, kProbeThinFilmTransmission, 14u);    // … + mu → mueller, stokes = M·stokesIn
-HD_CONST(uint, kProbeFrameRotation, 15u);           // params.xyz = from tangent, params2.xyz = to tangent,
-                                                    //   direction.xyz = k → scalars.x = frameRotationAngle,
-                                                    //   stokes = rotateStokesFrame(stokesIn, …)
-HD_CONST(uint, kProbeFresnelFrame, 16u);            // params.xyz = normal, direction.xyz = k_in, params2.xyz = k_out
+HD_CONST(uint, kProbeFresnelFrame, 15u);            // params.xyz = normal, direction.xyz = k_in, params2.xyz = k_out
                                                     //   → a0.xyz = s, a1.xyz = p_in, stokes.xyz = p_out
 
 struct OpticsProbeInput {

@@ -10,8 +10,9 @@ HD_BEGIN_NAMESPACE
 
 // Vertices after the visible point x1 that a path may record (x2 .. x_{1+k}).
 HD_CONST(uint, kMaxPathVertices, 8u);
-// Rays one solve invocation may trace: one shadow ray per vertex including x1. Each ray
-// may take kTraversalBudget loop trips, and lavapipe ends an invocation after 65,535.
+// Rays one sample or solve invocation may trace: one per vertex including x1. Each ray
+// may take up to 2 x kTraversalBudget loop trips (steps plus culled pops), and lavapipe
+// ends an invocation after 65,535 trips in total: 9 x 2 x 2048 plus the carry loops fit.
 HD_CONST(uint, kMaxRaysPerInvocation, 9u);
 
 // Lobe kinds a vertex's outgoing direction was sampled from.
@@ -40,25 +41,23 @@ struct PathVertex {
 };
 HD_CHECK_SIZE(PathVertex, 24);
 
-// Per pixel of the tile: how many vertices the path recorded and its first direction.
-struct PathHeader {
-    uint vertexCount;    // recorded vertices after x1
-    uint x1Direction;    // octahedral: the direction sampled at x1 (toward x2)
-    float x1Pdf;
-    uint x1Lobe;
-};
-HD_CHECK_SIZE(PathHeader, 16);
+// Path-vertex slots per tile pixel: x1 and up to kMaxPathVertices after it.
+HD_CONST(uint, kPathSlots, kMaxPathVertices + 1u);
 
 // Which pixels a tile covers, pushed per dispatch.
 struct TilePush {
-    uvec2 origin;       // first pixel of the tile
-    uvec2 size;         // tile size in pixels (clipped at the image edge)
+    uvec2 origin;          // first pixel of the tile
+    uvec2 size;            // tile size in pixels (clipped at the image edge)
     uint sampleIndex;
     uint sampleCount;
-    uint maxDepth;      // --max-depth: vertices after x1, <= kMaxPathVertices
-    uint pad0;
+    uint maxDepth;         // --max-depth: vertices after x1, <= kMaxPathVertices
+    uint emissiveCount;    // emissive triangles (area lights)
+    uint lightCount;       // punctual lights
+    uint polarizer;        // 1: a linear polarizer is in front of the detector
+    float polarizerAngle_rad;
+    float polarizerStrength;
 };
-HD_CHECK_SIZE(TilePush, 32);
+HD_CHECK_SIZE(TilePush, 48);
 
 HD_END_NAMESPACE
 #endif

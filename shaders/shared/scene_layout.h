@@ -13,7 +13,7 @@ HD_CONST(uint, kBvhIndexBits, 27u);      // at most 134M triangles and nodes
 HD_CONST(uint, kBvhMaxLeafCount, 31u);   // what the 5 remaining bits can hold
 // Loop budget of one ray (node visits + triangle tests). A ray that runs out is counted
 // as truncated, never silently shortened. Far below lavapipe's 65,535 total loop cap.
-HD_CONST(uint, kTraversalBudget, 4096u);
+HD_CONST(uint, kTraversalBudget, 2048u);
 
 // Geometry for intersection: 48 bytes.
 struct GpuTriangle {
@@ -29,7 +29,8 @@ HD_CHECK_OFFSET(GpuTriangle, edge1, 16);
 HD_CHECK_OFFSET(GpuTriangle, edge2, 32);
 
 HD_CONST(uint, kTriangleDoubleSided, 1u);
-HD_CONST(uint, kTriangleEmissive, 2u);
+HD_CONST(uint, kTriangleEmissive, 2u);            // in the emissive table, at slot flags >> 8
+HD_CONST(uint, kTriangleEmissiveSlotShift, 8u);
 
 // Shading attributes, same order as GpuTriangle: 64 bytes.
 struct GpuTriangleShading {
@@ -82,6 +83,16 @@ struct GpuMaterial {
 HD_CHECK_SIZE(GpuMaterial, 96);
 HD_CHECK_OFFSET(GpuMaterial, metallic, 32);
 HD_CHECK_OFFSET(GpuMaterial, filmFactor, 64);
+
+// A material's colours as spectra (RGB → spectrum uplift, src/spectrum): 32 bytes.
+// Reflectance ρ(λ) = sigmoidPolynomial(reflectance, λ); emission
+// L(λ) = emissionSpectrum(emission, λ) (lib/spectrum.glsl).
+struct GpuMaterialSpectrum {
+    vec3 reflectance;    // base colour factor's sigmoid-polynomial coefficients
+    float baseLuminance; // Rec.709 luminance of the base colour factor (texture modulation)
+    vec4 emission;       // emission's coefficients (xyz) and scale (w); w = 0: not emissive
+};
+HD_CHECK_SIZE(GpuMaterialSpectrum, 32);
 
 // Textures are packed by hand into one texel buffer (lavapipe has no descriptor
 // indexing): RGBA8 texels, one uint each, rows top to bottom.

@@ -86,10 +86,6 @@ OpticsProbeOutput evaluate(OpticsProbeInput row) {
         o.mueller = thinFilmTransmissionMueller(row.cosTheta, row.n0, row.filmIndex, row.n2, row.thickness_nm,
                                                 row.lambda_nm, row.mu);
         break;
-    case kProbeFrameRotation:
-        o.scalars.x = frameRotationAngle(row.params.xyz, row.params2.xyz, row.direction.xyz);
-        o.stokes = rotateStokesFrame(row.stokesIn, row.params.xyz, row.params2.xyz, row.direction.xyz);
-        break;
     case kProbeFresnelFrame: {
         vec3 s = fresnelSDirection(row.params.xyz, row.direction.xyz);
         o.a0.xyz = s;
@@ -102,7 +98,7 @@ OpticsProbeOutput evaluate(OpticsProbeInput row) {
     }
     // Every Mueller row is also applied to the input Stokes vector.
     if (row.function != kProbeStokesFromJones && row.function != kProbeStokesUtilities &&
-        row.function != kProbeFrameRotation && row.function != kProbeFresnelFrame)
+        row.function != kProbeFresnelFrame)
         o.stokes = o.mueller * row.stokesIn;
     return o;
 }

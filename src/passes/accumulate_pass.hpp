@@ -17,6 +17,7 @@ public:
         const vk::Buffer* frame;
         const vk::Buffer* gbuffer;
         const vk::Buffer* albedo;
+        const vk::Buffer* radiance;  // PLT beauty of this round (vec4 per pixel)
         const GpuScene* scene;
     };
     AccumulatePass(vk::Context& context, const Inputs& in, const vk::Buffer* accum);

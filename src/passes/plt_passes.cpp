@@ -4,6 +4,12 @@
 
 namespace huygens::passes {
 
+// Lavapipe ends an invocation after 65,535 loop trips in all: the rays of one PLT
+// invocation (each at most kTraversalBudget steps plus as many culled pops) and a
+// margin for the path and carry loops must stay below it.
+static_assert(gpu::kMaxRaysPerInvocation * 2 * gpu::kTraversalBudget + 8192 < 65535,
+              "PLT loop budget exceeds lavapipe's per-invocation loop cap");
+
 std::uint32_t tileWorkgroups(const gpu::TilePush& tile) {
     return ((tile.size.x + gpu::kTileSize - 1) / gpu::kTileSize) * ((tile.size.y + gpu::kTileSize - 1) / gpu::kTileSize);
 }
@@ -21,9 +27,7 @@ SolvePass::SolvePass(vk::Context& context, const vk::Buffer* frame, const vk::Bu
                      const PathBuffers& paths, const vk::Buffer* stats, const vk::Buffer* radiance,
                      const GpuScene& scene)
     : pipeline_(scenePipeline(context, "solve", sizeof(gpu::TilePush),
-                              {frame, gbuffer, paths.vertices, paths.vertexCount, stats, radiance,
-                               scene.emissiveBuffer(), scene.lightBuffer()},
-                              scene)) {}
+                              {frame, gbuffer, paths.vertices, paths.vertexCount, stats, radiance}, scene)) {}
 
 void SolvePass::record(const RecordContext& rc, const gpu::TilePush& tile) const {
     timed(rc, "solve", [&] { pipeline_.dispatch(rc.commands, tileWorkgroups(tile), 1, 1, &tile); });

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "huygens/error.hpp"
+#include "spectrum/spectrum.hpp"
 #include "vk/context.hpp"
 
 namespace huygens {
@@ -45,6 +46,16 @@ gpu::GpuPunctualLight packLight(const PunctualLight& l) {
     g.intensity = l.color * l.intensity;
     g.cosInner = std::cos(l.innerConeAngle);
     g.cosOuter = std::cos(l.outerConeAngle);
+    return g;
+}
+
+// The uplift's fits, once per material on the host (a few Gauss-Newton steps each).
+gpu::GpuMaterialSpectrum packSpectrum(const Material& m) {
+    gpu::GpuMaterialSpectrum g{};
+    const glm::dvec3 base = glm::clamp(glm::dvec3(m.baseColorFactor), 0.0, 1.0);
+    g.reflectance = spectrum::fitReflectance(base).coefficients;
+    g.baseLuminance = float(spectrum::rgbLuminance(base));
+    if (m.isEmissive()) g.emission = spectrum::fitEmission(glm::dvec3(m.emission())).coefficientsScale;
     return g;
 }
 
@@ -94,12 +105,14 @@ PackedScene packScene(const Scene& scene) {
         g.edge2 = c.position - a.position;
         g.material = materialIndex;
         g.sourceIndex = source;
-        g.flags = (material.doubleSided ? gpu::kTriangleDoubleSided : 0u) |
-                  (material.isEmissive() ? gpu::kTriangleEmissive : 0u);
+        g.flags = material.doubleSided ? gpu::kTriangleDoubleSided : 0u;
         packed.shading[slot] = {glm::vec4(a.normal, a.uv.x), glm::vec4(b.normal, b.uv.x),
                                 glm::vec4(c.normal, c.uv.x), glm::vec4(a.uv.y, b.uv.y, c.uv.y, 0.0f)};
     }
-    for (const Material& m : scene.materials) packed.materials.push_back(packMaterial(m));
+    for (const Material& m : scene.materials) {
+        packed.materials.push_back(packMaterial(m));
+        packed.materialSpectra.push_back(packSpectrum(m));
+    }
     for (const Texture& t : scene.textures) {
         packed.textures.push_back({static_cast<std::uint32_t>(packed.texels.size()), static_cast<std::uint32_t>(t.width),
                                    static_cast<std::uint32_t>(t.height), 0u});
@@ -112,6 +125,9 @@ PackedScene packScene(const Scene& scene) {
         const AliasSlot& slot = scene.emissiveAlias[i];
         packed.emissive.push_back({gpuSlotOf[e.triangle], slot.probability, slot.alias,
                                    scene.emissivePowerTotal > 0 ? e.power / scene.emissivePowerTotal : 0.0f});
+        // Emitter hits find their table entry (for MIS) from the triangle.
+        packed.triangles[gpuSlotOf[e.triangle]].flags |=
+            gpu::kTriangleEmissive | (static_cast<std::uint32_t>(i) << gpu::kTriangleEmissiveSlotShift);
     }
     for (const PunctualLight& l : scene.lights) packed.lights.push_back(packLight(l));
     return packed;
@@ -127,6 +143,7 @@ GpuScene::GpuScene(vk::Context& context, const Scene& scene) {
     texels_ = uploadArray(context, "scene texels", packed.texels);
     emissive_ = uploadArray(context, "scene emissive table", packed.emissive);
     lights_ = uploadArray(context, "scene punctual lights", packed.lights);
+    spectra_ = uploadArray(context, "scene material spectra", packed.materialSpectra);
     triangleCount_ = static_cast<std::uint32_t>(packed.triangles.size());
     nodeCount_ = static_cast<std::uint32_t>(packed.nodes.size());
     materialCount_ = static_cast<std::uint32_t>(packed.materials.size());
@@ -137,11 +154,11 @@ GpuScene::GpuScene(vk::Context& context, const Scene& scene) {
 }
 
 std::vector<const vk::Buffer*> GpuScene::bindings() const {
-    return {&triangles_, &shading_, &nodes_, &materials_, &textures_, &texels_};
+    return {&triangles_, &shading_, &nodes_, &materials_, &textures_, &texels_, &spectra_, &emissive_, &lights_};
 }
 
 const std::vector<const vk::Buffer*> GpuScene::allBuffers() const {
-    return {&triangles_, &shading_, &nodes_, &materials_, &textures_, &texels_, &emissive_, &lights_};
+    return {&triangles_, &shading_, &nodes_, &materials_, &textures_, &texels_, &emissive_, &lights_, &spectra_};
 }
 
 }  // namespace huygens

@@ -21,6 +21,7 @@ struct PackedScene {
     std::vector<gpu::GpuTriangleShading> shading;
     std::vector<gpu::GpuBvhNode> nodes;
     std::vector<gpu::GpuMaterial> materials;
+    std::vector<gpu::GpuMaterialSpectrum> materialSpectra;
     std::vector<gpu::GpuTexture> textures;
     std::vector<std::uint32_t> texels;
     std::vector<gpu::GpuEmissiveTriangle> emissive;
@@ -33,7 +34,7 @@ class GpuScene {
 public:
     GpuScene(vk::Context& context, const Scene& scene);
 
-    // In the order of lib/scene_buffers.glsl (bindings SCENE_BINDING + 0..5).
+    // In the order of lib/scene_buffers.glsl (bindings SCENE_BINDING + 0..8).
     std::vector<const vk::Buffer*> bindings() const;
     // Which of those are texel buffers (triangles, nodes), for a scene at `firstBinding`.
     static std::vector<std::uint32_t> texelBindings(std::uint32_t firstBinding) {
@@ -42,6 +43,7 @@ public:
     const std::vector<const vk::Buffer*> allBuffers() const;
     const vk::Buffer* emissiveBuffer() const { return &emissive_; }  // GpuEmissiveTriangle
     const vk::Buffer* lightBuffer() const { return &lights_; }       // GpuPunctualLight
+    const vk::Buffer* spectrumBuffer() const { return &spectra_; }   // GpuMaterialSpectrum
     std::uint32_t triangleCount() const { return triangleCount_; }
     std::uint32_t nodeCount() const { return nodeCount_; }
     std::uint32_t materialCount() const { return materialCount_; }
@@ -51,7 +53,7 @@ public:
     std::uint32_t bvhDepth() const { return bvhDepth_; }
 
 private:
-    vk::Buffer triangles_, shading_, nodes_, materials_, textures_, texels_, emissive_, lights_;
+    vk::Buffer triangles_, shading_, nodes_, materials_, textures_, texels_, emissive_, lights_, spectra_;
     std::uint32_t triangleCount_ = 0, nodeCount_ = 0, materialCount_ = 0, textureCount_ = 0;
     std::uint32_t emissiveCount_ = 0, lightCount_ = 0, bvhDepth_ = 0;
 };

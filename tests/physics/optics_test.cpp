@@ -448,21 +448,7 @@ TEST_F(OpticsTest, FrameRotationComposesAndHasTheStatedSense) {
     for (double a : angles) {
         auto row = probeRow(gpu::kProbeRotator);
         row.angle_rad = float(a);
-        rows.push_back(row);
-    }
-    // frameRotationAngle / rotateStokesFrame on explicit 3D frames: tangent t, k, and the
-    // new tangent t' = cos ψ t + sin ψ (k × t).
-    const glm::vec3 k = glm::normalize(glm::vec3(0.3f, -0.5f, 0.8f));
-    const glm::vec3 t = glm::normalize(glm::cross(k, glm::vec3(1.0f, 0.0f, 0.0f)));
-    const glm::vec3 b = glm::cross(k, t);
-    const std::size_t frameRows = rows.size();
-    for (double a : angles) {
-        auto row = probeRow(gpu::kProbeFrameRotation);
-        const glm::vec3 t2 = float(std::cos(a)) * t + float(std::sin(a)) * b;
-        row.params = glm::vec4(t, 0.0f);
-        row.params2 = glm::vec4(t2, 0.0f);
-        row.direction = glm::vec4(k, 0.0f);
-        // A field linear along t' (angle a from t): S = (1, cos 2a, sin 2a, 0), plus some S3.
+        // Partly polarized, its linear part at angle a from the tangent (plus some S3).
         row.stokesIn = {1.0f, float(0.8 * std::cos(2 * a)), float(0.8 * std::sin(2 * a)), 0.6f};
         rows.push_back(row);
     }
@@ -480,17 +466,16 @@ TEST_F(OpticsTest, FrameRotationComposesAndHasTheStatedSense) {
             const Mat4 composed = {{{1, 0, 0, 0}, {0, c2, s2, 0}, {0, -s2, c2, 0}, {0, 0, 0, 1}}};
             tol.muellerNear(ref::multiply(R[i], R[j]), composed, "R(a)R(b) = R(a+b)");
         }
+        // Sense: in the frame whose tangent is turned by a (toward k × tangent) the field's
+        // polarization direction is the tangent, so it reads S1 only.
+        const Vec4 expectedStokes = {1.0, 0.8, 0.0, 0.6};
+        for (int j = 0; j < 4; ++j) tol.near(vec4Of(out[i].stokes)[j], expectedStokes[j], "R(a) S", 1e-4, 1e-5);
+        // And by Jones calculus: E' = (cos a Ex + sin a Ey, −sin a Ex + cos a Ey).
+        const double ca = std::cos(angles[i]), sa = std::sin(angles[i]);
+        tol.muellerNear(R[i], ref::muellerFromJones(Jones{{{ca, sa}, {-sa, ca}}}), "R vs Jones rotation");
     }
     const Mat4 identity = {{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}};
     tol.muellerNear(R[6], identity, "R(π) = I");
-    for (std::size_t i = 0; i < angles.size(); ++i) {
-        const auto& o = out[frameRows + i];
-        const double wrapped = std::remainder(angles[i], 2.0 * kPi);
-        tol.near(o.scalars.x, wrapped, "frameRotationAngle", 1e-4, 1e-5);
-        // In the frame whose tangent is the polarization direction the field reads +S1 only.
-        const Vec4 expected = {1.0, 0.8, 0.0, 0.6};
-        for (int j = 0; j < 4; ++j) tol.near(vec4Of(o.stokes)[j], expected[j], "rotateStokesFrame", 1e-4, 1e-5);
-    }
 }
 
 TEST_F(OpticsTest, MalusLawForIdealAndPartialPolarizers) {
@@ -624,8 +609,9 @@ TEST_F(OpticsTest, FresnelMatchesTextbookFormulasIncludingTirAndConductors) {
         const Mat4 transmission = ref::muellerOfDiagonal(a.tp * std::sqrt(eta[1]), a.ts * std::sqrt(eta[0]));
         tol.muellerNear(rowsOf(out[3 * i + 1].mueller), reflection, "reflection Mueller " + where);
         tol.muellerNear(rowsOf(out[3 * i + 2].mueller), transmission, "transmission Mueller " + where);
-        // Dielectrics conserve energy for every polarization: R + T = 1.
-        if (c.n2.imag() == 0.0) {
+        // The interface conserves energy for every polarization, R + T = 1, where T is the
+        // power that crosses it (into a metal, too: the absorption happens beyond).
+        {
             tol.near(std::norm(a.rs) + eta[0] * std::norm(a.ts), 1.0, "reference Rs + Ts " + where, 1e-12, 1e-12);
             tol.near(std::norm(a.rp) + eta[1] * std::norm(a.tp), 1.0, "reference Rp + Tp " + where, 1e-12, 1e-12);
             tol.near(double(out[3 * i + 1].stokes.x) + double(out[3 * i + 2].stokes.x), inputs[i][0],
@@ -1133,7 +1119,8 @@ TEST_F(OpticsTest, PartialCoherenceMatchesTheWeightedPartialWaveSum) {
 
 TEST_F(OpticsTest, LosslessFilmConservesEnergyAtEveryCoherence) {
     std::mt19937 rng(37);
-    std::vector<FilmCase> cases = randomFilms(rng, 80, false, true);
+    // Metal substrates too: T is then the power entering the substrate.
+    std::vector<FilmCase> cases = randomFilms(rng, 120, true, true);
     std::vector<gpu::OpticsProbeInput> rows;
     std::vector<Vec4> inputs;
     const std::vector<double> mus = {0.0, 0.1, 0.5, 0.8, 0.99, 1.0};

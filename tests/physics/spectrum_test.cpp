@@ -503,9 +503,9 @@ const UpliftCase kUpliftCases[] = {
     {"red 1", {1, 0, 0}},          {"green 1", {0, 1, 0}},            {"blue 1", {0, 0, 1}},
 };
 
-// Tolerance of the round trip, absolute in linear RGB (reflectances are ≤ 1): measured
-// error ~1e-6 (float coefficients, 4096 stratified λ); 2e-4 leaves room and is 100×
-// tighter than the 2% asked for.
+// Tolerance of the round trip, absolute in linear RGB (reflectances are ≤ 1). The fit
+// itself is exact to 2e-7 over the whole RGB cube; what remains is the quadrature of
+// 4096 jittered strata (measured ≤ 4e-5). 2e-4 is 100× tighter than the 2% asked for.
 constexpr double kRoundTripTolerance = 2e-4;
 
 TEST_F(SpectrumTest, ReflectanceUpliftRoundTripsAndStaysInZeroOne) {
@@ -628,7 +628,9 @@ void expectDirectionsFollow(const std::vector<Result>& results, int zBins, doubl
 
 TEST_F(SpectrumTest, DirectionSamplesFollowTheirPdfs) {
     constexpr int kSamples = 65536;
-    for (std::uint32_t function : {gpu::kProbeCosineHemisphere, gpu::kProbeUniformSphere, gpu::kProbeUniformHemisphere}) {
+    const std::uint32_t functions[] = {gpu::kProbeCosineHemisphere, gpu::kProbeUniformSphere,
+                                       gpu::kProbeUniformHemisphere};
+    for (std::uint32_t function : functions) {
         std::vector<Row> rows;
         for (int i = 0; i < kSamples; ++i) rows.push_back(row(function, glm::vec4(uniform(), uniform(), 0, 0)));
         const std::vector<Result> results = run(rows);
@@ -810,7 +812,8 @@ TEST_F(SpectrumTest, GgxMaskingMatchesSmithAndNormalisesVisibleNormals) {
             const dvec3 wo = direction(thetaO, 0.0);
             std::vector<Row> dRows;
             for (int k = 0; k < kNodes; ++k)
-                dRows.push_back(row(gpu::kProbeGgxD, directionAlpha(direction((k + 0.5) / kNodes * kPi / 2, 0), alpha)));
+                dRows.push_back(
+                    row(gpu::kProbeGgxD, directionAlpha(direction((k + 0.5) / kNodes * kPi / 2, 0), alpha)));
             dRows.push_back(row(gpu::kProbeGgxMasking, directionAlpha(wo, alpha), glm::vec4(0, 0, 1, 0)));
             const std::vector<Result> d = run(dRows);
             const double g1 = d.back().r0.y;
@@ -860,7 +863,8 @@ TEST_F(SpectrumTest, GgxVisibleNormalSamplesFollowTheirPdfAndNeverGainEnergy) {
         const dvec3 wo = dvec3(glm::vec3(direction(config.thetaO, 0.4)));
         std::vector<Row> rows;
         for (int i = 0; i < kSamples; ++i)
-            rows.push_back(row(gpu::kProbeGgxSample, directionAlpha(wo, config.alpha), glm::vec4(uniform(), uniform(), 0, 0)));
+            rows.push_back(row(gpu::kProbeGgxSample, directionAlpha(wo, config.alpha),
+                               glm::vec4(uniform(), uniform(), 0, 0)));
         const std::vector<Result> results = run(rows);
         std::vector<double> observed(kMuBins * kPhiBins, 0.0), expected(kMuBins * kPhiBins, 0.0);
         double meanWeight = 0;
@@ -902,7 +906,8 @@ TEST_F(SpectrumTest, GgxVisibleNormalSamplesFollowTheirPdfAndNeverGainEnergy) {
         EXPECT_NEAR(mass, 1.0, 3e-3) << "reference pdf mass";
         const ChiSquare c = chiSquare(observed, expected);
         EXPECT_LT(c.statistic, chiSquareBound(c.dof))
-            << "α " << config.alpha << " θo " << config.thetaO << ": χ² " << c.statistic << " with " << c.dof << " dof";
+            << "α " << config.alpha << " θo " << config.thetaO << ": χ² " << c.statistic << " with " << c.dof
+            << " dof";
         // GGX white furnace: the mean weight is the directional albedo ∫ f cos dωi.
         const double albedo = ref::ggxAlbedo(wo, config.alpha);
         EXPECT_NEAR(meanWeight, albedo, 0.01 * albedo) << "α " << config.alpha << " θo " << config.thetaO;

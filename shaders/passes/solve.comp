@@ -1,0 +1,223 @@
+#version 460
+// PLT solve pass (forward): for each path recorded by the sample pass, beams are sourced
+// at the lights — next-event estimation at every vertex and the emitters the path hit,
+// with MIS between the two — and carried vertex by vertex to the detector with the
+// materials' Mueller operators. Beams are measured one by one at the detector (never
+// summed before it): S0 per wavelength → spectral MIS → linear Rec.709.
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_scalar_block_layout : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+
+#define SCENE_BINDING 6
+#include "shared/frame_layout.h"
+#include "shared/plt_layout.h"
+#include "lib/plt_path.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+layout(set = 0, binding = 0, scalar) readonly buffer FrameBuffer { FrameConstants frame; };
+layout(set = 0, binding = 1, scalar) readonly buffer GBuffer { GBufferTexel gbuffer[]; };
+layout(set = 0, binding = 2, scalar) readonly buffer VertexBuffer { PathVertex vertices[]; };
+layout(set = 0, binding = 3, scalar) readonly buffer CountBuffer { uint vertexCounts[]; };
+layout(set = 0, binding = 4, scalar) buffer StatsBuffer { FrameStats stats; };
+layout(set = 0, binding = 5, scalar) writeonly buffer RadianceBuffer { vec4 radiance[]; };
+layout(push_constant, scalar) uniform Push { TilePush tile; };
+
+uint slotBase;
+WavelengthSample wavelengths;
+
+SurfacePoint vertexSurface(uint i) {
+    PathVertex v = vertices[slotBase + i];
+    return surfaceAt(v.triangle, unpackUnorm2x16(v.barycentrics));
+}
+
+vec3 cameraPosition() { return frame.worldFromCamera[3].xyz; }
+
+// Where vertex i sends light: the previous vertex, or the camera for x1.
+vec3 viewerPosition(uint i) { return i == 0u ? cameraPosition() : vertexSurface(i - 1u).position; }
+
+// The measurement of one beam arriving at the camera: into the camera's frame, through
+// the optional polarizer, S0 per wavelength to RGB.
+vec3 measure(Beam beam) {
+    beamRotateTo(beam, frame.worldFromCamera[0].xyz);
+    if (tile.polarizer != 0u) {
+        mat4 m = muellerLinearPolarizer(tile.polarizerAngle_rad, tile.polarizerStrength);
+        beamApply(beam, m, m, m, m);
+    }
+    vec3 rgb = spectrumToRgb(wavelengths, beamIntensity(beam));
+    // One NaN or Inf beam must not poison the pixel (and, later, its neighbours).
+    return any(isnan(rgb)) || any(isinf(rgb)) ? vec3(0.0) : rgb;
+}
+
+// Scatters a beam (arriving at vertex i from its light side) with the lobe vertex i
+// recorded, toward vertex i's viewer.
+void scatterRecorded(inout Beam beam, uint i) {
+    PathVertex v = vertices[slotBase + i];
+    SurfacePoint p = surfaceAt(v.triangle, unpackUnorm2x16(v.barycentrics));
+    vec3 toViewer = normalize(viewerPosition(i) - p.position);
+    bool viewerInFront = dot(p.geometricNormal, toViewer) > 0.0;
+    vec3 n = viewerInFront ? p.shadingNormal : -p.shadingNormal;
+    PltMaterial m = pltMaterial(p);
+    uint kind = v.lobe & 0xffu;
+    float pdf = v.pdf * v.survival;
+    if ((v.lobe & kVertexDelta) != 0u) applySpecular(beam, m, n, toViewer, kind, viewerInFront, wavelengths.lambda_nm, pdf);
+    else applyDiffuse(beam, m, n, toViewer, wavelengths.lambda_nm, pdf);
+}
+
+// Carries a beam that has just reached vertex `from` (scattered there already) down to
+// the camera: propagate, scatter at each earlier vertex, measure.
+vec3 carryToCamera(Beam beam, uint from) {
+    vec3 position = vertexSurface(from).position;
+    for (uint j = from; j > 0u; --j) {
+        vec3 next = vertexSurface(j - 1u).position;
+        beamPropagate(beam, distance(position, next));
+        scatterRecorded(beam, j - 1u);
+        position = next;
+    }
+    beamPropagate(beam, distance(position, cameraPosition()));
+    return measure(beam);
+}
+
+// How often NEE picks the area lights rather than one punctual light.
+float areaLightShare() {
+    uint choices = (tile.emissiveCount > 0u ? 1u : 0u) + tile.lightCount;
+    return tile.emissiveCount > 0u ? 1.0 / float(choices) : 0.0;
+}
+
+// Next-event estimation at vertex i: one light sample, scattered by i's diffuse lobe
+// toward its viewer, MIS-weighted against the lobe having sampled the same direction.
+vec3 nextEvent(uint i, inout RandomStream rng) {
+    uint choices = (tile.emissiveCount > 0u ? 1u : 0u) + tile.lightCount;
+    if (choices == 0u) return vec3(0.0);
+    SurfacePoint p = vertexSurface(i);
+    PltMaterial m = pltMaterial(p);
+    if (!hasDiffuseLobe(m)) return vec3(0.0);
+    vec3 toViewer = normalize(viewerPosition(i) - p.position);
+    bool viewerInFront = dot(p.geometricNormal, toViewer) > 0.0;
+    vec3 n = viewerInFront ? p.shadingNormal : -p.shadingNormal;
+    vec3 side = viewerInFront ? p.geometricNormal : -p.geometricNormal;
+
+    uint choice = min(uint(nextRandom(rng) * float(choices)), choices - 1u);
+    vec3 toLight;
+    float lightDistance;
+    vec4 value;  // emitted radiance / (light pdf), per wavelength, MIS applied
+    Coherence coherence;
+    if (tile.emissiveCount > 0u && choice == 0u) {
+        float uRemapped;
+        uint slot = aliasTableSlot(nextRandom(rng), tile.emissiveCount, uRemapped);
+        GpuEmissiveTriangle entry = emissiveTriangles[aliasTableChoose(emissiveTriangles[slot], slot, uRemapped)];
+        vec3 bary = sampleTriangleBarycentrics(vec2(nextRandom(rng), nextRandom(rng)));
+        SurfacePoint light = surfaceAt(entry.triangle, bary.yz);
+        toLight = light.position - p.position;
+        lightDistance = length(toLight);
+        toLight /= lightDistance;
+        float cosLight = dot(light.geometricNormal, -toLight);
+        if (cosLight <= 0.0 || dot(toLight, side) <= 0.0) return vec3(0.0);
+        float area = triangleArea(entry.triangle);
+        float pdfLight = areaLightShare() * areaToSolidAnglePdf(entry.pdf / area, lightDistance, cosLight);
+        float pdfLobe = diffuseLobePdf(m, n, toViewer, toLight, wavelengths.lambda_nm.x);
+        float misWeight = pdfLight / (pdfLight + pdfLobe);
+        value = emittedRadiance(pltMaterial(light), light, -toLight, wavelengths.lambda_nm) * (misWeight / pdfLight);
+        coherence = coherenceFromAreaSource(area);
+    } else {
+        GpuPunctualLight l = punctualLights[choice - (tile.emissiveCount > 0u ? 1u : 0u)];
+        float intensity;
+        if (l.type == 2u) {  // directional: irradiance, from infinitely far
+            toLight = -normalize(l.direction);
+            lightDistance = 1e30;
+            intensity = dot(l.intensity, vec3(0.2126, 0.7152, 0.0722));
+            coherence = coherenceFromDistantSource(6.8e-5);  // the sun's solid angle
+        } else {
+            toLight = l.position - p.position;
+            lightDistance = length(toLight);
+            toLight /= lightDistance;
+            float spot = 1.0;
+            if (l.type == 1u) {
+                float cosAngle = dot(normalize(l.direction), -toLight);
+                spot = clamp((cosAngle - l.cosOuter) / max(l.cosInner - l.cosOuter, 1e-4), 0.0, 1.0);
+                spot *= spot;
+            }
+            intensity = dot(l.intensity, vec3(0.2126, 0.7152, 0.0722)) * spot / (lightDistance * lightDistance);
+            coherence = coherenceFromPointSource();
+        }
+        if (dot(toLight, side) <= 0.0 || intensity <= 0.0) return vec3(0.0);
+        // Punctual lights are white (D65) of the colour's luminance: no uplift per light yet.
+        float share = 1.0 / float(choices);
+        value = vec4(illuminantD65(wavelengths.lambda_nm.x), illuminantD65(wavelengths.lambda_nm.y),
+                     illuminantD65(wavelengths.lambda_nm.z), illuminantD65(wavelengths.lambda_nm.w)) *
+                (intensity / share);
+    }
+    if (all(equal(value, vec4(0.0)))) return vec3(0.0);
+    Ray shadow;
+    shadow.origin = offsetRayOrigin(p.position, side);
+    shadow.direction = toLight;
+    bool truncated;
+    bool blocked = traceAny(shadow, lightDistance < 1e29 ? lightDistance * (1.0 - 1e-4) : 1.0 / 0.0, truncated);
+    if (truncated) atomicAdd(stats.truncatedRays, 1u);
+    if (blocked) return vec3(0.0);
+    Beam beam = sourceBeam(value, -toLight, coherence);
+    beamPropagate(beam, lightDistance < 1e29 ? lightDistance : 0.0);
+    applyDiffuse(beam, m, n, toViewer, wavelengths.lambda_nm, 1.0);
+    return carryToCamera(beam, i);
+}
+
+// The emitter that vertex i's sampled ray hit (vertex i + 1), MIS-weighted against NEE
+// from vertex i, scattered at i with its recorded lobe and carried to the camera.
+vec3 emitterHit(uint i) {
+    PathVertex v = vertices[slotBase + i];
+    SurfacePoint p = vertexSurface(i);
+    SurfacePoint light = vertexSurface(i + 1u);
+    vec3 toLight = light.position - p.position;
+    float lightDistance = length(toLight);
+    toLight /= lightDistance;
+    PltMaterial emitter = pltMaterial(light);
+    float misWeight = 1.0;
+    if ((v.lobe & kVertexDelta) == 0u) {
+        // The triangle's slot in the alias table is in its flags (gpu_scene.cpp).
+        uint emissiveSlot = light.flags >> kTriangleEmissiveSlotShift;
+        float pdfSelect = (light.flags & kTriangleEmissive) != 0u ? emissiveTriangles[emissiveSlot].pdf : 0.0;
+        float pdfLight = areaLightShare() * areaToSolidAnglePdf(pdfSelect / triangleArea(light.triangle), lightDistance,
+                                                                 dot(light.geometricNormal, -toLight));
+        float pdfLobe = v.pdf;
+        misWeight = pdfLobe / (pdfLobe + pdfLight);
+    }
+    vec4 value = emittedRadiance(emitter, light, -toLight, wavelengths.lambda_nm) * misWeight;
+    if (all(equal(value, vec4(0.0)))) return vec3(0.0);
+    Beam beam = sourceBeam(value, -toLight, coherenceFromAreaSource(triangleArea(light.triangle)));
+    beamPropagate(beam, lightDistance);
+    scatterRecorded(beam, i);
+    return carryToCamera(beam, i);
+}
+
+void main() {
+    uvec2 pixel;
+    uint slot;
+    if (!tilePixel(tile, pixel, slot)) return;
+    uint pixelIndex = pixel.y * frame.dispatch.imageSize.x + pixel.x;
+    uint count = min(vertexCounts[slot], kPathSlots);
+    if (count == 0u) {
+        radiance[pixelIndex] = vec4(0.0);
+        return;
+    }
+    slotBase = slot * kPathSlots;
+    RandomStream pathRng = pathStream(pixel, tile.sampleIndex, frame.seed);
+    wavelengths = sampleWavelengths(nextRandom(pathRng));
+    RandomStream rng = lightStream(pixel, tile.sampleIndex, frame.seed);
+
+    // Emission of x1 itself, seen directly.
+    SurfacePoint x1 = vertexSurface(0u);
+    vec3 toCamera = normalize(cameraPosition() - x1.position);
+    vec4 emitted = emittedRadiance(pltMaterial(x1), x1, toCamera, wavelengths.lambda_nm);
+    vec3 rgb = vec3(0.0);
+    if (any(greaterThan(emitted, vec4(0.0)))) {
+        Beam beam = sourceBeam(emitted, toCamera, coherenceFromAreaSource(triangleArea(x1.triangle)));
+        beamPropagate(beam, distance(x1.position, cameraPosition()));
+        rgb += measure(beam);
+    }
+    for (uint i = 0u; i < count; ++i) {
+        rgb += nextEvent(i, rng);
+        PathVertex v = vertices[slotBase + i];
+        if ((v.lobe & kVertexNextIsEmitter) != 0u && i + 1u < count) rgb += emitterHit(i);
+    }
+    radiance[pixelIndex] = vec4(rgb, 1.0);
+}
