@@ -169,6 +169,7 @@ struct Renderer::Impl {
         gpu::FrameStats result{};
         stats.download(&result, sizeof(result));
         statistics.truncatedRays = result.truncatedRays;
+        statistics.invalidBeams = result.invalidBeams;
         statistics.passes.clear();
         for (const vk::PassTime& t : timer.totals()) statistics.passes.push_back({t.pass, t.milliseconds, t.count});
         statistics.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

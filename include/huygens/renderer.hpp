@@ -62,6 +62,7 @@ struct BufferInfo {
 
 struct FrameStatistics {
     std::uint32_t truncatedRays = 0;  // rays that ran out of their loop budget
+    std::uint32_t invalidBeams = 0;   // PLT beams that measured NaN/Inf and were dropped
     std::vector<PassTiming> passes;
     double wallSeconds = 0.0;
 };

@@ -26,15 +26,44 @@ layout(push_constant, scalar) uniform Push { TilePush tile; };
 uint slotBase;
 WavelengthSample wavelengths;
 
-SurfacePoint vertexSurface(uint i) {
-    PathVertex v = vertices[slotBase + i];
-    return surfaceAt(v.triangle, unpackUnorm2x16(v.barycentrics));
-}
+// Everything the carry needs of each recorded vertex, read once: on lavapipe buffer loads
+// are the expensive part, and the carry revisits vertices O(count²) times.
+struct VertexData {
+    vec3 position;
+    vec3 normal;       // shading normal on the viewer's side
+    vec3 side;         // geometric normal on the viewer's side
+    vec3 toViewer;     // toward the previous vertex (or the camera)
+    bool viewerInFront;
+    uint triangle;
+    uint lobe;
+    float pdf;         // recorded pdf x survival
+    PltMaterial material;
+    SurfacePoint surface;
+};
+VertexData path[kPathSlots];
 
 vec3 cameraPosition() { return frame.worldFromCamera[3].xyz; }
 
-// Where vertex i sends light: the previous vertex, or the camera for x1.
-vec3 viewerPosition(uint i) { return i == 0u ? cameraPosition() : vertexSurface(i - 1u).position; }
+void loadPath(uint count) {
+    vec3 viewer = cameraPosition();
+    for (uint i = 0u; i < count; ++i) {
+        PathVertex v = vertices[slotBase + i];
+        SurfacePoint p = surfaceAt(v.triangle, unpackUnorm2x16(v.barycentrics));
+        VertexData d;
+        d.position = p.position;
+        d.toViewer = normalize(viewer - p.position);
+        d.viewerInFront = dot(p.geometricNormal, d.toViewer) > 0.0;
+        d.normal = d.viewerInFront ? p.shadingNormal : -p.shadingNormal;
+        d.side = d.viewerInFront ? p.geometricNormal : -p.geometricNormal;
+        d.triangle = v.triangle;
+        d.lobe = v.lobe;
+        d.pdf = v.pdf * v.survival;
+        d.material = pltMaterial(p);
+        d.surface = p;
+        path[i] = d;
+        viewer = p.position;
+    }
+}
 
 // The measurement of one beam arriving at the camera: into the camera's frame, through
 // the optional polarizer, S0 per wavelength to RGB.
@@ -46,30 +75,27 @@ vec3 measure(Beam beam) {
     }
     vec3 rgb = spectrumToRgb(wavelengths, beamIntensity(beam));
     // One NaN or Inf beam must not poison the pixel (and, later, its neighbours).
-    return any(isnan(rgb)) || any(isinf(rgb)) ? vec3(0.0) : rgb;
+    if (!any(isnan(rgb)) && !any(isinf(rgb))) return rgb;
+    atomicAdd(stats.invalidBeams, 1u);
+    return vec3(0.0);
 }
 
 // Scatters a beam (arriving at vertex i from its light side) with the lobe vertex i
 // recorded, toward vertex i's viewer.
 void scatterRecorded(inout Beam beam, uint i) {
-    PathVertex v = vertices[slotBase + i];
-    SurfacePoint p = surfaceAt(v.triangle, unpackUnorm2x16(v.barycentrics));
-    vec3 toViewer = normalize(viewerPosition(i) - p.position);
-    bool viewerInFront = dot(p.geometricNormal, toViewer) > 0.0;
-    vec3 n = viewerInFront ? p.shadingNormal : -p.shadingNormal;
-    PltMaterial m = pltMaterial(p);
-    uint kind = v.lobe & 0xffu;
-    float pdf = v.pdf * v.survival;
-    if ((v.lobe & kVertexDelta) != 0u) applySpecular(beam, m, n, toViewer, kind, viewerInFront, wavelengths.lambda_nm, pdf);
-    else applyDiffuse(beam, m, n, toViewer, wavelengths.lambda_nm, pdf);
+    VertexData d = path[i];
+    uint kind = d.lobe & 0xffu;
+    if ((d.lobe & kVertexDelta) != 0u)
+        applySpecular(beam, d.material, d.normal, d.toViewer, kind, d.viewerInFront, wavelengths.lambda_nm, d.pdf);
+    else applyDiffuse(beam, d.material, d.normal, d.toViewer, wavelengths.lambda_nm, d.pdf);
 }
 
 // Carries a beam that has just reached vertex `from` (scattered there already) down to
 // the camera: propagate, scatter at each earlier vertex, measure.
 vec3 carryToCamera(Beam beam, uint from) {
-    vec3 position = vertexSurface(from).position;
+    vec3 position = path[from].position;
     for (uint j = from; j > 0u; --j) {
-        vec3 next = vertexSurface(j - 1u).position;
+        vec3 next = path[j - 1u].position;
         beamPropagate(beam, distance(position, next));
         scatterRecorded(beam, j - 1u);
         position = next;
@@ -89,13 +115,12 @@ float areaLightShare() {
 vec3 nextEvent(uint i, inout RandomStream rng) {
     uint choices = (tile.emissiveCount > 0u ? 1u : 0u) + tile.lightCount;
     if (choices == 0u) return vec3(0.0);
-    SurfacePoint p = vertexSurface(i);
-    PltMaterial m = pltMaterial(p);
+    PltMaterial m = path[i].material;
     if (!hasDiffuseLobe(m)) return vec3(0.0);
-    vec3 toViewer = normalize(viewerPosition(i) - p.position);
-    bool viewerInFront = dot(p.geometricNormal, toViewer) > 0.0;
-    vec3 n = viewerInFront ? p.shadingNormal : -p.shadingNormal;
-    vec3 side = viewerInFront ? p.geometricNormal : -p.geometricNormal;
+    SurfacePoint p = path[i].surface;
+    vec3 toViewer = path[i].toViewer;
+    vec3 n = path[i].normal;
+    vec3 side = path[i].side;
 
     uint choice = min(uint(nextRandom(rng) * float(choices)), choices - 1u);
     vec3 toLight;
@@ -148,11 +173,20 @@ vec3 nextEvent(uint i, inout RandomStream rng) {
                 (intensity / share);
     }
     if (all(equal(value, vec4(0.0)))) return vec3(0.0);
+    // Aim the shadow ray from the lifted origin at the light point itself: aiming it
+    // along toLight would reach the light's own plane early by offset / cos θ_light.
     Ray shadow;
     shadow.origin = offsetRayOrigin(p.position, side);
+    float shadowLength = 1.0 / 0.0;
     shadow.direction = toLight;
+    if (lightDistance < 1e29) {
+        vec3 segment = p.position + toLight * lightDistance - shadow.origin;
+        shadowLength = length(segment);
+        shadow.direction = segment / shadowLength;
+        shadowLength *= 1.0 - 1e-4;
+    }
     bool truncated;
-    bool blocked = traceAny(shadow, lightDistance < 1e29 ? lightDistance * (1.0 - 1e-4) : 1.0 / 0.0, truncated);
+    bool blocked = traceAny(shadow, shadowLength, truncated);
     if (truncated) atomicAdd(stats.truncatedRays, 1u);
     if (blocked) return vec3(0.0);
     Beam beam = sourceBeam(value, -toLight, coherence);
@@ -164,21 +198,19 @@ vec3 nextEvent(uint i, inout RandomStream rng) {
 // The emitter that vertex i's sampled ray hit (vertex i + 1), MIS-weighted against NEE
 // from vertex i, scattered at i with its recorded lobe and carried to the camera.
 vec3 emitterHit(uint i) {
-    PathVertex v = vertices[slotBase + i];
-    SurfacePoint p = vertexSurface(i);
-    SurfacePoint light = vertexSurface(i + 1u);
-    vec3 toLight = light.position - p.position;
+    SurfacePoint light = path[i + 1u].surface;
+    vec3 toLight = light.position - path[i].position;
     float lightDistance = length(toLight);
     toLight /= lightDistance;
-    PltMaterial emitter = pltMaterial(light);
+    PltMaterial emitter = path[i + 1u].material;
     float misWeight = 1.0;
-    if ((v.lobe & kVertexDelta) == 0u) {
+    if ((path[i].lobe & kVertexDelta) == 0u) {
         // The triangle's slot in the alias table is in its flags (gpu_scene.cpp).
         uint emissiveSlot = light.flags >> kTriangleEmissiveSlotShift;
         float pdfSelect = (light.flags & kTriangleEmissive) != 0u ? emissiveTriangles[emissiveSlot].pdf : 0.0;
         float pdfLight = areaLightShare() * areaToSolidAnglePdf(pdfSelect / triangleArea(light.triangle), lightDistance,
                                                                  dot(light.geometricNormal, -toLight));
-        float pdfLobe = v.pdf;
+        float pdfLobe = vertices[slotBase + i].pdf;  // without the survival probability
         misWeight = pdfLobe / (pdfLobe + pdfLight);
     }
     vec4 value = emittedRadiance(emitter, light, -toLight, wavelengths.lambda_nm) * misWeight;
@@ -200,14 +232,15 @@ void main() {
         return;
     }
     slotBase = slot * kPathSlots;
+    loadPath(count);
     RandomStream pathRng = pathStream(pixel, tile.sampleIndex, frame.seed);
     wavelengths = sampleWavelengths(nextRandom(pathRng));
     RandomStream rng = lightStream(pixel, tile.sampleIndex, frame.seed);
 
     // Emission of x1 itself, seen directly.
-    SurfacePoint x1 = vertexSurface(0u);
-    vec3 toCamera = normalize(cameraPosition() - x1.position);
-    vec4 emitted = emittedRadiance(pltMaterial(x1), x1, toCamera, wavelengths.lambda_nm);
+    SurfacePoint x1 = path[0].surface;
+    vec3 toCamera = path[0].toViewer;
+    vec4 emitted = emittedRadiance(path[0].material, x1, toCamera, wavelengths.lambda_nm);
     vec3 rgb = vec3(0.0);
     if (any(greaterThan(emitted, vec4(0.0)))) {
         Beam beam = sourceBeam(emitted, toCamera, coherenceFromAreaSource(triangleArea(x1.triangle)));
@@ -216,8 +249,7 @@ void main() {
     }
     for (uint i = 0u; i < count; ++i) {
         rgb += nextEvent(i, rng);
-        PathVertex v = vertices[slotBase + i];
-        if ((v.lobe & kVertexNextIsEmitter) != 0u && i + 1u < count) rgb += emitterHit(i);
+        if ((path[i].lobe & kVertexNextIsEmitter) != 0u && i + 1u < count) rgb += emitterHit(i);
     }
     radiance[pixelIndex] = vec4(rgb, 1.0);
 }

@@ -59,7 +59,7 @@ HD_CHECK_SIZE(AccumTexel, 80);
 // Counters the host reads after a frame, to catch lost work.
 struct FrameStats {
     uint truncatedRays;   // rays that ran out of kTraversalBudget
-    uint pad0;
+    uint invalidBeams;    // PLT beams measured as NaN or Inf (dropped)
     uint pad1;
     uint pad2;
 };

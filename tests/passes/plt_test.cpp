@@ -1,0 +1,112 @@
+// The PLT passes end to end (issue #3): energy, colour and polarization checks through
+// the whole renderer.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <glm/gtc/constants.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "huygens/renderer.hpp"
+#include "support/gpu_test.hpp"
+
+namespace huygens {
+namespace {
+
+// Appends an axis-aligned quad facing `normal` (winding follows the normal).
+void addQuad(Scene& scene, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d, glm::vec3 normal, std::uint32_t material) {
+    const auto base = static_cast<std::uint32_t>(scene.vertices.size());
+    for (glm::vec3 p : {a, b, c, d}) scene.vertices.push_back({p, normal, {}});
+    const bool ccw = glm::dot(glm::cross(b - a, c - a), normal) > 0.0f;
+    if (ccw) scene.triangles.insert(scene.triangles.end(), {{base, base + 1, base + 2}, {base, base + 2, base + 3}});
+    else scene.triangles.insert(scene.triangles.end(), {{base, base + 2, base + 1}, {base, base + 3, base + 2}});
+    scene.triangleMaterial.insert(scene.triangleMaterial.end(), {material, material});
+}
+
+// A white (albedo 1) Lambertian sphere inside a cube whose black walls emit a uniform
+// white radiance 1 (D65, luminance 1): every pixel, wall or sphere, must read (1, 1, 1).
+Scene whiteFurnace() {
+    Scene scene;
+    scene.name = "white furnace";
+    Material white;
+    white.baseColorFactor = glm::vec4(1.0f);
+    white.metallicFactor = 0.0f;
+    white.roughnessFactor = 1.0f;
+    Material emitter;
+    emitter.baseColorFactor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    emitter.metallicFactor = 0.0f;
+    emitter.roughnessFactor = 1.0f;
+    emitter.emissiveFactor = glm::vec3(1.0f);
+    scene.materials = {white, emitter};
+    const float h = 2.0f;
+    const glm::vec3 corners[8] = {{-h, -h, -h}, {h, -h, -h}, {h, h, -h}, {-h, h, -h},
+                                  {-h, -h, h},  {h, -h, h},  {h, h, h},  {-h, h, h}};
+    addQuad(scene, corners[0], corners[1], corners[2], corners[3], {0, 0, 1}, 1);   // back, facing in
+    addQuad(scene, corners[4], corners[5], corners[6], corners[7], {0, 0, -1}, 1);  // front
+    addQuad(scene, corners[0], corners[4], corners[7], corners[3], {1, 0, 0}, 1);   // left
+    addQuad(scene, corners[1], corners[5], corners[6], corners[2], {-1, 0, 0}, 1);  // right
+    addQuad(scene, corners[0], corners[1], corners[5], corners[4], {0, 1, 0}, 1);   // floor
+    addQuad(scene, corners[3], corners[2], corners[6], corners[7], {0, -1, 0}, 1);  // ceiling
+    // A UV sphere of radius 0.7 with smooth normals.
+    const int rings = 24, segments = 48;
+    const auto first = static_cast<std::uint32_t>(scene.vertices.size());
+    for (int r = 0; r <= rings; ++r)
+        for (int s = 0; s <= segments; ++s) {
+            const float theta = glm::pi<float>() * r / rings, phi = glm::two_pi<float>() * s / segments;
+            const glm::vec3 n{std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi)};
+            scene.vertices.push_back({0.7f * n, n, {}});
+        }
+    for (int r = 0; r < rings; ++r)
+        for (int s = 0; s < segments; ++s) {
+            const std::uint32_t a = first + r * (segments + 1) + s, b = a + 1, c = a + segments + 1, d = c + 1;
+            if (r != 0) scene.triangles.push_back({a, c, b}), scene.triangleMaterial.push_back(0);
+            if (r != rings - 1) scene.triangles.push_back({b, c, d}), scene.triangleMaterial.push_back(0);
+        }
+    Camera camera;
+    camera.name = "inside";
+    camera.worldFromCamera = glm::inverse(glm::lookAt(glm::vec3(0.0f, 0.0f, 1.8f), glm::vec3(0.0f), glm::vec3(0, 1, 0)));
+    camera.yfov = 1.0f;
+    scene.cameras.push_back(camera);
+    scene.finalize();
+    return scene;
+}
+
+class PltTest : public testing::GpuTest {
+protected:
+    Image render(const Scene& scene, int size, int spp, int maxDepth = 5) {
+        RenderOptions options;
+        options.width = size;
+        options.height = size;
+        options.samplesPerPixel = spp;
+        options.mode = Mode::Plt;
+        options.maxDepth = maxDepth;
+        options.tileSize = 32;  // several tiles even for small images
+        Renderer renderer(engine(), scene, options);
+        renderer.renderFrame();
+        EXPECT_EQ(renderer.statistics().truncatedRays, 0u);
+        EXPECT_EQ(renderer.statistics().invalidBeams, 0u);
+        return renderer.image();
+    }
+};
+
+TEST_F(PltTest, WhiteFurnaceReturnsOne) {
+    const Image image = render(whiteFurnace(), 32, 16);
+    glm::dvec3 sum(0.0), sphereSum(0.0);
+    int sphere = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const float* p = &image.layers[0].pixels[(std::size_t(y) * image.width + x) * 4];
+            sum += glm::dvec3(p[0], p[1], p[2]);
+            const float dx = x + 0.5f - image.width / 2.0f, dy = y + 0.5f - image.height / 2.0f;
+            if (dx * dx + dy * dy < 64.0f) sphereSum += glm::dvec3(p[0], p[1], p[2]), ++sphere;
+        }
+    const glm::dvec3 mean = sum / double(image.width * image.height);
+    const glm::dvec3 sphereMean = sphereSum / double(sphere);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(mean[c], 1.0, 0.01) << "channel " << c;
+        EXPECT_NEAR(sphereMean[c], 1.0, 0.01) << "sphere, channel " << c;
+    }
+}
+
+}  // namespace
+}  // namespace huygens
