@@ -23,6 +23,7 @@ struct DeviceOptions {
 int validationStatus(const Engine& engine, int status);
 
 Command addRenderCommand(CLI::App& app);
+Command addReferenceCommand(CLI::App& app);
 Command addDevicesCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
 

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
         return std::string("huygens: error: ") + e.what() + " (see --help)\n";
     });
     const cli::Command render = cli::addRenderCommand(app);
+    const cli::Command reference = cli::addReferenceCommand(app);
     const cli::Command devices = cli::addDevicesCommand(app);
     const cli::Command bench = cli::addBenchCommand(app);
     try {
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
     }
     try {
         if (app.got_subcommand("render")) return render();
+        if (app.got_subcommand("reference")) return reference();
         if (app.got_subcommand("devices")) return devices();
         if (app.got_subcommand("bench")) return bench();
     } catch (const Error& e) {

@@ -115,33 +115,51 @@ int runRender(RenderArgs& args) {
 
 }  // namespace
 
+// The options `render` and `reference` share; `reference` only changes defaults.
+void addRenderOptions(CLI::App* cmd, RenderArgs& args, bool reference) {
+    cmd->add_option("scene", args.scene, "Scene file (.gltf or .glb), or builtin:NAME");
+    cmd->add_option("-o,--outfile", args.output, "Output EXR file")->capture_default_str();
+    cmd->add_option("--width", args.render.width, "Image width in pixels")->capture_default_str();
+    cmd->add_option("--height", args.render.height, "Image height in pixels")->capture_default_str();
+    cmd->add_option("--spp", args.render.samplesPerPixel, "Samples per pixel (one dispatch round each)")
+        ->capture_default_str();
+    cmd->add_option("--seed", args.render.seed, "Random seed")->capture_default_str();
+    cmd->add_option("--camera", args.camera, "glTF camera by name or index (default: first, else framed)");
+    cmd->add_option("--aov", args.aovs, "Extra EXR layers: albedo, normal, depth, position, motion")->delimiter(',');
+    if (!reference)
+        cmd->add_option("--mode", args.mode, "preview (no light transport) or plt (Physical Light Transport)")
+            ->capture_default_str();
+    cmd->add_option("--max-depth", args.render.maxDepth, "PLT: scattering vertices after the visible point")
+        ->capture_default_str();
+    cmd->add_option("--tile", args.render.tileSize, "PLT: sample/solve tile size in pixels (bounds the vertex buffer)")
+        ->capture_default_str();
+    cmd->add_option("--polarizer", args.polarizerAngle,
+                    "PLT: linear polarizer in front of the detector, transmission axis in degrees from +x");
+    cmd->add_option("--polarizer-strength", args.polarizerStrength, "PLT: polarizer strength in [0, 1]")
+        ->capture_default_str();
+    cmd->add_flag("--half", args.halfFloat, "Store half floats instead of 32-bit floats");
+    cmd->add_option("--preview", args.preview, "Also write a tone-mapped PNG preview");
+    cmd->add_flag("-q,--quiet", args.quiet, "No progress bar or summary");
+    args.device.add(*cmd);
+}
+
 Command addRenderCommand(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand("render", "Render a glTF scene (default: the built-in Cornell box) to EXR");
-    cmd->add_option("scene", args->scene, "Scene file (.gltf or .glb), or builtin:NAME");
-    cmd->add_option("-o,--outfile", args->output, "Output EXR file")->capture_default_str();
-    cmd->add_option("--width", args->render.width, "Image width in pixels")->capture_default_str();
-    cmd->add_option("--height", args->render.height, "Image height in pixels")->capture_default_str();
-    cmd->add_option("--spp", args->render.samplesPerPixel, "Samples per pixel (one dispatch round each)")
-        ->capture_default_str();
-    cmd->add_option("--seed", args->render.seed, "Random seed")->capture_default_str();
-    cmd->add_option("--camera", args->camera, "glTF camera by name or index (default: first, else framed)");
-    cmd->add_option("--aov", args->aovs, "Extra EXR layers: albedo, normal, depth, position, motion")
-        ->delimiter(',');
-    cmd->add_option("--mode", args->mode, "preview (no light transport) or plt (Physical Light Transport)")
-        ->capture_default_str();
-    cmd->add_option("--max-depth", args->render.maxDepth, "PLT: scattering vertices after the visible point")
-        ->capture_default_str();
-    cmd->add_option("--tile", args->render.tileSize, "PLT: sample/solve tile size in pixels (bounds the vertex buffer)")
-        ->capture_default_str();
-    cmd->add_option("--polarizer", args->polarizerAngle,
-                    "PLT: linear polarizer in front of the detector, transmission axis in degrees from +x");
-    cmd->add_option("--polarizer-strength", args->polarizerStrength, "PLT: polarizer strength in [0, 1]")
-        ->capture_default_str();
-    cmd->add_flag("--half", args->halfFloat, "Store half floats instead of 32-bit floats");
-    cmd->add_option("--preview", args->preview, "Also write a tone-mapped PNG preview");
-    cmd->add_flag("-q,--quiet", args->quiet, "No progress bar or summary");
-    args->device.add(*cmd);
+    addRenderOptions(cmd, *args, false);
+    return [cmd, args]() -> int { return cmd->parsed() ? runRender(*args) : 0; };
+}
+
+Command addReferenceCommand(CLI::App& app) {
+    auto args = std::make_shared<RenderArgs>();
+    args->mode = "plt";
+    args->output = "reference.exr";
+    args->render.width = 128;
+    args->render.height = 128;
+    args->render.samplesPerPixel = 4096;
+    CLI::App* cmd = app.add_subcommand(
+        "reference", "Accumulate a PLT reference image (many samples, progress and ETA) for the quality suite");
+    addRenderOptions(cmd, *args, true);
     return [cmd, args]() -> int { return cmd->parsed() ? runRender(*args) : 0; };
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -106,6 +107,55 @@ TEST_F(PltTest, WhiteFurnaceReturnsOne) {
         EXPECT_NEAR(mean[c], 1.0, 0.01) << "channel " << c;
         EXPECT_NEAR(sphereMean[c], 1.0, 0.01) << "sphere, channel " << c;
     }
+}
+
+}  // namespace
+}  // namespace huygens
+
+namespace huygens {
+namespace {
+
+// Mean RGB luminance of the centre square (2*half pixels wide) of the beauty layer.
+double centreLuminance(const Image& image, int half) {
+    double sum = 0.0;
+    int count = 0;
+    for (int y = image.height / 2 - half; y < image.height / 2 + half; ++y)
+        for (int x = image.width / 2 - half; x < image.width / 2 + half; ++x) {
+            const float* p = &image.layers[0].pixels[(std::size_t(y) * image.width + x) * 4];
+            sum += 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+            ++count;
+        }
+    return sum / count;
+}
+
+class PltPolarizerTest : public PltTest {
+protected:
+    Image renderBrewster(std::optional<Polarizer> polarizer) {
+        RenderOptions options;
+        options.width = 64;
+        options.height = 64;
+        options.samplesPerPixel = 8;
+        options.mode = Mode::Plt;
+        options.polarizer = polarizer;
+        Renderer renderer(engine(), Scene::builtin("brewster"), options);
+        renderer.renderFrame();
+        EXPECT_EQ(renderer.statistics().invalidBeams, 0u);
+        return renderer.image();
+    }
+};
+
+// Black glass (n = 1.5) reflects the light at Brewster's angle: the reflection is
+// s-polarized (along the image's x axis), so a polarizer along y removes it.
+TEST_F(PltPolarizerTest, BrewsterReflectionVanishesThroughTheCrossedPolarizer) {
+    const double unpolarized = centreLuminance(renderBrewster(std::nullopt), 3);
+    const double along = centreLuminance(renderBrewster(Polarizer{0.0f, 1.0f}), 3);
+    const double crossed = centreLuminance(renderBrewster(Polarizer{90.0f, 1.0f}), 3);
+    ASSERT_GT(unpolarized, 0.05) << "the light's reflection is not in the centre";
+    EXPECT_NEAR(along / unpolarized, 1.0, 0.05) << "s-polarized light passes a polarizer along s";
+    EXPECT_LT(crossed, 0.02 * along) << "crossed " << crossed << " vs uncrossed " << along;
+    // A half-strength polarizer passes the mean of the two.
+    const double half = centreLuminance(renderBrewster(Polarizer{90.0f, 0.5f}), 3);
+    EXPECT_NEAR(half / along, 0.5 * (1.0 + crossed / along), 0.05);
 }
 
 }  // namespace

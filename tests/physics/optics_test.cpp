@@ -1121,6 +1121,13 @@ TEST_F(OpticsTest, LosslessFilmConservesEnergyAtEveryCoherence) {
     std::mt19937 rng(37);
     // Metal substrates too: T is then the power entering the substrate.
     std::vector<FilmCase> cases = randomFilms(rng, 120, true, true);
+    // Evanescent films (n0 sinθ0 ≥ n1): frustrated total reflection through an air gap or a
+    // low-index layer, with a transmitting and a totally reflecting substrate.
+    for (double d : {30.0, 150.0, 400.0}) {
+        cases.push_back({std::cos(45 * kPi / 180), 1.5, 1.0, 1.5, d, 550.0});
+        cases.push_back({std::cos(60 * kPi / 180), 1.5, 1.2, 1.52, d, 480.0});
+        cases.push_back({std::cos(60 * kPi / 180), 1.5, 1.2, 1.0, d, 650.0});
+    }
     std::vector<gpu::OpticsProbeInput> rows;
     std::vector<Vec4> inputs;
     const std::vector<double> mus = {0.0, 0.1, 0.5, 0.8, 0.99, 1.0};
@@ -1134,8 +1141,20 @@ TEST_F(OpticsTest, LosslessFilmConservesEnergyAtEveryCoherence) {
                 inputs.push_back(s);
             }
         }
+    // An evanescent film delays none of its partial waves: coherence cannot matter.
+    const std::size_t evanescentRows = rows.size();
+    for (const FilmCase& c : {FilmCase{std::cos(45 * kPi / 180), 1.5, 1.0, 1.5, 150.0, 550.0},
+                              FilmCase{std::cos(60 * kPi / 180), 1.5, 1.2, 1.0, 80.0, 650.0}})
+        for (double mu : {1.0, 0.0, 0.4})
+            for (std::uint32_t f : {gpu::kProbeThinFilmReflection, gpu::kProbeThinFilmTransmission})
+                rows.push_back(filmRow(f, c, mu));
     const auto out = run(rows);
     Tolerance tol("R + T = 1");
+    for (std::size_t i = evanescentRows; i < rows.size(); ++i) {
+        const std::size_t coherentRow = evanescentRows + ((i - evanescentRows) / 6) * 6 + (i - evanescentRows) % 2;
+        tol.muellerNear(rowsOf(out[i].mueller), rowsOf(out[coherentRow].mueller), "evanescent film, any μ");
+    }
+    rows.resize(evanescentRows);
     for (std::size_t i = 0; i < rows.size(); i += 2) {
         const Mat4 R = rowsOf(out[i].mueller), T = rowsOf(out[i + 1].mueller);
         const std::string where = describe(cases[i / (2 * mus.size())]) + " μ " + std::to_string(rows[i].mu);
