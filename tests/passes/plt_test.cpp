@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 #include <optional>
 
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "huygens/renderer.hpp"
+#include "spectrum/spectrum.hpp"
 #include "support/gpu_test.hpp"
 
 namespace huygens {
@@ -156,6 +158,125 @@ TEST_F(PltPolarizerTest, BrewsterReflectionVanishesThroughTheCrossedPolarizer) {
     // A half-strength polarizer passes the mean of the two.
     const double half = centreLuminance(renderBrewster(Polarizer{90.0f, 0.5f}), 3);
     EXPECT_NEAR(half / along, 0.5 * (1.0 + crossed / along), 0.05);
+}
+
+}  // namespace
+}  // namespace huygens
+
+namespace huygens {
+namespace {
+
+// Independent unpolarized Airy reflectance of a film (n1, d) on a substrate n2 from air,
+// double precision: r = (r01 + r12 e^{2iβ}) / (1 + r01 r12 e^{2iβ}), β = 2π n1 d cosθ1 / λ.
+double airyReflectance(double lambda_nm, double cos0, double n1, double n2, double d_nm) {
+    using C = std::complex<double>;
+    const double sin0 = std::sqrt(1.0 - cos0 * cos0);
+    const double cos1 = std::sqrt(1.0 - sin0 * sin0 / (n1 * n1));
+    const double cos2 = std::sqrt(1.0 - sin0 * sin0 / (n2 * n2));
+    auto rs = [](double na, double ca, double nb, double cb) { return (na * ca - nb * cb) / (na * ca + nb * cb); };
+    auto rp = [](double na, double ca, double nb, double cb) { return (nb * ca - na * cb) / (nb * ca + na * cb); };
+    const C phase = std::exp(C(0.0, 4.0 * M_PI * n1 * d_nm * cos1 / lambda_nm));
+    auto airy = [&](double r01, double r12) { return std::norm((r01 + r12 * phase) / (1.0 + r01 * r12 * phase)); };
+    return 0.5 * (airy(rs(1.0, cos0, n1, cos1), rs(n1, cos1, n2, cos2)) + airy(rp(1.0, cos0, n1, cos1), rp(n1, cos1, n2, cos2)));
+}
+
+// A soap-like film (n 1.33, 450 nm) on black glass (n 1.5) seen at 45° in the mirror
+// image of a small, distant white light (coherent over the film's shear): the plate's
+// colour is the analytic Airy spectrum integrated against the CIE observer.
+TEST_F(PltTest, ThinFilmPlateMatchesTheAnalyticReflectanceSpectrum) {
+    Scene scene;
+    scene.name = "thin-film plate";
+    Material film;
+    film.baseColorFactor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    film.metallicFactor = 0.0f;
+    film.roughnessFactor = 0.0f;
+    film.ior = 1.5f;
+    film.thinFilm.factor = 1.0f;
+    film.thinFilm.ior = 1.33f;
+    film.thinFilm.thicknessMax_nm = 450.0f;
+    Material light;
+    light.baseColorFactor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    light.metallicFactor = 0.0f;
+    light.emissiveFactor = glm::vec3(1.0f);
+    scene.materials = {film, light};
+    addQuad(scene, {-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, {0, 1, 0}, 0);
+    const float c45 = std::sqrt(0.5f);
+    const glm::vec3 toLight{0.0f, c45, -c45}, lightCenter = 10.0f * toLight;
+    const glm::vec3 u{0.05f, 0.0f, 0.0f}, v = 0.05f * glm::cross(toLight, glm::vec3(1, 0, 0));
+    addQuad(scene, lightCenter - u - v, lightCenter + u - v, lightCenter + u + v, lightCenter - u + v, -toLight, 1);
+    Camera camera;
+    camera.worldFromCamera = glm::inverse(glm::lookAt(glm::vec3(0.0f, c45, c45), glm::vec3(0.0f), glm::vec3(0, 1, 0)));
+    camera.yfov = 0.004f;  // every pixel sees the light's mirror image
+    scene.cameras.push_back(camera);
+    scene.finalize();
+
+    const Image image = render(scene, 16, 64, 2);
+    glm::dvec3 rendered(0.0);
+    for (std::size_t i = 0; i < image.layers[0].pixels.size(); i += 4)
+        rendered += glm::dvec3(image.layers[0].pixels[i], image.layers[0].pixels[i + 1], image.layers[0].pixels[i + 2]);
+    rendered /= double(image.width * image.height);
+
+    // Expected: ∫ D65 (luminance-1 white) · R(λ) · w(λ) dλ with the library's observer.
+    glm::dvec3 expected(0.0);
+    const int steps = 3400;
+    for (int k = 0; k < steps; ++k) {
+        const double lambda = 380.0 + 340.0 * (k + 0.5) / steps;
+        expected += spectrum::illuminantD65(lambda) * airyReflectance(lambda, c45, 1.33, 1.5, 450.0) *
+                    spectrum::wavelengthToRgbWeight(lambda) * (340.0 / steps);
+    }
+    for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(rendered[c], expected[c], 0.02 * std::max({expected.r, expected.g, expected.b}))
+            << "channel " << c << ": rendered (" << rendered.r << ", " << rendered.g << ", " << rendered.b
+            << "), analytic (" << expected.r << ", " << expected.g << ", " << expected.b << ")";
+    // The film's colour is not grey: interference is visible at all.
+    EXPECT_GT(std::max({expected.r, expected.g, expected.b}) / std::min({expected.r, expected.g, expected.b}), 1.2);
+}
+
+}  // namespace
+}  // namespace huygens
+
+namespace huygens {
+namespace {
+
+// Relative mean absolute error of the RGB channels: Σ|x − ref| / Σ ref.
+double rmae(const Image& image, const Image& reference) {
+    double error = 0.0, total = 0.0;
+    for (std::size_t i = 0; i < image.layers[0].pixels.size(); ++i) {
+        if (i % 4 == 3) continue;  // alpha
+        error += std::abs(image.layers[0].pixels[i] - reference.layers[0].pixels[i]);
+        total += reference.layers[0].pixels[i];
+    }
+    return error / total;
+}
+
+class PltConvergenceTest : public PltTest {
+protected:
+    Image cornell(int spp, std::uint32_t seed) {
+        RenderOptions options;
+        options.width = 24;
+        options.height = 24;
+        options.samplesPerPixel = spp;
+        options.seed = seed;
+        options.mode = Mode::Plt;
+        Renderer renderer(engine(), Scene::builtin("cornell-box"), options);
+        renderer.renderFrame();
+        EXPECT_EQ(renderer.statistics().invalidBeams, 0u);
+        return renderer.image();
+    }
+};
+
+// Unbiased: the error against a high-spp reference falls as 1/sqrt(spp) (4x the samples,
+// about half the error); a bias would flatten the curve.
+TEST_F(PltConvergenceTest, ErrorFallsAsOneOverSqrtSpp) {
+    const Image reference = cornell(1024, 1);
+    const double e4 = rmae(cornell(4, 2), reference);
+    const double e16 = rmae(cornell(16, 3), reference);
+    const double e64 = rmae(cornell(64, 4), reference);
+    RecordProperty("rmae_4", std::to_string(e4));
+    RecordProperty("rmae_16", std::to_string(e16));
+    RecordProperty("rmae_64", std::to_string(e64));
+    EXPECT_NEAR(e16 / e4, 0.5, 0.15) << e4 << " -> " << e16;
+    EXPECT_NEAR(e64 / e16, 0.5, 0.15) << e16 << " -> " << e64;
 }
 
 }  // namespace
