@@ -9,12 +9,15 @@
 //              thin film (KHR_materials_iridescence), over the Lambertian base.
 //   conductor  metallic >= 0.5: smooth conductor, complex index from the base colour.
 //   glass      KHR_materials_transmission > 0: smooth dielectric, reflect or refract.
+//   grating    a 1D grating in the material's extras, on the conductor or dielectric
+//              interface above: reflected orders (dispersive delta lobes).
 // Not yet: GGX glossy lobes (rough specular is treated as smooth or diffuse by the
-// kSmoothRoughness threshold), gratings, textured roughness/metallic.
+// kSmoothRoughness threshold), transmission orders, textured roughness/metallic.
 #ifndef HUYGENS_PLT_MATERIAL_GLSL
 #define HUYGENS_PLT_MATERIAL_GLSL
 #include "lib/beam.glsl"
 #include "lib/fresnel.glsl"
+#include "lib/grating.glsl"
 #include "lib/metals.glsl"
 #include "lib/sampling.glsl"
 #include "lib/scene_buffers.glsl"
@@ -28,6 +31,7 @@ const uint kMaterialDiffuse = 0u;
 const uint kMaterialCoated = 1u;
 const uint kMaterialConductor = 2u;
 const uint kMaterialGlass = 3u;
+const uint kMaterialGrating = 4u;
 const float kSmoothRoughness = 0.2;
 const float kInvPi = 0.31830988618;
 
@@ -41,6 +45,9 @@ struct PltMaterial {
     float filmIor;
     float filmThickness_nm;
     vec4 emission;         // lib/spectrum.glsl emissionSpectrum coefficients; w = 0: none
+    bool conductorBase;    // grating: on a conductor (else on the dielectric)
+    GpuGrating grating;
+    vec3 gratingVector;    // ĝ in world space
 };
 
 PltMaterial pltMaterial(SurfacePoint p) {
@@ -63,7 +70,14 @@ PltMaterial pltMaterial(SurfacePoint p) {
     m.filmIor = g.filmIor;
     m.filmThickness_nm = g.filmThicknessMax_nm;  // no thickness texture yet: glTF's maximum
     m.emission = spectrum.emission;
-    if (g.transmission > 0.0) m.kind = kMaterialGlass;
+    m.grating = materialGratings[p.material];
+    m.conductorBase = g.metallic >= 0.5;
+    // Grooves follow the surface's first tangent (from the triangle's first edge: the
+    // shared mesh has no UV tangents yet), turned by the declared orientation.
+    GpuTriangle tri = loadTriangle(p.triangle);
+    m.gratingVector = gratingVector(p.shadingNormal, tri.edge1, m.grating.orientation_rad);
+    if (m.grating.profile != kGratingProfileNone) m.kind = kMaterialGrating;
+    else if (g.transmission > 0.0) m.kind = kMaterialGlass;
     else if (g.metallic >= 0.5) m.kind = kMaterialConductor;
     else if (g.roughness < kSmoothRoughness || g.filmFactor > 0.0) m.kind = kMaterialCoated;
     else m.kind = kMaterialDiffuse;
@@ -77,7 +91,7 @@ vec4 diffuseReflectance(PltMaterial m, vec4 lambda_nm) {
 // The interface's Mueller matrix for reflection at cosTheta (beam in the Fresnel frame),
 // with the film blended in by its factor. mu: the film's mutual coherence.
 mat4 interfaceReflection(PltMaterial m, float cosTheta, float lambda_nm, float mu) {
-    if (m.kind == kMaterialConductor)
+    if (m.kind == kMaterialConductor || (m.kind == kMaterialGrating && m.conductorBase))
         return fresnelReflectionMueller(cosTheta, 1.0, conductorIndexFromBaseColor(m.baseColor, lambda_nm));
     mat4 bare = fresnelReflectionMueller(cosTheta, 1.0, vec2(m.ior, 0.0));
     if (m.filmFactor <= 0.0) return bare;
@@ -123,6 +137,22 @@ LobeSample sampleLobe(PltMaterial m, vec3 n, vec3 toViewer, bool viewerInFront, 
         s.weight = heroReflectance(m, cosView, heroLambda_nm);
         return s;
     }
+    if (m.kind == kMaterialGrating) {
+        // Orders at the hero wavelength, chosen by the profile's efficiencies (the beam's
+        // coherence is unknown here: the solve pass weights the order with it).
+        float weights[kGratingSlots];
+        gratingReflectionWeights(m.grating, -toViewer, n, m.gratingVector, heroLambda_nm, 1.0, 1.0, weights);
+        float pmf;
+        int order = sampleGratingOrder(weights, u.z, pmf);
+        vec3 outgoing;
+        if (!gratingReflectedOrder(-toViewer, n, m.gratingVector, order, heroLambda_nm, m.grating.pitch_um, 1.0, outgoing))
+            outgoing = mirror;
+        s.direction = outgoing;
+        s.pdf = pmf;
+        s.lobe = kLobeGratingOrder | kVertexDelta | (uint(order + 128) << 8) | (order != 0 ? kVertexDispersive : 0u);
+        s.weight = heroReflectance(m, cosView, heroLambda_nm);
+        return s;
+    }
     if (m.kind == kMaterialGlass) {
         vec2 media = glassMedia(m, viewerInFront);
         float reflectance = fresnelReflectanceUnpolarized(cosView, media.x, vec2(media.y, 0.0));
@@ -165,15 +195,16 @@ LobeSample sampleLobe(PltMaterial m, vec3 n, vec3 toViewer, bool viewerInFront, 
     return s;
 }
 
+bool hasDiffuseLobe(PltMaterial m) { return m.kind == kMaterialDiffuse || m.kind == kMaterialCoated; }
+
 // Solid-angle pdf of sampling `toLight` as the diffuse lobe (what NEE's MIS compares with).
 float diffuseLobePdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, float heroLambda_nm) {
-    if (m.kind == kMaterialConductor || m.kind == kMaterialGlass) return 0.0;
+    if (!hasDiffuseLobe(m)) return 0.0;
     float pSpecular = m.kind == kMaterialCoated
                           ? coatedSpecularProbability(m, max(dot(n, toViewer), 1e-4), heroLambda_nm) : 0.0;
     return (1.0 - pSpecular) * cosineHemispherePdf(dot(n, toLight));
 }
 
-bool hasDiffuseLobe(PltMaterial m) { return m.kind == kMaterialDiffuse || m.kind == kMaterialCoated; }
 
 // The diffuse lobe applied to a beam arriving along beam.frame.direction and leaving
 // along toViewer: f · |cos θ_light| per wavelength, divided by `pdf` (the probability
@@ -201,8 +232,9 @@ void applyDiffuse(inout Beam beam, PltMaterial m, vec3 n, vec3 toViewer, vec4 la
 
 // A delta lobe (mirror reflection or refraction) with selection probability `probability`.
 // n faces the viewer (the outgoing side); viewerInFront as for sampleLobe.
-void applySpecular(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint lobeKind, bool viewerInFront,
+void applySpecular(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint lobe, bool viewerInFront,
                    vec4 lambda_nm, float probability) {
+    uint lobeKind = lobe & 0xffu;
     vec3 incoming = beam.frame.direction;
     // The light arrives from the viewer's side for reflection, from the far side for
     // refraction; the Fresnel normal faces the light.
@@ -213,6 +245,18 @@ void applySpecular(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint l
     BeamFrame inFrame = BeamFrame(incoming, fresnelPDirection(s, incoming));
     beamRotateTo(beam, inFrame.tangent);
     BeamFrame outFrame = BeamFrame(outgoing, fresnelPDirection(s, outgoing));
+    // A grating order m carries weight w·η'_m (+ (1 − w) for m = 0), w the beam's
+    // coherence across one period (lib/grating.glsl).
+    float orderWeight[4] = float[4](1.0, 1.0, 1.0, 1.0);
+    if (lobeKind == kLobeGratingOrder) {
+        int order = int((lobe >> 8) & 0xffu) - 128;
+        for (uint i = 0u; i < 4u; ++i) {
+            float w = gratingCoherenceWeight(beam.coherence, lambda_nm[i], m.grating.pitch_um, m.gratingVector, inFrame);
+            float weights[kGratingSlots];
+            gratingReflectionWeights(m.grating, incoming, n, m.gratingVector, lambda_nm[i], 1.0, w, weights);
+            orderWeight[i] = weights[order + kGratingMaxOrder];
+        }
+    }
     mat4 mm[4];
     for (uint i = 0u; i < 4u; ++i) {
         if (lobeKind == kLobeSpecularTransmission) {
@@ -226,7 +270,7 @@ void applySpecular(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint l
                            ? thinFilmMutualCoherence(sFirstCoherence(beam), lambda_nm[i], cosIn, 1.0, m.filmIor,
                                                      m.filmThickness_nm)
                            : 1.0;
-            mm[i] = interfaceReflection(m, cosIn, lambda_nm[i], mu);
+            mm[i] = interfaceReflection(m, cosIn, lambda_nm[i], mu) * orderWeight[i];
         }
     }
     beamApply(beam, mm[0], mm[1], mm[2], mm[3]);

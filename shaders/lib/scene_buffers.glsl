@@ -1,9 +1,10 @@
 // Scene storage buffers, declared once for every pass. Define SCENE_BINDING before
-// including: the scene takes bindings SCENE_BINDING .. SCENE_BINDING+8 of set 0
+// including: the scene takes bindings SCENE_BINDING .. SCENE_BINDING+9 of set 0
 // (GpuScene::bindings()).
 #ifndef HUYGENS_SCENE_BUFFERS_GLSL
 #define HUYGENS_SCENE_BUFFERS_GLSL
 #include "shared/scene_layout.h"
+#include "shared/grating_layout.h"
 
 // Triangles and nodes, the traversal's hot data, are uniform texel buffers of RGBA32UI
 // texels (GpuScene::texelBindings): on lavapipe a texel fetch is one vector gather while
@@ -18,6 +19,7 @@ layout(set = 0, binding = SCENE_BINDING + 5, scalar) readonly buffer TexelBuffer
 layout(set = 0, binding = SCENE_BINDING + 6, scalar) readonly buffer SpectrumBuffer { GpuMaterialSpectrum materialSpectra[]; };
 layout(set = 0, binding = SCENE_BINDING + 7, scalar) readonly buffer EmissiveBuffer { GpuEmissiveTriangle emissiveTriangles[]; };
 layout(set = 0, binding = SCENE_BINDING + 8, scalar) readonly buffer LightBuffer { GpuPunctualLight punctualLights[]; };
+layout(set = 0, binding = SCENE_BINDING + 9, scalar) readonly buffer GratingBuffer { GpuGrating materialGratings[]; };
 
 GpuTriangle loadTriangle(uint index) {
     int base = int(3u * index);

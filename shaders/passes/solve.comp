@@ -67,13 +67,15 @@ void loadPath(uint count) {
 
 // The measurement of one beam arriving at the camera: into the camera's frame, through
 // the optional polarizer, S0 per wavelength to RGB.
-vec3 measure(Beam beam) {
+vec3 measure(Beam beam, bool heroOnly) {
     beamRotateTo(beam, frame.worldFromCamera[0].xyz);
     if (tile.polarizer != 0u) {
         mat4 m = muellerLinearPolarizer(tile.polarizerAngle_rad, tile.polarizerStrength);
         beamApply(beam, m, m, m, m);
     }
-    vec3 rgb = spectrumToRgb(wavelengths, beamIntensity(beam));
+    // After a dispersive lobe (a grating order) only the hero wavelength has the path's
+    // direction: the others are dead and the hero's spectral MIS weight becomes 1.
+    vec3 rgb = spectrumToRgb(heroOnly ? collapseToHero(wavelengths) : wavelengths, beamIntensity(beam));
     // One NaN or Inf beam must not poison the pixel (and, later, its neighbours).
     if (!any(isnan(rgb)) && !any(isinf(rgb))) return rgb;
     atomicAdd(stats.invalidBeams, 1u);
@@ -84,24 +86,26 @@ vec3 measure(Beam beam) {
 // recorded, toward vertex i's viewer.
 void scatterRecorded(inout Beam beam, uint i) {
     VertexData d = path[i];
-    uint kind = d.lobe & 0xffu;
     if ((d.lobe & kVertexDelta) != 0u)
-        applySpecular(beam, d.material, d.normal, d.toViewer, kind, d.viewerInFront, wavelengths.lambda_nm, d.pdf);
+        applySpecular(beam, d.material, d.normal, d.toViewer, d.lobe, d.viewerInFront, wavelengths.lambda_nm, d.pdf);
     else applyDiffuse(beam, d.material, d.normal, d.toViewer, wavelengths.lambda_nm, d.pdf);
 }
 
 // Carries a beam that has just reached vertex `from` (scattered there already) down to
 // the camera: propagate, scatter at each earlier vertex, measure.
-vec3 carryToCamera(Beam beam, uint from) {
+bool dispersive(uint i) { return (path[i].lobe & kVertexDispersive) != 0u; }
+
+vec3 carryToCamera(Beam beam, uint from, bool heroOnly) {
     vec3 position = path[from].position;
     for (uint j = from; j > 0u; --j) {
         vec3 next = path[j - 1u].position;
         beamPropagate(beam, distance(position, next));
         scatterRecorded(beam, j - 1u);
+        heroOnly = heroOnly || dispersive(j - 1u);
         position = next;
     }
     beamPropagate(beam, distance(position, cameraPosition()));
-    return measure(beam);
+    return measure(beam, heroOnly);
 }
 
 // How often NEE picks the area lights rather than one punctual light.
@@ -192,7 +196,7 @@ vec3 nextEvent(uint i, inout RandomStream rng) {
     Beam beam = sourceBeam(value, -toLight, coherence);
     beamPropagate(beam, lightDistance < 1e29 ? lightDistance : 0.0);
     applyDiffuse(beam, m, n, toViewer, wavelengths.lambda_nm, 1.0);
-    return carryToCamera(beam, i);
+    return carryToCamera(beam, i, false);
 }
 
 // The emitter that vertex i's sampled ray hit (vertex i + 1), MIS-weighted against NEE
@@ -218,7 +222,7 @@ vec3 emitterHit(uint i) {
     Beam beam = sourceBeam(value, -toLight, coherenceFromAreaSource(triangleArea(light.triangle)));
     beamPropagate(beam, lightDistance);
     scatterRecorded(beam, i);
-    return carryToCamera(beam, i);
+    return carryToCamera(beam, i, dispersive(i));
 }
 
 void main() {
@@ -245,7 +249,7 @@ void main() {
     if (any(greaterThan(emitted, vec4(0.0)))) {
         Beam beam = sourceBeam(emitted, toCamera, coherenceFromAreaSource(triangleArea(x1.triangle)));
         beamPropagate(beam, distance(x1.position, cameraPosition()));
-        rgb += measure(beam);
+        rgb += measure(beam, false);
     }
     for (uint i = 0u; i < count; ++i) {
         rgb += nextEvent(i, rng);

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "huygens/error.hpp"
+#include "scene/grating_extras.hpp"
 #include "spectrum/spectrum.hpp"
 #include "vk/context.hpp"
 
@@ -112,6 +113,8 @@ PackedScene packScene(const Scene& scene) {
     for (const Material& m : scene.materials) {
         packed.materials.push_back(packMaterial(m));
         packed.materialSpectra.push_back(packSpectrum(m));
+        const std::optional<GratingParams> grating = parseGratingExtras(m);
+        packed.materialGratings.push_back(grating ? packGrating(*grating) : gpu::GpuGrating{});
     }
     for (const Texture& t : scene.textures) {
         packed.textures.push_back({static_cast<std::uint32_t>(packed.texels.size()), static_cast<std::uint32_t>(t.width),
@@ -144,6 +147,7 @@ GpuScene::GpuScene(vk::Context& context, const Scene& scene) {
     emissive_ = uploadArray(context, "scene emissive table", packed.emissive);
     lights_ = uploadArray(context, "scene punctual lights", packed.lights);
     spectra_ = uploadArray(context, "scene material spectra", packed.materialSpectra);
+    gratings_ = uploadArray(context, "scene material gratings", packed.materialGratings);
     triangleCount_ = static_cast<std::uint32_t>(packed.triangles.size());
     nodeCount_ = static_cast<std::uint32_t>(packed.nodes.size());
     materialCount_ = static_cast<std::uint32_t>(packed.materials.size());
@@ -154,11 +158,11 @@ GpuScene::GpuScene(vk::Context& context, const Scene& scene) {
 }
 
 std::vector<const vk::Buffer*> GpuScene::bindings() const {
-    return {&triangles_, &shading_, &nodes_, &materials_, &textures_, &texels_, &spectra_, &emissive_, &lights_};
+    return {&triangles_, &shading_, &nodes_, &materials_, &textures_, &texels_, &spectra_, &emissive_, &lights_, &gratings_};
 }
 
 const std::vector<const vk::Buffer*> GpuScene::allBuffers() const {
-    return {&triangles_, &shading_, &nodes_, &materials_, &textures_, &texels_, &emissive_, &lights_, &spectra_};
+    return {&triangles_, &shading_, &nodes_, &materials_, &textures_, &texels_, &emissive_, &lights_, &spectra_, &gratings_};
 }
 
 }  // namespace huygens

@@ -6,6 +6,7 @@
 
 #include "huygens/scene.hpp"
 #include "scene/bvh.hpp"
+#include "shared/grating_layout.h"
 #include "shared/scene_layout.h"
 #include "vk/buffer.hpp"
 
@@ -22,6 +23,7 @@ struct PackedScene {
     std::vector<gpu::GpuBvhNode> nodes;
     std::vector<gpu::GpuMaterial> materials;
     std::vector<gpu::GpuMaterialSpectrum> materialSpectra;
+    std::vector<gpu::GpuGrating> materialGratings;  // profile none where there is no grating
     std::vector<gpu::GpuTexture> textures;
     std::vector<std::uint32_t> texels;
     std::vector<gpu::GpuEmissiveTriangle> emissive;
@@ -34,7 +36,7 @@ class GpuScene {
 public:
     GpuScene(vk::Context& context, const Scene& scene);
 
-    // In the order of lib/scene_buffers.glsl (bindings SCENE_BINDING + 0..8).
+    // In the order of lib/scene_buffers.glsl (bindings SCENE_BINDING + 0..9).
     std::vector<const vk::Buffer*> bindings() const;
     // Which of those are texel buffers (triangles, nodes), for a scene at `firstBinding`.
     static std::vector<std::uint32_t> texelBindings(std::uint32_t firstBinding) {
@@ -53,7 +55,7 @@ public:
     std::uint32_t bvhDepth() const { return bvhDepth_; }
 
 private:
-    vk::Buffer triangles_, shading_, nodes_, materials_, textures_, texels_, emissive_, lights_, spectra_;
+    vk::Buffer triangles_, shading_, nodes_, materials_, textures_, texels_, emissive_, lights_, spectra_, gratings_;
     std::uint32_t triangleCount_ = 0, nodeCount_ = 0, materialCount_ = 0, textureCount_ = 0;
     std::uint32_t emissiveCount_ = 0, lightCount_ = 0, bvhDepth_ = 0;
 };
