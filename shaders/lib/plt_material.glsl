@@ -72,10 +72,11 @@ PltMaterial pltMaterial(SurfacePoint p) {
     m.emission = spectrum.emission;
     m.grating = materialGratings[p.material];
     m.conductorBase = g.metallic >= 0.5;
-    // Grooves follow the surface's first tangent (from the triangle's first edge: the
-    // shared mesh has no UV tangents yet), turned by the declared orientation.
-    GpuTriangle tri = loadTriangle(p.triangle);
-    m.gratingVector = gratingVector(p.shadingNormal, tri.edge1, m.grating.orientation_rad);
+    // The grating vector at orientation 0 is world +x projected onto the surface (+z where
+    // the surface faces ±x): the same on every triangle of a plate, whatever its meshing.
+    // (UV tangents would let textures orient it; we load no tangents yet.)
+    vec3 axis = abs(p.shadingNormal.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 0.0, 1.0);
+    m.gratingVector = gratingVector(p.shadingNormal, axis, m.grating.orientation_rad);
     if (m.grating.profile != kGratingProfileNone) m.kind = kMaterialGrating;
     else if (g.transmission > 0.0) m.kind = kMaterialGlass;
     else if (g.metallic >= 0.5) m.kind = kMaterialConductor;

@@ -281,3 +281,63 @@ TEST_F(PltConvergenceTest, ErrorFallsAsOneOverSqrtSpp) {
 
 }  // namespace
 }  // namespace huygens
+
+namespace huygens {
+namespace {
+
+// A silvered 1.6 µm grating seen from 15° by a far, narrow camera and lit from 7.43° on
+// the camera's side of the normal (both in the plane of the grating vector): the mirror
+// direction misses the light, and only the first order back toward the camera's side
+// connects them, at λ* = Λ (sin θc + sin θL) = 621 nm (sin θm = sin θi + mλ/Λ), so the
+// plate shows the colour of 621 nm light — where the grating equation puts it.
+TEST_F(PltTest, GratingFirstOrderHasTheGratingEquationsWavelength) {
+    Scene scene;
+    scene.name = "grating equation";
+    Material grating;
+    grating.name = "grating";
+    grating.baseColorFactor = glm::vec4(0.95f, 0.95f, 0.95f, 1.0f);
+    grating.metallicFactor = 1.0f;
+    grating.roughnessFactor = 0.0f;
+    grating.extrasJson = R"({"huygens": {"grating": {"pitch_um": 1.6, "profile": "sinusoidal", "phase_rad": 1.84, "orders": 3}}})";
+    Material light;
+    light.baseColorFactor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    light.metallicFactor = 0.0f;
+    light.emissiveFactor = glm::vec3(1.0f);
+    light.emissiveStrength = 50.0f;
+    scene.materials = {grating, light};
+    // Grooves along z: the first edge of the plate's triangles runs along x.
+    addQuad(scene, {-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, {0, 1, 0}, 0);
+    const float thetaC = glm::radians(15.0f), thetaL = glm::radians(7.43f);
+    const glm::vec3 toCamera{-std::sin(thetaC), std::cos(thetaC), 0.0f};
+    const glm::vec3 toLight{-std::sin(thetaL), std::cos(thetaL), 0.0f};
+    const glm::vec3 lightCenter = 10.0f * toLight;
+    const glm::vec3 u{0.0f, 0.0f, 0.05f}, v = 0.05f * glm::normalize(glm::cross(toLight, u));
+    addQuad(scene, lightCenter - u - v, lightCenter + u - v, lightCenter + u + v, lightCenter - u + v, -toLight, 1);
+    Camera camera;
+    camera.worldFromCamera = glm::inverse(glm::lookAt(10.0f * toCamera, glm::vec3(0.0f), glm::vec3(0, 0, 1)));
+    camera.yfov = 0.002f;
+    scene.cameras.push_back(camera);
+    scene.finalize();
+
+    const Image image = render(scene, 8, 512, 1);
+    glm::dvec3 rendered(0.0);
+    for (std::size_t i = 0; i < image.layers[0].pixels.size(); i += 4)
+        rendered += glm::dvec3(image.layers[0].pixels[i], image.layers[0].pixels[i + 1], image.layers[0].pixels[i + 2]);
+    ASSERT_GT(glm::length(rendered), 0.0) << "no diffracted light reached the camera";
+
+    // The light's 0.1 m at 10 m spans Δ(sin θL) ≈ 0.01: a band of Λ·0.01 = 16 nm.
+    const double lambdaStar = 1600.0 * (std::sin(thetaC) + std::sin(thetaL));
+    ASSERT_NEAR(lambdaStar, 621.0, 0.5);
+    glm::dvec3 expected(0.0);
+    for (int k = 0; k < 64; ++k) expected += spectrum::wavelengthToRgbWeight(lambdaStar - 8.0 + 16.0 * (k + 0.5) / 64);
+    const glm::dvec3 renderedDirection = glm::normalize(rendered), expectedDirection = glm::normalize(expected);
+    EXPECT_LT(glm::length(renderedDirection - expectedDirection), 0.05)
+        << "rendered colour (" << renderedDirection.r << ", " << renderedDirection.g << ", " << renderedDirection.b
+        << ") vs 621 nm (" << expectedDirection.r << ", " << expectedDirection.g << ", " << expectedDirection.b << ")";
+    // And not the colour of a wavelength 30 nm away.
+    const glm::dvec3 shifted = glm::normalize(spectrum::wavelengthToRgbWeight(lambdaStar - 30.0));
+    EXPECT_GT(glm::length(renderedDirection - shifted), 0.05);
+}
+
+}  // namespace
+}  // namespace huygens
