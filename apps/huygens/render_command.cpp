@@ -42,7 +42,7 @@ struct RenderArgs {
     RenderOptions render;
     std::string camera;
     std::vector<std::string> aovs;
-    std::string mode = "preview";
+    std::string mode = "plt";
     std::optional<float> polarizerAngle;
     float polarizerStrength = 1.0f;
     bool halfFloat = false;

@@ -40,9 +40,9 @@ struct RenderOptions {
     std::optional<std::string> camera;  // name or index; none: first camera or framing
     std::vector<Aov> aovs;              // extra layers in the image
     bool interleaveTiles = true;        // spread workgroups over lavapipe's threads
-    Mode mode = Mode::Preview;
+    Mode mode = Mode::Plt;
     int maxDepth = 5;                   // PLT: scattering vertices after the visible point
-    int tileSize = 256;                 // PLT: sample/solve work on tiles of this many pixels square
+    int tileSize = 128;                 // PLT: sample/solve work on tiles of this many pixels square
     std::optional<Polarizer> polarizer; // PLT: none = an ideal unpolarized detector
 
     // Throws InputError naming the first absurd value.

@@ -126,10 +126,11 @@ struct Scene {
     // Loads a .gltf (external or embedded buffers) or .glb. Throws InputError with one
     // line naming the file and the problem.
     static Scene load(const std::filesystem::path& path);
-    // Scenes authored in code; "cornell-box" is the default. Throws InputError if unknown.
+    // Scenes authored in code; "wave-optics" (thin film and grating in a Cornell box) is
+    // the default. Throws InputError if unknown.
     static Scene builtin(const std::string& name);
     static std::vector<std::string> builtinNames();
-    static std::string defaultBuiltin() { return "cornell-box"; }
+    static std::string defaultBuiltin() { return "wave-optics"; }
 
     // Fills emissiveTriangles / emissiveAlias / emissivePowerTotal and bounds.
     void finalize();

@@ -78,7 +78,8 @@ struct BuiltinEntry {
 };
 
 // The first entry is Scene::defaultBuiltin().
-const std::array<BuiltinEntry, 6> kBuiltins{{
+const std::array<BuiltinEntry, 7> kBuiltins{{
+    {"wave-optics", showcaseScene},
     {"cornell-box", [] { return cornellBox(true); }},
     {"cornell-box-empty", [] { return cornellBox(false); }},
     {"thin-film-sphere", thinFilmSphereSmallLight},

@@ -4,6 +4,7 @@
 
 namespace huygens::detail {
 
+tinygltf::Model showcaseScene();
 tinygltf::Model thinFilmSphereSmallLight();
 tinygltf::Model thinFilmSphereLargeLight();
 tinygltf::Model gratingScene();

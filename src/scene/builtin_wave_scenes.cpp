@@ -142,8 +142,24 @@ tinygltf::Model brewsterPlate() {
     return model;
 }
 
+// The default scene: thin film and grating together in the Cornell box under a small
+// light — an iridescent sphere on the left, a grating plate on the floor to the right.
+tinygltf::Model showcase() {
+    tinygltf::Model model;
+    std::vector<int> nodes = cornellShell(model, 0.08f);
+    const int film = addThinFilmMaterial(model, "soap-film");
+    nodes.push_back(addMeshNode(model, "sphere", addMesh(model, "sphere", sphereMesh(0.18f, 48), film),
+                                {-0.2, 0.18, -0.1}));
+    const int grating = addGratingMaterial(model, "grating");
+    nodes.push_back(addMeshNode(model, "grating-plate", addMesh(model, "grating-plate", plateMesh(0.16f, 0.16f), grating),
+                                {0.22, 0.002, 0.12}));
+    finishScene(model, "wave-optics", nodes);
+    return model;
+}
+
 }  // namespace
 
+tinygltf::Model showcaseScene() { return showcase(); }
 tinygltf::Model thinFilmSphereSmallLight() { return thinFilmSphere(0.06f); }
 tinygltf::Model thinFilmSphereLargeLight() { return thinFilmSphere(0.9f); }
 tinygltf::Model gratingScene() { return gratingPlate(); }

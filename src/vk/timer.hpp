@@ -20,7 +20,7 @@ struct PassTime {
 
 class PassTimer {
 public:
-    static constexpr std::uint32_t kMaxScopes = 64;  // per submission
+    static constexpr std::uint32_t kMaxScopes = 2048;  // per submission (PLT: two per tile)
     explicit PassTimer(Context& context);
 
     bool enabled() const { return bool(pool_); }

@@ -70,7 +70,7 @@ TEST(Cli, DefaultSceneRendersToAValidExr) {
     EXPECT_GT(sum, 0.0) << "black image";
     EXPECT_EQ(meta.samplesPerPixel, 1);
     EXPECT_NE(meta.software.find("huygens"), std::string::npos);
-    EXPECT_EQ(meta.scene, "cornell-box");
+    EXPECT_EQ(meta.scene, "wave-optics");
     for (const auto& entry : fs::directory_iterator(out.parent_path()))
         EXPECT_EQ(entry.path().string().find(".tmp-"), std::string::npos) << "left a temporary file";
 }

@@ -19,6 +19,7 @@ protected:
         options.samplesPerPixel = spp;
         options.aovs = {Aov::Albedo, Aov::Normal, Aov::Depth, Aov::Position, Aov::Motion};
         options.interleaveTiles = interleave;
+        options.mode = Mode::Preview;  // the g-buffer is what is tested here
         Renderer renderer(engine(), scene_, options);
         renderer.renderFrame();
         EXPECT_EQ(renderer.statistics().truncatedRays, 0u);

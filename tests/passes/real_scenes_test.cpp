@@ -1,5 +1,5 @@
 // Scenes made elsewhere (../shared/scenes, and Debian's glTF sample models) render every
-// AOV without validation messages, NaNs or lost work.
+// AOV in PLT mode without validation messages, NaNs or lost work.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -31,6 +31,7 @@ TEST_P(RealScenesTest, RendersAllAovsCleanly) {
     Renderer renderer(engine(), scene, options);
     renderer.renderFrame();
     EXPECT_EQ(renderer.statistics().truncatedRays, 0u);
+    EXPECT_EQ(renderer.statistics().invalidBeams, 0u);
     const Image image = renderer.image();
     double coverage = 0.0;
     for (const ImageLayer& layer : image.layers)
