@@ -180,10 +180,24 @@ double airyReflectance(double lambda_nm, double cos0, double n1, double n2, doub
     return 0.5 * (airy(rs(1.0, cos0, n1, cos1), rs(n1, cos1, n2, cos2)) + airy(rp(1.0, cos0, n1, cos1), rp(n1, cos1, n2, cos2)));
 }
 
-// A soap-like film (n 1.33, 450 nm) on black glass (n 1.5) seen at 45° in the mirror
-// image of a small, distant white light (coherent over the film's shear): the plate's
-// colour is the analytic Airy spectrum integrated against the CIE observer.
-TEST_F(PltTest, ThinFilmPlateMatchesTheAnalyticReflectanceSpectrum) {
+// Incoherent sum of the film's partial waves, unpolarized: R01 + T01² R12 / (1 − R01 R12)
+// per polarization (intensities), the limit μ → 0 of the Airy reflectance.
+double incoherentFilmReflectance(double cos0, double n1, double n2) {
+    const double sin0 = std::sqrt(1.0 - cos0 * cos0);
+    const double cos1 = std::sqrt(1.0 - sin0 * sin0 / (n1 * n1));
+    const double cos2 = std::sqrt(1.0 - sin0 * sin0 / (n2 * n2));
+    auto rs = [](double na, double ca, double nb, double cb) { return (na * ca - nb * cb) / (na * ca + nb * cb); };
+    auto rp = [](double na, double ca, double nb, double cb) { return (nb * ca - na * cb) / (nb * ca + na * cb); };
+    auto sum = [](double r01, double r12) {
+        const double R01 = r01 * r01, R12 = r12 * r12, T01 = 1.0 - R01;
+        return R01 + T01 * T01 * R12 / (1.0 - R01 * R12);
+    };
+    return 0.5 * (sum(rs(1.0, cos0, n1, cos1), rs(n1, cos1, n2, cos2)) + sum(rp(1.0, cos0, n1, cos1), rp(n1, cos1, n2, cos2)));
+}
+
+// A soap-like film (n 1.33) on black glass (n 1.5) seen at 45° in the mirror image of a
+// square white light of side `lightSide` at `lightDistance` along the mirror direction.
+Scene thinFilmPlate(float thickness_nm, float lightSide, float lightDistance) {
     Scene scene;
     scene.name = "thin-film plate";
     Material film;
@@ -193,43 +207,78 @@ TEST_F(PltTest, ThinFilmPlateMatchesTheAnalyticReflectanceSpectrum) {
     film.ior = 1.5f;
     film.thinFilm.factor = 1.0f;
     film.thinFilm.ior = 1.33f;
-    film.thinFilm.thicknessMax_nm = 450.0f;
+    film.thinFilm.thicknessMax_nm = thickness_nm;
     Material light;
     light.baseColorFactor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
     light.metallicFactor = 0.0f;
     light.emissiveFactor = glm::vec3(1.0f);
     scene.materials = {film, light};
-    addQuad(scene, {-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, {0, 1, 0}, 0);
+    // A small plate, so that a large light close to it cannot cut through it.
+    addQuad(scene, {-0.25f, 0, -0.25f}, {0.25f, 0, -0.25f}, {0.25f, 0, 0.25f}, {-0.25f, 0, 0.25f}, {0, 1, 0}, 0);
     const float c45 = std::sqrt(0.5f);
-    const glm::vec3 toLight{0.0f, c45, -c45}, lightCenter = 10.0f * toLight;
-    const glm::vec3 u{0.05f, 0.0f, 0.0f}, v = 0.05f * glm::cross(toLight, glm::vec3(1, 0, 0));
+    const glm::vec3 toLight{0.0f, c45, -c45}, lightCenter = lightDistance * toLight;
+    const glm::vec3 u{0.5f * lightSide, 0.0f, 0.0f}, v = 0.5f * lightSide * glm::cross(toLight, glm::vec3(1, 0, 0));
     addQuad(scene, lightCenter - u - v, lightCenter + u - v, lightCenter + u + v, lightCenter - u + v, -toLight, 1);
     Camera camera;
     camera.worldFromCamera = glm::inverse(glm::lookAt(glm::vec3(0.0f, c45, c45), glm::vec3(0.0f), glm::vec3(0, 1, 0)));
     camera.yfov = 0.004f;  // every pixel sees the light's mirror image
     scene.cameras.push_back(camera);
     scene.finalize();
+    return scene;
+}
 
-    const Image image = render(scene, 16, 64, 2);
-    glm::dvec3 rendered(0.0);
+glm::dvec3 meanRgb(const Image& image) {
+    glm::dvec3 sum(0.0);
     for (std::size_t i = 0; i < image.layers[0].pixels.size(); i += 4)
-        rendered += glm::dvec3(image.layers[0].pixels[i], image.layers[0].pixels[i + 1], image.layers[0].pixels[i + 2]);
-    rendered /= double(image.width * image.height);
+        sum += glm::dvec3(image.layers[0].pixels[i], image.layers[0].pixels[i + 1], image.layers[0].pixels[i + 2]);
+    return sum / double(image.width * image.height);
+}
 
-    // Expected: ∫ D65 (luminance-1 white) · R(λ) · w(λ) dλ with the library's observer.
-    glm::dvec3 expected(0.0);
+// ∫ D65 (luminance-1 white) · R(λ) · w(λ) dλ with the library's observer.
+template <typename Reflectance>
+glm::dvec3 reflectedWhite(Reflectance reflectance) {
+    glm::dvec3 rgb(0.0);
     const int steps = 3400;
     for (int k = 0; k < steps; ++k) {
         const double lambda = 380.0 + 340.0 * (k + 0.5) / steps;
-        expected += spectrum::illuminantD65(lambda) * airyReflectance(lambda, c45, 1.33, 1.5, 450.0) *
-                    spectrum::wavelengthToRgbWeight(lambda) * (340.0 / steps);
+        rgb += spectrum::illuminantD65(lambda) * reflectance(lambda) * spectrum::wavelengthToRgbWeight(lambda) * (340.0 / steps);
     }
+    return rgb;
+}
+
+void expectColour(const glm::dvec3& rendered, const glm::dvec3& expected, double tolerance, const char* what) {
     for (int c = 0; c < 3; ++c)
-        EXPECT_NEAR(rendered[c], expected[c], 0.02 * std::max({expected.r, expected.g, expected.b}))
-            << "channel " << c << ": rendered (" << rendered.r << ", " << rendered.g << ", " << rendered.b
+        EXPECT_NEAR(rendered[c], expected[c], tolerance * std::max({expected.r, expected.g, expected.b}))
+            << what << ", channel " << c << ": rendered (" << rendered.r << ", " << rendered.g << ", " << rendered.b
             << "), analytic (" << expected.r << ", " << expected.g << ", " << expected.b << ")";
-    // The film's colour is not grey: interference is visible at all.
-    EXPECT_GT(std::max({expected.r, expected.g, expected.b}) / std::min({expected.r, expected.g, expected.b}), 1.2);
+}
+
+double saturation(const glm::dvec3& rgb) { return std::max({rgb.r, rgb.g, rgb.b}) / std::min({rgb.r, rgb.g, rgb.b}); }
+
+// A 450 nm film under a small distant light (10 cm at 10 m: coherent over the film's
+// shear): the plate's colour is the analytic Airy spectrum integrated against the observer.
+TEST_F(PltTest, ThinFilmPlateMatchesTheAnalyticReflectanceSpectrum) {
+    const float c45 = std::sqrt(0.5f);
+    const glm::dvec3 rendered = meanRgb(render(thinFilmPlate(450.0f, 0.1f, 10.0f), 16, 64, 2));
+    const glm::dvec3 expected = reflectedWhite([&](double l) { return airyReflectance(l, c45, 1.33, 1.5, 450.0); });
+    expectColour(rendered, expected, 0.02, "coherent 450 nm film");
+    EXPECT_GT(saturation(expected), 1.2) << "interference is visible at all";
+}
+
+// The same plate with a 1200 nm film: under the small light its colours show; under a
+// 1 m light at 0.35 m (triangles of 0.5 m²) the coherence width λr/√A ≈ 0.35 µm at
+// 700 nm is a third of the film's 1.06 µm shear (μ < 0.01 over the visible): the colours
+// fade to the incoherent sum.
+TEST_F(PltTest, ThinFilmColoursFadeUnderALargeSource) {
+    const float c45 = std::sqrt(0.5f);
+    const glm::dvec3 small = meanRgb(render(thinFilmPlate(1200.0f, 0.1f, 10.0f), 16, 64, 2));
+    const glm::dvec3 large = meanRgb(render(thinFilmPlate(1200.0f, 1.0f, 0.35f), 16, 64, 2));
+    const glm::dvec3 coherent = reflectedWhite([&](double l) { return airyReflectance(l, c45, 1.33, 1.5, 1200.0); });
+    const glm::dvec3 incoherent = reflectedWhite([&](double) { return incoherentFilmReflectance(c45, 1.33, 1.5); });
+    expectColour(small, coherent, 0.03, "small source");
+    expectColour(large, incoherent, 0.05, "large source");
+    EXPECT_GT(saturation(small), 1.15);
+    EXPECT_LT(saturation(large), 1.0 + 0.5 * (saturation(small) - 1.0)) << "the colours did not fade";
 }
 
 }  // namespace
