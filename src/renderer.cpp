@@ -264,6 +264,12 @@ ImageMetadata Renderer::metadata() const {
     m.extra["camera"] = impl_->camera.name;
     m.extra["device"] = impl_->context.info().name;
     m.extra["mode"] = modeName(impl_->options.mode);
+    if (impl_->options.mode == Mode::Plt) {
+        m.extra["maxDepth"] = std::to_string(impl_->options.maxDepth);
+        if (impl_->options.polarizer)
+            m.extra["polarizer"] = std::to_string(impl_->options.polarizer->angle_deg) + " deg, strength " +
+                                   std::to_string(impl_->options.polarizer->strength);
+    }
     return m;
 }
 

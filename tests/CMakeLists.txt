@@ -25,6 +25,7 @@ huygens_gtest(huygens_unit_tests unit
   scene/bvh_test.cpp
   scene/scene_files_test.cpp
   scene/grating_extras_test.cpp
+  scene/metal_extras_test.cpp
   io/exr_test.cpp
   vk/workgroups_test.cpp)
 
@@ -43,6 +44,9 @@ huygens_gtest(huygens_gpu_tests gpu
 huygens_gtest(huygens_optics_tests physics physics/optics_test.cpp)
 huygens_gtest(huygens_spectrum_tests physics physics/spectrum_test.cpp)
 huygens_gtest(huygens_coherence_tests physics physics/coherence_test.cpp)
+
+# The stored references and convergence to them (scenes/references/README.md).
+huygens_gtest(huygens_quality_tests quality quality/reference_test.cpp)
 
 huygens_gtest(huygens_cli_tests cli apps/cli_test.cpp)
 target_compile_definitions(huygens_cli_tests PRIVATE HUYGENS_CLI="$<TARGET_FILE:huygens_cli>")

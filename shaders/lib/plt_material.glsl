@@ -7,7 +7,8 @@
 //   coated     metallic < 0.5 and (roughness < kSmoothRoughness or a thin film): a
 //              smooth dielectric interface (KHR_materials_ior), optionally carrying a
 //              thin film (KHR_materials_iridescence), over the Lambertian base.
-//   conductor  metallic >= 0.5: smooth conductor, complex index from the base colour.
+//   conductor  metallic >= 0.5: smooth conductor, complex index from the base colour,
+//              or of a named metal in the extras ({"huygens": {"metal": "gold"}}).
 //   glass      KHR_materials_transmission > 0: smooth dielectric, reflect or refract.
 //   grating    a 1D grating in the material's extras, on the conductor or dielectric
 //              interface above: reflected orders (dispersive delta lobes).
@@ -46,6 +47,7 @@ struct PltMaterial {
     float filmThickness_nm;
     vec4 emission;         // lib/spectrum.glsl emissionSpectrum coefficients; w = 0: none
     bool conductorBase;    // grating: on a conductor (else on the dielectric)
+    uint metal;            // named metal (extras) or kInvalidIndex: the base-colour mapping
     GpuGrating grating;
     vec3 gratingVector;    // ĝ in world space
 };
@@ -72,6 +74,7 @@ PltMaterial pltMaterial(SurfacePoint p) {
     m.emission = spectrum.emission;
     m.grating = materialGratings[p.material];
     m.conductorBase = g.metallic >= 0.5;
+    m.metal = g.metal;
     // The grating vector at orientation 0 is world +x projected onto the surface (+z where
     // the surface faces ±x): the same on every triangle of a plate, whatever its meshing.
     // (UV tangents would let textures orient it; we load no tangents yet.)
@@ -92,8 +95,11 @@ vec4 diffuseReflectance(PltMaterial m, vec4 lambda_nm) {
 // The interface's Mueller matrix for reflection at cosTheta (beam in the Fresnel frame),
 // with the film blended in by its factor. mu: the film's mutual coherence.
 mat4 interfaceReflection(PltMaterial m, float cosTheta, float lambda_nm, float mu) {
-    if (m.kind == kMaterialConductor || (m.kind == kMaterialGrating && m.conductorBase))
-        return fresnelReflectionMueller(cosTheta, 1.0, conductorIndexFromBaseColor(m.baseColor, lambda_nm));
+    if (m.kind == kMaterialConductor || (m.kind == kMaterialGrating && m.conductorBase)) {
+        vec2 index = m.metal != kInvalidIndex ? metalIndex(m.metal, lambda_nm)
+                                              : conductorIndexFromBaseColor(m.baseColor, lambda_nm);
+        return fresnelReflectionMueller(cosTheta, 1.0, index);
+    }
     mat4 bare = fresnelReflectionMueller(cosTheta, 1.0, vec2(m.ior, 0.0));
     if (m.filmFactor <= 0.0) return bare;
     mat4 film = thinFilmReflectionMueller(cosTheta, 1.0, m.filmIor, vec2(m.ior, 0.0), m.filmThickness_nm, lambda_nm, mu);

@@ -78,7 +78,7 @@ struct GpuMaterial {
     uint filmTexture;
     uint filmThicknessTexture;
     uint normalTexture;
-    uint pad0;
+    uint metal;              // named metal (shared/materials_constants.h) or kInvalidIndex
 };
 HD_CHECK_SIZE(GpuMaterial, 96);
 HD_CHECK_OFFSET(GpuMaterial, metallic, 32);

@@ -5,6 +5,7 @@
 
 #include "huygens/error.hpp"
 #include "scene/grating_extras.hpp"
+#include "scene/metal_extras.hpp"
 #include "spectrum/spectrum.hpp"
 #include "vk/context.hpp"
 
@@ -35,6 +36,7 @@ gpu::GpuMaterial packMaterial(const Material& m) {
     g.filmTexture = textureIndex(m.thinFilm.texture);
     g.filmThicknessTexture = textureIndex(m.thinFilm.thicknessTexture);
     g.normalTexture = textureIndex(m.normalTexture);
+    g.metal = parseMetalExtras(m).value_or(gpu::kInvalidIndex);
     return g;
 }
 

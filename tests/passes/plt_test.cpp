@@ -2,6 +2,7 @@
 // the whole renderer.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <optional>
@@ -10,8 +11,10 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "huygens/renderer.hpp"
+#include "shared/materials_constants.h"
 #include "spectrum/spectrum.hpp"
 #include "support/gpu_test.hpp"
+#include "support/image_metrics.hpp"
 
 namespace huygens {
 namespace {
@@ -195,24 +198,16 @@ double incoherentFilmReflectance(double cos0, double n1, double n2) {
     return 0.5 * (sum(rs(1.0, cos0, n1, cos1), rs(n1, cos1, n2, cos2)) + sum(rp(1.0, cos0, n1, cos1), rp(n1, cos1, n2, cos2)));
 }
 
-// A soap-like film (n 1.33) on black glass (n 1.5) seen at 45° in the mirror image of a
-// square white light of side `lightSide` at `lightDistance` along the mirror direction.
-Scene thinFilmPlate(float thickness_nm, float lightSide, float lightDistance) {
+// A small plate of `plate` seen at 45° in the mirror image of a square white light of
+// side `lightSide` at `lightDistance` along the mirror direction, by a narrow camera.
+Scene mirrorPlate(const Material& plate, float lightSide, float lightDistance) {
     Scene scene;
-    scene.name = "thin-film plate";
-    Material film;
-    film.baseColorFactor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-    film.metallicFactor = 0.0f;
-    film.roughnessFactor = 0.0f;
-    film.ior = 1.5f;
-    film.thinFilm.factor = 1.0f;
-    film.thinFilm.ior = 1.33f;
-    film.thinFilm.thicknessMax_nm = thickness_nm;
+    scene.name = "mirror plate";
     Material light;
     light.baseColorFactor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
     light.metallicFactor = 0.0f;
     light.emissiveFactor = glm::vec3(1.0f);
-    scene.materials = {film, light};
+    scene.materials = {plate, light};
     // A small plate, so that a large light close to it cannot cut through it.
     addQuad(scene, {-0.25f, 0, -0.25f}, {0.25f, 0, -0.25f}, {0.25f, 0, 0.25f}, {-0.25f, 0, 0.25f}, {0, 1, 0}, 0);
     const float c45 = std::sqrt(0.5f);
@@ -225,6 +220,19 @@ Scene thinFilmPlate(float thickness_nm, float lightSide, float lightDistance) {
     scene.cameras.push_back(camera);
     scene.finalize();
     return scene;
+}
+
+// A soap-like film (n 1.33) on black glass (n 1.5).
+Scene thinFilmPlate(float thickness_nm, float lightSide, float lightDistance) {
+    Material film;
+    film.baseColorFactor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    film.metallicFactor = 0.0f;
+    film.roughnessFactor = 0.0f;
+    film.ior = 1.5f;
+    film.thinFilm.factor = 1.0f;
+    film.thinFilm.ior = 1.33f;
+    film.thinFilm.thicknessMax_nm = thickness_nm;
+    return mirrorPlate(film, lightSide, lightDistance);
 }
 
 glm::dvec3 meanRgb(const Image& image) {
@@ -287,16 +295,6 @@ TEST_F(PltTest, ThinFilmColoursFadeUnderALargeSource) {
 namespace huygens {
 namespace {
 
-// Relative mean absolute error of the RGB channels: Σ|x − ref| / Σ ref.
-double rmae(const Image& image, const Image& reference) {
-    double error = 0.0, total = 0.0;
-    for (std::size_t i = 0; i < image.layers[0].pixels.size(); ++i) {
-        if (i % 4 == 3) continue;  // alpha
-        error += std::abs(image.layers[0].pixels[i] - reference.layers[0].pixels[i]);
-        total += reference.layers[0].pixels[i];
-    }
-    return error / total;
-}
 
 class PltConvergenceTest : public PltTest {
 protected:
@@ -318,9 +316,9 @@ protected:
 // about half the error); a bias would flatten the curve.
 TEST_F(PltConvergenceTest, ErrorFallsAsOneOverSqrtSpp) {
     const Image reference = cornell(1024, 1);
-    const double e4 = rmae(cornell(4, 2), reference);
-    const double e16 = rmae(cornell(16, 3), reference);
-    const double e64 = rmae(cornell(64, 4), reference);
+    const double e4 = testing::rmae(cornell(4, 2).layers[0], reference.layers[0]);
+    const double e16 = testing::rmae(cornell(16, 3).layers[0], reference.layers[0]);
+    const double e64 = testing::rmae(cornell(64, 4).layers[0], reference.layers[0]);
     RecordProperty("rmae_4", std::to_string(e4));
     RecordProperty("rmae_16", std::to_string(e16));
     RecordProperty("rmae_64", std::to_string(e64));
@@ -386,6 +384,47 @@ TEST_F(PltTest, GratingFirstOrderHasTheGratingEquationsWavelength) {
     // And not the colour of a wavelength 30 nm away.
     const glm::dvec3 shifted = glm::normalize(spectrum::wavelengthToRgbWeight(lambdaStar - 30.0));
     EXPECT_GT(glm::length(renderedDirection - shifted), 0.05);
+}
+
+}  // namespace
+}  // namespace huygens
+
+namespace huygens {
+namespace {
+
+// Independent unpolarized Fresnel reflectance of a conductor n + iκ from air.
+double conductorReflectance(double cos0, std::complex<double> n) {
+    const double sin2 = 1.0 - cos0 * cos0;
+    const std::complex<double> cosT = std::sqrt(1.0 - sin2 / (n * n));
+    const std::complex<double> rs = (cos0 - n * cosT) / (cos0 + n * cosT);
+    const std::complex<double> rp = (n * cos0 - cosT) / (n * cos0 + cosT);
+    return 0.5 * (std::norm(rs) + std::norm(rp));
+}
+
+// A gold mirror declared by name in the extras reflects the colour its tabulated optical
+// constants (Johnson & Christy) give at 45°.
+TEST_F(PltTest, NamedGoldMirrorHasTheTabulatedColour) {
+    Material gold;
+    gold.name = "gold";
+    gold.baseColorFactor = glm::vec4(1.0f);  // ignored: the named metal wins
+    gold.metallicFactor = 1.0f;
+    gold.roughnessFactor = 0.0f;
+    gold.extrasJson = R"({"huygens": {"metal": "gold"}})";
+    const glm::dvec3 rendered = meanRgb(render(mirrorPlate(gold, 0.1f, 10.0f), 8, 32, 1));
+    const double c45 = std::sqrt(0.5);
+    const glm::dvec3 expected = reflectedWhite([&](double lambda) {
+        const std::uint32_t first = gpu::kMetalTableFirst[gpu::kMetalGold];
+        const std::uint32_t last = first + gpu::kMetalTableRows[gpu::kMetalGold] - 1;
+        const double l = std::clamp(lambda, double(gpu::kMetalTableLambda_nm[first]), double(gpu::kMetalTableLambda_nm[last]));
+        std::uint32_t i = first;
+        while (i + 1 < last && l > gpu::kMetalTableLambda_nm[i + 1]) ++i;
+        const double w = (l - gpu::kMetalTableLambda_nm[i]) / (gpu::kMetalTableLambda_nm[i + 1] - gpu::kMetalTableLambda_nm[i]);
+        const std::complex<double> n((1 - w) * gpu::kMetalTableN[i] + w * gpu::kMetalTableN[i + 1],
+                                     (1 - w) * gpu::kMetalTableK[i] + w * gpu::kMetalTableK[i + 1]);
+        return conductorReflectance(c45, n);
+    });
+    expectColour(rendered, expected, 0.03, "gold");
+    EXPECT_GT(expected.r, 1.5 * expected.b) << "gold is yellow";
 }
 
 }  // namespace
