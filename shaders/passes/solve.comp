@@ -150,11 +150,10 @@ vec3 nextEvent(uint i, inout RandomStream rng) {
         coherence = coherenceFromAreaSource(area);
     } else {
         GpuPunctualLight l = punctualLights[choice - (tile.emissiveCount > 0u ? 1u : 0u)];
-        float intensity;
+        float intensity = 1.0;  // geometric factor: spot cone and 1/d²
         if (l.type == 2u) {  // directional: irradiance, from infinitely far
             toLight = -normalize(l.direction);
             lightDistance = 1e30;
-            intensity = dot(l.intensity, vec3(0.2126, 0.7152, 0.0722));
             coherence = coherenceFromDistantSource(6.8e-5);  // the sun's solid angle
         } else {
             toLight = l.position - p.position;
@@ -166,15 +165,12 @@ vec3 nextEvent(uint i, inout RandomStream rng) {
                 spot = clamp((cosAngle - l.cosOuter) / max(l.cosInner - l.cosOuter, 1e-4), 0.0, 1.0);
                 spot *= spot;
             }
-            intensity = dot(l.intensity, vec3(0.2126, 0.7152, 0.0722)) * spot / (lightDistance * lightDistance);
+            intensity = spot / (lightDistance * lightDistance);
             coherence = coherenceFromPointSource();
         }
-        if (dot(toLight, side) <= 0.0 || intensity <= 0.0) return vec3(0.0);
-        // Punctual lights are white (D65) of the colour's luminance: no uplift per light yet.
+        if (dot(toLight, side) <= 0.0 || intensity <= 0.0 || l.spectrumScale <= 0.0) return vec3(0.0);
         float share = 1.0 / float(choices);
-        value = vec4(illuminantD65(wavelengths.lambda_nm.x), illuminantD65(wavelengths.lambda_nm.y),
-                     illuminantD65(wavelengths.lambda_nm.z), illuminantD65(wavelengths.lambda_nm.w)) *
-                (intensity / share);
+        value = emissionSpectrum4(vec4(l.spectrum, l.spectrumScale), wavelengths.lambda_nm) * (intensity / share);
     }
     if (all(equal(value, vec4(0.0)))) return vec3(0.0);
     // Aim the shadow ray from the lifted origin at the light point itself: aiming it

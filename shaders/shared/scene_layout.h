@@ -118,12 +118,12 @@ struct GpuPunctualLight {
     uint type;           // 0 point, 1 spot, 2 directional
     vec3 direction;      // direction the light travels
     float range;         // 0: infinite
-    vec3 intensity;      // colour * intensity (cd or lux)
+    vec3 spectrum;       // uplifted colour x intensity: emissionSpectrum coefficients (xyz) ...
     float cosInner;
     float cosOuter;
+    float spectrumScale; // ... and scale (w), lib/spectrum.glsl; cd (point/spot) or lux
     uint pad0;
     uint pad1;
-    uint pad2;
 };
 HD_CHECK_SIZE(GpuPunctualLight, 64);
 

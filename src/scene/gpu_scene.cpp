@@ -46,7 +46,13 @@ gpu::GpuPunctualLight packLight(const PunctualLight& l) {
     g.type = static_cast<std::uint32_t>(l.type);
     g.direction = l.direction;
     g.range = l.range;
-    g.intensity = l.color * l.intensity;
+    // Coloured lights are uplifted like emissive materials (D65 x sigmoid polynomial).
+    const glm::dvec3 rgb = glm::max(glm::dvec3(l.color) * double(l.intensity), glm::dvec3(0.0));
+    if (glm::any(glm::greaterThan(rgb, glm::dvec3(0.0)))) {
+        const glm::vec4 fit = spectrum::fitEmission(rgb).coefficientsScale;
+        g.spectrum = glm::vec3(fit);
+        g.spectrumScale = fit.w;
+    }
     g.cosInner = std::cos(l.innerConeAngle);
     g.cosOuter = std::cos(l.outerConeAngle);
     return g;

@@ -429,3 +429,38 @@ TEST_F(PltTest, NamedGoldMirrorHasTheTabulatedColour) {
 
 }  // namespace
 }  // namespace huygens
+
+namespace huygens {
+namespace {
+
+// A point light of intensity I (cd, as radiometric units) 1 m above a white Lambertian
+// floor: the spot right below reads ρ I / (π d²), in the light's colour.
+TEST_F(PltTest, PointLightIlluminatesByInverseSquareInItsColour) {
+    for (const glm::vec3 colour : {glm::vec3(1.0f), glm::vec3(1.0f, 0.2f, 0.1f)}) {
+        Scene scene;
+        scene.name = "point light";
+        Material white;
+        white.baseColorFactor = glm::vec4(1.0f);
+        white.metallicFactor = 0.0f;
+        white.roughnessFactor = 1.0f;
+        scene.materials = {white};
+        addQuad(scene, {-5, 0, -5}, {5, 0, -5}, {5, 0, 5}, {-5, 0, 5}, {0, 1, 0}, 0);
+        PunctualLight light;
+        light.type = LightType::Point;
+        light.color = colour;
+        light.intensity = 4.0f;
+        light.position = {0.0f, 1.0f, 0.0f};
+        scene.lights.push_back(light);
+        Camera camera;
+        camera.worldFromCamera = glm::inverse(glm::lookAt(glm::vec3(0.0f, 0.5f, 0.0f), glm::vec3(0.0f), glm::vec3(0, 0, 1)));
+        camera.yfov = 0.01f;
+        scene.cameras.push_back(camera);
+        scene.finalize();
+        const glm::dvec3 rendered = meanRgb(render(scene, 8, 16, 1));
+        const glm::dvec3 expected = glm::dvec3(colour) * (4.0 / glm::pi<double>());
+        expectColour(rendered, expected, 0.03, colour.g < 1.0f ? "orange light" : "white light");
+    }
+}
+
+}  // namespace
+}  // namespace huygens
