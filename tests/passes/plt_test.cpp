@@ -464,3 +464,29 @@ TEST_F(PltTest, PointLightIlluminatesByInverseSquareInItsColour) {
 
 }  // namespace
 }  // namespace huygens
+
+namespace huygens {
+namespace {
+
+// Deterministic for a given --seed (the sample and solve passes regenerate the same
+// streams), different for another seed.
+TEST_F(PltTest, SameSeedSameImage) {
+    auto renderWithSeed = [&](std::uint32_t seed) {
+        RenderOptions options;
+        options.width = 16;
+        options.height = 16;
+        options.samplesPerPixel = 2;
+        options.seed = seed;
+        options.mode = Mode::Plt;
+        options.tileSize = 8;
+        Renderer renderer(engine(), Scene::builtin("wave-optics"), options);
+        renderer.renderFrame();
+        return renderer.image().layers[0].pixels;
+    };
+    const auto a = renderWithSeed(5), b = renderWithSeed(5), c = renderWithSeed(6);
+    EXPECT_EQ(a, b);
+    EXPECT_NE(a, c);
+}
+
+}  // namespace
+}  // namespace huygens
