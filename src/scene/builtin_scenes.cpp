@@ -28,27 +28,19 @@ using namespace detail;
 // spectra; walls face inwards.
 tinygltf::Model cornellBox(bool withBlocks) {
     tinygltf::Model model;
-    const int white = addDiffuseMaterial(model, "white", {0.73, 0.73, 0.73});
-    const int red = addDiffuseMaterial(model, "red", {0.63, 0.065, 0.05});
-    const int green = addDiffuseMaterial(model, "green", {0.14, 0.45, 0.091});
+    const CornellMaterials materials = addCornellMaterials(model);
     // Radiance 15 over about 4.5 % of the ceiling lights the box about as brightly as
     // the original measurement setup.
     const int light = addEmissiveMaterial(model, "light", {0.78, 0.78, 0.78},
                                           {1.0, 1.0, 1.0}, 15.0);
-
-    constexpr float h = 0.5f;  // half width
-    std::vector<int> nodes;
+    std::vector<int> nodes = addCornellWalls(model, materials);
     auto addWall = [&](const std::string& name, const std::array<glm::vec3, 4>& corners,
                        const glm::vec3& inward, int material) {
         MeshData quad;
         quad.addQuad(corners, inward);
         nodes.push_back(addMeshNode(model, name, addMesh(model, name, quad, material)));
     };
-    addWall("floor", {{{-h, 0, -h}, {h, 0, -h}, {h, 0, h}, {-h, 0, h}}}, {0, 1, 0}, white);
-    addWall("ceiling", {{{-h, 1, -h}, {h, 1, -h}, {h, 1, h}, {-h, 1, h}}}, {0, -1, 0}, white);
-    addWall("back-wall", {{{-h, 0, -h}, {h, 0, -h}, {h, 1, -h}, {-h, 1, -h}}}, {0, 0, 1}, white);
-    addWall("left-wall", {{{-h, 0, -h}, {-h, 0, h}, {-h, 1, h}, {-h, 1, -h}}}, {1, 0, 0}, red);
-    addWall("right-wall", {{{h, 0, -h}, {h, 0, h}, {h, 1, h}, {h, 1, -h}}}, {-1, 0, 0}, green);
+    const int white = materials.white;
 
     // The light: 0.24 x 0.19 (the original's 130 x 105 mm in a 556 mm box), a little
     // below the ceiling so that the two never coincide, emitting downwards.
@@ -96,6 +88,28 @@ std::string knownNames() {
 }
 
 }  // namespace
+
+CornellMaterials detail::addCornellMaterials(tinygltf::Model& model) {
+    return {addDiffuseMaterial(model, "white", {0.73, 0.73, 0.73}), addDiffuseMaterial(model, "red", {0.63, 0.065, 0.05}),
+            addDiffuseMaterial(model, "green", {0.14, 0.45, 0.091})};
+}
+
+std::vector<int> detail::addCornellWalls(tinygltf::Model& model, const CornellMaterials& materials) {
+    constexpr float h = 0.5f;  // half width
+    std::vector<int> nodes;
+    auto addWall = [&](const std::string& name, const std::array<glm::vec3, 4>& corners, const glm::vec3& inward,
+                       int material) {
+        MeshData quad;
+        quad.addQuad(corners, inward);
+        nodes.push_back(addMeshNode(model, name, addMesh(model, name, quad, material)));
+    };
+    addWall("floor", {{{-h, 0, -h}, {h, 0, -h}, {h, 0, h}, {-h, 0, h}}}, {0, 1, 0}, materials.white);
+    addWall("ceiling", {{{-h, 1, -h}, {h, 1, -h}, {h, 1, h}, {-h, 1, h}}}, {0, -1, 0}, materials.white);
+    addWall("back-wall", {{{-h, 0, -h}, {h, 0, -h}, {h, 1, -h}, {-h, 1, -h}}}, {0, 0, 1}, materials.white);
+    addWall("left-wall", {{{-h, 0, -h}, {-h, 0, h}, {-h, 1, h}, {-h, 1, -h}}}, {1, 0, 0}, materials.red);
+    addWall("right-wall", {{{h, 0, -h}, {h, 0, h}, {h, 1, h}, {h, 1, -h}}}, {-1, 0, 0}, materials.green);
+    return nodes;
+}
 
 tinygltf::Model detail::builtinModel(const std::string& name) {
     for (const BuiltinEntry& entry : kBuiltins) {

@@ -66,24 +66,10 @@ int addPanelLight(tinygltf::Model& model, const std::string& name, const glm::ve
 // Cornell box walls (no blocks, no light), the camera, and a ceiling light of `side`
 // whose strength keeps the emitted power of the classic 0.24 x 0.19 panel at strength 15.
 std::vector<int> cornellShell(tinygltf::Model& model, float lightSide) {
-    const int white = addDiffuseMaterial(model, "white", {0.73, 0.73, 0.73});
-    const int red = addDiffuseMaterial(model, "red", {0.63, 0.065, 0.05});
-    const int green = addDiffuseMaterial(model, "green", {0.14, 0.45, 0.091});
+    const CornellMaterials materials = addCornellMaterials(model);
     const double strength = 15.0 * (0.24 * 0.19) / (double(lightSide) * lightSide);
     const int light = addEmissiveMaterial(model, "light", {0.78, 0.78, 0.78}, {1.0, 1.0, 1.0}, strength);
-    constexpr float h = 0.5f;
-    std::vector<int> nodes;
-    auto wall = [&](const std::string& name, const std::array<glm::vec3, 4>& corners, const glm::vec3& inward,
-                    int material) {
-        MeshData quad;
-        quad.addQuad(corners, inward);
-        nodes.push_back(addMeshNode(model, name, addMesh(model, name, quad, material)));
-    };
-    wall("floor", {{{-h, 0, -h}, {h, 0, -h}, {h, 0, h}, {-h, 0, h}}}, {0, 1, 0}, white);
-    wall("ceiling", {{{-h, 1, -h}, {h, 1, -h}, {h, 1, h}, {-h, 1, h}}}, {0, -1, 0}, white);
-    wall("back-wall", {{{-h, 0, -h}, {h, 0, -h}, {h, 1, -h}, {-h, 1, -h}}}, {0, 0, 1}, white);
-    wall("left-wall", {{{-h, 0, -h}, {-h, 0, h}, {-h, 1, h}, {-h, 1, -h}}}, {1, 0, 0}, red);
-    wall("right-wall", {{{h, 0, -h}, {h, 0, h}, {h, 1, h}, {h, 1, -h}}}, {-1, 0, 0}, green);
+    std::vector<int> nodes = addCornellWalls(model, materials);
     nodes.push_back(addPanelLight(model, "light", {0.0f, 0.995f, 0.0f}, {0, -1, 0}, lightSide, light));
     nodes.push_back(addCameraNode(model, "front", {0.0, 0.5, 1.94}, 0.686));
     return nodes;
