@@ -80,11 +80,7 @@ Scene whiteFurnace() {
 class PltTest : public testing::GpuTest {
 protected:
     Image render(const Scene& scene, int size, int spp, int maxDepth = 5) {
-        RenderOptions options;
-        options.width = size;
-        options.height = size;
-        options.samplesPerPixel = spp;
-        options.mode = Mode::Plt;
+        RenderOptions options = pltOptions(size, spp);
         options.maxDepth = maxDepth;
         options.tileSize = 32;  // several tiles even for small images
         Renderer renderer(engine(), scene, options);
@@ -136,11 +132,7 @@ double centreLuminance(const Image& image, int half) {
 class PltPolarizerTest : public PltTest {
 protected:
     Image renderBrewster(std::optional<Polarizer> polarizer) {
-        RenderOptions options;
-        options.width = 64;
-        options.height = 64;
-        options.samplesPerPixel = 8;
-        options.mode = Mode::Plt;
+        RenderOptions options = pltOptions(64, 8);
         options.polarizer = polarizer;
         Renderer renderer(engine(), Scene::builtin("brewster"), options);
         renderer.renderFrame();
@@ -299,13 +291,7 @@ namespace {
 class PltConvergenceTest : public PltTest {
 protected:
     Image cornell(int spp, std::uint32_t seed) {
-        RenderOptions options;
-        options.width = 24;
-        options.height = 24;
-        options.samplesPerPixel = spp;
-        options.seed = seed;
-        options.mode = Mode::Plt;
-        Renderer renderer(engine(), Scene::builtin("cornell-box"), options);
+        Renderer renderer(engine(), Scene::builtin("cornell-box"), pltOptions(24, spp, seed));
         renderer.renderFrame();
         EXPECT_EQ(renderer.statistics().invalidBeams, 0u);
         return renderer.image();
@@ -472,12 +458,7 @@ namespace {
 // streams), different for another seed.
 TEST_F(PltTest, SameSeedSameImage) {
     auto renderWithSeed = [&](std::uint32_t seed) {
-        RenderOptions options;
-        options.width = 16;
-        options.height = 16;
-        options.samplesPerPixel = 2;
-        options.seed = seed;
-        options.mode = Mode::Plt;
+        RenderOptions options = pltOptions(16, 2, seed);
         options.tileSize = 8;
         Renderer renderer(engine(), Scene::builtin("wave-optics"), options);
         renderer.renderFrame();

@@ -19,12 +19,7 @@ namespace fs = std::filesystem;
 class ReferenceTest : public testing::GpuTest, public ::testing::WithParamInterface<const char*> {
 protected:
     Image render(const std::string& scene, int spp, std::uint32_t seed, const ImageMetadata& like) {
-        RenderOptions options;
-        options.width = 128;
-        options.height = 128;
-        options.samplesPerPixel = spp;
-        options.seed = seed;
-        options.mode = Mode::Plt;
+        RenderOptions options = pltOptions(128, spp, seed);
         const auto depth = like.extra.find("maxDepth");
         if (depth != like.extra.end()) options.maxDepth = std::stoi(depth->second);
         Renderer renderer(engine(), Scene::builtin(scene), options);

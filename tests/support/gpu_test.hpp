@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "huygens/engine.hpp"
+#include "huygens/renderer.hpp"
 #include "vk/context.hpp"
 
 namespace huygens::testing {
@@ -24,6 +25,16 @@ protected:
         for (std::size_t i = messagesBefore_; i < messages.size(); ++i) ADD_FAILURE() << "validation: " << messages[i];
     }
     Engine& engine() { return *engine_; }
+    // A square PLT render of `size` pixels at `spp` samples.
+    static RenderOptions pltOptions(int size, int spp, std::uint32_t seed = 0) {
+        RenderOptions options;
+        options.width = size;
+        options.height = size;
+        options.samplesPerPixel = spp;
+        options.seed = seed;
+        options.mode = Mode::Plt;
+        return options;
+    }
     vk::Context& context() { return engine_->context(); }
 
 private:
