@@ -29,21 +29,29 @@ void addQuad(Scene& scene, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d, g
     scene.triangleMaterial.insert(scene.triangleMaterial.end(), {material, material});
 }
 
+// A Lambertian-looking glTF material (dielectric, roughness 1) of the given albedo.
+Material diffuseMaterial(glm::vec3 albedo) {
+    Material m;
+    m.baseColorFactor = glm::vec4(albedo, 1.0f);
+    m.metallicFactor = 0.0f;
+    m.roughnessFactor = 1.0f;
+    return m;
+}
+
+// A black surface emitting white (D65, luminance 1) times `strength`.
+Material blackEmitter(float strength = 1.0f) {
+    Material m = diffuseMaterial(glm::vec3(0.0f));
+    m.emissiveFactor = glm::vec3(1.0f);
+    m.emissiveStrength = strength;
+    return m;
+}
+
 // A white (albedo 1) Lambertian sphere inside a cube whose black walls emit a uniform
 // white radiance 1 (D65, luminance 1): every pixel, wall or sphere, must read (1, 1, 1).
 Scene whiteFurnace() {
     Scene scene;
     scene.name = "white furnace";
-    Material white;
-    white.baseColorFactor = glm::vec4(1.0f);
-    white.metallicFactor = 0.0f;
-    white.roughnessFactor = 1.0f;
-    Material emitter;
-    emitter.baseColorFactor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-    emitter.metallicFactor = 0.0f;
-    emitter.roughnessFactor = 1.0f;
-    emitter.emissiveFactor = glm::vec3(1.0f);
-    scene.materials = {white, emitter};
+    scene.materials = {diffuseMaterial(glm::vec3(1.0f)), blackEmitter()};
     const float h = 2.0f;
     const glm::vec3 corners[8] = {{-h, -h, -h}, {h, -h, -h}, {h, h, -h}, {-h, h, -h},
                                   {-h, -h, h},  {h, -h, h},  {h, h, h},  {-h, h, h}};
@@ -195,11 +203,7 @@ double incoherentFilmReflectance(double cos0, double n1, double n2) {
 Scene mirrorPlate(const Material& plate, float lightSide, float lightDistance) {
     Scene scene;
     scene.name = "mirror plate";
-    Material light;
-    light.baseColorFactor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-    light.metallicFactor = 0.0f;
-    light.emissiveFactor = glm::vec3(1.0f);
-    scene.materials = {plate, light};
+    scene.materials = {plate, blackEmitter()};
     // A small plate, so that a large light close to it cannot cut through it.
     addQuad(scene, {-0.25f, 0, -0.25f}, {0.25f, 0, -0.25f}, {0.25f, 0, 0.25f}, {-0.25f, 0, 0.25f}, {0, 1, 0}, 0);
     const float c45 = std::sqrt(0.5f);
@@ -332,12 +336,7 @@ TEST_F(PltTest, GratingFirstOrderHasTheGratingEquationsWavelength) {
     grating.metallicFactor = 1.0f;
     grating.roughnessFactor = 0.0f;
     grating.extrasJson = R"({"huygens": {"grating": {"pitch_um": 1.6, "profile": "sinusoidal", "phase_rad": 1.84, "orders": 3}}})";
-    Material light;
-    light.baseColorFactor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-    light.metallicFactor = 0.0f;
-    light.emissiveFactor = glm::vec3(1.0f);
-    light.emissiveStrength = 50.0f;
-    scene.materials = {grating, light};
+    scene.materials = {grating, blackEmitter(50.0f)};
     // Grooves along z: the first edge of the plate's triangles runs along x.
     addQuad(scene, {-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, {0, 1, 0}, 0);
     const float thetaC = glm::radians(15.0f), thetaL = glm::radians(7.43f);
@@ -425,11 +424,7 @@ TEST_F(PltTest, PointLightIlluminatesByInverseSquareInItsColour) {
     for (const glm::vec3 colour : {glm::vec3(1.0f), glm::vec3(1.0f, 0.2f, 0.1f)}) {
         Scene scene;
         scene.name = "point light";
-        Material white;
-        white.baseColorFactor = glm::vec4(1.0f);
-        white.metallicFactor = 0.0f;
-        white.roughnessFactor = 1.0f;
-        scene.materials = {white};
+        scene.materials = {diffuseMaterial(glm::vec3(1.0f))};
         addQuad(scene, {-5, 0, -5}, {5, 0, -5}, {5, 0, 5}, {-5, 0, 5}, {0, 1, 0}, 0);
         PunctualLight light;
         light.type = LightType::Point;
