@@ -24,6 +24,8 @@ find_package(Vulkan REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
 find_package(OpenEXR CONFIG REQUIRED)
+# Image metrics (src/metrics); private, so consumers of the shared library never see it.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_program(GLSLANG_VALIDATOR NAMES glslangValidator glslang REQUIRED)
 find_program(SPIRV_VAL NAMES spirv-val)
 find_library(STB_LIBRARY NAMES stb REQUIRED)
@@ -37,6 +39,9 @@ huygens_add_shaders(huygens_shaders
     shaders/passes/accumulate.comp
     shaders/passes/sample.comp
     shaders/passes/solve.comp
+    shaders/passes/temporal.comp
+    shaders/passes/spatial.comp
+    shaders/passes/final.comp
     shaders/tests/bvh_trace.comp
     shaders/tests/loop_counter.comp
     shaders/tests/big_buffer.comp
@@ -63,7 +68,8 @@ target_include_directories(huygens
     /usr/include/stb)
 target_link_libraries(huygens
   PUBLIC glm::glm
-  PRIVATE Vulkan::Vulkan TinyGLTF::TinyGLTF OpenEXR::OpenEXR ${STB_LIBRARY})
+  PRIVATE Vulkan::Vulkan TinyGLTF::TinyGLTF OpenEXR::OpenEXR opencv_core opencv_imgproc
+          ${STB_LIBRARY})
 target_compile_definitions(huygens PRIVATE HUYGENS_VERSION="${PROJECT_VERSION}")
 target_compile_options(huygens PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 set_target_properties(huygens PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)

@@ -4,6 +4,8 @@ add_executable(huygens_cli
   huygens/main.cpp
   huygens/render_command.cpp
   huygens/bench_command.cpp
+  huygens/compare_command.cpp
+  huygens/frame_bench.cpp
   huygens/progress.cpp)
 set_target_properties(huygens_cli PROPERTIES OUTPUT_NAME huygens)
 target_include_directories(huygens_cli PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/shaders)

@@ -9,8 +9,10 @@
 #include "passes/accumulate_pass.hpp"
 #include "passes/gbuffer_pass.hpp"
 #include "passes/plt_passes.hpp"
+#include "passes/resample_passes.hpp"
 #include "scene/gpu_scene.hpp"
 #include "shared/plt_layout.h"
+#include "shared/resample_layout.h"
 #include "vk/commands.hpp"
 #include "vk/context.hpp"
 #include "vk/timer.hpp"
@@ -29,12 +31,36 @@ const char* aovName(Aov aov) {
     return "?";
 }
 
-const char* modeName(Mode mode) { return mode == Mode::Plt ? "plt" : "preview"; }
+const char* modeName(Mode mode) {
+    switch (mode) {
+        case Mode::Preview: return "preview";
+        case Mode::Plt: return "plt";
+        case Mode::Temporal: return "temporal";
+        case Mode::Spatiotemporal: return "spatiotemporal";
+    }
+    return "?";
+}
+bool resamples(Mode mode) { return mode == Mode::Temporal || mode == Mode::Spatiotemporal; }
+const char* biasName(Bias bias) { return bias == Bias::Biased ? "biased" : "unbiased"; }
+const char* targetName(Target target) { return target == Target::Incident ? "incident" : "response"; }
 
-std::optional<Mode> parseMode(const std::string& name) {
-    for (Mode mode : {Mode::Preview, Mode::Plt})
-        if (name == modeName(mode)) return mode;
+template <typename Enum, std::size_t N>
+static std::optional<Enum> parseName(const std::string& name, const Enum (&values)[N], const char* (*nameOf)(Enum)) {
+    for (Enum value : values)
+        if (name == nameOf(value)) return value;
     return std::nullopt;
+}
+std::optional<Mode> parseMode(const std::string& name) {
+    static const Mode all[] = {Mode::Preview, Mode::Plt, Mode::Temporal, Mode::Spatiotemporal};
+    return parseName(name, all, modeName);
+}
+std::optional<Bias> parseBias(const std::string& name) {
+    static const Bias all[] = {Bias::Biased, Bias::Unbiased};
+    return parseName(name, all, biasName);
+}
+std::optional<Target> parseTarget(const std::string& name) {
+    static const Target all[] = {Target::Incident, Target::Response};
+    return parseName(name, all, targetName);
 }
 
 std::optional<Aov> parseAov(const std::string& name) {
@@ -62,6 +88,24 @@ void RenderOptions::validate() const {
         throw InputError("--polarizer-strength " + std::to_string(polarizer->strength) + " must be in [0, 1]");
     if (polarizer && !std::isfinite(polarizer->angle_deg))
         throw InputError("--polarizer angle must be a finite number of degrees");
+    if (frames < 1 || frames > (1 << 24)) throw InputError("--frames " + std::to_string(frames) + " must be in 1..16777216");
+    if (!std::isfinite(orbitStartDegrees)) throw InputError("--orbit-start must be a finite angle");
+    if (!std::isfinite(orbitDegreesPerFrame) || std::abs(orbitDegreesPerFrame) > 360.0f)
+        throw InputError("--orbit " + std::to_string(orbitDegreesPerFrame) + " must be within +-360 degrees per frame");
+    const ResamplingOptions& r = resampling;
+    if (r.beamsPerPixel < 1 || r.beamsPerPixel > int(gpu::kMaxStoredBeams))
+        throw InputError("--beams-per-pixel " + std::to_string(r.beamsPerPixel) + " must be in 1.." +
+                         std::to_string(gpu::kMaxStoredBeams));
+    if (r.neighbours < 1 || r.neighbours > int(gpu::kMaxSpatialNeighbours))
+        throw InputError("--neighbours " + std::to_string(r.neighbours) + " must be in 1.." +
+                         std::to_string(gpu::kMaxSpatialNeighbours));
+    if (!(r.radius >= 1.0f && r.radius <= 512.0f))
+        throw InputError("--radius " + std::to_string(r.radius) + " must be in 1..512 pixels");
+    if (!(r.historyCap >= 0.0f && r.historyCap <= 1000.0f))
+        throw InputError("--history-cap " + std::to_string(r.historyCap) + " must be in 0..1000");
+    if (r.maxAge < 1 || r.maxAge > 255) throw InputError("--max-age " + std::to_string(r.maxAge) + " must be in 1..255");
+    if (!(r.normalThreshold >= -1.0f && r.normalThreshold <= 1.0f) || !(r.depthThreshold >= 0.0f))
+        throw InputError("reuse thresholds out of range (normal in [-1, 1], depth >= 0)");
 }
 
 struct Renderer::Impl {
@@ -75,13 +119,82 @@ struct Renderer::Impl {
           albedo(context, "albedo", pixelCount * sizeof(glm::vec4)),
           stats(context, "frame stats", sizeof(gpu::FrameStats), vk::MemoryUse::Readback),
           accum(context, "accumulation", pixelCount * sizeof(gpu::AccumTexel)),
-          radiance(context, "plt radiance", opts.mode == Mode::Plt ? pixelCount * sizeof(glm::vec4) : sizeof(glm::vec4)),
+          radiance(context, "plt radiance", opts.mode != Mode::Preview ? pixelCount * sizeof(glm::vec4) : sizeof(glm::vec4)),
+          resampleConstants(context, "resample constants", sizeof(gpu::ResampleConstants), vk::MemoryUse::Upload),
           gbufferPass(context, {&frame, &gpuScene}, {&gbuffer, &albedo, &stats}),
           accumulatePass(context, {&frame, &gbuffer, &albedo, &radiance, &gpuScene}, &accum),
           sequence(context), timer(context) {
+        initialWorldFromCamera = camera.worldFromCamera;
+        orbitCentre = scene.bounds.empty() ? glm::vec3(0.0f) : scene.bounds.center();
         dispatch = vk::tileDispatch(opts.width, opts.height, opts.interleaveTiles);
+        placeCamera();
+        previousWorldToClip = worldToClip();
         uploadFrameConstants();
-        if (opts.mode == Mode::Plt) createPlt();
+        if (opts.mode != Mode::Preview) createPlt();
+        if (resamples(opts.mode)) createResampling();
+    }
+
+    // Full-frame reservoir buffers (two: current and history, whose roles swap) and the
+    // temporal, spatial and final passes.
+    void createResampling() {
+        const std::size_t K = std::size_t(options.resampling.beamsPerPixel);
+        for (int i = 0; i < 2; ++i) {
+            const std::string name = "reservoirs " + std::string(i == 0 ? "A" : "B");
+            reservoirHeaders[i] = vk::Buffer(context, name + " headers", pixelCount * sizeof(gpu::ReservoirHeader));
+            reservoirBeams[i] = vk::Buffer(context, name + " beams", pixelCount * K * sizeof(gpu::StoredBeam));
+        }
+        const passes::ResampleBindings bindings{&frame, &gbuffer, &resampleConstants, &stats};
+        temporalPass = std::make_unique<passes::ResamplePass>(context, "temporal", bindings, std::vector<const vk::Buffer*>{}, gpuScene);
+        if (options.mode == Mode::Spatiotemporal)
+            spatialPass = std::make_unique<passes::ResamplePass>(context, "spatial", bindings, std::vector<const vk::Buffer*>{}, gpuScene);
+        finalPass = std::make_unique<passes::ResamplePass>(context, "final", bindings, std::vector<const vk::Buffer*>{&radiance}, gpuScene);
+    }
+
+    // This round's reservoir roles (docs/resampling.md "Buffers"): the solve writes its
+    // candidates into `current`, temporal merges `history` into it in place; spatial
+    // writes into `history`'s buffer, which stays the history. Temporal-only swaps.
+    void uploadResampleConstants() {
+        const ResamplingOptions& r = options.resampling;
+        gpu::ResampleConstants c{};
+        const int current = currentReservoir, history = 1 - currentReservoir;
+        c.currentHeaders = reservoirHeaders[current].address();
+        c.currentBeams = reservoirBeams[current].address();
+        c.historyHeaders = reservoirHeaders[history].address();
+        c.historyBeams = reservoirBeams[history].address();
+        c.spatialHeaders = c.historyHeaders;
+        c.spatialBeams = c.historyBeams;
+        c.beamsPerPixel = std::uint32_t(r.beamsPerPixel);
+        c.bias = r.bias == Bias::Unbiased ? gpu::kBiasUnbiased : gpu::kBiasBiased;
+        c.target = r.target == Target::Response ? gpu::kTargetResponse : gpu::kTargetIncident;
+        c.historyValid = historyValid ? 1u : 0u;
+        c.historyCap = r.historyCap;
+        c.maxAge = std::uint32_t(r.maxAge);
+        c.neighbours = std::uint32_t(r.neighbours);
+        c.radius_px = r.radius;
+        c.normalThreshold = r.normalThreshold;
+        c.depthThreshold = r.depthThreshold;
+        c.frameIndex = randomIndex;
+        c.pixelCount = std::uint32_t(pixelCount);
+        resampleConstants.upload(&c, sizeof(c));
+    }
+
+    void recordResampling(const passes::RecordContext& rc, gpu::TilePush push) {
+        temporalPass->record(rc, dispatch, push);
+        vk::computeBarrier(rc.commands);
+        const bool spatial = options.mode == Mode::Spatiotemporal;
+        if (spatial) {
+            spatialPass->record(rc, dispatch, push);
+            vk::computeBarrier(rc.commands);
+        }
+        push.resample = spatial ? gpu::kFinalFromSpatial : gpu::kFinalFromCurrent;
+        finalPass->record(rc, dispatch, push);
+        vk::computeBarrier(rc.commands);
+    }
+
+    // After a round: the final reservoirs become the history.
+    void advanceReservoirs() {
+        historyValid = true;
+        if (options.mode == Mode::Temporal) currentReservoir = 1 - currentReservoir;
     }
 
     // The PLT passes and their tile-sized path buffers.
@@ -92,13 +205,13 @@ struct Renderer::Impl {
         pathCounts = vk::Buffer(context, "plt path vertex counts", tilePixels * sizeof(std::uint32_t));
         const passes::PathBuffers paths{&pathVertices, &pathCounts};
         samplePass = std::make_unique<passes::SamplePass>(context, &frame, &gbuffer, paths, &stats, gpuScene);
-        solvePass = std::make_unique<passes::SolvePass>(context, &frame, &gbuffer, paths, &stats, &radiance, gpuScene);
+        solvePass = std::make_unique<passes::SolvePass>(context, &frame, &gbuffer, paths, &stats, &radiance,
+                                                        &resampleConstants, gpuScene);
     }
 
-    // One dispatch round of sample + solve over every tile of the image.
-    void recordPlt(const passes::RecordContext& rc, std::uint32_t round, std::uint32_t rounds) {
+    gpu::TilePush tilePush(std::uint32_t rounds) const {
         gpu::TilePush tile{};
-        tile.sampleIndex = round;
+        tile.sampleIndex = randomIndex;
         tile.sampleCount = rounds;
         tile.maxDepth = std::uint32_t(options.maxDepth);
         tile.emissiveCount = gpuScene.emissiveCount();
@@ -108,6 +221,12 @@ struct Renderer::Impl {
             tile.polarizerAngle_rad = glm::radians(options.polarizer->angle_deg);
             tile.polarizerStrength = options.polarizer->strength;
         }
+        tile.resample = resamples(options.mode) ? 1u : 0u;
+        return tile;
+    }
+
+    // One dispatch round of sample + solve over every tile of the image.
+    void recordPlt(const passes::RecordContext& rc, gpu::TilePush tile) {
         const auto side = std::uint32_t(options.tileSize);
         for (std::uint32_t y = 0; y < std::uint32_t(options.height); y += side)
             for (std::uint32_t x = 0; x < std::uint32_t(options.width); x += side) {
@@ -128,13 +247,24 @@ struct Renderer::Impl {
     }
     glm::mat4 worldToClip() const { return projection() * glm::inverse(camera.worldFromCamera); }
 
+    // --orbit: frame f sees the scene from the first camera turned by f x the rate about
+    // the vertical axis through the scene's centre.
+    void placeCamera() {
+        if (options.orbitDegreesPerFrame == 0.0f && options.orbitStartDegrees == 0.0f) return;
+        const float angle = glm::radians(options.orbitStartDegrees + options.orbitDegreesPerFrame * float(frameIndex));
+        const glm::mat4 turn = glm::translate(glm::mat4(1.0f), orbitCentre) *
+                               glm::rotate(glm::mat4(1.0f), angle, glm::vec3(0.0f, 1.0f, 0.0f)) *
+                               glm::translate(glm::mat4(1.0f), -orbitCentre);
+        camera.worldFromCamera = turn * initialWorldFromCamera;
+    }
+
     void uploadFrameConstants() {
         gpu::FrameConstants constants{};
         constants.worldFromCamera = camera.worldFromCamera;
-        constants.prevWorldToClip = worldToClip();  // static camera: the previous frame is this one
+        constants.prevWorldToClip = previousWorldToClip;  // for motion vectors and reprojection
         const float tanHalfY = std::tan(0.5f * camera.yfov);
         constants.tanHalfFov = {tanHalfY * float(options.width) / float(options.height), tanHalfY};
-        constants.frameIndex = frameIndex;
+        constants.frameIndex = randomIndex;
         constants.seed = options.seed;
         constants.triangleCount = gpuScene.triangleCount();
         constants.nodeCount = gpuScene.nodeCount();
@@ -150,20 +280,32 @@ struct Renderer::Impl {
         stats.upload(&zero, sizeof(zero));
         timer.clearTotals();
         const int rounds = options.samplesPerPixel;
+        placeCamera();
+        const bool plt = options.mode != Mode::Preview;
+        const bool jitter = options.jitter == RenderOptions::Jitter::Auto ? rounds > 1 || options.accumulate
+                                                                           : options.jitter == RenderOptions::Jitter::On;
         for (int round = 0; round < rounds; ++round) {
             // One sample per dispatch round: no sample loop inside an invocation.
-            const bool plt = options.mode == Mode::Plt;
-            const gpu::SamplePush push{std::uint32_t(round), std::uint32_t(rounds), plt ? 1u : 0u, 0};
+            uploadFrameConstants();
+            if (resamples(options.mode)) uploadResampleConstants();
+            const std::uint32_t meanIndex = options.accumulate ? accumulated : std::uint32_t(round);
+            const gpu::SamplePush push{meanIndex, randomIndex, plt ? 1u : 0u, jitter ? 1u : 0u};
             VkCommandBuffer commands = sequence.begin();
             timer.reset(commands);
             const passes::RecordContext rc{commands, &timer};
             gbufferPass.record(rc, dispatch, push);
             vk::computeBarrier(commands);
-            if (plt) recordPlt(rc, std::uint32_t(round), std::uint32_t(rounds));
+            const gpu::TilePush tile = tilePush(std::uint32_t(rounds));
+            if (plt) recordPlt(rc, tile);
+            if (resamples(options.mode)) recordResampling(rc, tile);
             accumulatePass.record(rc, dispatch, push);
             vk::computeBarrier(commands);
             sequence.submitAndWait();
             timer.collect();
+            if (resamples(options.mode)) advanceReservoirs();
+            previousWorldToClip = worldToClip();
+            ++randomIndex;
+            ++accumulated;
             if (progress) progress(round + 1, rounds);
         }
         gpu::FrameStats result{};
@@ -230,12 +372,21 @@ struct Renderer::Impl {
     Camera camera;
     GpuScene gpuScene;
     std::size_t pixelCount;
-    vk::Buffer frame, gbuffer, albedo, stats, accum, radiance;
+    vk::Buffer frame, gbuffer, albedo, stats, accum, radiance, resampleConstants;
     vk::Buffer pathVertices, pathCounts;  // PLT only
+    vk::Buffer reservoirHeaders[2], reservoirBeams[2];  // resampling only
     passes::GBufferPass gbufferPass;
     passes::AccumulatePass accumulatePass;
     std::unique_ptr<passes::SamplePass> samplePass;  // PLT only
     std::unique_ptr<passes::SolvePass> solvePass;
+    std::unique_ptr<passes::ResamplePass> temporalPass, spatialPass, finalPass;  // resampling only
+    int currentReservoir = 0;
+    bool historyValid = false;
+    std::uint32_t randomIndex = 0;  // rounds rendered so far, over every frame
+    std::uint32_t accumulated = 0;  // rounds in the running average (--accumulate)
+    glm::mat4 previousWorldToClip{1.0f};
+    glm::mat4 initialWorldFromCamera{1.0f};
+    glm::vec3 orbitCentre{0.0f};
     vk::CommandSequence sequence;
     vk::PassTimer timer;
     gpu::TileDispatch dispatch{};
@@ -264,7 +415,14 @@ ImageMetadata Renderer::metadata() const {
     m.extra["camera"] = impl_->camera.name;
     m.extra["device"] = impl_->context.info().name;
     m.extra["mode"] = modeName(impl_->options.mode);
-    if (impl_->options.mode == Mode::Plt) {
+    if (resamples(impl_->options.mode)) {
+        const ResamplingOptions& r = impl_->options.resampling;
+        m.extra["bias"] = biasName(r.bias);
+        m.extra["target"] = targetName(r.target);
+        m.extra["beamsPerPixel"] = std::to_string(r.beamsPerPixel);
+        m.extra["frame"] = std::to_string(impl_->frameIndex);
+    }
+    if (impl_->options.mode != Mode::Preview) {
         m.extra["maxDepth"] = std::to_string(impl_->options.maxDepth);
         if (impl_->options.polarizer)
             m.extra["polarizer"] = std::to_string(impl_->options.polarizer->angle_deg) + " deg, strength " +
@@ -277,7 +435,9 @@ std::vector<BufferInfo> Renderer::buffers() const {
     std::vector<BufferInfo> list;
     for (const vk::Buffer* b : impl_->gpuScene.allBuffers()) list.push_back({b->name(), b->size()});
     for (const vk::Buffer* b : {&impl_->frame, &impl_->gbuffer, &impl_->albedo, &impl_->stats, &impl_->accum,
-                                &impl_->radiance, &impl_->pathVertices, &impl_->pathCounts})
+                                &impl_->radiance, &impl_->resampleConstants, &impl_->pathVertices, &impl_->pathCounts,
+                                &impl_->reservoirHeaders[0], &impl_->reservoirBeams[0], &impl_->reservoirHeaders[1],
+                                &impl_->reservoirBeams[1]})
         if (*b) list.push_back({b->name(), b->size()});
     return list;
 }

@@ -29,6 +29,9 @@ huygens_gtest(huygens_unit_tests unit
   io/exr_test.cpp
   vk/workgroups_test.cpp)
 
+# Image metrics (PSNR, SSIM, RMAE) against hand-computed values; no device.
+huygens_gtest(metrics_tests unit metrics/metrics_test.cpp)
+
 # Everything that runs on the Vulkan device (lavapipe in CI).
 huygens_gtest(huygens_gpu_tests gpu
   vk/context_test.cpp
@@ -47,6 +50,13 @@ huygens_gtest(huygens_coherence_tests physics physics/coherence_test.cpp)
 
 # The stored references and convergence to them (scenes/references/README.md).
 huygens_gtest(huygens_quality_tests quality quality/reference_test.cpp)
+
+# The resampling quality suite and its report (issue #4, docs/resampling.md).
+huygens_gtest(huygens_resampling_quality_tests quality quality/resampling_test.cpp quality/report.cpp)
+target_link_libraries(huygens_resampling_quality_tests PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+target_include_directories(huygens_resampling_quality_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_compile_definitions(huygens_resampling_quality_tests PRIVATE
+  HUYGENS_REPORT_DIR="${CMAKE_BINARY_DIR}/quality-report")
 
 huygens_gtest(huygens_cli_tests cli apps/cli_test.cpp)
 target_compile_definitions(huygens_cli_tests PRIVATE HUYGENS_CLI="$<TARGET_FILE:huygens_cli>")

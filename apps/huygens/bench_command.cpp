@@ -13,6 +13,7 @@
 #include "huygens/huygens.hpp"
 #include "scene/gpu_scene.hpp"
 #include "scene/trace_kernel.hpp"
+#include "frame_bench.hpp"
 #include "traversal_bench.hpp"
 #include "vk/context.hpp"
 
@@ -72,6 +73,8 @@ struct BenchArgs {
     int triangles = 100000;
     int repeats = 3;
     int threads = 0;  // Embree threads; 0 = hardware concurrency
+    std::string scene;  // a scene: the frame benchmark
+    bool frame = false;
     DeviceOptions device;
 };
 
@@ -149,13 +152,16 @@ void benchTiles(Engine& engine, const BenchArgs& args) {
 }
 
 int runBench(const BenchArgs& args) {
-    if (!args.traversal && !args.tiles) {
-        std::fprintf(stderr, "huygens: error: choose a benchmark: --traversal and/or --tiles\n");
+    const bool frames = args.frame || !args.scene.empty();
+    if (!args.traversal && !args.tiles && !frames) {
+        std::fprintf(stderr, "huygens: error: choose a benchmark: a scene (frame passes), --frame, --traversal or --tiles\n");
         return 1;
     }
     Engine engine(args.device.engineOptions());
+    if (frames) benchFrames(engine, {args.scene, args.width, args.height, args.repeats});
     if (args.tiles) benchTiles(engine, args);
     if (!args.traversal) return validationStatus(engine, 0);
+    if (frames) std::printf("\n");
     vk::Context& context = engine.context();
     const Scene scene = makeTraversalScene(args.triangles);
     const auto buildStart = std::chrono::steady_clock::now();
@@ -204,10 +210,13 @@ int runBench(const BenchArgs& args) {
 Command addBenchCommand(CLI::App& app) {
     auto args = std::make_shared<BenchArgs>();
     CLI::App* cmd = app.add_subcommand("bench", "Benchmarks (GPU timestamps); see docs/performance.md");
+    cmd->add_option("scene", args->scene, "Frame benchmark of this scene (file or builtin:NAME): per-pass times of plt "
+                                          "1 and 2 spp and spatiotemporal 1 spp, buffer bytes, ratios");
+    cmd->add_flag("--frame", args->frame, "Frame benchmark of the default scene");
     cmd->add_flag("--traversal", args->traversal, "BVH traversal throughput, primary and secondary rays");
     cmd->add_flag("--tiles", args->tiles, "G-buffer time with scan-order vs interleaved workgroup tiles");
-    cmd->add_option("--width", args->width, "Primary ray grid / image width")->check(CLI::Range(1, 8192))->capture_default_str();
-    cmd->add_option("--height", args->height, "Primary ray grid / image height")->check(CLI::Range(1, 8192))->capture_default_str();
+    cmd->add_option("--width", args->width, "Image width (frame) / primary ray grid width")->check(CLI::Range(1, 8192))->capture_default_str();
+    cmd->add_option("--height", args->height, "Image height (frame) / primary ray grid height")->check(CLI::Range(1, 8192))->capture_default_str();
     cmd->add_option("--triangles", args->triangles, "Scene size")->check(CLI::Range(1000, 10000000))->capture_default_str();
     cmd->add_option("--repeats", args->repeats, "Timed repeats (best is reported)")->check(CLI::Range(1, 100))->capture_default_str();
     cmd->add_option("--threads", args->threads, "Embree threads (default: all cores)")->check(CLI::NonNegativeNumber);

@@ -26,5 +26,6 @@ Command addRenderCommand(CLI::App& app);
 Command addReferenceCommand(CLI::App& app);
 Command addDevicesCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
+Command addCompareCommand(CLI::App& app);  // no device
 
 }  // namespace huygens::cli

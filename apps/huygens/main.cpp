@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
     const cli::Command reference = cli::addReferenceCommand(app);
     const cli::Command devices = cli::addDevicesCommand(app);
     const cli::Command bench = cli::addBenchCommand(app);
+    const cli::Command compare = cli::addCompareCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("reference")) return reference();
         if (app.got_subcommand("devices")) return devices();
         if (app.got_subcommand("bench")) return bench();
+        if (app.got_subcommand("compare")) return compare();
     } catch (const Error& e) {
         std::fprintf(stderr, "huygens: error: %s\n", e.what());
         return 1;

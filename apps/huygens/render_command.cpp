@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <regex>
 #include <string>
 
 #include "commands.hpp"
@@ -42,7 +43,10 @@ struct RenderArgs {
     RenderOptions render;
     std::string camera;
     std::vector<std::string> aovs;
-    std::string mode = "plt";
+    std::string mode;  // default: plt for one frame, spatiotemporal for more
+    std::string bias = "unbiased";
+    std::string jitter = "auto";
+    std::string target;
     std::optional<float> polarizerAngle;
     float polarizerStrength = 1.0f;
     bool halfFloat = false;
@@ -71,6 +75,37 @@ Scene loadScene(const std::string& argument) {
     return Scene::load(argument);
 }
 
+// `-o 'frame_%04d.exr'`: one file per frame. Exactly one integer conversion is allowed.
+std::optional<std::string> framePattern(const std::string& output) {
+    if (output.find('%') == std::string::npos) return std::nullopt;
+    static const std::regex pattern(R"(^[^%]*%0?[0-9]*d[^%]*$)");
+    if (!std::regex_match(output, pattern))
+        throw InputError("output '" + output + "': a frame pattern needs exactly one %d-style field, like frame_%04d.exr");
+    return output;
+}
+
+std::string frameFile(const std::string& pattern, int frame) {
+    std::vector<char> name(pattern.size() + 32);
+    std::snprintf(name.data(), name.size(), pattern.c_str(), frame);
+    return name.data();
+}
+
+void parseResamplingChoices(RenderArgs& args) {
+    using Jitter = RenderOptions::Jitter;
+    if (args.jitter == "auto") args.render.jitter = Jitter::Auto;
+    else if (args.jitter == "on") args.render.jitter = Jitter::On;
+    else if (args.jitter == "off") args.render.jitter = Jitter::Off;
+    else throw InputError("unknown --jitter '" + args.jitter + "'; known: auto, on, off");
+    const auto bias = parseBias(args.bias);
+    if (!bias) throw InputError("unknown --bias '" + args.bias + "'; known: biased, unbiased");
+    args.render.resampling.bias = *bias;
+    if (!args.target.empty()) {
+        const auto target = parseTarget(args.target);
+        if (!target) throw InputError("unknown --target '" + args.target + "'; known: incident, response");
+        args.render.resampling.target = *target;
+    }
+}
+
 int runRender(RenderArgs& args) {
     for (const std::string& name : args.aovs) {
         const auto aov = parseAov(name);
@@ -78,12 +113,15 @@ int runRender(RenderArgs& args) {
         args.render.aovs.push_back(*aov);
     }
     if (!args.camera.empty()) args.render.camera = args.camera;
+    if (args.mode.empty()) args.mode = args.render.frames > 1 ? "spatiotemporal" : "plt";
     const auto mode = parseMode(args.mode);
-    if (!mode) throw InputError("unknown --mode '" + args.mode + "'; known: preview, plt");
+    if (!mode) throw InputError("unknown --mode '" + args.mode + "'; known: preview, plt, temporal, spatiotemporal");
     args.render.mode = *mode;
+    parseResamplingChoices(args);
     if (args.polarizerAngle) args.render.polarizer = Polarizer{*args.polarizerAngle, args.polarizerStrength};
     args.render.validate();
-    checkOutputPath(args.output, "output", ".exr");
+    const auto pattern = framePattern(args.output);
+    checkOutputPath(pattern ? frameFile(*pattern, 0) : args.output, "output", ".exr");
     if (!args.preview.empty()) checkOutputPath(args.preview, "preview", ".png");
 
     Scene scene = loadScene(args.scene);
@@ -91,17 +129,24 @@ int runRender(RenderArgs& args) {
         if (!args.quiet) std::fprintf(stderr, "huygens: warning: %s\n", warning.c_str());
     Engine engine(args.device.engineOptions());
     Renderer renderer(engine, scene, args.render);
+    const int frames = args.render.frames;
+    const int spp = args.render.samplesPerPixel;
+    double seconds = 0.0;
     {
         ProgressBar bar("render", !args.quiet);
-        renderer.renderFrame([&](int done, int total) { bar.update(done, total); });
+        for (int f = 0; f < frames; ++f) {
+            renderer.renderFrame([&](int done, int) { bar.update(f * spp + done, frames * spp); });
+            seconds += renderer.statistics().wallSeconds;
+            if (pattern) writeExr(frameFile(*pattern, f), renderer.image(), renderer.metadata(), {args.halfFloat});
+        }
     }
     const Image image = renderer.image();
-    writeExr(args.output, image, renderer.metadata(), {args.halfFloat});
+    if (!pattern) writeExr(args.output, image, renderer.metadata(), {args.halfFloat});
     if (!args.preview.empty()) writePngPreview(args.preview, image);
     if (!args.quiet) {
-        std::fprintf(stderr, "huygens: %s: %dx%d, %d spp on %s in %.2fs -> %s\n", scene.name.c_str(),
-                     image.width, image.height, args.render.samplesPerPixel, engine.device().name.c_str(),
-                     renderer.statistics().wallSeconds, args.output.c_str());
+        std::fprintf(stderr, "huygens: %s: %dx%d, %d frame(s) x %d spp (%s) on %s in %.2fs -> %s\n", scene.name.c_str(),
+                     image.width, image.height, frames, spp, modeName(args.render.mode), engine.device().name.c_str(),
+                     seconds, args.output.c_str());
         std::string passes;
         for (const PassTiming& t : renderer.statistics().passes) {
             char entry[96];
@@ -115,6 +160,24 @@ int runRender(RenderArgs& args) {
 
 }  // namespace
 
+void addResamplingOptions(CLI::App* cmd, RenderArgs& args) {
+    ResamplingOptions& r = args.render.resampling;
+    cmd->add_option("--frames", args.render.frames, "Frames to render (-o with %04d writes every frame)")
+        ->capture_default_str();
+    cmd->add_flag("--accumulate", args.render.accumulate, "Average all frames into the image (convergence studies)");
+    cmd->add_option("--orbit", args.render.orbitDegreesPerFrame,
+                    "Camera motion: turn about the vertical axis through the scene centre, degrees per frame");
+    cmd->add_option("--orbit-start", args.render.orbitStartDegrees, "Camera motion: the first frame's turn in degrees");
+    cmd->add_option("--beams-per-pixel", r.beamsPerPixel, "Resampling: beams stored per pixel (K)")->capture_default_str();
+    cmd->add_option("--bias", args.bias, "Resampling normalization: biased (1/M, the paper's) or unbiased (1/Z)")
+        ->capture_default_str();
+    cmd->add_option("--target", args.target, "Resampling target: incident (sum of S0 at x1) or response (after x1's scatter)");
+    cmd->add_option("--neighbours", r.neighbours, "Spatial reuse: neighbours per pixel")->capture_default_str();
+    cmd->add_option("--radius", r.radius, "Spatial reuse: radius in pixels")->capture_default_str();
+    cmd->add_option("--history-cap", r.historyCap, "Temporal reuse: history M cap, x the current M")->capture_default_str();
+    cmd->add_option("--max-age", r.maxAge, "Temporal reuse: frames a sample may be reused")->capture_default_str();
+}
+
 // The options `render` and `reference` share; `reference` only changes defaults.
 void addRenderOptions(CLI::App* cmd, RenderArgs& args, bool reference) {
     cmd->add_option("scene", args.scene, "Scene file (.gltf or .glb), or builtin:NAME");
@@ -127,8 +190,10 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& args, bool reference) {
     cmd->add_option("--camera", args.camera, "glTF camera by name or index (default: first, else framed)");
     cmd->add_option("--aov", args.aovs, "Extra EXR layers: albedo, normal, depth, position, motion")->delimiter(',');
     if (!reference)
-        cmd->add_option("--mode", args.mode, "preview (no light transport) or plt (Physical Light Transport)")
-            ->capture_default_str();
+        cmd->add_option("--mode", args.mode,
+                        "preview (no light transport), plt (Physical Light Transport), temporal or spatiotemporal "
+                        "(PLT with reservoir resampling of beams); default: plt, spatiotemporal when --frames > 1");
+    if (!reference) addResamplingOptions(cmd, args);
     cmd->add_option("--max-depth", args.render.maxDepth, "PLT: scattering vertices after the visible point")
         ->capture_default_str();
     cmd->add_option("--tile", args.render.tileSize, "PLT: sample/solve tile size in pixels (bounds the vertex buffer)")
@@ -136,6 +201,9 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& args, bool reference) {
     cmd->add_option("--polarizer", args.polarizerAngle,
                     "PLT: linear polarizer in front of the detector, transmission axis in degrees from +x");
     cmd->add_option("--polarizer-strength", args.polarizerStrength, "PLT: polarizer strength in [0, 1]")
+        ->capture_default_str();
+    cmd->add_option("--jitter", args.jitter,
+                    "Camera rays: auto (random in the pixel when spp > 1 or --accumulate), on, off (pixel centres)")
         ->capture_default_str();
     cmd->add_flag("--half", args.halfFloat, "Store half floats instead of 32-bit floats");
     cmd->add_option("--preview", args.preview, "Also write a tone-mapped PNG preview");

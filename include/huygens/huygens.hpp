@@ -3,5 +3,6 @@
 #include "huygens/engine.hpp"
 #include "huygens/error.hpp"
 #include "huygens/image.hpp"
+#include "huygens/metrics.hpp"
 #include "huygens/renderer.hpp"
 #include "huygens/scene.hpp"

@@ -14,12 +14,42 @@
 namespace huygens {
 
 // How the beauty image is made.
-//   Preview: emission + albedo lit from the camera (no light transport; instant).
-//   Plt:     Physical Light Transport (Steinberg et al. 2024), the baseline estimator:
-//            spectral, polarimetric, coherent beams; sample + solve passes.
-enum class Mode { Preview, Plt };
+//   Preview:        emission + albedo lit from the camera (no light transport; instant).
+//   Plt:            Physical Light Transport (Steinberg et al. 2024), the baseline
+//                   estimator: spectral, polarimetric, coherent beams; sample + solve.
+//   Temporal:       PLT whose beams arriving at the visible point are resampled with
+//                   last frame's (reservoirs; docs/resampling.md).
+//   Spatiotemporal: temporal, then spatial reuse among neighbouring pixels.
+enum class Mode { Preview, Plt, Temporal, Spatiotemporal };
 const char* modeName(Mode mode);
 std::optional<Mode> parseMode(const std::string& name);
+bool resamples(Mode mode);
+
+// How merged reservoirs are normalized (docs/resampling.md).
+//   Biased:   1/M, the paper's; darkens where neighbours cannot produce a sample.
+//   Unbiased: 1/Z over the sources that can produce it, with visibility rays.
+enum class Bias { Biased, Unbiased };
+const char* biasName(Bias bias);
+std::optional<Bias> parseBias(const std::string& name);
+
+// The resampling target p̂ (docs/resampling.md).
+//   Incident: Σ S0 of the beams arriving at x1 (the paper's).
+//   Response: Σ S0 after x1's diffuse scatter toward the camera.
+enum class Target { Incident, Response };
+const char* targetName(Target target);
+std::optional<Target> parseTarget(const std::string& name);
+
+struct ResamplingOptions {
+    int beamsPerPixel = 4;       // K: beams stored per pixel (1..4)
+    Bias bias = Bias::Unbiased;
+    Target target = Target::Response;  // measured better (docs/resampling.md)
+    float historyCap = 20.0f;    // history M at most this x the current M
+    int maxAge = 30;             // frames a sample may be reused
+    int neighbours = 4;          // spatial: k (1..6)
+    float radius = 30.0f;        // spatial: disc radius in pixels
+    float normalThreshold = 0.8f;  // reuse where n·n' >= this
+    float depthThreshold = 0.1f;   // ... and |Δdepth| <= this x depth
+};
 
 // A linear polarizer in front of the detector: M = (1 - s) I + s Mpol(angle).
 struct Polarizer {
@@ -44,6 +74,14 @@ struct RenderOptions {
     int maxDepth = 5;                   // PLT: scattering vertices after the visible point
     int tileSize = 128;                 // PLT: sample/solve work on tiles of this many pixels square
     std::optional<Polarizer> polarizer; // PLT: none = an ideal unpolarized detector
+    ResamplingOptions resampling;       // temporal and spatiotemporal modes
+    int frames = 1;                     // frames the caller will render (jitter, metadata)
+    bool accumulate = false;            // average every frame into the image (else: the last)
+    // Camera rays through random points of the pixel: Auto jitters when rounds are
+    // averaged (spp > 1 or accumulate), else rays go through pixel centres.
+    enum class Jitter { Auto, On, Off } jitter = Jitter::Auto;
+    float orbitDegreesPerFrame = 0.0f;  // camera turns about the vertical axis through the scene centre
+    float orbitStartDegrees = 0.0f;     // ... starting this far along
 
     // Throws InputError naming the first absurd value.
     void validate() const;
@@ -74,7 +112,8 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    // Renders one frame of samplesPerPixel rounds. `progress(done, total)` is called after
+    // Renders the next frame: samplesPerPixel rounds (in resampling modes every round
+    // reuses the previous round's reservoirs). `progress(done, total)` is called after
     // every round. Throws Error if work was lost (truncated rays) or the device failed.
     using Progress = std::function<void(int done, int total)>;
     void renderFrame(const Progress& progress = {});

@@ -15,18 +15,32 @@ struct WavelengthSample {
     vec4 pdf;
 };
 
-// λ0 = 380 + 340 u; λi = λ0 + i·340/N wrapped into [380, 720). Each λi alone is
-// uniform on the range, so every live lane starts with pdf 1/340.
+// The hero density on [380, 720): p(λ) = a sech²(a (λ − c)) / (tanh(a (720 − c)) − tanh(a (380 − c))).
+float heroWavelengthPdf(float lambda_nm) {
+    const float a = kHeroSamplingScale_per_nm;
+    const float t0 = tanh(a * (kLambdaMin_nm - kHeroSamplingCentre_nm));
+    const float t1 = tanh(a * (kLambdaMax_nm - kHeroSamplingCentre_nm));
+    const float c = cosh(a * (lambda_nm - kHeroSamplingCentre_nm));
+    return a / ((t1 - t0) * c * c);
+}
+
+// λ0 by inverting the CDF at u; λi = λ0 + i·340/N wrapped into [380, 720). Lane i's pdf
+// is the hero density at λi: with the balance heuristic over the N rotations every lane
+// then weighs 1 / Σ_k p(λk) (spectrumToRgb), the hero-wavelength estimator.
 WavelengthSample sampleWavelengths(float u) {
     WavelengthSample s;
-    const float hero_nm = kLambdaMin_nm + kLambdaRange_nm * clamp(u, 0.0, 1.0);
+    const float a = kHeroSamplingScale_per_nm;
+    const float t0 = tanh(a * (kLambdaMin_nm - kHeroSamplingCentre_nm));
+    const float t1 = tanh(a * (kLambdaMax_nm - kHeroSamplingCentre_nm));
+    const float hero_nm = clamp(kHeroSamplingCentre_nm + atanh(mix(t0, t1, clamp(u, 0.0, 1.0))) / a, kLambdaMin_nm,
+                                kLambdaMax_nm - 1e-3);
     const float step_nm = kLambdaRange_nm / float(kWavelengthsPerPath);
     for (uint i = 0u; i < 4u; ++i) {
         float lambda_nm = hero_nm + float(i) * step_nm;
         if (lambda_nm >= kLambdaMax_nm) lambda_nm -= kLambdaRange_nm;
         const bool live = i < kWavelengthsPerPath;
         s.lambda_nm[i] = live ? lambda_nm : hero_nm;
-        s.pdf[i] = live ? 1.0 / kLambdaRange_nm : 0.0;
+        s.pdf[i] = live ? heroWavelengthPdf(lambda_nm) : 0.0;
     }
     return s;
 }

@@ -26,8 +26,8 @@ void main() {
     if (!tilePixel(frame.dispatch, pixel)) return;
     uint index = pixel.y * frame.dispatch.imageSize.x + pixel.x;
 
-    RandomStream rng = randomStream(pixel, push.sampleIndex, frame.seed);
-    vec2 jitter = push.sampleCount > 1u ? vec2(nextRandom(rng), nextRandom(rng)) : vec2(0.5);
+    RandomStream rng = randomStream(pixel, push.randomIndex, frame.seed);
+    vec2 jitter = push.jitter != 0u ? vec2(nextRandom(rng), nextRandom(rng)) : vec2(0.5);
     Ray ray = cameraRay(frame, vec2(pixel) + jitter);
     Hit hit = traceClosest(ray, 1.0 / 0.0);
     if (hit.truncated) atomicAdd(stats.truncatedRays, 1u);

@@ -4,14 +4,20 @@
 // with MIS between the two — and carried vertex by vertex to the detector with the
 // materials' Mueller operators. Beams are measured one by one at the detector (never
 // summed before it): S0 per wavelength → spectral MIS → linear Rec.709.
+// With tile.resample the carry stops before the diffuse scatter at the visible point x1:
+// the beams arriving there become this frame's reservoir candidate (docs/resampling.md),
+// and only what does not go through x1's diffuse lobe is measured here.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 
-#define SCENE_BINDING 6
+#define SCENE_BINDING 7
 #include "shared/frame_layout.h"
 #include "shared/plt_layout.h"
+#include "lib/detector.glsl"
 #include "lib/plt_path.glsl"
+#include "lib/punctual_lights.glsl"
+#include "lib/reservoir.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -21,10 +27,12 @@ layout(set = 0, binding = 2, scalar) readonly buffer VertexBuffer { PathVertex v
 layout(set = 0, binding = 3, scalar) readonly buffer CountBuffer { uint vertexCounts[]; };
 layout(set = 0, binding = 4, scalar) buffer StatsBuffer { FrameStats stats; };
 layout(set = 0, binding = 5, scalar) writeonly buffer RadianceBuffer { vec4 radiance[]; };
+layout(set = 0, binding = 6, scalar) readonly buffer ResampleBuffer { ResampleConstants resampling; };
 layout(push_constant, scalar) uniform Push { TilePush tile; };
 
 uint slotBase;
 WavelengthSample wavelengths;
+float sampleWavelengthsU;  // the uniform the wavelengths came from (stored with samples)
 
 // Everything the carry needs of each recorded vertex, read once: on lavapipe buffer loads
 // are the expensive part, and the carry revisits vertices O(count²) times.
@@ -65,21 +73,11 @@ void loadPath(uint count) {
     }
 }
 
-// The measurement of one beam arriving at the camera: into the camera's frame, through
-// the optional polarizer, S0 per wavelength to RGB.
 vec3 measure(Beam beam, bool heroOnly) {
-    beamRotateTo(beam, frame.worldFromCamera[0].xyz);
-    if (tile.polarizer != 0u) {
-        mat4 m = muellerLinearPolarizer(tile.polarizerAngle_rad, tile.polarizerStrength);
-        beamApply(beam, m, m, m, m);
-    }
-    // After a dispersive lobe (a grating order) only the hero wavelength has the path's
-    // direction: the others are dead and the hero's spectral MIS weight becomes 1.
-    vec3 rgb = spectrumToRgb(heroOnly ? collapseToHero(wavelengths) : wavelengths, beamIntensity(beam));
-    // One NaN or Inf beam must not poison the pixel (and, later, its neighbours).
-    if (!any(isnan(rgb)) && !any(isinf(rgb))) return rgb;
-    atomicAdd(stats.invalidBeams, 1u);
-    return vec3(0.0);
+    bool valid;
+    vec3 rgb = measureBeam(beam, wavelengths, heroOnly, frame.worldFromCamera[0].xyz, tile, valid);
+    if (!valid) atomicAdd(stats.invalidBeams, 1u);
+    return rgb;
 }
 
 // Scatters a beam (arriving at vertex i from its light side) with the lobe vertex i
@@ -91,45 +89,54 @@ void scatterRecorded(inout Beam beam, uint i) {
     else applyDiffuse(beam, d.material, d.normal, d.toViewer, wavelengths.lambda_nm, d.pdf);
 }
 
-// Carries a beam that has just reached vertex `from` (scattered there already) down to
-// the camera: propagate, scatter at each earlier vertex, measure.
 bool dispersive(uint i) { return (path[i].lobe & kVertexDispersive) != 0u; }
 
-vec3 carryToCamera(Beam beam, uint from, bool heroOnly) {
+// Carries a beam scattered at vertex `from` down the path, scattering at every vertex
+// from − 1 down to `stop`, and propagates it to the receiver of `stop`: the camera for
+// stop = 0, x1 (unscattered) for stop = 1.
+void carry(inout Beam beam, uint from, uint stop, inout bool heroOnly) {
     vec3 position = path[from].position;
-    for (uint j = from; j > 0u; --j) {
+    for (uint j = from; j > stop; --j) {
         vec3 next = path[j - 1u].position;
         beamPropagate(beam, distance(position, next));
         scatterRecorded(beam, j - 1u);
         heroOnly = heroOnly || dispersive(j - 1u);
         position = next;
     }
-    beamPropagate(beam, distance(position, cameraPosition()));
+    vec3 receiver = stop == 0u ? cameraPosition() : path[stop - 1u].position;
+    beamPropagate(beam, distance(position, receiver));
+}
+
+vec3 carryToCamera(Beam beam, uint from, bool heroOnly) {
+    carry(beam, from, 0u, heroOnly);
     return measure(beam, heroOnly);
 }
 
 // How often NEE picks the area lights rather than one punctual light.
-float areaLightShare() {
-    uint choices = (tile.emissiveCount > 0u ? 1u : 0u) + tile.lightCount;
-    return tile.emissiveCount > 0u ? 1.0 / float(choices) : 0.0;
-}
+uint lightChoices() { return (tile.emissiveCount > 0u ? 1u : 0u) + tile.lightCount; }
+float areaLightShare() { return tile.emissiveCount > 0u ? 1.0 / float(lightChoices()) : 0.0; }
 
-// Next-event estimation at vertex i: one light sample, scattered by i's diffuse lobe
-// toward its viewer, MIS-weighted against the lobe having sampled the same direction.
-vec3 nextEvent(uint i, inout RandomStream rng) {
-    uint choices = (tile.emissiveCount > 0u ? 1u : 0u) + tile.lightCount;
-    if (choices == 0u) return vec3(0.0);
-    PltMaterial m = path[i].material;
-    if (!hasDiffuseLobe(m)) return vec3(0.0);
-    SurfacePoint p = path[i].surface;
-    vec3 toViewer = path[i].toViewer;
-    vec3 n = path[i].normal;
-    vec3 side = path[i].side;
-
-    uint choice = min(uint(nextRandom(rng) * float(choices)), choices - 1u);
+// One light sample for vertex i: the beam arriving at i (unscattered, not divided by any
+// pdf), where it comes from, and how likely NEE was to pick it.
+struct LightSample {
+    Beam beam;
+    vec3 point;      // light point, light position, or (directional) the direction to it
+    vec3 normal;     // area lights: the light's geometric normal
+    uint kind;       // kSampleSurface, kSamplePointLight, kSampleDirectional
+    uint light;      // punctual light index
+    uint material;   // area lights: the emitter's material
+    float pdf;       // solid angle (area lights) or the choice probability (punctual)
     vec3 toLight;
+};
+
+bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
+    uint choices = lightChoices();
+    if (choices == 0u || !hasDiffuseLobe(path[i].material)) return false;
+    vec3 position = path[i].position;
+    vec3 side = path[i].side;
+    uint choice = min(uint(nextRandom(rng) * float(choices)), choices - 1u);
     float lightDistance;
-    vec4 value;  // emitted radiance / (light pdf), per wavelength, MIS applied
+    vec4 value;
     Coherence coherence;
     if (tile.emissiveCount > 0u && choice == 0u) {
         float uRemapped;
@@ -137,50 +144,51 @@ vec3 nextEvent(uint i, inout RandomStream rng) {
         GpuEmissiveTriangle entry = emissiveTriangles[aliasTableChoose(emissiveTriangles[slot], slot, uRemapped)];
         vec3 bary = sampleTriangleBarycentrics(vec2(nextRandom(rng), nextRandom(rng)));
         SurfacePoint light = surfaceAt(entry.triangle, bary.yz);
-        toLight = light.position - p.position;
-        lightDistance = length(toLight);
-        toLight /= lightDistance;
-        float cosLight = dot(light.geometricNormal, -toLight);
-        if (cosLight <= 0.0 || dot(toLight, side) <= 0.0) return vec3(0.0);
+        ls.toLight = light.position - position;
+        lightDistance = length(ls.toLight);
+        ls.toLight /= lightDistance;
+        float cosLight = dot(light.geometricNormal, -ls.toLight);
+        if (cosLight <= 0.0 || dot(ls.toLight, side) <= 0.0) return false;
         float area = triangleArea(entry.triangle);
-        float pdfLight = areaLightShare() * areaToSolidAnglePdf(entry.pdf / area, lightDistance, cosLight);
-        float pdfLobe = diffuseLobePdf(m, n, toViewer, toLight, wavelengths.lambda_nm.x);
-        float misWeight = pdfLight / (pdfLight + pdfLobe);
-        value = emittedRadiance(pltMaterial(light), light, -toLight, wavelengths.lambda_nm) * (misWeight / pdfLight);
+        ls.pdf = areaLightShare() * areaToSolidAnglePdf(entry.pdf / area, lightDistance, cosLight);
+        value = emittedRadiance(pltMaterial(light), light, -ls.toLight, wavelengths.lambda_nm);
         coherence = coherenceFromAreaSource(area);
+        ls.point = light.position;
+        ls.normal = light.geometricNormal;
+        ls.material = light.material;
+        ls.kind = kSampleSurface;
     } else {
-        GpuPunctualLight l = punctualLights[choice - (tile.emissiveCount > 0u ? 1u : 0u)];
-        float intensity = 1.0;  // geometric factor: spot cone and 1/d²
-        if (l.type == 2u) {  // directional: irradiance, from infinitely far
-            toLight = -normalize(l.direction);
+        ls.light = choice - (tile.emissiveCount > 0u ? 1u : 0u);
+        GpuPunctualLight l = punctualLights[ls.light];
+        float intensity = 1.0;
+        if (l.type == kPunctualDirectional) {  // irradiance, from infinitely far
+            ls.toLight = -normalize(l.direction);
             lightDistance = 1e30;
             coherence = coherenceFromDistantSource(6.8e-5);  // the sun's solid angle
+            ls.point = ls.toLight;
+            ls.kind = kSampleDirectional;
         } else {
-            toLight = l.position - p.position;
-            lightDistance = length(toLight);
-            toLight /= lightDistance;
-            float spot = 1.0;
-            if (l.type == 1u) {
-                float cosAngle = dot(normalize(l.direction), -toLight);
-                spot = clamp((cosAngle - l.cosOuter) / max(l.cosInner - l.cosOuter, 1e-4), 0.0, 1.0);
-                spot *= spot;
-            }
-            intensity = spot / (lightDistance * lightDistance);
+            ls.toLight = normalize(l.position - position);
+            lightDistance = distance(l.position, position);
+            intensity = punctualFalloff(l, position);
             coherence = coherenceFromPointSource();
+            ls.point = l.position;
+            ls.kind = kSamplePointLight;
         }
-        if (dot(toLight, side) <= 0.0 || intensity <= 0.0 || l.spectrumScale <= 0.0) return vec3(0.0);
-        float share = 1.0 / float(choices);
-        value = emissionSpectrum4(vec4(l.spectrum, l.spectrumScale), wavelengths.lambda_nm) * (intensity / share);
+        if (dot(ls.toLight, side) <= 0.0 || intensity <= 0.0 || l.spectrumScale <= 0.0) return false;
+        ls.pdf = 1.0 / float(choices);
+        value = emissionSpectrum4(vec4(l.spectrum, l.spectrumScale), wavelengths.lambda_nm) * intensity;
+        ls.normal = vec3(0.0);
     }
-    if (all(equal(value, vec4(0.0)))) return vec3(0.0);
+    if (all(equal(value, vec4(0.0)))) return false;
     // Aim the shadow ray from the lifted origin at the light point itself: aiming it
     // along toLight would reach the light's own plane early by offset / cos θ_light.
     Ray shadow;
-    shadow.origin = offsetRayOrigin(p.position, side);
+    shadow.origin = offsetRayOrigin(position, side);
     float shadowLength = 1.0 / 0.0;
-    shadow.direction = toLight;
+    shadow.direction = ls.toLight;
     if (lightDistance < 1e29) {
-        vec3 segment = p.position + toLight * lightDistance - shadow.origin;
+        vec3 segment = position + ls.toLight * lightDistance - shadow.origin;
         shadowLength = length(segment);
         shadow.direction = segment / shadowLength;
         shadowLength *= 1.0 - 1e-4;
@@ -188,37 +196,168 @@ vec3 nextEvent(uint i, inout RandomStream rng) {
     bool truncated;
     bool blocked = traceAny(shadow, shadowLength, truncated);
     if (truncated) atomicAdd(stats.truncatedRays, 1u);
-    if (blocked) return vec3(0.0);
-    Beam beam = sourceBeam(value, -toLight, coherence);
-    beamPropagate(beam, lightDistance < 1e29 ? lightDistance : 0.0);
-    applyDiffuse(beam, m, n, toViewer, wavelengths.lambda_nm, 1.0);
-    return carryToCamera(beam, i, false);
+    if (blocked) return false;
+    ls.beam = sourceBeam(value, -ls.toLight, coherence);
+    beamPropagate(ls.beam, lightDistance < 1e29 ? lightDistance : 0.0);
+    return true;
 }
 
-// The emitter that vertex i's sampled ray hit (vertex i + 1), MIS-weighted against NEE
-// from vertex i, scattered at i with its recorded lobe and carried to the camera.
-vec3 emitterHit(uint i) {
+// NEE at vertex i: the light sample scattered by i's diffuse lobe toward its viewer,
+// MIS-weighted against the lobe having sampled the same direction.
+bool nextEventBeam(uint i, LightSample ls, out Beam beam) {
+    float misWeight = 1.0;
+    if (ls.kind == kSampleSurface) {
+        float pdfLobe = diffuseLobePdf(path[i].material, path[i].normal, path[i].toViewer, ls.toLight,
+                                       wavelengths.lambda_nm.x);
+        misWeight = ls.pdf / (ls.pdf + pdfLobe);
+    }
+    beam = ls.beam;
+    beamScale(beam, vec4(misWeight / ls.pdf));
+    applyDiffuse(beam, path[i].material, path[i].normal, path[i].toViewer, wavelengths.lambda_nm, 1.0);
+    return true;
+}
+
+// NEE's solid-angle pdf of reaching the emitter that vertex i's sampled ray hit.
+float emitterLightPdf(uint i) {
     SurfacePoint light = path[i + 1u].surface;
     vec3 toLight = light.position - path[i].position;
     float lightDistance = length(toLight);
-    toLight /= lightDistance;
-    PltMaterial emitter = path[i + 1u].material;
+    uint emissiveSlot = light.flags >> kTriangleEmissiveSlotShift;
+    float pdfSelect = (light.flags & kTriangleEmissive) != 0u ? emissiveTriangles[emissiveSlot].pdf : 0.0;
+    return areaLightShare() * areaToSolidAnglePdf(pdfSelect / triangleArea(light.triangle), lightDistance,
+                                                  dot(light.geometricNormal, -toLight / lightDistance));
+}
+
+// The emission of vertex i + 1 arriving at vertex i along the path (unscattered),
+// MIS-weighted against NEE from i when `weighted`.
+bool emitterBeam(uint i, bool weighted, out Beam beam) {
+    SurfacePoint light = path[i + 1u].surface;
+    vec3 toLight = normalize(light.position - path[i].position);
     float misWeight = 1.0;
-    if ((path[i].lobe & kVertexDelta) == 0u) {
-        // The triangle's slot in the alias table is in its flags (gpu_scene.cpp).
-        uint emissiveSlot = light.flags >> kTriangleEmissiveSlotShift;
-        float pdfSelect = (light.flags & kTriangleEmissive) != 0u ? emissiveTriangles[emissiveSlot].pdf : 0.0;
-        float pdfLight = areaLightShare() * areaToSolidAnglePdf(pdfSelect / triangleArea(light.triangle), lightDistance,
-                                                                 dot(light.geometricNormal, -toLight));
+    if (weighted && (path[i].lobe & kVertexDelta) == 0u && hasDiffuseLobe(path[i].material)) {
         float pdfLobe = vertices[slotBase + i].pdf;  // without the survival probability
-        misWeight = pdfLobe / (pdfLobe + pdfLight);
+        misWeight = pdfLobe / (pdfLobe + emitterLightPdf(i));
     }
-    vec4 value = emittedRadiance(emitter, light, -toLight, wavelengths.lambda_nm) * misWeight;
-    if (all(equal(value, vec4(0.0)))) return vec3(0.0);
-    Beam beam = sourceBeam(value, -toLight, coherenceFromAreaSource(triangleArea(light.triangle)));
-    beamPropagate(beam, lightDistance);
-    scatterRecorded(beam, i);
-    return carryToCamera(beam, i, dispersive(i));
+    vec4 value = emittedRadiance(path[i + 1u].material, light, -toLight, wavelengths.lambda_nm) * misWeight;
+    if (all(equal(value, vec4(0.0)))) return false;
+    beam = sourceBeam(value, -toLight, coherenceFromAreaSource(triangleArea(light.triangle)));
+    beamPropagate(beam, distance(light.position, path[i].position));
+    return true;
+}
+
+bool emitterHitAt(uint i, uint count) { return (path[i].lobe & kVertexNextIsEmitter) != 0u && i + 1u < count; }
+
+// plt: every light path of the pixel, measured.
+vec3 solvePlt(uint count, inout RandomStream rng) {
+    vec3 rgb = vec3(0.0);
+    for (uint i = 0u; i < count; ++i) {
+        LightSample ls;
+        Beam beam;
+        if (sampleLight(i, rng, ls) && nextEventBeam(i, ls, beam)) rgb += carryToCamera(beam, i, false);
+        if (emitterHitAt(i, count) && emitterBeam(i, true, beam)) {
+            scatterRecorded(beam, i);
+            rgb += carryToCamera(beam, i, dispersive(i));
+        }
+    }
+    return rgb;
+}
+
+// ---- resampling: the candidate reservoir of x1 -------------------------------------------
+
+Reservoir candidateFromLight(LightSample ls, vec3 x1, float pdfOther, out float weight) {
+    Reservoir r = emptyReservoir();
+    r.h.x1 = x1;
+    r.h.x2 = ls.point;
+    r.h.n2 = ls.kind == kSampleSurface ? packDirection(ls.normal) : ls.light;
+    r.h.info = sampleInfo(ls.kind, true, 0u, 0u) | kSampleLight;
+    r.h.emitter = ls.kind == kSampleSurface ? ls.material : kInvalidIndex;
+    addStoredBeam(r, ls.beam, false, resampling.beamsPerPixel);
+    weight = 1.0 / (ls.pdf + pdfOther);  // balance-heuristic RIS over NEE and the lobe
+    return r;
+}
+
+// The beams that arrive at x1 through x2 = vertex 1: emission of x2, NEE at x2 and
+// beyond, emitter hits beyond; stopped before the scatter at x1.
+Reservoir candidateFromPath(uint count, inout RandomStream rng, out float weight) {
+    Reservoir r = emptyReservoir();
+    r.h.x1 = path[0].position;
+    r.h.x2 = path[1].position;
+    r.h.n2 = packDirection(path[1].surface.geometricNormal);
+    bool rough = path[1].material.kind == kMaterialDiffuse;
+    r.h.info = sampleInfo(kSampleSurface, rough, 0u, 0u);
+    Beam beam;
+    if (emitterHitAt(0u, count) && emitterBeam(0u, false, beam)) addStoredBeam(r, beam, false, resampling.beamsPerPixel);
+    for (uint i = 1u; i < count; ++i) {
+        LightSample ls;
+        bool heroOnly = false;
+        if (sampleLight(i, rng, ls) && nextEventBeam(i, ls, beam)) {
+            carry(beam, i, 1u, heroOnly);
+            addStoredBeam(r, beam, heroOnly, resampling.beamsPerPixel);
+        }
+        if (emitterHitAt(i, count) && emitterBeam(i, true, beam)) {
+            scatterRecorded(beam, i);
+            heroOnly = dispersive(i);
+            carry(beam, i, 1u, heroOnly);
+            addStoredBeam(r, beam, heroOnly, resampling.beamsPerPixel);
+        }
+    }
+    float pdfLight = emitterHitAt(0u, count) ? emitterLightPdf(0u) : 0.0;
+    weight = 1.0 / (vertices[slotBase].pdf + pdfLight);
+    return r;
+}
+
+// Delta lobes at x1 cannot be resampled (no other receiver can reach the same x2): those
+// paths are solved and measured here; everything through x1's diffuse lobe becomes the
+// candidate (NEE at x1 and the BSDF path, combined by balance-heuristic RIS, M = 1).
+vec3 solveResampled(uint count, inout RandomStream rng, Receiver rc, out Reservoir chosen) {
+    vec3 rgb = vec3(0.0);
+    chosen = emptyReservoir();
+    LightSample ls;
+    float wLight = 0.0, wPath = 0.0;
+    Reservoir fromLight = emptyReservoir(), fromPath = emptyReservoir();
+    if (sampleLight(0u, rng, ls)) {
+        float pdfLobe = ls.kind == kSampleSurface
+                            ? diffuseLobePdf(path[0].material, path[0].normal, path[0].toViewer, ls.toLight,
+                                             wavelengths.lambda_nm.x) : 0.0;
+        fromLight = candidateFromLight(ls, path[0].position, pdfLobe, wLight);
+    }
+    bool deltaAtX1 = (path[0].lobe & kVertexDelta) != 0u;
+    if (deltaAtX1) {
+        for (uint i = 1u; i < count; ++i) {
+            Beam beam;
+            if (sampleLight(i, rng, ls) && nextEventBeam(i, ls, beam)) rgb += carryToCamera(beam, i, false);
+            if (emitterHitAt(i, count) && emitterBeam(i, true, beam)) {
+                scatterRecorded(beam, i);
+                rgb += carryToCamera(beam, i, dispersive(i));
+            }
+        }
+        Beam beam;
+        if (emitterHitAt(0u, count) && emitterBeam(0u, true, beam)) {
+            scatterRecorded(beam, 0u);
+            rgb += carryToCamera(beam, 0u, dispersive(0u));
+        }
+    } else if (count > 1u) {
+        fromPath = candidateFromPath(count, rng, wPath);
+    }
+    float heroU = sampleWavelengthsU;
+    fromLight.h.heroU = heroU;
+    fromPath.h.heroU = heroU;
+    float pLight = targetFunction(fromLight, rc, resampling.target);
+    float pPath = targetFunction(fromPath, rc, resampling.target);
+    Merge merge = beginMerge();
+    streamSource(merge, 0, pLight * wLight, 0.0);
+    streamSource(merge, 1, pPath * wPath, nextRandom(rng));
+    if (merge.chosen >= 0) chosen = merge.chosen == 0 ? fromLight : fromPath;
+    float target = merge.chosen == 0 ? pLight : pPath;
+    chosen.h.W = contributionWeight(merge, 1.0, target);
+    chosen.h.targetValue = merge.chosen >= 0 ? target : 0.0;
+    if (merge.chosen < 0) chosen.h.info = kSampleNone;
+    return rgb;
+}
+
+void storeEmpty(uint pixelIndex) {
+    storeReservoir(resampling.currentHeaders, resampling.currentBeams, pixelIndex, resampling.beamsPerPixel,
+                   emptyReservoir());
 }
 
 void main() {
@@ -227,14 +366,17 @@ void main() {
     if (!tilePixel(tile, pixel, slot)) return;
     uint pixelIndex = pixel.y * frame.dispatch.imageSize.x + pixel.x;
     uint count = min(vertexCounts[slot], kPathSlots);
+    bool resample = tile.resample != 0u;
     if (count == 0u) {
         radiance[pixelIndex] = vec4(0.0);
+        if (resample) storeEmpty(pixelIndex);
         return;
     }
     slotBase = slot * kPathSlots;
     loadPath(count);
     RandomStream pathRng = pathStream(pixel, tile.sampleIndex, frame.seed);
-    wavelengths = sampleWavelengths(nextRandom(pathRng));
+    sampleWavelengthsU = nextRandom(pathRng);
+    wavelengths = sampleWavelengths(sampleWavelengthsU);
     RandomStream rng = lightStream(pixel, tile.sampleIndex, frame.seed);
 
     // Emission of x1 itself, seen directly.
@@ -247,9 +389,26 @@ void main() {
         beamPropagate(beam, distance(x1.position, cameraPosition()));
         rgb += measure(beam, false);
     }
-    for (uint i = 0u; i < count; ++i) {
-        rgb += nextEvent(i, rng);
-        if ((path[i].lobe & kVertexNextIsEmitter) != 0u && i + 1u < count) rgb += emitterHit(i);
+    Receiver rc;
+    rc.position = path[0].position;
+    rc.normal = path[0].normal;
+    rc.side = path[0].side;
+    rc.toCamera = toCamera;
+    rc.material = x1.material;
+    rc.bsdf = path[0].material;
+    if (resample && hasDiffuseLobe(rc.bsdf)) {
+        Reservoir candidate;
+        rgb += solveResampled(count, rng, rc, candidate);
+        candidate.h.x1 = rc.position;
+        candidate.h.n1 = packDirection(rc.normal);
+        candidate.h.material = rc.material;
+        candidate.h.M = 1.0;
+        candidate.h.depth = gbuffer[pixelIndex].depth;
+        storeReservoir(resampling.currentHeaders, resampling.currentBeams, pixelIndex, resampling.beamsPerPixel,
+                       candidate);
+    } else {
+        rgb += solvePlt(count, rng);
+        if (resample) storeEmpty(pixelIndex);
     }
     radiance[pixelIndex] = vec4(rgb, 1.0);
 }

@@ -24,10 +24,10 @@ HD_CHECK_OFFSET(FrameConstants, dispatch, 160);
 
 // Changes every dispatch round (one sample per round).
 struct SamplePush {
-    uint sampleIndex;
-    uint sampleCount;   // total rounds, for the running average
+    uint sampleIndex;   // index in the running average
+    uint randomIndex;   // which random numbers: the round counted over every frame
     uint beautySource;  // accumulate: 0 preview shading, 1 the PLT radiance buffer
-    uint pad0;
+    uint jitter;        // 1: the camera ray goes through a random point of the pixel
 };
 HD_CHECK_SIZE(SamplePush, 16);
 

@@ -48,16 +48,18 @@ HD_CONST(uint, kPathSlots, kMaxPathVertices + 1u);
 struct TilePush {
     uvec2 origin;          // first pixel of the tile
     uvec2 size;            // tile size in pixels (clipped at the image edge)
-    uint sampleIndex;
-    uint sampleCount;
+    uint sampleIndex;      // the round counted over every frame: picks the random numbers
+    uint sampleCount;      // rounds in this frame
     uint maxDepth;         // --max-depth: vertices after x1, <= kMaxPathVertices
     uint emissiveCount;    // emissive triangles (area lights)
     uint lightCount;       // punctual lights
     uint polarizer;        // 1: a linear polarizer is in front of the detector
     float polarizerAngle_rad;
     float polarizerStrength;
+    uint resample;         // 1: solve stores the beams arriving at x1 in reservoirs (issue #4)
+    uint pad0, pad1, pad2;
 };
-HD_CHECK_SIZE(TilePush, 48);
+HD_CHECK_SIZE(TilePush, 64);
 
 HD_END_NAMESPACE
 #endif

@@ -17,7 +17,13 @@ HD_BEGIN_NAMESPACE
 
 HD_CONST(uint, kWavelengthsPerPath, HUYGENS_WAVELENGTHS);
 
-// Sampled (and measured) wavelength range, nm: λ ~ U[min, max).
+// Hero wavelengths are drawn ∝ sech²(a (λ − c)) on the range (the shape of pbrt-v4's
+// visible-wavelength sampling, after Radziszewski et al. 2009): close to the CMFs' sum,
+// so the colour noise of a 1-spp image is much lower than with λ uniform.
+HD_CONST(float, kHeroSamplingCentre_nm, 538.0f);
+HD_CONST(float, kHeroSamplingScale_per_nm, 0.0072f);
+
+// Sampled (and measured) wavelength range, nm.
 HD_CONST(float, kLambdaMin_nm, 380.0f);
 HD_CONST(float, kLambdaMax_nm, 720.0f);
 HD_CONST(float, kLambdaRange_nm, 340.0f);

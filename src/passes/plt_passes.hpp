@@ -35,8 +35,11 @@ private:
 
 class SolvePass {
 public:
+    // resampleConstants: ResampleConstants (where the candidate reservoirs go when
+    // TilePush.resample is set; bound in every mode).
     SolvePass(vk::Context& context, const vk::Buffer* frame, const vk::Buffer* gbuffer, const PathBuffers& paths,
-              const vk::Buffer* stats, const vk::Buffer* radiance, const GpuScene& scene);
+              const vk::Buffer* stats, const vk::Buffer* radiance, const vk::Buffer* resampleConstants,
+              const GpuScene& scene);
     void record(const RecordContext& rc, const gpu::TilePush& tile) const;
 
 private:

@@ -123,6 +123,58 @@ TEST(Cli, UnknownFlagOrMalformedValueIsOneLine) {
     expectOneLineError(run("render --width abc"), "--width");
 }
 
+// A 4x3 RGBA EXR with a gradient, written without a device.
+fs::path writeTestExr(const std::string& name, int width, float offset) {
+    huygens::Image image;
+    image.width = width;
+    image.height = 3;
+    huygens::ImageLayer layer{{"R", "G", "B", "A"}, {}};
+    for (int i = 0; i < width * 3; ++i) layer.pixels.insert(layer.pixels.end(), {0.1f * i + offset, 0.5f, 1.0f, 1.0f});
+    image.layers.push_back(layer);
+    const fs::path path = scratch(name);
+    huygens::writeExr(path, image, {});
+    return path;
+}
+
+TEST(Cli, CompareImageWithItself) {
+    const std::string a = writeTestExr("cmp-a.exr", 4, 0.0f).string();
+    const Result r = run("compare " + a + " " + a);
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("PSNR  inf dB"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("SSIM  1.000000"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("RMAE  0\n"), std::string::npos) << r.output;
+}
+
+TEST(Cli, CompareJson) {
+    const std::string a = writeTestExr("cmp-a.exr", 4, 0.0f).string();
+    const std::string b = writeTestExr("cmp-b.exr", 4, 0.05f).string();
+    const Result same = run("compare --json " + a + " " + a);
+    ASSERT_EQ(same.status, 0) << same.output;
+    EXPECT_EQ(same.output, "{\"psnr\": null, \"ssim\": 1, \"rmae\": 0, \"mean_ratio\": 1}\n");
+    const Result r = run("compare " + a + " " + b + " --json");
+    ASSERT_EQ(r.status, 0) << r.output;
+    double psnr = 0, ssim = 0, rmae = 0, meanRatio = 0;
+    ASSERT_EQ(std::sscanf(r.output.c_str(), "{\"psnr\": %lf, \"ssim\": %lf, \"rmae\": %lf, \"mean_ratio\": %lf}", &psnr,
+                          &ssim, &rmae, &meanRatio),
+              4)
+        << r.output;
+    EXPECT_GT(meanRatio, 1.0) << "b is a brightened by 0.05";
+    EXPECT_GT(psnr, 10.0);
+    EXPECT_TRUE(std::isfinite(psnr));
+    EXPECT_GT(ssim, 0.0);
+    EXPECT_LT(ssim, 1.0);
+    EXPECT_GT(rmae, 0.0);
+}
+
+TEST(Cli, CompareBadInputIsOneLine) {
+    const std::string a = writeTestExr("cmp-a.exr", 4, 0.0f).string();
+    const std::string wide = writeTestExr("cmp-wide.exr", 5, 0.0f).string();
+    expectOneLineError(run("compare /no/such/image.exr " + a), "/no/such/image.exr");
+    expectOneLineError(run("compare " + a + " /no/such/reference.exr"), "/no/such/reference.exr");
+    expectOneLineError(run("compare " + a + " " + wide), "4x3 but reference is 5x3");
+    expectOneLineError(run("compare " + a), "reference");
+}
+
 TEST(Cli, NoVulkanDriverIsAClearError) {
     // Point the loader at a driver manifest that does not exist: as on a machine without
     // mesa-vulkan-drivers.

@@ -30,6 +30,17 @@ constexpr double kPi = std::numbers::pi;
 // ---- independent references ----------------------------------------------------------
 namespace ref {
 
+// The hero density, written from the closed form: p ∝ sech²(a (λ − c)), CDF ∝ tanh.
+constexpr double kHeroA = 0.0072, kHeroC = 538.0;
+double heroT(double lambda) { return std::tanh(kHeroA * (lambda - kHeroC)); }
+double heroPdf(double lambda) {
+    const double c = std::cosh(kHeroA * (lambda - kHeroC));
+    return kHeroA / ((heroT(720.0) - heroT(380.0)) * c * c);
+}
+double heroWavelength(double u) {
+    return kHeroC + std::atanh(heroT(380.0) + u * (heroT(720.0) - heroT(380.0))) / kHeroA;
+}
+
 constexpr double kLambdaMin_nm = 380.0;
 constexpr double kLambdaMax_nm = 720.0;
 constexpr double kRange_nm = kLambdaMax_nm - kLambdaMin_nm;
@@ -278,7 +289,19 @@ constexpr std::uint32_t kN = gpu::kWavelengthsPerPath;
 
 // ---- hero wavelength sampling ------------------------------------------------------------
 
-TEST_F(SpectrumTest, HeroWavelengthsAreInRangeEvenlyRotatedWithUniformPdf) {
+TEST(HeroDensity, IntegratesToOneAndIsTheCdfsDerivative) {
+    double total = 0.0;
+    const int n = 34000;
+    for (int i = 0; i < n; ++i) total += ref::heroPdf(380.0 + (i + 0.5) * 340.0 / n) * (340.0 / n);
+    EXPECT_NEAR(total, 1.0, 1e-6);
+    for (double u : {0.1, 0.3, 0.5, 0.9}) {
+        const double h = 1e-6, l = ref::heroWavelength(u);
+        const double dudl = h / (ref::heroWavelength(u + h) - ref::heroWavelength(u - h)) * 2.0;
+        EXPECT_NEAR(dudl, ref::heroPdf(l), 1e-6 * ref::heroPdf(l) + 1e-9) << u;
+    }
+}
+
+TEST_F(SpectrumTest, HeroWavelengthsAreInRangeEvenlyRotatedWithTheHeroDensity) {
     std::vector<float> us = {0.0f, 1e-7f, 0.25f, 0.5f, 0.75f, 0.999999f, 1.0f};
     for (int i = 0; i < 2000; ++i) us.push_back(uniform());
     std::vector<Row> rows;
@@ -287,7 +310,7 @@ TEST_F(SpectrumTest, HeroWavelengthsAreInRangeEvenlyRotatedWithUniformPdf) {
     const double step_nm = ref::kRange_nm / kN;
     for (std::size_t r = 0; r < us.size(); ++r) {
         const glm::vec4 lambda = results[r].r0, pdf = results[r].r1;
-        const double hero = ref::kLambdaMin_nm + ref::kRange_nm * us[r];
+        const double hero = std::min(ref::heroWavelength(us[r]), ref::kLambdaMax_nm - 1e-3);
         for (std::uint32_t i = 0; i < 4; ++i) {
             if (i >= kN) {
                 EXPECT_EQ(pdf[i], 0.0f) << "lane " << i << " beyond N must be dead";
@@ -300,7 +323,7 @@ TEST_F(SpectrumTest, HeroWavelengthsAreInRangeEvenlyRotatedWithUniformPdf) {
             // u = 1 (and rounding at the top) may land on the wrap: compare on the circle.
             const double d = std::remainder(lambda[i] - expected, ref::kRange_nm);
             EXPECT_LT(std::abs(d), 1e-3) << "u " << us[r] << " lane " << i << ": " << lambda[i] << " vs " << expected;
-            expectNear(pdf[i], 1.0 / ref::kRange_nm, 1e-6, 0, "pdf");
+            expectNear(pdf[i], ref::heroPdf(lambda[i]), 1e-4, 0, "pdf");
         }
     }
 }
@@ -330,7 +353,7 @@ TEST_F(SpectrumTest, MisWeightsAreTheBalanceHeuristicAndSumToOne) {
     EXPECT_NEAR(results[0].r0.x, 0.25, 1e-6) << "equal pdfs: 1/4 each";
 }
 
-TEST_F(SpectrumTest, UniformSamplesGiveOneOverNAndCollapseLeavesTheHeroAtWeightOne) {
+TEST_F(SpectrumTest, LanesWeighTheirDensityOverTheSumAndCollapseLeavesTheHeroAtWeightOne) {
     std::vector<Row> rows;
     for (int i = 0; i < 256; ++i) {
         const float u = uniform();
@@ -349,11 +372,17 @@ TEST_F(SpectrumTest, UniformSamplesGiveOneOverNAndCollapseLeavesTheHeroAtWeightO
             EXPECT_EQ(collapsed.r2[i], 0.0f);
         }
     }
-    // Before the collapse: 1/N per live lane (via the MIS-weight row on the same pdfs).
+    // Before the collapse: p(λi) / Σ p(λk) per live lane (the MIS-weight row on the same pdfs).
     std::vector<Row> weightRows;
     for (std::size_t r = 0; r < rows.size(); r += 2) weightRows.push_back(row(gpu::kProbeMisWeights, results[r].r1));
-    for (const Result& w : run(weightRows))
-        for (std::uint32_t i = 0; i < 4; ++i) EXPECT_NEAR(w.r0[i], i < kN ? 1.0 / kN : 0.0, 1e-6);
+    const std::vector<Result> weights = run(weightRows);
+    for (std::size_t k = 0; k < weights.size(); ++k) {
+        const glm::vec4 lambda = results[2 * k].r0;
+        double total = 0.0;
+        for (std::uint32_t i = 0; i < kN; ++i) total += ref::heroPdf(lambda[i]);
+        for (std::uint32_t i = 0; i < 4; ++i)
+            EXPECT_NEAR(weights[k].r0[i], i < kN ? ref::heroPdf(lambda[i]) / total : 0.0, 1e-4);
+    }
 }
 
 TEST_F(SpectrumTest, SpectrumToRgbIsTheMisWeightedSumOverLanes) {
@@ -365,10 +394,13 @@ TEST_F(SpectrumTest, SpectrumToRgbIsTheMisWeightedSumOverLanes) {
     const std::vector<Result> results = run(rows);
     for (std::size_t r = 0; r < rows.size(); ++r) {
         const bool collapsed = rows[r].a.y > 0.5f;
+        // Σ_live value_i w(λi) / Σ_live p(λk), p the hero density (a collapsed sample: the hero alone).
         dvec3 expected(0.0);
         const std::uint32_t lanes = collapsed ? 1 : kN;
+        double pdfSum = 0.0;
+        for (std::uint32_t i = 0; i < lanes; ++i) pdfSum += ref::heroPdf(results[r].r1[i]);
         for (std::uint32_t i = 0; i < lanes; ++i)
-            expected += double(rows[r].b[i]) * ref::kRange_nm / lanes * ref::rgbWeight(results[r].r1[i]);
+            expected += double(rows[r].b[i]) / pdfSum * ref::rgbWeight(results[r].r1[i]);
         for (int c = 0; c < 3; ++c) expectNear(results[r].r0[c], expected[c], 1e-4, 1e-6, "spectrumToRgb");
     }
 }
@@ -477,7 +509,7 @@ TEST_F(SpectrumTest, HeroSampledWhiteThroughSpectrumToRgbReadsGrey) {
         const float u = (k + uniform()) / kSamples;
         glm::vec4 values;
         for (std::uint32_t i = 0; i < 4; ++i) {
-            double l = ref::kLambdaMin_nm + ref::kRange_nm * u + i * ref::kRange_nm / kN;
+            double l = std::min(ref::heroWavelength(u), ref::kLambdaMax_nm - 1e-3) + i * ref::kRange_nm / kN;
             if (l >= ref::kLambdaMax_nm) l -= ref::kRange_nm;
             values[i] = float(ref::d65(l));
         }

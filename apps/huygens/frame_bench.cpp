@@ -1,0 +1,86 @@
+#include "frame_bench.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
+#include "huygens/huygens.hpp"
+
+namespace huygens::cli {
+
+namespace {
+
+struct Run {
+    const char* name;
+    Mode mode;
+    int spp;
+};
+
+// GPU milliseconds per pass group of the last frame (best of the repeats); the
+// resampling modes render a warm-up frame first so that history exists.
+std::map<std::string, double> timeFrame(Engine& engine, const Scene& scene, const FrameBenchArgs& args, const Run& run,
+                                        std::vector<BufferInfo>* buffers) {
+    RenderOptions options;
+    options.width = args.width;
+    options.height = args.height;
+    options.samplesPerPixel = run.spp;
+    options.mode = run.mode;
+    options.frames = 2;
+    options.jitter = RenderOptions::Jitter::Off;
+    Renderer renderer(engine, scene, options);
+    if (resamples(run.mode)) renderer.renderFrame();
+    std::map<std::string, double> best;
+    for (int repeat = 0; repeat < args.repeats; ++repeat) {
+        renderer.renderFrame();
+        std::map<std::string, double> groups;
+        for (const PassTiming& t : renderer.statistics().passes) {
+            const bool pltPass = t.pass == "sample" || t.pass == "solve";
+            groups[pltPass ? "sample+solve" : t.pass] += t.milliseconds;
+            groups["frame"] += t.milliseconds;
+        }
+        for (const auto& [group, ms] : groups) best[group] = repeat == 0 ? ms : std::min(best[group], ms);
+    }
+    if (buffers) *buffers = renderer.buffers();
+    return best;
+}
+
+}  // namespace
+
+void benchFrames(Engine& engine, const FrameBenchArgs& args) {
+    const Scene scene = args.scene.empty()                    ? Scene::builtin(Scene::defaultBuiltin())
+                        : args.scene.rfind("builtin:", 0) == 0 ? Scene::builtin(args.scene.substr(8))
+                                                               : Scene::load(args.scene);
+    std::printf("frame benchmark: %s, %dx%d, device %s (GPU timestamps, ms)\n", scene.name.c_str(), args.width,
+                args.height, engine.device().name.c_str());
+    const Run runs[] = {{"plt 1 spp", Mode::Plt, 1}, {"plt 2 spp", Mode::Plt, 2}, {"spatiotemporal 1 spp", Mode::Spatiotemporal, 1}};
+    const char* groups[] = {"gbuffer", "sample+solve", "temporal", "spatial", "final", "accumulate", "frame"};
+    std::printf("%-22s", "run");
+    for (const char* g : groups) std::printf(" %12s", g);
+    std::printf("\n");
+    std::vector<BufferInfo> buffers;
+    double frame[3] = {0, 0, 0};
+    for (int i = 0; i < 3; ++i) {
+        auto times = timeFrame(engine, scene, args, runs[i], i == 2 ? &buffers : nullptr);
+        std::printf("%-22s", runs[i].name);
+        for (const char* g : groups) std::printf(" %12.2f", times.count(g) ? times[g] : 0.0);
+        std::printf("\n");
+        frame[i] = times["frame"];
+    }
+    std::printf("\nbuffers of the spatiotemporal run:\n");
+    std::uint64_t total = 0, reservoirBytes = 0;
+    for (const BufferInfo& b : buffers) {
+        std::printf("  %-34s %12.2f MiB\n", b.name.c_str(), double(b.bytes) / (1 << 20));
+        total += b.bytes;
+        if (b.name.rfind("reservoirs", 0) == 0) reservoirBytes += b.bytes;
+    }
+    const RenderOptions defaults;
+    const double beams = double(args.width) * args.height * defaults.resampling.beamsPerPixel;
+    std::printf("  %-34s %12.2f MiB\n", "total", double(total) / (1 << 20));
+    std::printf("\nratios (paper: 1.35x, 0.70x, ~90 B):\n");
+    std::printf("  spatiotemporal 1 spp / plt 1 spp   %6.2fx\n", frame[2] / frame[0]);
+    std::printf("  spatiotemporal 1 spp / plt 2 spp   %6.2fx\n", frame[2] / frame[1]);
+    std::printf("  bytes per stored beam (both reservoir buffers, K = %d)  %6.1f B (one buffer: %.1f B)\n",
+                defaults.resampling.beamsPerPixel, double(reservoirBytes) / beams, double(reservoirBytes) / beams / 2.0);
+}
+
+}  // namespace huygens::cli

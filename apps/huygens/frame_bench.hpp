@@ -1,0 +1,20 @@
+// `huygens bench SCENE`: per-pass GPU times of one frame in plt at 1 and 2 spp and in
+// spatiotemporal at 1 spp, the bytes of every buffer, and the ratios of the paper's
+// Table 1 (docs/performance.md).
+#pragma once
+#include <string>
+
+#include "huygens/engine.hpp"
+
+namespace huygens::cli {
+
+struct FrameBenchArgs {
+    std::string scene;  // file, builtin:NAME, or empty for the default scene
+    int width = 1920;
+    int height = 1080;
+    int repeats = 1;
+};
+
+void benchFrames(Engine& engine, const FrameBenchArgs& args);
+
+}  // namespace huygens::cli

@@ -1,0 +1,23 @@
+// The detector: a beam arriving at the camera is turned into the camera's frame, passes
+// the optional linear polarizer, and its S0 per wavelength becomes linear Rec.709 with
+// spectral MIS (lib/spectrum.glsl). Shared by the solve and final passes.
+#ifndef HUYGENS_DETECTOR_GLSL
+#define HUYGENS_DETECTOR_GLSL
+#include "shared/plt_layout.h"
+#include "lib/beam.glsl"
+#include "lib/spectrum.glsl"
+
+// heroOnly: after a dispersive lobe only the hero wavelength has the path's direction.
+// valid = false (and black) for a NaN or Inf beam: one must not poison a pixel.
+vec3 measureBeam(Beam beam, WavelengthSample wavelengths, bool heroOnly, vec3 cameraRight, TilePush tile,
+                 out bool valid) {
+    beamRotateTo(beam, cameraRight);
+    if (tile.polarizer != 0u) {
+        mat4 m = muellerLinearPolarizer(tile.polarizerAngle_rad, tile.polarizerStrength);
+        beamApply(beam, m, m, m, m);
+    }
+    vec3 rgb = spectrumToRgb(heroOnly ? collapseToHero(wavelengths) : wavelengths, beamIntensity(beam));
+    valid = !any(isnan(rgb)) && !any(isinf(rgb));
+    return valid ? rgb : vec3(0.0);
+}
+#endif

@@ -1,0 +1,15 @@
+// Bindings and helpers the temporal, spatial and final passes share (SCENE_BINDING 4).
+#ifndef HUYGENS_RESAMPLE_PASS_GLSL
+#define HUYGENS_RESAMPLE_PASS_GLSL
+#include "shared/frame_layout.h"
+#include "shared/resample_layout.h"
+
+layout(set = 0, binding = 0, scalar) readonly buffer FrameBuffer { FrameConstants frame; };
+layout(set = 0, binding = 1, scalar) readonly buffer GBuffer { GBufferTexel gbuffer[]; };
+layout(set = 0, binding = 2, scalar) readonly buffer ResampleBuffer { ResampleConstants resampling; };
+layout(set = 0, binding = 3, scalar) buffer StatsBuffer { FrameStats stats; };
+
+vec3 cameraPosition() { return frame.worldFromCamera[3].xyz; }
+// View-space distance along the camera's forward axis, as the g-buffer stores depth.
+float viewDepth(vec3 x) { return dot(x - cameraPosition(), -normalize(frame.worldFromCamera[2].xyz)); }
+#endif

@@ -1,0 +1,215 @@
+// Reservoirs of stored PLT beams (docs/resampling.md, ../RESAMPLING.md): storage through
+// device addresses, packing of beams, the target function, weighted streaming.
+#ifndef HUYGENS_RESERVOIR_GLSL
+#define HUYGENS_RESERVOIR_GLSL
+#extension GL_EXT_buffer_reference : require
+#include "shared/resample_layout.h"
+#include "lib/beam.glsl"
+#include "lib/plt_material.glsl"
+#include "lib/punctual_lights.glsl"
+#include "lib/spectrum.glsl"
+
+layout(buffer_reference, scalar, buffer_reference_align = 4) buffer HeaderRef { ReservoirHeader header; };
+layout(buffer_reference, scalar, buffer_reference_align = 4) buffer BeamRef { StoredBeam stored; };
+
+const uint kHeaderBytes = 64u;
+const uint kBeamBytes = 60u;
+
+struct Reservoir {
+    ReservoirHeader h;
+    Beam beams[kMaxStoredBeams];
+    uint heroMask;  // bit k: beam k lives on the hero wavelength only
+};
+
+uint sampleKind(ReservoirHeader h) { return h.info & 3u; }
+uint beamCount(ReservoirHeader h) { return (h.info >> kSampleBeamCountShift) & 15u; }
+uint sampleAge(ReservoirHeader h) { return (h.info >> kSampleAgeShift) & 255u; }
+bool sampleRough(ReservoirHeader h) { return (h.info & kSampleRough) != 0u; }
+bool isLightSample(ReservoirHeader h) { return (h.info & kSampleLight) != 0u; }
+uint sampleInfo(uint kind, bool rough, uint beams, uint age) {
+    return kind | (rough ? kSampleRough : 0u) | (beams << kSampleBeamCountShift) | (min(age, 255u) << kSampleAgeShift);
+}
+
+Reservoir emptyReservoir() {
+    Reservoir r;
+    r.h.x1 = vec3(0.0);
+    r.h.n1 = 0u;
+    r.h.x2 = vec3(0.0);
+    r.h.n2 = 0u;
+    r.h.W = 0.0;
+    r.h.M = 0.0;
+    r.h.heroU = 0.0;
+    r.h.info = kSampleNone;
+    r.h.material = kInvalidIndex;
+    r.h.targetValue = 0.0;
+    r.h.depth = 0.0;
+    r.h.emitter = kInvalidIndex;
+    r.heroMask = 0u;
+    return r;
+}
+
+// Direction the stored beams travel: from x2 toward x1.
+vec3 sampleDirection(ReservoirHeader h) {
+    return sampleKind(h) == kSampleDirectional ? -h.x2 : normalize(h.x1 - h.x2);
+}
+
+// ---- storage -----------------------------------------------------------------------------
+
+StoredBeam packBeam(Beam b, bool heroOnly) {
+    StoredBeam s;
+    s.s0 = beamIntensity(b);
+    float h[12];
+    for (uint i = 0u; i < 4u; ++i) {
+        h[3u * i] = b.stokes[i].y;
+        h[3u * i + 1u] = b.stokes[i].z;
+        h[3u * i + 2u] = b.stokes[i].w;
+    }
+    for (uint j = 0u; j < 6u; ++j) s.s123[j] = packHalf2x16(vec2(h[2u * j], h[2u * j + 1u]));
+    float angle = frameRotationAngle(b.frame.direction, perpendicularTangent(b.frame.direction), b.frame.tangent);
+    s.frameFlags = (packHalf2x16(vec2(angle, 0.0)) & 0xffffu) | ((heroOnly ? kBeamHeroOnly : 0u) << 16);
+    s.coherence = b.coherence;
+    return s;
+}
+
+Beam unpackBeam(StoredBeam s, vec3 direction, out bool heroOnly) {
+    float h[12];
+    for (uint j = 0u; j < 6u; ++j) {
+        vec2 pair = unpackHalf2x16(s.s123[j]);
+        h[2u * j] = pair.x;
+        h[2u * j + 1u] = pair.y;
+    }
+    Beam b;
+    for (uint i = 0u; i < 4u; ++i) b.stokes[i] = vec4(s.s0[i], h[3u * i], h[3u * i + 1u], h[3u * i + 2u]);
+    b.frame = rotateBeamFrame(beamFrame(direction), unpackHalf2x16(s.frameFlags & 0xffffu).x);
+    b.coherence = s.coherence;
+    heroOnly = ((s.frameFlags >> 16) & kBeamHeroOnly) != 0u;
+    return b;
+}
+
+Reservoir loadReservoir(uint64_t headers, uint64_t beams, uint pixel, uint beamsPerPixel) {
+    Reservoir r;
+    r.h = HeaderRef(headers + uint64_t(pixel) * kHeaderBytes).header;
+    r.heroMask = 0u;
+    uint count = min(beamCount(r.h), beamsPerPixel);
+    vec3 direction = sampleKind(r.h) == kSampleNone ? vec3(0.0, 0.0, 1.0) : sampleDirection(r.h);
+    for (uint k = 0u; k < count; ++k) {
+        bool heroOnly;
+        StoredBeam s = BeamRef(beams + (uint64_t(pixel) * beamsPerPixel + k) * kBeamBytes).stored;
+        r.beams[k] = unpackBeam(s, direction, heroOnly);
+        if (heroOnly) r.heroMask |= 1u << k;
+    }
+    return r;
+}
+
+void storeReservoir(uint64_t headers, uint64_t beams, uint pixel, uint beamsPerPixel, Reservoir r) {
+    HeaderRef(headers + uint64_t(pixel) * kHeaderBytes).header = r.h;
+    uint count = min(beamCount(r.h), beamsPerPixel);
+    for (uint k = 0u; k < count; ++k)
+        BeamRef(beams + (uint64_t(pixel) * beamsPerPixel + k) * kBeamBytes).stored =
+            packBeam(r.beams[k], (r.heroMask & (1u << k)) != 0u);
+}
+
+// Adds a beam arriving along the sample's direction. Past the last slot beams are folded
+// into it: their Stokes vectors add (incoherent superposition, exact for intensity and
+// polarization) and the slot keeps the coherence of the stronger part (an approximation,
+// docs/resampling.md).
+void addStoredBeam(inout Reservoir r, Beam b, bool heroOnly, uint beamsPerPixel) {
+    uint count = beamCount(r.h);
+    if (count < beamsPerPixel) {
+        r.beams[count] = b;
+        if (heroOnly) r.heroMask |= 1u << count;
+        r.h.info = (r.h.info & ~(15u << kSampleBeamCountShift)) | ((count + 1u) << kSampleBeamCountShift);
+        return;
+    }
+    uint last = beamsPerPixel - 1u;
+    beamRotateTo(b, r.beams[last].frame.tangent);
+    vec4 before = beamIntensity(r.beams[last]);
+    bool keepOld = dot(before, vec4(1.0)) >= dot(beamIntensity(b), vec4(1.0));
+    if (!keepOld) r.beams[last].coherence = b.coherence;
+    // A hero-only beam folded with a full-spectrum one keeps only its hero lane alive.
+    if (heroOnly && (r.heroMask & (1u << last)) == 0u) b.stokes[1] = b.stokes[2] = b.stokes[3] = vec4(0.0);
+    for (uint i = 0u; i < 4u; ++i) r.beams[last].stokes[i] += b.stokes[i];
+}
+
+// ---- the target function ----------------------------------------------------------------
+
+// A light sample's emitted radiance (area lights) or irradiance-like intensity
+// (punctual lights: x falloff at x1) at any wavelengths: the final pass evaluates light
+// samples at the receiver's own wavelengths (docs/resampling.md "Wavelengths").
+vec4 lightSampleValue(ReservoirHeader h, vec3 x1, vec4 lambda_nm) {
+    uint kind = sampleKind(h);
+    if (kind == kSampleSurface) return emissionSpectrum4(materialSpectra[h.emitter].emission, lambda_nm);
+    GpuPunctualLight l = punctualLights[h.n2];
+    vec4 value = emissionSpectrum4(vec4(l.spectrum, l.spectrumScale), lambda_nm);
+    return kind == kSamplePointLight ? value * punctualFalloff(l, x1) : value;
+}
+
+
+// What the reservoir's receiver x1 looks like (for the target and the final scatter).
+struct Receiver {
+    vec3 position;
+    vec3 normal;    // shading normal toward the camera
+    vec3 side;      // geometric normal toward the camera
+    vec3 toCamera;
+    uint material;
+    PltMaterial bsdf;
+};
+
+bool wavelengthLaneCounts(uint heroMask, uint k, uint i) { return i == 0u || (heroMask & (1u << k)) == 0u; }
+
+// p̂ of the reservoir's sample at its receiver: Σ S0 of the arriving beams over beams and
+// live wavelengths (kTargetIncident), or of the beams after x1's diffuse scatter toward
+// the camera (kTargetResponse). 0 when x2 is below x1's surface.
+float targetFunction(Reservoir r, Receiver rc, uint target) {
+    if (sampleKind(r.h) == kSampleNone) return 0.0;
+    vec3 toSample = -sampleDirection(r.h);
+    if (dot(toSample, rc.side) <= 0.0 || dot(toSample, rc.normal) <= 0.0) return 0.0;
+    WavelengthSample wl = sampleWavelengths(r.h.heroU);
+    // Light samples are measured at the receiver's wavelengths (final.comp), so their
+    // target must not depend on the wavelengths they were drawn with: fixed ones.
+    bool light = isLightSample(r.h);
+    if (light) wl = sampleWavelengths(0.5);
+    vec4 response = vec4(1.0);
+    if (target == kTargetResponse) {
+        Beam unit = sourceBeam(vec4(1.0), -toSample, Coherence(vec3(1.0, 0.0, 1.0), 0.0));
+        applyDiffuse(unit, rc.bsdf, rc.normal, rc.toCamera, wl.lambda_nm, 1.0);
+        response = beamIntensity(unit);
+    }
+    float sum = 0.0;
+    for (uint k = 0u; k < beamCount(r.h); ++k) {
+        vec4 s0 = (light ? lightSampleValue(r.h, rc.position, wl.lambda_nm) : beamIntensity(r.beams[k])) * response;
+        for (uint i = 0u; i < kWavelengthsPerPath; ++i)
+            if (wavelengthLaneCounts(r.heroMask, k, i)) sum += max(s0[i], 0.0);
+    }
+    return (isnan(sum) || isinf(sum)) ? 0.0 : sum;
+}
+
+// ---- streaming ----------------------------------------------------------------------------
+
+// The running state of one merge: Σ w, Σ M, the chosen source.
+struct Merge {
+    float weightSum;
+    float M;
+    int chosen;  // source index; -1: none yet
+};
+
+Merge beginMerge() { return Merge(0.0, 0.0, -1); }
+
+// Streams source `index` with resampling weight w (RESAMPLING.md: p̂_r(y)·W·M·|J|);
+// returns true when it becomes the chosen sample. Non-finite weights never enter.
+bool streamSource(inout Merge merge, int index, float w, float u) {
+    if (!(w > 0.0) || isinf(w) || isnan(w)) return false;
+    merge.weightSum += w;
+    if (u * merge.weightSum < w) {
+        merge.chosen = index;
+        return true;
+    }
+    return false;
+}
+
+// W of the chosen sample: Σw / (normalization · p̂(y)); 0 for an empty merge.
+float contributionWeight(Merge merge, float normalization, float chosenTarget) {
+    float W = merge.weightSum / (normalization * chosenTarget);
+    return (merge.chosen >= 0 && chosenTarget > 0.0 && normalization > 0.0 && !isnan(W) && !isinf(W)) ? W : 0.0;
+}
+#endif

@@ -1,0 +1,73 @@
+#version 460
+// Final pass (docs/resampling.md): the selected sample's beams go through the diffuse
+// scatter at x1 toward the detector, are measured and weighted by the reservoir's
+// contribution weight W, and are added to what the solve pass measured directly
+// (emission at x1 and the paths through x1's delta lobes).
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_scalar_block_layout : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+
+#define SCENE_BINDING 5
+#include "shared/frame_layout.h"
+#include "shared/plt_layout.h"
+#include "lib/detector.glsl"
+#include "lib/dispatch.glsl"
+#include "lib/reservoir_shift.glsl"
+#include "lib/resample_pass.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+// Wavelength sets a light sample is measured at (see main).
+const uint kLightSampleSpectra = 4u;
+layout(set = 0, binding = 4, scalar) buffer RadianceBuffer { vec4 radiance[]; };
+// tile: the detector (polarizer) and, in .resample, which reservoirs to resolve.
+layout(push_constant, scalar) uniform Push { TilePush tile; };
+
+void main() {
+    uvec2 pixel;
+    if (!tilePixel(frame.dispatch, pixel)) return;
+    uint index = pixel.y * frame.dispatch.imageSize.x + pixel.x;
+    GBufferTexel g = gbuffer[index];
+    if (g.material == kInvalidIndex) return;
+    uint K = resampling.beamsPerPixel;
+    Reservoir r = tile.resample == kFinalFromSpatial
+                      ? loadReservoir(resampling.spatialHeaders, resampling.spatialBeams, index, K)
+                      : loadReservoir(resampling.currentHeaders, resampling.currentBeams, index, K);
+    if (sampleKind(r.h) == kSampleNone || !(r.h.W > 0.0)) return;
+    Receiver rc = receiverAt(g, cameraPosition());
+    vec3 rgb = vec3(0.0);
+    uint invalid = 0u;
+    float toCamera = distance(rc.position, cameraPosition());
+    vec3 cameraRight = frame.worldFromCamera[0].xyz;
+    if (isLightSample(r.h)) {
+        // A light sample's beam is the light's emission, known at every wavelength: it is
+        // measured at this pixel's own wavelengths (the solve pass's stream) and at
+        // kLightSampleSpectra − 1 more stratified sets. The reservoir then resamples only
+        // where on the lights, and the colour noise of direct light falls like plt's at
+        // kLightSampleSpectra spp instead of being frozen into the reused sample.
+        RandomStream pathRng = pathStream(pixel, tile.sampleIndex, frame.seed);
+        float u = nextRandom(pathRng);
+        for (uint set = 0u; set < kLightSampleSpectra; ++set) {
+            WavelengthSample wl = sampleWavelengths(fract(u + float(set) / float(kLightSampleSpectra)));
+            Beam beam = sourceBeam(lightSampleValue(r.h, rc.position, wl.lambda_nm), r.beams[0].frame.direction,
+                                   r.beams[0].coherence);
+            applyDiffuse(beam, rc.bsdf, rc.normal, rc.toCamera, wl.lambda_nm, 1.0);
+            beamPropagate(beam, toCamera);
+            bool valid;
+            rgb += measureBeam(beam, wl, false, cameraRight, tile, valid) / float(kLightSampleSpectra);
+            if (!valid) ++invalid;
+        }
+    } else {
+        WavelengthSample wavelengths = sampleWavelengths(r.h.heroU);
+        for (uint k = 0u; k < beamCount(r.h); ++k) {
+            Beam beam = r.beams[k];
+            applyDiffuse(beam, rc.bsdf, rc.normal, rc.toCamera, wavelengths.lambda_nm, 1.0);
+            beamPropagate(beam, toCamera);
+            bool valid;
+            rgb += measureBeam(beam, wavelengths, (r.heroMask & (1u << k)) != 0u, cameraRight, tile, valid);
+            if (!valid) ++invalid;
+        }
+    }
+    if (invalid > 0u) atomicAdd(stats.invalidBeams, invalid);
+    radiance[index].rgb += rgb * r.h.W;
+}

@@ -1,0 +1,80 @@
+#version 460
+// Temporal reuse (docs/resampling.md): this frame's candidate reservoir at x1 (written by
+// the solve pass) merges, in place, with last frame's final reservoir where x1 was —
+// reprojected through the g-buffer's previous-frame pixel, validated on normal, depth
+// and material, its M capped and its age limited, its sample moved to this x1.
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_scalar_block_layout : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+
+#define SCENE_BINDING 4
+#include "shared/frame_layout.h"
+#include "lib/dispatch.glsl"
+#include "lib/reservoir_shift.glsl"
+#include "lib/resample_pass.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+void main() {
+    uvec2 pixel;
+    if (!tilePixel(frame.dispatch, pixel)) return;
+    uint index = pixel.y * frame.dispatch.imageSize.x + pixel.x;
+    uint K = resampling.beamsPerPixel;
+    Reservoir current = loadReservoir(resampling.currentHeaders, resampling.currentBeams, index, K);
+    GBufferTexel g = gbuffer[index];
+    if (g.material == kInvalidIndex || resampling.historyValid == 0u) return;
+    Receiver rc = receiverAt(g, cameraPosition());
+    if (!receiverResamples(rc)) return;
+
+    ivec2 previous = ivec2(floor(g.prevPixel));
+    if (any(lessThan(previous, ivec2(0))) || any(greaterThanEqual(previous, ivec2(frame.dispatch.imageSize)))) return;
+    uint previousIndex = uint(previous.y) * frame.dispatch.imageSize.x + uint(previous.x);
+    Reservoir history = loadReservoir(resampling.historyHeaders, resampling.historyBeams, previousIndex, K);
+    vec3 historyNormal = unpackDirection(history.h.n1);
+    if (history.h.M <= 0.0 || sampleAge(history.h) >= resampling.maxAge ||
+        !similarReceivers(rc.normal, g.depth, rc.material, historyNormal, viewDepth(history.h.x1),
+                          history.h.material, resampling))
+        return;
+    history.h.M = min(history.h.M, resampling.historyCap * max(current.h.M, 1.0));
+
+    RandomStream rng = randomStream(pixel, frame.frameIndex, frame.seed ^ 0x2c1b3c6du);
+    Merge merge = beginMerge();
+    streamSource(merge, 0, current.h.targetValue * current.h.W * current.h.M, 0.0);
+    float historyTarget = 0.0;
+    Reservoir moved = history;
+    float jacobian;
+    uint truncated = 0u;
+    if (shiftGeometry(history.h, rc.position, rc.normal, jacobian) &&
+        sampleVisible(history.h, rc.position, rc.side, truncated)) {
+        repropagate(moved, rc.position, rc.normal);
+        historyTarget = targetFunction(moved, rc, resampling.target);
+        streamSource(merge, 1, historyTarget * history.h.W * history.h.M * jacobian, nextRandom(rng));
+    }
+    float M = current.h.M + history.h.M;
+    Reservoir chosen = merge.chosen == 1 ? moved : current;
+    float chosenTarget = merge.chosen == 1 ? historyTarget : current.h.targetValue;
+    float normalization = M;
+    if (resampling.bias == kBiasUnbiased && merge.chosen >= 0) {
+        // 1/Z: only the sources that could have produced the chosen sample count.
+        normalization = current.h.M;
+        bool historyProduces = merge.chosen == 1;
+        if (!historyProduces) {
+            float unused;
+            historyProduces = shiftGeometry(chosen.h, history.h.x1, historyNormal, unused) &&
+                              sampleVisible(chosen.h, history.h.x1, historyNormal, truncated);
+        }
+        if (historyProduces) normalization += history.h.M;
+    }
+    if (truncated > 0u) atomicAdd(stats.truncatedRays, truncated);
+    chosen.h.W = contributionWeight(merge, normalization, chosenTarget);
+    chosen.h.targetValue = chosenTarget;
+    chosen.h.M = M;
+    chosen.h.x1 = rc.position;
+    chosen.h.n1 = packDirection(rc.normal);
+    chosen.h.material = rc.material;
+    chosen.h.depth = g.depth;
+    uint age = merge.chosen == 1 ? sampleAge(history.h) + 1u : 0u;
+    chosen.h.info = (chosen.h.info & ~(255u << kSampleAgeShift)) | (min(age, 255u) << kSampleAgeShift);
+    if (merge.chosen < 0) chosen.h.info = kSampleNone;
+    storeReservoir(resampling.currentHeaders, resampling.currentBeams, index, K, chosen);
+}

@@ -1,0 +1,102 @@
+// Spatiotemporal resampling of PLT beams (issue #4, docs/resampling.md): the reservoir a
+// pixel keeps between the solve, temporal, spatial and final passes, and the constants
+// those passes share. Reservoirs are full-frame (hundreds of MB at 1080p with K = 4), so
+// they are reached through buffer device addresses, never bound as storage buffers.
+#ifndef HUYGENS_RESAMPLE_LAYOUT_H
+#define HUYGENS_RESAMPLE_LAYOUT_H
+#include "host_device.h"
+#include "beam_coherence.h"
+
+HD_BEGIN_NAMESPACE
+
+// Most beams one stored sample carries (--beams-per-pixel is 1..kMaxStoredBeams).
+HD_CONST(uint, kMaxStoredBeams, 4u);
+
+// Spatial neighbours per pixel at most: each costs two rays (reuse visibility and the
+// 1/Z check), and lavapipe ends an invocation after 65,535 loop trips.
+HD_CONST(uint, kMaxSpatialNeighbours, 6u);
+
+// What the sample's second vertex x2 is (ReservoirHeader.info bits 0..1).
+HD_CONST(uint, kSampleNone, 0u);         // empty reservoir
+HD_CONST(uint, kSampleSurface, 1u);      // a surface point (area measure: Jacobian applies)
+HD_CONST(uint, kSamplePointLight, 2u);   // a point or spot light; x2 its position, n2 its index
+HD_CONST(uint, kSampleDirectional, 3u);  // a directional light; x2 the direction toward it
+// info bit 2: x2 scatters roughly (Lambertian or emitter), so its outgoing beams do not
+// depend on the direction toward x1 and the sample may move to another receiver.
+HD_CONST(uint, kSampleRough, 1u << 2);
+// info bit 3: the sample is a light sample (NEE at x1): its one beam is the light's
+// emission, which the final pass re-evaluates at the receiver's own wavelengths.
+HD_CONST(uint, kSampleLight, 1u << 3);
+HD_CONST(uint, kSampleBeamCountShift, 4u);  // bits 4..7: beams stored
+HD_CONST(uint, kSampleAgeShift, 8u);        // bits 8..15: frames since the sample was drawn
+
+// Per pixel: the receiver x1 the beams were propagated to and the reservoir's state. 64 B.
+struct ReservoirHeader {
+    vec3 x1;            // receiver (visible point) the stored beams arrive at
+    uint n1;            // its shading normal, octahedral
+    vec3 x2;            // the sample's second vertex (or light position / direction)
+    uint n2;            // x2's geometric normal, octahedral (punctual lights: light index)
+    float W;            // unbiased contribution weight (0: empty)
+    float M;            // confidence: candidates this reservoir stands for
+    float heroU;        // uniform the sample's wavelengths came from (lib/spectrum.glsl)
+    uint info;          // kind | rough | beam count | age, as above
+    uint material;      // x1's material, for reuse validation
+    float targetValue;  // p̂ at x1 (cached for the merge)
+    float depth;        // x1's view depth when it was stored, for reuse validation
+    uint emitter;       // light samples on an area light: the emitter's material
+};
+HD_CHECK_SIZE(ReservoirHeader, 64);
+HD_CHECK_OFFSET(ReservoirHeader, W, 32);
+
+// One beam arriving at x1 along x2 → x1 (before the scatter at x1). 60 B.
+struct StoredBeam {
+    vec4 s0;              // S0 per wavelength
+    uint s123[6];         // (S1, S2, S3) of wavelengths 0..3 in order, two halves per uint
+    uint frameFlags;      // tangent angle about the direction (half, radians) | flags << 16
+    Coherence coherence;  // D in the stored frame, r from the source
+};
+HD_CHECK_SIZE(StoredBeam, 60);
+HD_CHECK_OFFSET(StoredBeam, coherence, 44);
+
+// StoredBeam flags (s3Frame.z >> 16).
+HD_CONST(uint, kBeamHeroOnly, 1u);  // a dispersive vertex collapsed the beam to the hero
+
+// Which estimator normalizes a merged reservoir (--bias).
+HD_CONST(uint, kBiasBiased, 0u);    // 1/M, the paper's
+HD_CONST(uint, kBiasUnbiased, 1u);  // 1/Z with visibility (docs/resampling.md)
+
+// Target function p̂ (--target).
+HD_CONST(uint, kTargetIncident, 0u);  // Σ S0 over beams and wavelengths arriving at x1 (the paper's)
+HD_CONST(uint, kTargetResponse, 1u);  // luminance after x1's scatter toward the detector
+
+// The final pass resolves the temporal output (current reservoirs) or the spatial one;
+// TilePush.resample says which.
+HD_CONST(uint, kFinalFromCurrent, 1u);
+HD_CONST(uint, kFinalFromSpatial, 2u);
+
+// Per frame, uploaded by the host; bound as a storage buffer by every resampling pass.
+struct ResampleConstants {
+    uint64_t currentHeaders;  // this frame's reservoirs: solve writes, temporal merges in place
+    uint64_t currentBeams;
+    uint64_t historyHeaders;  // last frame's final reservoirs (temporal reads)
+    uint64_t historyBeams;
+    uint64_t spatialHeaders;  // spatial pass output (the next frame's history)
+    uint64_t spatialBeams;
+    uint beamsPerPixel;       // K
+    uint bias;
+    uint target;
+    uint historyValid;        // 0 on the first frame or after a reset
+    float historyCap;         // M cap of the history, in multiples of the current M
+    uint maxAge;              // frames a sample may be reused
+    uint neighbours;          // spatial: k
+    float radius_px;          // spatial: disc radius
+    float normalThreshold;    // reuse only where n·n' >= this
+    float depthThreshold;     // ... and |depth − depth'| <= this × depth
+    uint frameIndex;
+    uint pixelCount;
+};
+HD_CHECK_SIZE(ResampleConstants, 96);
+HD_CHECK_OFFSET(ResampleConstants, beamsPerPixel, 48);
+
+HD_END_NAMESPACE
+#endif

@@ -1,0 +1,35 @@
+// The quality suite's report (build tree, quality-report/): per scene a side-by-side PNG
+// panel like the paper's figure, a metric table, and the plt convergence plot over spp.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "huygens/image.hpp"
+#include "huygens/metrics.hpp"
+
+namespace huygens::quality {
+
+std::filesystem::path reportDir();
+void appendLine(const std::filesystem::path& file, const std::string& line);
+
+class SceneReport {
+public:
+    explicit SceneReport(std::string scene) : scene_(std::move(scene)) {}
+    void add(const std::string& name, Image image, const Image& reference);
+    void addReference(Image reference) { panels_.emplace_back("reference", std::move(reference)); }
+    void addConvergence(int spp, const metrics::Scores& scores) { convergence_.emplace_back(spp, scores); }
+    metrics::Scores scores(const std::string& name) const;
+    const std::vector<std::pair<std::string, metrics::Scores>>& rows() const { return rows_; }
+    // <scene>-panel.png, <scene>.md (table), <scene>-convergence.png.
+    void write(const std::filesystem::path& dir) const;
+
+private:
+    std::string scene_;
+    std::vector<std::pair<std::string, Image>> panels_;
+    std::vector<std::pair<std::string, metrics::Scores>> rows_;
+    std::vector<std::pair<int, metrics::Scores>> convergence_;
+};
+
+}  // namespace huygens::quality

@@ -1,0 +1,151 @@
+// The resampling quality suite (issue #4, docs/resampling.md "Quality suite"): at 1 spp
+// per frame, temporal and spatiotemporal reuse against plt at 1 and 2 spp, scored with
+// huygens::metrics against the stored pixel-centre references; unbiasedness over
+// accumulated frames; camera motion. Writes a report (panels, tables, convergence plot)
+// into the build tree.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+
+#include "huygens/image.hpp"
+#include "huygens/metrics.hpp"
+#include "huygens/renderer.hpp"
+#include "quality/report.hpp"
+#include "support/gpu_test.hpp"
+
+namespace huygens {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kSize = 128;
+constexpr int kFrames = 16;
+constexpr std::uint32_t kSeed = 11;
+
+// Regression floors per scene, from the runs recorded in docs/resampling.md (seeds
+// 11..14): the worst seed's score less three standard deviations over the seeds.
+struct Floors {
+    double temporalSsim, temporalRmae, spatiotemporalSsim;
+};
+const std::map<std::string, Floors> kFloors = {
+    {"cornell-box", {0.9850, 0.300, 0.9600}},
+    {"thin-film-sphere", {0.9800, 0.330, 0.9500}},
+    {"grating", {0.9850, 0.300, 0.9600}},
+};
+
+fs::path referenceDir() { return fs::path(HUYGENS_SCENES_DIR) / "references"; }
+
+class ResamplingQualityTest : public testing::GpuTest {
+protected:
+    // The last (or with accumulate, the mean) of `frames` frames of `spp` rounds, camera
+    // rays through pixel centres like the references.
+    Image render(const std::string& scene, Mode mode, int spp, int frames, std::uint32_t seed,
+                 const std::function<void(RenderOptions&)>& adjust = {}) {
+        RenderOptions options = pltOptions(kSize, spp, seed);
+        options.mode = mode;
+        options.frames = frames;
+        options.jitter = RenderOptions::Jitter::Off;
+        if (adjust) adjust(options);
+        Renderer renderer(engine(), Scene::builtin(scene), options);
+        for (int f = 0; f < frames; ++f) {
+            renderer.renderFrame();
+            EXPECT_EQ(renderer.statistics().invalidBeams, 0u) << scene << " frame " << f;
+        }
+        return renderer.image();
+    }
+    static Image reference(const std::string& scene) { return readExr(referenceDir() / (scene + "-centre.exr")); }
+};
+
+class PapersFindings : public ResamplingQualityTest, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(PapersFindings, ResampledBeatsPltAtEqualSamples) {
+    const std::string scene = GetParam();
+    const Image ref = reference(scene);
+    quality::SceneReport report{scene};
+    report.add("plt 1 spp", render(scene, Mode::Plt, 1, kFrames, kSeed), ref);
+    report.add("temporal", render(scene, Mode::Temporal, 1, kFrames, kSeed), ref);
+    report.add("spatiotemporal", render(scene, Mode::Spatiotemporal, 1, kFrames, kSeed), ref);
+    report.add("plt 2 spp", render(scene, Mode::Plt, 2, kFrames, kSeed), ref);
+    report.addReference(ref);
+    for (int spp = 1; spp <= 8; ++spp)
+        report.addConvergence(spp, metrics::compare(render(scene, Mode::Plt, spp, 1, kSeed + 100 + spp), ref));
+    report.write(quality::reportDir());
+
+    const metrics::Scores plt1 = report.scores("plt 1 spp"), plt2 = report.scores("plt 2 spp");
+    const metrics::Scores temporal = report.scores("temporal"), st = report.scores("spatiotemporal");
+    for (const auto& [name, s] : report.rows())
+        RecordProperty(name + " psnr/ssim/rmae", std::to_string(s.psnr) + " " + std::to_string(s.ssim) + " " +
+                                                     std::to_string(s.rmae));
+    // The paper's findings.
+    EXPECT_GT(temporal.psnr, plt1.psnr);
+    EXPECT_GT(temporal.ssim, plt1.ssim);
+    EXPECT_LT(temporal.rmae, plt1.rmae);
+    EXPECT_GT(st.ssim, plt1.ssim);
+    EXPECT_GE(temporal.ssim, plt2.ssim) << "resampled 1 spp vs plt 2 spp";
+    EXPECT_LE(temporal.rmae, plt2.rmae) << "resampled 1 spp vs plt 2 spp";
+    // Regression floors.
+    const Floors floors = kFloors.at(scene);
+    EXPECT_GE(temporal.ssim, floors.temporalSsim);
+    EXPECT_LE(temporal.rmae, floors.temporalRmae);
+    EXPECT_GE(st.ssim, floors.spatiotemporalSsim);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, PapersFindings, ::testing::Values("cornell-box", "thin-film-sphere", "grating"),
+                         [](const auto& info) {
+                             std::string name = info.param;
+                             for (char& c : name)
+                                 if (c == '-') c = '_';
+                             return name;
+                         });
+
+// With 1/Z the accumulated spatiotemporal output keeps converging; 1/M (biased) is
+// measured alongside: its mean ratio to the reference says how much it darkens.
+TEST_F(ResamplingQualityTest, UnbiasedModeKeepsConverging) {
+    const std::string scene = "cornell-box";
+    const Image ref = reference(scene);
+    auto accumulated = [&](int frames, Bias bias) {
+        return render(scene, Mode::Spatiotemporal, 1, frames, kSeed + 7, [&](RenderOptions& o) {
+            o.accumulate = true;
+            o.resampling.bias = bias;
+        });
+    };
+    const metrics::Scores at64 = metrics::compare(accumulated(64, Bias::Unbiased), ref);
+    const metrics::Scores at256 = metrics::compare(accumulated(256, Bias::Unbiased), ref);
+    const metrics::Scores biased = metrics::compare(accumulated(64, Bias::Biased), ref);
+    RecordProperty("unbiased rmae 64/256", std::to_string(at64.rmae) + " " + std::to_string(at256.rmae));
+    RecordProperty("unbiased mean ratio 256", std::to_string(at256.meanRatio));
+    RecordProperty("biased mean ratio 64", std::to_string(biased.meanRatio));
+    quality::appendLine(quality::reportDir() / "unbiasedness.md",
+                        "| " + scene + " | " + std::to_string(at64.rmae) + " | " + std::to_string(at256.rmae) + " | " +
+                            std::to_string(at256.meanRatio) + " | " + std::to_string(biased.meanRatio) + " |");
+    EXPECT_LE(at256.rmae, 0.6 * at64.rmae) << "the unbiased mode stopped converging";
+    EXPECT_NEAR(at256.meanRatio, 1.0, 0.02) << "the unbiased mode is off on average";
+    // Biased 1/M darkens where neighbours cannot produce a sample: measurably, and not by much.
+    EXPECT_LT(biased.meanRatio, at256.meanRatio);
+    EXPECT_GT(biased.meanRatio, 0.8);
+}
+
+// Under camera motion temporal reuse still beats plt 1 spp: reprojection and rejection
+// work. The reference for the moving camera's last view is a plt render of that view.
+TEST_F(ResamplingQualityTest, TemporalReuseSurvivesCameraMotion) {
+    const std::string scene = "cornell-box";
+    constexpr float kDegreesPerFrame = 0.5f;
+    auto moving = [&](RenderOptions& o) { o.orbitDegreesPerFrame = kDegreesPerFrame; };
+    const Image temporal = render(scene, Mode::Temporal, 1, kFrames, kSeed, moving);
+    const Image plt = render(scene, Mode::Plt, 1, kFrames, kSeed, moving);
+    const Image ref = render(scene, Mode::Plt, 128, 1, kSeed + 1,
+                             [&](RenderOptions& o) { o.orbitStartDegrees = kDegreesPerFrame * (kFrames - 1); });
+    const metrics::Scores t = metrics::compare(temporal, ref), p = metrics::compare(plt, ref);
+    RecordProperty("moving temporal/plt rmae", std::to_string(t.rmae) + " " + std::to_string(p.rmae));
+    EXPECT_LT(t.rmae, p.rmae);
+    EXPECT_GT(t.ssim, p.ssim);
+    EXPECT_NEAR(t.meanRatio, p.meanRatio, 0.05) << "reprojection smears or darkens";
+}
+
+}  // namespace
+}  // namespace huygens
