@@ -117,6 +117,33 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
     EXPECT_FALSE(fs::exists(scratch("bad.exr"))) << "no output after a failure";
 }
 
+TEST(Cli, AbsurdResamplingOptionsAreOneLine) {
+    const std::string out = " -o " + scratch("bad-resampling.exr").string();
+    expectOneLineError(run("render --frames 0" + out), "--frames");
+    expectOneLineError(run("render --mode restir" + out), "spatiotemporal");
+    expectOneLineError(run("render --beams-per-pixel 9" + out), "--beams-per-pixel");
+    expectOneLineError(run("render --neighbours 40" + out), "--neighbours");
+    expectOneLineError(run("render --bias maybe" + out), "maybe");
+    expectOneLineError(run("render --target light" + out), "light");
+    expectOneLineError(run("render --jitter sometimes" + out), "sometimes");
+    expectOneLineError(run("render --orbit 1000" + out), "--orbit");
+    expectOneLineError(run("render --frames 2 -o " + scratch("f_%d_%d.exr").string()), "%d");
+    EXPECT_FALSE(fs::exists(scratch("bad-resampling.exr")));
+}
+
+TEST(Cli, FramePatternWritesEveryFrame) {
+    const std::string pattern = scratch("frame_%02d.exr").string();
+    const Result r = run("render builtin:cornell-box --width 32 --height 32 --frames 3 --validation -q -o " + pattern);
+    ASSERT_EQ(r.status, 0) << r.output;
+    for (int f = 0; f < 3; ++f) {
+        huygens::ImageMetadata meta;
+        const huygens::Image image = huygens::readExr(scratch("frame_0" + std::to_string(f) + ".exr"), &meta);
+        EXPECT_EQ(image.width, 32);
+        EXPECT_EQ(meta.extra.at("mode"), "spatiotemporal") << "the default for --frames > 1";
+        EXPECT_EQ(meta.extra.at("frame"), std::to_string(f + 1));
+    }
+}
+
 TEST(Cli, UnknownFlagOrMalformedValueIsOneLine) {
     expectOneLineError(run("render --no-such-flag"), "--no-such-flag");
     expectOneLineError(run("render --seed -1"), "--seed");
@@ -158,7 +185,7 @@ TEST(Cli, CompareJson) {
                           &ssim, &rmae, &meanRatio),
               4)
         << r.output;
-    EXPECT_GT(meanRatio, 1.0) << "b is a brightened by 0.05";
+    EXPECT_LT(meanRatio, 1.0) << "the image is the reference darkened by 0.05";
     EXPECT_GT(psnr, 10.0);
     EXPECT_TRUE(std::isfinite(psnr));
     EXPECT_GT(ssim, 0.0);
