@@ -1,5 +1,6 @@
 // Scenes made elsewhere (../shared/scenes, and Debian's glTF sample models) render every
-// AOV in PLT mode without validation messages, NaNs or lost work.
+// AOV in PLT mode, and a few frames in each resampling mode, without validation
+// messages, NaNs or lost work.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -38,6 +39,32 @@ TEST_P(RealScenesTest, RendersAllAovsCleanly) {
         for (float v : layer.pixels) ASSERT_TRUE(std::isfinite(v)) << path;
     for (std::size_t i = 3; i < image.layers[0].pixels.size(); i += 4) coverage += image.layers[0].pixels[i];
     EXPECT_GT(coverage, 0.0) << "the framed scene is empty: " << path;
+}
+
+TEST_P(RealScenesTest, RendersInTheResamplingModesCleanly) {
+    const std::filesystem::path path = resolve(GetParam());
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present (../shared or assimp-testmodels missing)";
+    const Scene scene = Scene::load(path);
+    for (Mode mode : {Mode::Temporal, Mode::Spatiotemporal}) {
+        RenderOptions options;
+        options.width = 48;
+        options.height = 32;
+        options.mode = mode;
+        options.frames = 3;
+        options.orbitDegreesPerFrame = 1.0f;  // reprojection too
+        Renderer renderer(engine(), scene, options);
+        double sum = 0.0;
+        for (int f = 0; f < options.frames; ++f) {
+            renderer.renderFrame();
+            EXPECT_EQ(renderer.statistics().truncatedRays, 0u);
+            EXPECT_EQ(renderer.statistics().invalidBeams, 0u) << modeName(mode) << " frame " << f;
+        }
+        for (float v : renderer.image().layers[0].pixels) {
+            ASSERT_TRUE(std::isfinite(v)) << path << " " << modeName(mode);
+            sum += v;
+        }
+        EXPECT_GT(sum, 0.0) << "black image in " << modeName(mode) << ": " << path;
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -72,7 +72,7 @@ TEST_P(PapersFindings, ResampledBeatsPltAtEqualSamples) {
     report.add("spatiotemporal", render(scene, Mode::Spatiotemporal, 1, kFrames, kSeed), ref);
     report.add("plt 2 spp", render(scene, Mode::Plt, 2, kFrames, kSeed), ref);
     report.addReference(ref);
-    for (int spp = 1; spp <= 8; ++spp)
+    for (int spp : {1, 2, 4, 8})
         report.addConvergence(spp, metrics::compare(render(scene, Mode::Plt, spp, 1, kSeed + 100 + spp), ref));
     report.write(quality::reportDir());
 
