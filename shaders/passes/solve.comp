@@ -247,10 +247,10 @@ bool emitterBeam(uint i, bool weighted, out Beam beam) {
 
 bool emitterHitAt(uint i, uint count) { return (path[i].lobe & kVertexNextIsEmitter) != 0u && i + 1u < count; }
 
-// plt: every light path of the pixel, measured.
-vec3 solvePlt(uint count, inout RandomStream rng) {
+// Every light path through vertices first.. of the pixel, measured (plt: first = 0).
+vec3 solvePlt(uint first, uint count, inout RandomStream rng) {
     vec3 rgb = vec3(0.0);
-    for (uint i = 0u; i < count; ++i) {
+    for (uint i = first; i < count; ++i) {
         LightSample ls;
         Beam beam;
         if (sampleLight(i, rng, ls) && nextEventBeam(i, ls, beam)) rgb += carryToCamera(beam, i, false);
@@ -323,14 +323,7 @@ vec3 solveResampled(uint count, inout RandomStream rng, Receiver rc, out Reservo
     }
     bool deltaAtX1 = (path[0].lobe & kVertexDelta) != 0u;
     if (deltaAtX1) {
-        for (uint i = 1u; i < count; ++i) {
-            Beam beam;
-            if (sampleLight(i, rng, ls) && nextEventBeam(i, ls, beam)) rgb += carryToCamera(beam, i, false);
-            if (emitterHitAt(i, count) && emitterBeam(i, true, beam)) {
-                scatterRecorded(beam, i);
-                rgb += carryToCamera(beam, i, dispersive(i));
-            }
-        }
+        rgb += solvePlt(1u, count, rng);
         Beam beam;
         if (emitterHitAt(0u, count) && emitterBeam(0u, true, beam)) {
             scatterRecorded(beam, 0u);
@@ -407,7 +400,7 @@ void main() {
         storeReservoir(resampling.currentHeaders, resampling.currentBeams, pixelIndex, resampling.beamsPerPixel,
                        candidate);
     } else {
-        rgb += solvePlt(count, rng);
+        rgb += solvePlt(0u, count, rng);
         if (resample) storeEmpty(pixelIndex);
     }
     radiance[pixelIndex] = vec4(rgb, 1.0);
