@@ -108,11 +108,30 @@ void RenderOptions::validate() const {
         throw InputError("reuse thresholds out of range (normal in [-1, 1], depth >= 0)");
 }
 
+namespace {
+bool unlit(const Scene& scene) { return scene.lights.empty() && scene.emissiveTriangles.empty(); }
+bool needsDefaultLight(const Scene& scene, const RenderOptions& options) {
+    return options.defaultLight && options.mode != Mode::Preview && unlit(scene);
+}
+}  // namespace
+
+PunctualLight defaultKeyLight(const Camera& camera) {
+    PunctualLight light;
+    light.name = "huygens default key light";
+    light.type = LightType::Directional;
+    light.intensity = 0.8f * 3.14159265f;
+    const glm::vec3 travelInCamera = glm::normalize(glm::vec3(0.4f, -0.5f, -1.0f));  // camera looks down -Z
+    light.direction = glm::normalize(glm::mat3(camera.worldFromCamera) * travelInCamera);
+    return light;
+}
+
 struct Renderer::Impl {
     Impl(Engine& engine, const Scene& scene, const RenderOptions& opts)
         : context(engine.context()), options((opts.validate(), opts)), sceneName(scene.name),
           camera(scene.selectCamera(opts.camera, float(opts.width) / float(opts.height))),
-          gpuScene(context, scene),
+          defaultLights(needsDefaultLight(scene, opts) ? std::vector<PunctualLight>{defaultKeyLight(camera)}
+                                                       : std::vector<PunctualLight>{}),
+          gpuScene(context, scene, defaultLights),
           pixelCount(std::size_t(opts.width) * std::size_t(opts.height)),
           frame(context, "frame constants", sizeof(gpu::FrameConstants), vk::MemoryUse::Upload),
           gbuffer(context, "gbuffer", pixelCount * sizeof(gpu::GBufferTexel)),
@@ -124,6 +143,11 @@ struct Renderer::Impl {
           gbufferPass(context, {&frame, &gpuScene}, {&gbuffer, &albedo, &stats}),
           accumulatePass(context, {&frame, &gbuffer, &albedo, &radiance, &gpuScene}, &accum),
           sequence(context), timer(context) {
+        if (!defaultLights.empty())
+            warnings.push_back(scene.name + " has no lights (no emissive material, no KHR_lights_punctual): lit by a "
+                                            "default white key light over the camera's shoulder");
+        else if (opts.mode != Mode::Preview && unlit(scene))
+            warnings.push_back(scene.name + " has no lights and the default light is off: the image is black");
         initialWorldFromCamera = camera.worldFromCamera;
         orbitCentre = scene.bounds.empty() ? glm::vec3(0.0f) : scene.bounds.center();
         dispatch = vk::tileDispatch(opts.width, opts.height, opts.interleaveTiles);
@@ -370,7 +394,9 @@ struct Renderer::Impl {
     RenderOptions options;
     std::string sceneName;
     Camera camera;
+    std::vector<PunctualLight> defaultLights;  // added to the scene's (none, or the key light)
     GpuScene gpuScene;
+    std::vector<std::string> warnings;
     std::size_t pixelCount;
     vk::Buffer frame, gbuffer, albedo, stats, accum, radiance, resampleConstants;
     vk::Buffer pathVertices, pathCounts;  // PLT only
@@ -401,6 +427,7 @@ Renderer::~Renderer() = default;
 void Renderer::renderFrame(const Progress& progress) { impl_->renderFrame(progress); }
 Image Renderer::image() const { return impl_->image(); }
 const FrameStatistics& Renderer::statistics() const { return impl_->statistics; }
+const std::vector<std::string>& Renderer::warnings() const { return impl_->warnings; }
 const Camera& Renderer::camera() const { return impl_->camera; }
 
 ImageMetadata Renderer::metadata() const {
@@ -415,6 +442,7 @@ ImageMetadata Renderer::metadata() const {
     m.extra["camera"] = impl_->camera.name;
     m.extra["device"] = impl_->context.info().name;
     m.extra["mode"] = modeName(impl_->options.mode);
+    if (!impl_->defaultLights.empty()) m.extra["lighting"] = "default key light (the scene has no lights)";
     if (resamples(impl_->options.mode)) {
         const ResamplingOptions& r = impl_->options.resampling;
         m.extra["bias"] = biasName(r.bias);

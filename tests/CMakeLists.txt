@@ -40,7 +40,8 @@ huygens_gtest(huygens_gpu_tests gpu
   vk/loop_cap_test.cpp
   passes/gbuffer_pass_test.cpp
   passes/real_scenes_test.cpp
-  passes/plt_test.cpp)
+  passes/plt_test.cpp
+  renderer_test.cpp)
 
 # Analytic checks of the GLSL optics libraries (PHYSICS.md), one binary per library so
 # each can be built alone.

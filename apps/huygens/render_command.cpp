@@ -129,6 +129,8 @@ int runRender(RenderArgs& args) {
         if (!args.quiet) std::fprintf(stderr, "huygens: warning: %s\n", warning.c_str());
     Engine engine(args.device.engineOptions());
     Renderer renderer(engine, scene, args.render);
+    for (const std::string& warning : renderer.warnings())
+        if (!args.quiet) std::fprintf(stderr, "huygens: warning: %s\n", warning.c_str());
     const int frames = args.render.frames;
     const int spp = args.render.samplesPerPixel;
     double seconds = 0.0;
@@ -194,6 +196,8 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& args, bool reference) {
                         "preview (no light transport), plt (Physical Light Transport), temporal or spatiotemporal "
                         "(PLT with reservoir resampling of beams); default: plt, spatiotemporal when --frames > 1");
     if (!reference) addResamplingOptions(cmd, args);
+    cmd->add_flag("!--no-default-light", args.render.defaultLight,
+                  "Render a scene without lights black instead of lighting it with a default key light");
     cmd->add_option("--max-depth", args.render.maxDepth, "PLT: scattering vertices after the visible point")
         ->capture_default_str();
     cmd->add_option("--tile", args.render.tileSize, "PLT: sample/solve tile size in pixels (bounds the vertex buffer)")

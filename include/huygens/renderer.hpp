@@ -82,10 +82,19 @@ struct RenderOptions {
     enum class Jitter { Auto, On, Off } jitter = Jitter::Auto;
     float orbitDegreesPerFrame = 0.0f;  // camera turns about the vertical axis through the scene centre
     float orbitStartDegrees = 0.0f;     // ... starting this far along
+    // A scene with no lights (no emissive material, no KHR_lights_punctual) would render
+    // black: it is lit by a default key light over the first camera's shoulder instead
+    // (Renderer::warnings says so). false: render it unlit, black, with the warning.
+    bool defaultLight = true;
 
     // Throws InputError naming the first absurd value.
     void validate() const;
 };
+
+// The light a scene without any gets when RenderOptions::defaultLight is set: white,
+// directional, from over the camera's upper-left shoulder, irradiance 0.8π so that a
+// white Lambertian surface facing it reads about 0.8.
+PunctualLight defaultKeyLight(const Camera& camera);
 
 struct PassTiming {
     std::string pass;
@@ -124,6 +133,9 @@ public:
     const FrameStatistics& statistics() const;
     std::vector<BufferInfo> buffers() const;
     const Camera& camera() const;
+    // Things the user should know about this render, one line each (e.g. the default
+    // key light of a scene without lights).
+    const std::vector<std::string>& warnings() const;
 
 private:
     struct Impl;

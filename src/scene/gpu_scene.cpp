@@ -80,7 +80,7 @@ vk::Buffer uploadArray(vk::Context& context, const char* name, const std::vector
 
 }  // namespace
 
-PackedScene packScene(const Scene& scene) {
+PackedScene packScene(const Scene& scene, const std::vector<PunctualLight>& extraLights) {
     std::vector<BvhTriangle> input(scene.triangles.size());
     for (std::size_t i = 0; i < scene.triangles.size(); ++i) {
         const glm::uvec3 t = scene.triangles[i];
@@ -141,11 +141,12 @@ PackedScene packScene(const Scene& scene) {
             gpu::kTriangleEmissive | (static_cast<std::uint32_t>(i) << gpu::kTriangleEmissiveSlotShift);
     }
     for (const PunctualLight& l : scene.lights) packed.lights.push_back(packLight(l));
+    for (const PunctualLight& l : extraLights) packed.lights.push_back(packLight(l));
     return packed;
 }
 
-GpuScene::GpuScene(vk::Context& context, const Scene& scene) {
-    const PackedScene packed = packScene(scene);
+GpuScene::GpuScene(vk::Context& context, const Scene& scene, const std::vector<PunctualLight>& extraLights) {
+    const PackedScene packed = packScene(scene, extraLights);
     triangles_ = uploadArray(context, "scene triangles", packed.triangles);
     shading_ = uploadArray(context, "scene shading", packed.shading);
     nodes_ = uploadArray(context, "scene bvh nodes", packed.nodes);

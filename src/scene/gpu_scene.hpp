@@ -30,11 +30,12 @@ struct PackedScene {
     std::vector<gpu::GpuPunctualLight> lights;
     std::uint32_t bvhDepth = 0;
 };
-PackedScene packScene(const Scene& scene);
+// extraLights: lights the renderer adds to the scene's own (the default key light).
+PackedScene packScene(const Scene& scene, const std::vector<PunctualLight>& extraLights = {});
 
 class GpuScene {
 public:
-    GpuScene(vk::Context& context, const Scene& scene);
+    GpuScene(vk::Context& context, const Scene& scene, const std::vector<PunctualLight>& extraLights = {});
 
     // In the order of lib/scene_buffers.glsl (bindings SCENE_BINDING + 0..9).
     std::vector<const vk::Buffer*> bindings() const;

@@ -39,6 +39,10 @@ TEST_P(RealScenesTest, RendersAllAovsCleanly) {
         for (float v : layer.pixels) ASSERT_TRUE(std::isfinite(v)) << path;
     for (std::size_t i = 3; i < image.layers[0].pixels.size(); i += 4) coverage += image.layers[0].pixels[i];
     EXPECT_GT(coverage, 0.0) << "the framed scene is empty: " << path;
+    double rgb = 0.0;
+    for (std::size_t i = 0; i < image.layers[0].pixels.size(); ++i)
+        if (i % 4 != 3) rgb += image.layers[0].pixels[i];
+    EXPECT_GT(rgb, 0.0) << "black image (scenes without lights get the default key light): " << path;
 }
 
 TEST_P(RealScenesTest, RendersInTheResamplingModesCleanly) {
@@ -59,9 +63,13 @@ TEST_P(RealScenesTest, RendersInTheResamplingModesCleanly) {
             EXPECT_EQ(renderer.statistics().truncatedRays, 0u);
             EXPECT_EQ(renderer.statistics().invalidBeams, 0u) << modeName(mode) << " frame " << f;
         }
-        for (float v : renderer.image().layers[0].pixels) {
-            ASSERT_TRUE(std::isfinite(v)) << path << " " << modeName(mode);
-            sum += v;
+        // The image must outlive the loop: a range over renderer.image().layers[0].pixels
+        // would read a destroyed temporary.
+        const Image image = renderer.image();
+        const std::vector<float>& rgba = image.layers[0].pixels;
+        for (std::size_t i = 0; i < rgba.size(); ++i) {
+            ASSERT_TRUE(std::isfinite(rgba[i])) << path << " " << modeName(mode);
+            if (i % 4 != 3) sum += rgba[i];
         }
         EXPECT_GT(sum, 0.0) << "black image in " << modeName(mode) << ": " << path;
     }

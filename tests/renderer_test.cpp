@@ -1,0 +1,88 @@
+// The Renderer's own decisions (src/renderer.cpp): a scene without any light is lit by
+// the default key light, and says so; without it, the image is black and says so.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "huygens/renderer.hpp"
+#include "support/gpu_test.hpp"
+
+namespace huygens {
+namespace {
+
+// A white Lambertian square at z = 0 facing +Z, where the framing camera looks from.
+Scene unlitWall() {
+    Scene scene;
+    scene.name = "unlit wall";
+    Material white;
+    white.baseColorFactor = glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
+    white.metallicFactor = 0.0f;
+    white.roughnessFactor = 1.0f;
+    scene.materials.push_back(white);
+    for (glm::vec3 p : {glm::vec3(-1, -1, 0), glm::vec3(1, -1, 0), glm::vec3(1, 1, 0), glm::vec3(-1, 1, 0)})
+        scene.vertices.push_back({p, glm::vec3(0, 0, 1), {}});
+    scene.triangles = {{0, 1, 2}, {0, 2, 3}};
+    scene.triangleMaterial = {0, 0};
+    scene.finalize();
+    return scene;
+}
+
+RenderOptions smallPlt() {
+    RenderOptions options;
+    options.width = 16;
+    options.height = 16;
+    options.samplesPerPixel = 4;
+    return options;
+}
+
+// Mean of R, G, B over the pixels the wall covers wholly.
+glm::dvec3 meanCoveredRgb(const Image& image) {
+    const std::vector<float>& rgba = image.layers[0].pixels;
+    glm::dvec3 sum(0.0);
+    double covered = 0.0;
+    for (std::size_t i = 0; i + 3 < rgba.size(); i += 4) {
+        if (rgba[i + 3] < 1.0f) continue;  // wholly on the wall
+        sum += glm::dvec3(rgba[i], rgba[i + 1], rgba[i + 2]);
+        covered += 1.0;
+    }
+    return covered > 0.0 ? sum / covered : glm::dvec3(0.0);
+}
+
+class RendererTest : public testing::GpuTest {};
+
+TEST_F(RendererTest, SceneWithoutLightsGetsTheDefaultKeyLightAndSaysSo) {
+    const Scene scene = unlitWall();
+    Renderer renderer(engine(), scene, smallPlt());
+    renderer.renderFrame();
+    ASSERT_EQ(renderer.warnings().size(), 1u);
+    EXPECT_NE(renderer.warnings()[0].find("no lights"), std::string::npos) << renderer.warnings()[0];
+    EXPECT_EQ(renderer.metadata().extra.count("lighting"), 1u);
+    // Irradiance 0.8π at cos θ = 1/|(0.4, 0.5, 1)| on albedo 0.8: radiance 0.8 · 0.8 · cos θ.
+    const double expected = 0.8 * 0.8 / std::sqrt(0.4 * 0.4 + 0.5 * 0.5 + 1.0);
+    const glm::dvec3 mean = meanCoveredRgb(renderer.image());
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(mean[c], expected, 0.1 * expected) << "channel " << c;
+}
+
+TEST_F(RendererTest, WithoutTheDefaultLightAnUnlitSceneIsBlackAndSaysSo) {
+    const Scene scene = unlitWall();
+    RenderOptions options = smallPlt();
+    options.defaultLight = false;
+    Renderer renderer(engine(), scene, options);
+    renderer.renderFrame();
+    ASSERT_EQ(renderer.warnings().size(), 1u);
+    EXPECT_NE(renderer.warnings()[0].find("black"), std::string::npos) << renderer.warnings()[0];
+    EXPECT_EQ(meanCoveredRgb(renderer.image()), glm::dvec3(0.0));
+}
+
+TEST_F(RendererTest, LitScenesAndPreviewsGetNoDefaultLight) {
+    const Scene lit = Scene::builtin("cornell-box");
+    RenderOptions options = smallPlt();
+    options.samplesPerPixel = 1;
+    EXPECT_TRUE(Renderer(engine(), lit, options).warnings().empty());
+    options.mode = Mode::Preview;
+    EXPECT_TRUE(Renderer(engine(), unlitWall(), options).warnings().empty());
+}
+
+}  // namespace
+}  // namespace huygens
