@@ -164,8 +164,10 @@ struct Renderer::Impl {
         const std::size_t K = std::size_t(options.resampling.beamsPerPixel);
         for (int i = 0; i < 2; ++i) {
             const std::string name = "reservoirs " + std::string(i == 0 ? "A" : "B");
-            reservoirHeaders[i] = vk::Buffer(context, name + " headers", pixelCount * sizeof(gpu::ReservoirHeader));
-            reservoirBeams[i] = vk::Buffer(context, name + " beams", pixelCount * K * sizeof(gpu::StoredBeam));
+            // Both layers (shared/resample_layout.h): direct (one beam) and indirect (K).
+            reservoirHeaders[i] = vk::Buffer(context, name + " headers",
+                                             gpu::kReservoirLayers * pixelCount * sizeof(gpu::ReservoirHeader));
+            reservoirBeams[i] = vk::Buffer(context, name + " beams", pixelCount * (K + 1) * sizeof(gpu::StoredBeam));
         }
         const passes::ResampleBindings bindings{&frame, &gbuffer, &resampleConstants, &stats};
         temporalPass = std::make_unique<passes::ResamplePass>(context, "temporal", bindings, std::vector<const vk::Buffer*>{}, gpuScene);
@@ -203,13 +205,16 @@ struct Renderer::Impl {
     }
 
     void recordResampling(const passes::RecordContext& rc, gpu::TilePush push) {
-        temporalPass->record(rc, dispatch, push);
-        vk::computeBarrier(rc.commands);
         const bool spatial = options.mode == Mode::Spatiotemporal;
-        if (spatial) {
-            spatialPass->record(rc, dispatch, push);
-            vk::computeBarrier(rc.commands);
+        for (std::uint32_t layer = 0; layer < gpu::kReservoirLayers; ++layer) {
+            push.resample = layer;  // temporal and spatial reuse work on one layer at a time
+            temporalPass->record(rc, dispatch, push);
+            if (spatial) {
+                vk::computeBarrier(rc.commands);
+                spatialPass->record(rc, dispatch, push);
+            }
         }
+        vk::computeBarrier(rc.commands);
         push.resample = spatial ? gpu::kFinalFromSpatial : gpu::kFinalFromCurrent;
         finalPass->record(rc, dispatch, push);
         vk::computeBarrier(rc.commands);

@@ -74,13 +74,14 @@ void benchFrames(Engine& engine, const FrameBenchArgs& args) {
         if (b.name.rfind("reservoirs", 0) == 0) reservoirBytes += b.bytes;
     }
     const RenderOptions defaults;
-    const double beams = double(args.width) * args.height * defaults.resampling.beamsPerPixel;
+    // Stored beams per pixel: K in the indirect layer, one in the direct layer.
+    const double beams = double(args.width) * args.height * (defaults.resampling.beamsPerPixel + 1);
     std::printf("  %-34s %12.2f MiB\n", "total", double(total) / (1 << 20));
     std::printf("\nratios (paper: 1.35x, 0.70x, ~90 B):\n");
     std::printf("  spatiotemporal 1 spp / plt 1 spp   %6.2fx\n", frame[2] / frame[0]);
     std::printf("  spatiotemporal 1 spp / plt 2 spp   %6.2fx\n", frame[2] / frame[1]);
-    std::printf("  bytes per stored beam (both reservoir buffers, K = %d)  %6.1f B (one buffer: %.1f B)\n",
-                defaults.resampling.beamsPerPixel, double(reservoirBytes) / beams, double(reservoirBytes) / beams / 2.0);
+    std::printf("  bytes per stored beam (both reservoir buffers, K + 1 = %d)  %6.1f B (one buffer: %.1f B)\n",
+                defaults.resampling.beamsPerPixel + 1, double(reservoirBytes) / beams, double(reservoirBytes) / beams / 2.0);
 }
 
 }  // namespace huygens::cli

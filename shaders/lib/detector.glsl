@@ -7,6 +7,16 @@
 #include "lib/beam.glsl"
 #include "lib/spectrum.glsl"
 
+// A source's own spectrum (emission seen directly, a light sample's emission) is known
+// at every wavelength, so it is measured at several stratified wavelength sets — the
+// rotations u + k / sets of the path's hero number — instead of at the path's four
+// only: the colour noise of bright emitters would dominate a 1-spp frame.
+const uint kEmissionSpectra = 16u;    // emission seen directly: a few multiplies each
+const uint kLightSampleSpectra = 4u;  // a light sample through x1's diffuse scatter
+WavelengthSample sourceWavelengths(float heroU, uint set, uint sets) {
+    return sampleWavelengths(fract(heroU + float(set) / float(sets)));
+}
+
 // heroOnly: after a dispersive lobe only the hero wavelength has the path's direction.
 // valid = false (and black) for a NaN or Inf beam: one must not poison a pixel.
 vec3 measureBeam(Beam beam, WavelengthSample wavelengths, bool heroOnly, vec3 cameraRight, TilePush tile,

@@ -2,12 +2,30 @@
 #ifndef HUYGENS_RESAMPLE_PASS_GLSL
 #define HUYGENS_RESAMPLE_PASS_GLSL
 #include "shared/frame_layout.h"
+#include "shared/plt_layout.h"
 #include "shared/resample_layout.h"
+#include "lib/reservoir.glsl"
 
 layout(set = 0, binding = 0, scalar) readonly buffer FrameBuffer { FrameConstants frame; };
 layout(set = 0, binding = 1, scalar) readonly buffer GBuffer { GBufferTexel gbuffer[]; };
 layout(set = 0, binding = 2, scalar) readonly buffer ResampleBuffer { ResampleConstants resampling; };
 layout(set = 0, binding = 3, scalar) buffer StatsBuffer { FrameStats stats; };
+
+// tile.resample: the layer (temporal, spatial) or which reservoirs to resolve (final).
+layout(push_constant, scalar) uniform Push { TilePush tile; };
+
+ReservoirStore currentStore(uint layer) {
+    return layerStore(resampling.currentHeaders, resampling.currentBeams, layer, resampling.pixelCount,
+                      resampling.beamsPerPixel);
+}
+ReservoirStore historyStore(uint layer) {
+    return layerStore(resampling.historyHeaders, resampling.historyBeams, layer, resampling.pixelCount,
+                      resampling.beamsPerPixel);
+}
+ReservoirStore spatialStore(uint layer) {
+    return layerStore(resampling.spatialHeaders, resampling.spatialBeams, layer, resampling.pixelCount,
+                      resampling.beamsPerPixel);
+}
 
 vec3 cameraPosition() { return frame.worldFromCamera[3].xyz; }
 // View-space distance along the camera's forward axis, as the g-buffer stores depth.

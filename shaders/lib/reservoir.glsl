@@ -109,6 +109,23 @@ void storeReservoir(uint64_t headers, uint64_t beams, uint pixel, uint beamsPerP
             packBeam(r.beams[k], (r.heroMask & (1u << k)) != 0u);
 }
 
+// One layer of a reservoir buffer pair (shared/resample_layout.h "Two reservoirs").
+struct ReservoirStore {
+    uint64_t headers;
+    uint64_t beams;
+    uint beamsPerPixel;
+};
+
+ReservoirStore layerStore(uint64_t headers, uint64_t beams, uint layer, uint pixelCount, uint K) {
+    ReservoirStore s;
+    s.headers = headers + uint64_t(layer) * uint64_t(pixelCount) * kHeaderBytes;
+    s.beams = layer == kLayerDirect ? beams + uint64_t(pixelCount) * uint64_t(K) * kBeamBytes : beams;
+    s.beamsPerPixel = layer == kLayerDirect ? 1u : K;
+    return s;
+}
+Reservoir loadFrom(ReservoirStore s, uint pixel) { return loadReservoir(s.headers, s.beams, pixel, s.beamsPerPixel); }
+void storeTo(ReservoirStore s, uint pixel, Reservoir r) { storeReservoir(s.headers, s.beams, pixel, s.beamsPerPixel, r); }
+
 // Adds a beam arriving along the sample's direction. Past the last slot beams are folded
 // into it: their Stokes vectors add (incoherent superposition, exact for intensity and
 // polarization) and the slot keeps the coherence of the stronger part (an approximation,
@@ -136,12 +153,16 @@ void addStoredBeam(inout Reservoir r, Beam b, bool heroOnly, uint beamsPerPixel)
 // A light sample's emitted radiance (area lights) or irradiance-like intensity
 // (punctual lights: x falloff at x1) at any wavelengths: the final pass evaluates light
 // samples at the receiver's own wavelengths (docs/resampling.md "Wavelengths").
-vec4 lightSampleValue(ReservoirHeader h, vec3 x1, vec4 lambda_nm) {
-    uint kind = sampleKind(h);
-    if (kind == kSampleSurface) return emissionSpectrum4(materialSpectra[h.emitter].emission, lambda_nm);
-    GpuPunctualLight l = punctualLights[h.n2];
+// kind: kSampleSurface (emitter: its material), kSamplePointLight or kSampleDirectional
+// (light: the punctual light's index).
+vec4 lightSampleEmission(uint kind, uint emitter, uint light, vec3 x1, vec4 lambda_nm) {
+    if (kind == kSampleSurface) return emissionSpectrum4(materialSpectra[emitter].emission, lambda_nm);
+    GpuPunctualLight l = punctualLights[light];
     vec4 value = emissionSpectrum4(vec4(l.spectrum, l.spectrumScale), lambda_nm);
     return kind == kSamplePointLight ? value * punctualFalloff(l, x1) : value;
+}
+vec4 lightSampleValue(ReservoirHeader h, vec3 x1, vec4 lambda_nm) {
+    return lightSampleEmission(sampleKind(h), h.emitter, h.n2, x1, lambda_nm);
 }
 
 

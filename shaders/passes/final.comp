@@ -1,5 +1,5 @@
 #version 460
-// Final pass (docs/resampling.md): the selected sample's beams go through the diffuse
+// Final pass (docs/resampling.md): each layer's selected sample's beams go through the diffuse
 // scatter at x1 toward the detector, are measured and weighted by the reservoir's
 // contribution weight W, and are added to what the solve pass measured directly
 // (emission at x1 and the paths through x1's delta lobes).
@@ -17,26 +17,11 @@
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
-// Wavelength sets a light sample is measured at (see main).
-const uint kLightSampleSpectra = 4u;
 layout(set = 0, binding = 4, scalar) buffer RadianceBuffer { vec4 radiance[]; };
-// tile: the detector (polarizer) and, in .resample, which reservoirs to resolve.
-layout(push_constant, scalar) uniform Push { TilePush tile; };
 
-void main() {
-    uvec2 pixel;
-    if (!tilePixel(frame.dispatch, pixel)) return;
-    uint index = pixel.y * frame.dispatch.imageSize.x + pixel.x;
-    GBufferTexel g = gbuffer[index];
-    if (g.material == kInvalidIndex) return;
-    uint K = resampling.beamsPerPixel;
-    Reservoir r = tile.resample == kFinalFromSpatial
-                      ? loadReservoir(resampling.spatialHeaders, resampling.spatialBeams, index, K)
-                      : loadReservoir(resampling.currentHeaders, resampling.currentBeams, index, K);
-    if (sampleKind(r.h) == kSampleNone || !(r.h.W > 0.0)) return;
-    Receiver rc = receiverAt(g, cameraPosition());
+// The contribution of one reservoir's sample, measured at the camera (W not applied).
+vec3 resolve(Reservoir r, Receiver rc, uvec2 pixel, inout uint invalid) {
     vec3 rgb = vec3(0.0);
-    uint invalid = 0u;
     float toCamera = distance(rc.position, cameraPosition());
     vec3 cameraRight = frame.worldFromCamera[0].xyz;
     if (isLightSample(r.h)) {
@@ -48,7 +33,7 @@ void main() {
         RandomStream pathRng = pathStream(pixel, tile.sampleIndex, frame.seed);
         float u = nextRandom(pathRng);
         for (uint set = 0u; set < kLightSampleSpectra; ++set) {
-            WavelengthSample wl = sampleWavelengths(fract(u + float(set) / float(kLightSampleSpectra)));
+            WavelengthSample wl = sourceWavelengths(u, set, kLightSampleSpectra);
             Beam beam = sourceBeam(lightSampleValue(r.h, rc.position, wl.lambda_nm), r.beams[0].frame.direction,
                                    r.beams[0].coherence);
             applyDiffuse(beam, rc.bsdf, rc.normal, rc.toCamera, wl.lambda_nm, 1.0);
@@ -57,17 +42,33 @@ void main() {
             rgb += measureBeam(beam, wl, false, cameraRight, tile, valid) / float(kLightSampleSpectra);
             if (!valid) ++invalid;
         }
-    } else {
-        WavelengthSample wavelengths = sampleWavelengths(r.h.heroU);
-        for (uint k = 0u; k < beamCount(r.h); ++k) {
-            Beam beam = r.beams[k];
-            applyDiffuse(beam, rc.bsdf, rc.normal, rc.toCamera, wavelengths.lambda_nm, 1.0);
-            beamPropagate(beam, toCamera);
-            bool valid;
-            rgb += measureBeam(beam, wavelengths, (r.heroMask & (1u << k)) != 0u, cameraRight, tile, valid);
-            if (!valid) ++invalid;
-        }
+        return rgb;
+    }
+    WavelengthSample wavelengths = sampleWavelengths(r.h.heroU);
+    for (uint k = 0u; k < beamCount(r.h); ++k) {
+        Beam beam = r.beams[k];
+        applyDiffuse(beam, rc.bsdf, rc.normal, rc.toCamera, wavelengths.lambda_nm, 1.0);
+        beamPropagate(beam, toCamera);
+        bool valid;
+        rgb += measureBeam(beam, wavelengths, (r.heroMask & (1u << k)) != 0u, cameraRight, tile, valid);
+        if (!valid) ++invalid;
+    }
+    return rgb;
+}
+
+void main() {
+    uvec2 pixel;
+    if (!tilePixel(frame.dispatch, pixel)) return;
+    uint index = pixel.y * frame.dispatch.imageSize.x + pixel.x;
+    GBufferTexel g = gbuffer[index];
+    if (g.material == kInvalidIndex) return;
+    Receiver rc = receiverAt(g, cameraPosition());
+    vec3 rgb = vec3(0.0);
+    uint invalid = 0u;
+    for (uint layer = 0u; layer < kReservoirLayers; ++layer) {
+        Reservoir r = loadFrom(tile.resample == kFinalFromSpatial ? spatialStore(layer) : currentStore(layer), index);
+        if (sampleKind(r.h) != kSampleNone && r.h.W > 0.0) rgb += resolve(r, rc, pixel, invalid) * r.h.W;
     }
     if (invalid > 0u) atomicAdd(stats.invalidBeams, invalid);
-    radiance[index].rgb += rgb * r.h.W;
+    radiance[index].rgb += rgb;
 }

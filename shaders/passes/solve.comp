@@ -204,17 +204,41 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
 
 // NEE at vertex i: the light sample scattered by i's diffuse lobe toward its viewer,
 // MIS-weighted against the lobe having sampled the same direction.
-bool nextEventBeam(uint i, LightSample ls, out Beam beam) {
+float nextEventWeight(uint i, LightSample ls) {
     float misWeight = 1.0;
     if (ls.kind == kSampleSurface) {
         float pdfLobe = diffuseLobePdf(path[i].material, path[i].normal, path[i].toViewer, ls.toLight,
                                        wavelengths.lambda_nm.x);
         misWeight = ls.pdf / (ls.pdf + pdfLobe);
     }
+    return misWeight / ls.pdf;
+}
+bool nextEventBeam(uint i, LightSample ls, out Beam beam) {
     beam = ls.beam;
-    beamScale(beam, vec4(misWeight / ls.pdf));
+    beamScale(beam, vec4(nextEventWeight(i, ls)));
     applyDiffuse(beam, path[i].material, path[i].normal, path[i].toViewer, wavelengths.lambda_nm, 1.0);
     return true;
+}
+
+// NEE at x1, measured: the light's emission is known at every wavelength, so it is
+// measured at kLightSampleSpectra wavelength sets, as the final pass measures a
+// resampled light sample — plt and the resampling modes treat direct light's colour
+// noise alike (docs/resampling.md "Wavelengths").
+vec3 directLightAtX1(LightSample ls) {
+    float weight = nextEventWeight(0u, ls);
+    float toCamera = distance(path[0].position, cameraPosition());
+    vec3 rgb = vec3(0.0);
+    for (uint set = 0u; set < kLightSampleSpectra; ++set) {
+        WavelengthSample wl = sourceWavelengths(sampleWavelengthsU, set, kLightSampleSpectra);
+        vec4 value = lightSampleEmission(ls.kind, ls.material, ls.light, path[0].position, wl.lambda_nm);
+        Beam beam = sourceBeam(value * weight, ls.beam.frame.direction, ls.beam.coherence);  // ls.beam: propagated
+        applyDiffuse(beam, path[0].material, path[0].normal, path[0].toViewer, wl.lambda_nm, 1.0);
+        beamPropagate(beam, toCamera);
+        bool valid;
+        rgb += measureBeam(beam, wl, false, frame.worldFromCamera[0].xyz, tile, valid) / float(kLightSampleSpectra);
+        if (!valid) atomicAdd(stats.invalidBeams, 1u);
+    }
+    return rgb;
 }
 
 // NEE's solid-angle pdf of reaching the emitter that vertex i's sampled ray hit.
@@ -253,7 +277,10 @@ vec3 solvePlt(uint first, uint count, inout RandomStream rng) {
     for (uint i = first; i < count; ++i) {
         LightSample ls;
         Beam beam;
-        if (sampleLight(i, rng, ls) && nextEventBeam(i, ls, beam)) rgb += carryToCamera(beam, i, false);
+        if (sampleLight(i, rng, ls)) {
+            if (i == 0u) rgb += directLightAtX1(ls);
+            else if (nextEventBeam(i, ls, beam)) rgb += carryToCamera(beam, i, false);
+        }
         if (emitterHitAt(i, count) && emitterBeam(i, true, beam)) {
             scatterRecorded(beam, i);
             rgb += carryToCamera(beam, i, dispersive(i));
@@ -264,21 +291,23 @@ vec3 solvePlt(uint first, uint count, inout RandomStream rng) {
 
 // ---- resampling: the candidate reservoir of x1 -------------------------------------------
 
-Reservoir candidateFromLight(LightSample ls, vec3 x1, float pdfOther, out float weight) {
+// The direct layer's candidate: NEE at x1 (light sampling alone covers every emitter, so
+// the BSDF's own hits of x2's emission need no MIS: they are left out of the indirect layer).
+Reservoir candidateFromLight(LightSample ls, vec3 x1) {
     Reservoir r = emptyReservoir();
     r.h.x1 = x1;
     r.h.x2 = ls.point;
     r.h.n2 = ls.kind == kSampleSurface ? packDirection(ls.normal) : ls.light;
     r.h.info = sampleInfo(ls.kind, true, 0u, 0u) | kSampleLight;
     r.h.emitter = ls.kind == kSampleSurface ? ls.material : kInvalidIndex;
-    addStoredBeam(r, ls.beam, false, resampling.beamsPerPixel);
-    weight = 1.0 / (ls.pdf + pdfOther);  // balance-heuristic RIS over NEE and the lobe
+    addStoredBeam(r, ls.beam, false, 1u);
     return r;
 }
 
-// The beams that arrive at x1 through x2 = vertex 1: emission of x2, NEE at x2 and
-// beyond, emitter hits beyond; stopped before the scatter at x1.
-Reservoir candidateFromPath(uint count, inout RandomStream rng, out float weight) {
+// The indirect layer's candidate: the beams that arrive at x1 through x2 = vertex 1 —
+// NEE at x2 and beyond, emitter hits beyond (not x2's own emission: the direct layer
+// has it) — stopped before the scatter at x1.
+Reservoir candidateFromPath(uint count, inout RandomStream rng) {
     Reservoir r = emptyReservoir();
     r.h.x1 = path[0].position;
     r.h.x2 = path[1].position;
@@ -286,7 +315,6 @@ Reservoir candidateFromPath(uint count, inout RandomStream rng, out float weight
     bool rough = path[1].material.kind == kMaterialDiffuse;
     r.h.info = sampleInfo(kSampleSurface, rough, 0u, 0u);
     Beam beam;
-    if (emitterHitAt(0u, count) && emitterBeam(0u, false, beam)) addStoredBeam(r, beam, false, resampling.beamsPerPixel);
     for (uint i = 1u; i < count; ++i) {
         LightSample ls;
         bool heroOnly = false;
@@ -301,25 +329,35 @@ Reservoir candidateFromPath(uint count, inout RandomStream rng, out float weight
             addStoredBeam(r, beam, heroOnly, resampling.beamsPerPixel);
         }
     }
-    float pdfLight = emitterHitAt(0u, count) ? emitterLightPdf(0u) : 0.0;
-    weight = 1.0 / (vertices[slotBase].pdf + pdfLight);
     return r;
 }
 
+// A one-candidate reservoir (RIS with M = 1): W = (p̂/pdf) / p̂ = 1/pdf where p̂ > 0.
+void finishCandidate(inout Reservoir r, float pdf, Receiver rc) {
+    r.h.heroU = sampleWavelengthsU;
+    float target = targetFunction(r, rc, resampling.target);
+    bool kept = sampleKind(r.h) != kSampleNone && target > 0.0 && pdf > 0.0 && !isinf(1.0 / pdf);
+    r.h.W = kept ? 1.0 / pdf : 0.0;
+    r.h.targetValue = kept ? target : 0.0;
+    r.h.x1 = rc.position;
+    r.h.n1 = packDirection(rc.normal);
+    r.h.material = rc.material;
+    r.h.M = 1.0;
+    if (!kept) r.h.info = kSampleNone;
+}
+
 // Delta lobes at x1 cannot be resampled (no other receiver can reach the same x2): those
-// paths are solved and measured here; everything through x1's diffuse lobe becomes the
-// candidate (NEE at x1 and the BSDF path, combined by balance-heuristic RIS, M = 1).
-vec3 solveResampled(uint count, inout RandomStream rng, Receiver rc, out Reservoir chosen) {
+// paths are solved and measured here. What goes through x1's diffuse lobe becomes the two
+// candidates: direct (NEE at x1) and indirect (the BSDF path).
+vec3 solveResampled(uint count, inout RandomStream rng, Receiver rc, out Reservoir direct, out Reservoir indirect) {
     vec3 rgb = vec3(0.0);
-    chosen = emptyReservoir();
+    direct = emptyReservoir();
+    indirect = emptyReservoir();
     LightSample ls;
-    float wLight = 0.0, wPath = 0.0;
-    Reservoir fromLight = emptyReservoir(), fromPath = emptyReservoir();
+    float lightPdf = 0.0;
     if (sampleLight(0u, rng, ls)) {
-        float pdfLobe = ls.kind == kSampleSurface
-                            ? diffuseLobePdf(path[0].material, path[0].normal, path[0].toViewer, ls.toLight,
-                                             wavelengths.lambda_nm.x) : 0.0;
-        fromLight = candidateFromLight(ls, path[0].position, pdfLobe, wLight);
+        direct = candidateFromLight(ls, path[0].position);
+        lightPdf = ls.pdf;
     }
     bool deltaAtX1 = (path[0].lobe & kVertexDelta) != 0u;
     if (deltaAtX1) {
@@ -330,27 +368,20 @@ vec3 solveResampled(uint count, inout RandomStream rng, Receiver rc, out Reservo
             rgb += carryToCamera(beam, 0u, dispersive(0u));
         }
     } else if (count > 1u) {
-        fromPath = candidateFromPath(count, rng, wPath);
+        indirect = candidateFromPath(count, rng);
     }
-    float heroU = sampleWavelengthsU;
-    fromLight.h.heroU = heroU;
-    fromPath.h.heroU = heroU;
-    float pLight = targetFunction(fromLight, rc, resampling.target);
-    float pPath = targetFunction(fromPath, rc, resampling.target);
-    Merge merge = beginMerge();
-    streamSource(merge, 0, pLight * wLight, 0.0);
-    streamSource(merge, 1, pPath * wPath, nextRandom(rng));
-    if (merge.chosen >= 0) chosen = merge.chosen == 0 ? fromLight : fromPath;
-    float target = merge.chosen == 0 ? pLight : pPath;
-    chosen.h.W = contributionWeight(merge, 1.0, target);
-    chosen.h.targetValue = merge.chosen >= 0 ? target : 0.0;
-    if (merge.chosen < 0) chosen.h.info = kSampleNone;
+    finishCandidate(direct, lightPdf, rc);
+    finishCandidate(indirect, vertices[slotBase].pdf, rc);
     return rgb;
 }
 
+ReservoirStore currentStore(uint layer) {
+    return layerStore(resampling.currentHeaders, resampling.currentBeams, layer, resampling.pixelCount,
+                      resampling.beamsPerPixel);
+}
+
 void storeEmpty(uint pixelIndex) {
-    storeReservoir(resampling.currentHeaders, resampling.currentBeams, pixelIndex, resampling.beamsPerPixel,
-                   emptyReservoir());
+    for (uint layer = 0u; layer < kReservoirLayers; ++layer) storeTo(currentStore(layer), pixelIndex, emptyReservoir());
 }
 
 void main() {
@@ -372,15 +403,20 @@ void main() {
     wavelengths = sampleWavelengths(sampleWavelengthsU);
     RandomStream rng = lightStream(pixel, tile.sampleIndex, frame.seed);
 
-    // Emission of x1 itself, seen directly.
+    // Emission of x1 itself, seen directly, at kEmissionSpectra wavelength sets.
     SurfacePoint x1 = path[0].surface;
     vec3 toCamera = path[0].toViewer;
-    vec4 emitted = emittedRadiance(path[0].material, x1, toCamera, wavelengths.lambda_nm);
     vec3 rgb = vec3(0.0);
-    if (any(greaterThan(emitted, vec4(0.0)))) {
-        Beam beam = sourceBeam(emitted, toCamera, coherenceFromAreaSource(triangleArea(x1.triangle)));
-        beamPropagate(beam, distance(x1.position, cameraPosition()));
-        rgb += measure(beam, false);
+    if (path[0].material.emission.w > 0.0) {
+        for (uint set = 0u; set < kEmissionSpectra; ++set) {
+            WavelengthSample wl = sourceWavelengths(sampleWavelengthsU, set, kEmissionSpectra);
+            vec4 emitted = emittedRadiance(path[0].material, x1, toCamera, wl.lambda_nm);
+            Beam beam = sourceBeam(emitted, toCamera, coherenceFromAreaSource(triangleArea(x1.triangle)));
+            beamPropagate(beam, distance(x1.position, cameraPosition()));
+            bool valid;
+            rgb += measureBeam(beam, wl, false, frame.worldFromCamera[0].xyz, tile, valid) / float(kEmissionSpectra);
+            if (!valid) atomicAdd(stats.invalidBeams, 1u);
+        }
     }
     Receiver rc;
     rc.position = path[0].position;
@@ -390,15 +426,11 @@ void main() {
     rc.material = x1.material;
     rc.bsdf = path[0].material;
     if (resample && hasDiffuseLobe(rc.bsdf)) {
-        Reservoir candidate;
-        rgb += solveResampled(count, rng, rc, candidate);
-        candidate.h.x1 = rc.position;
-        candidate.h.n1 = packDirection(rc.normal);
-        candidate.h.material = rc.material;
-        candidate.h.M = 1.0;
-        candidate.h.depth = gbuffer[pixelIndex].depth;
-        storeReservoir(resampling.currentHeaders, resampling.currentBeams, pixelIndex, resampling.beamsPerPixel,
-                       candidate);
+        Reservoir direct, indirect;
+        rgb += solveResampled(count, rng, rc, direct, indirect);
+        direct.h.depth = indirect.h.depth = gbuffer[pixelIndex].depth;
+        storeTo(currentStore(kLayerDirect), pixelIndex, direct);
+        storeTo(currentStore(kLayerIndirect), pixelIndex, indirect);
     } else {
         rgb += solvePlt(0u, count, rng);
         if (resample) storeEmpty(pixelIndex);

@@ -27,8 +27,8 @@ void main() {
     uvec2 pixel;
     if (!tilePixel(frame.dispatch, pixel)) return;
     uint index = pixel.y * frame.dispatch.imageSize.x + pixel.x;
-    uint K = resampling.beamsPerPixel;
-    Reservoir own = loadReservoir(resampling.currentHeaders, resampling.currentBeams, index, K);
+    uint layer = tile.resample;
+    Reservoir own = loadFrom(currentStore(layer), index);
     GBufferTexel g = gbuffer[index];
     Receiver rc;
     bool resamples = g.material != kInvalidIndex;
@@ -37,11 +37,11 @@ void main() {
         resamples = receiverResamples(rc);
     }
     if (!resamples) {
-        storeReservoir(resampling.spatialHeaders, resampling.spatialBeams, index, K, own);
+        storeTo(spatialStore(layer), index, own);
         return;
     }
 
-    RandomStream rng = randomStream(pixel, frame.frameIndex, frame.seed ^ 0x7f4a7c15u);
+    RandomStream rng = randomStream(pixel, frame.frameIndex, frame.seed ^ (0x7f4a7c15u + layer));
     Merge merge = beginMerge();
     streamSource(merge, 0, own.h.targetValue * own.h.W * own.h.M, 0.0);
     Reservoir chosen = own;
@@ -65,7 +65,7 @@ void main() {
         if (gq.material == kInvalidIndex ||
             !similarReceivers(rc.normal, g.depth, rc.material, gq.shadingNormal, gq.depth, gq.material, resampling))
             continue;
-        Reservoir neighbour = loadReservoir(resampling.currentHeaders, resampling.currentBeams, qIndex, K);
+        Reservoir neighbour = loadFrom(currentStore(layer), qIndex);
         if (neighbour.h.M <= 0.0) continue;
         sources[sourceCount++] = Source(neighbour.h.x1, unpackDirection(neighbour.h.n1), neighbour.h.M);
         M += neighbour.h.M;
@@ -102,5 +102,5 @@ void main() {
     chosen.h.material = rc.material;
     chosen.h.depth = g.depth;
     if (merge.chosen < 0) chosen.h.info = kSampleNone;
-    storeReservoir(resampling.spatialHeaders, resampling.spatialBeams, index, K, chosen);
+    storeTo(spatialStore(layer), index, chosen);
 }

@@ -19,8 +19,8 @@ void main() {
     uvec2 pixel;
     if (!tilePixel(frame.dispatch, pixel)) return;
     uint index = pixel.y * frame.dispatch.imageSize.x + pixel.x;
-    uint K = resampling.beamsPerPixel;
-    Reservoir current = loadReservoir(resampling.currentHeaders, resampling.currentBeams, index, K);
+    uint layer = tile.resample;
+    Reservoir current = loadFrom(currentStore(layer), index);
     GBufferTexel g = gbuffer[index];
     if (g.material == kInvalidIndex || resampling.historyValid == 0u) return;
     Receiver rc = receiverAt(g, cameraPosition());
@@ -29,7 +29,7 @@ void main() {
     ivec2 previous = ivec2(floor(g.prevPixel));
     if (any(lessThan(previous, ivec2(0))) || any(greaterThanEqual(previous, ivec2(frame.dispatch.imageSize)))) return;
     uint previousIndex = uint(previous.y) * frame.dispatch.imageSize.x + uint(previous.x);
-    Reservoir history = loadReservoir(resampling.historyHeaders, resampling.historyBeams, previousIndex, K);
+    Reservoir history = loadFrom(historyStore(layer), previousIndex);
     vec3 historyNormal = unpackDirection(history.h.n1);
     if (history.h.M <= 0.0 || sampleAge(history.h) >= resampling.maxAge ||
         !similarReceivers(rc.normal, g.depth, rc.material, historyNormal, viewDepth(history.h.x1),
@@ -37,7 +37,7 @@ void main() {
         return;
     history.h.M = min(history.h.M, resampling.historyCap * max(current.h.M, 1.0));
 
-    RandomStream rng = randomStream(pixel, frame.frameIndex, frame.seed ^ 0x2c1b3c6du);
+    RandomStream rng = randomStream(pixel, frame.frameIndex, frame.seed ^ (0x2c1b3c6du + layer));
     Merge merge = beginMerge();
     streamSource(merge, 0, current.h.targetValue * current.h.W * current.h.M, 0.0);
     float historyTarget = 0.0;
@@ -76,5 +76,5 @@ void main() {
     uint age = merge.chosen == 1 ? sampleAge(history.h) + 1u : 0u;
     chosen.h.info = (chosen.h.info & ~(255u << kSampleAgeShift)) | (min(age, 255u) << kSampleAgeShift);
     if (merge.chosen < 0) chosen.h.info = kSampleNone;
-    storeReservoir(resampling.currentHeaders, resampling.currentBeams, index, K, chosen);
+    storeTo(currentStore(layer), index, chosen);
 }

@@ -16,6 +16,15 @@ HD_CONST(uint, kMaxStoredBeams, 4u);
 // 1/Z check), and lavapipe ends an invocation after 65,535 loop trips.
 HD_CONST(uint, kMaxSpatialNeighbours, 6u);
 
+// Two reservoirs per pixel (docs/resampling.md "Layers"): direct light (NEE at x1; its
+// one beam is the light's emission) and indirect light (a path through x1's diffuse lobe,
+// up to K beams; the emission of x2 itself is left to the direct layer). A buffer pair
+// holds the headers of both layers, direct first, then the indirect beams (K per pixel),
+// then the direct beams (one per pixel).
+HD_CONST(uint, kLayerDirect, 0u);
+HD_CONST(uint, kLayerIndirect, 1u);
+HD_CONST(uint, kReservoirLayers, 2u);
+
 // What the sample's second vertex x2 is (ReservoirHeader.info bits 0..1).
 HD_CONST(uint, kSampleNone, 0u);         // empty reservoir
 HD_CONST(uint, kSampleSurface, 1u);      // a surface point (area measure: Jacobian applies)

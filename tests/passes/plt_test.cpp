@@ -303,12 +303,25 @@ protected:
 };
 
 // Unbiased: the error against a high-spp reference falls as 1/sqrt(spp) (4x the samples,
-// about half the error); a bias would flatten the curve.
+// about half the error); a bias would flatten the curve. Each error is the mean over
+// independent frames: at 24x24 the few pixels on the light's edge (coverage noise of the
+// jittered rays) dominate one frame's RMAE, and one frame's ratio strays by ±0.15 alone.
 TEST_F(PltConvergenceTest, ErrorFallsAsOneOverSqrtSpp) {
     const Image reference = cornell(1024, 1);
-    const double e4 = testing::rmae(cornell(4, 2).layers[0], reference.layers[0]);
-    const double e16 = testing::rmae(cornell(16, 3).layers[0], reference.layers[0]);
-    const double e64 = testing::rmae(cornell(64, 4).layers[0], reference.layers[0]);
+    auto meanError = [&](int spp, std::uint32_t seed) {
+        constexpr int kRealizations = 4;
+        Renderer renderer(engine(), Scene::builtin("cornell-box"), pltOptions(24, spp, seed));
+        double sum = 0.0;
+        for (int i = 0; i < kRealizations; ++i) {
+            renderer.renderFrame();  // every frame draws new random numbers
+            EXPECT_EQ(renderer.statistics().invalidBeams, 0u);
+            sum += testing::rmae(renderer.image().layers[0], reference.layers[0]);
+        }
+        return sum / kRealizations;
+    };
+    const double e4 = meanError(4, 2);
+    const double e16 = meanError(16, 3);
+    const double e64 = meanError(64, 4);
     RecordProperty("rmae_4", std::to_string(e4));
     RecordProperty("rmae_16", std::to_string(e16));
     RecordProperty("rmae_64", std::to_string(e64));

@@ -28,17 +28,18 @@ constexpr int kFrames = 16;
 constexpr std::uint32_t kSeed = 11;
 
 // Regression floors per scene (kSeed = 11, docs/resampling.md "Measurements"): the
-// measured score less a margin for seed noise. cornell-box was measured at seeds 11 and
-// 12 (temporal SSIM 0.98916 / 0.98928, RMAE 0.2569 / 0.2548): margin 0.003 SSIM, 0.01
-// RMAE, several times that spread. thin-film-sphere and grating have one seed measured
-// so far; they get the same margins until more seeds are run.
+// measured score less a margin of several times the spread between seeds 11 and 12
+// (temporal SSIM / RMAE, spatiotemporal SSIM):
+//   cornell-box       0.99390 / 0.12851, 0.98700  vs  0.99369 / 0.12825, 0.98324
+//   thin-film-sphere  0.50952 / 0.11368, 0.48609  vs  0.50521 / 0.11441, 0.49021
+//   grating           0.37547 / 0.17511, 0.35628  vs  0.37765 / 0.18713, 0.36580
 struct Floors {
     double temporalSsim, temporalRmae, spatiotemporalSsim;
 };
 const std::map<std::string, Floors> kFloors = {
-    {"cornell-box", {0.9862, 0.267, 0.9741}},
-    {"thin-film-sphere", {0.4295, 0.257, 0.4028}},
-    {"grating", {0.3026, 0.309, 0.2925}},
+    {"cornell-box", {0.9919, 0.134, 0.977}},
+    {"thin-film-sphere", {0.4995, 0.119, 0.476}},
+    {"grating", {0.3685, 0.195, 0.336}},
 };
 
 fs::path referenceDir() { return fs::path(HUYGENS_SCENES_DIR) / "references"; }
@@ -70,10 +71,11 @@ TEST_P(PapersFindings, ResampledBeatsPltAtEqualSamples) {
     const std::string scene = GetParam();
     const Image ref = reference(scene);
     quality::SceneReport report{scene};
-    report.add("plt 1 spp", render(scene, Mode::Plt, 1, kFrames, kSeed), ref);
+    // plt frames are independent of each other: one frame is as good as the last of 16.
+    report.add("plt 1 spp", render(scene, Mode::Plt, 1, 1, kSeed), ref);
     report.add("temporal", render(scene, Mode::Temporal, 1, kFrames, kSeed), ref);
     report.add("spatiotemporal", render(scene, Mode::Spatiotemporal, 1, kFrames, kSeed), ref);
-    report.add("plt 2 spp", render(scene, Mode::Plt, 2, kFrames, kSeed), ref);
+    report.add("plt 2 spp", render(scene, Mode::Plt, 2, 1, kSeed), ref);
     report.addReference(ref);
     for (int spp : {1, 2, 4, 8})
         report.addConvergence(spp, metrics::compare(render(scene, Mode::Plt, spp, 1, kSeed + 100 + spp), ref));
@@ -143,7 +145,9 @@ TEST_F(ResamplingQualityTest, TemporalReuseSurvivesCameraMotion) {
     constexpr float kDegreesPerFrame = 0.5f;
     auto moving = [&](RenderOptions& o) { o.orbitDegreesPerFrame = kDegreesPerFrame; };
     const Image temporal = render(scene, Mode::Temporal, 1, kFrames, kSeed, moving);
-    const Image plt = render(scene, Mode::Plt, 1, kFrames, kSeed, moving);
+    // plt has no history: one frame rendered from the last view is the same estimator.
+    const Image plt = render(scene, Mode::Plt, 1, 1, kSeed,
+                             [&](RenderOptions& o) { o.orbitStartDegrees = kDegreesPerFrame * (kFrames - 1); });
     const Image ref = render(scene, Mode::Plt, 128, 1, kSeed + 1,
                              [&](RenderOptions& o) { o.orbitStartDegrees = kDegreesPerFrame * (kFrames - 1); });
     const metrics::Scores t = metrics::compare(temporal, ref), p = metrics::compare(plt, ref);
