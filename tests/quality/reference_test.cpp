@@ -18,14 +18,30 @@ namespace fs = std::filesystem;
 
 class ReferenceTest : public testing::GpuTest, public ::testing::WithParamInterface<const char*> {
 protected:
-    Image render(const std::string& scene, int spp, std::uint32_t seed, const ImageMetadata& like) {
+    RenderOptions options(int spp, std::uint32_t seed, const ImageMetadata& like) {
         RenderOptions options = pltOptions(128, spp, seed);
         const auto depth = like.extra.find("maxDepth");
         if (depth != like.extra.end()) options.maxDepth = std::stoi(depth->second);
-        Renderer renderer(engine(), Scene::builtin(scene), options);
+        return options;
+    }
+    Image render(const std::string& scene, int spp, std::uint32_t seed, const ImageMetadata& like) {
+        Renderer renderer(engine(), Scene::builtin(scene), options(spp, seed, like));
         renderer.renderFrame();
         EXPECT_EQ(renderer.statistics().invalidBeams, 0u);
         return renderer.image();
+    }
+    // Mean RMAE against `reference` over independent frames (each draws new numbers).
+    double meanError(const std::string& scene, int spp, std::uint32_t seed, const ImageMetadata& like,
+                     const ImageLayer& reference) {
+        constexpr int kRealizations = 4;
+        Renderer renderer(engine(), Scene::builtin(scene), options(spp, seed, like));
+        double sum = 0.0;
+        for (int i = 0; i < kRealizations; ++i) {
+            renderer.renderFrame();
+            EXPECT_EQ(renderer.statistics().invalidBeams, 0u);
+            sum += testing::rmae(renderer.image().layers[0], reference);
+        }
+        return sum / kRealizations;
     }
 };
 
@@ -47,9 +63,12 @@ TEST_P(ReferenceTest, NoiseIsSmallAndPltConverges) {
     RecordProperty("one_spp_rmae", std::to_string(oneSppError));
     EXPECT_LT(noise, 0.1 * oneSppError) << "references differ by " << noise << ", a 1-spp image by " << oneSppError;
 
-    // Unbiased: 4x the samples, about half the error, against the stored reference.
-    const double e4 = testing::rmae(render(scene, 4, 1002, meta).layers[0], reference);
-    const double e16 = testing::rmae(render(scene, 16, 1003, meta).layers[0], reference);
+    // Unbiased: 4x the samples, about half the error, against the stored reference. Each
+    // error is a mean over independent frames: the few pixels on a small light's edge
+    // (coverage noise of the jittered rays) dominate one frame's RMAE, so one frame's
+    // ratio strays by more than the tolerance (0.38 .. 0.68 over three seeds measured).
+    const double e4 = meanError(scene, 4, 1002, meta, reference);
+    const double e16 = meanError(scene, 16, 1003, meta, reference);
     EXPECT_NEAR(e16 / e4, 0.5, 0.15) << e4 << " -> " << e16;
 }
 

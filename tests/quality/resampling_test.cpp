@@ -122,19 +122,21 @@ TEST_F(ResamplingQualityTest, UnbiasedModeKeepsConverging) {
             o.resampling.bias = bias;
         });
     };
-    const metrics::Scores at64 = metrics::compare(accumulated(64, Bias::Unbiased), ref);
-    const metrics::Scores at256 = metrics::compare(accumulated(256, Bias::Unbiased), ref);
-    const metrics::Scores biased = metrics::compare(accumulated(64, Bias::Biased), ref);
-    RecordProperty("unbiased rmae 64/256", std::to_string(at64.rmae) + " " + std::to_string(at256.rmae));
-    RecordProperty("unbiased mean ratio 256", std::to_string(at256.meanRatio));
-    RecordProperty("biased mean ratio 64", std::to_string(biased.meanRatio));
+    // 32 -> 128 frames: 4x the frames, so an unbiased mode's error about halves (the
+    // reference's own noise, ~0.012, matters less here than it would further on).
+    const metrics::Scores atFirst = metrics::compare(accumulated(32, Bias::Unbiased), ref);
+    const metrics::Scores atLast = metrics::compare(accumulated(128, Bias::Unbiased), ref);
+    const metrics::Scores biased = metrics::compare(accumulated(32, Bias::Biased), ref);
+    RecordProperty("unbiased rmae 32/128", std::to_string(atFirst.rmae) + " " + std::to_string(atLast.rmae));
+    RecordProperty("unbiased mean ratio 128", std::to_string(atLast.meanRatio));
+    RecordProperty("biased mean ratio 32", std::to_string(biased.meanRatio));
     quality::appendLine(quality::reportDir() / "unbiasedness.md",
-                        "| " + scene + " | " + std::to_string(at64.rmae) + " | " + std::to_string(at256.rmae) + " | " +
-                            std::to_string(at256.meanRatio) + " | " + std::to_string(biased.meanRatio) + " |");
-    EXPECT_LE(at256.rmae, 0.6 * at64.rmae) << "the unbiased mode stopped converging";
-    EXPECT_NEAR(at256.meanRatio, 1.0, 0.02) << "the unbiased mode is off on average";
+                        "| " + scene + " | " + std::to_string(atFirst.rmae) + " | " + std::to_string(atLast.rmae) + " | " +
+                            std::to_string(atLast.meanRatio) + " | " + std::to_string(biased.meanRatio) + " |");
+    EXPECT_LE(atLast.rmae, 0.6 * atFirst.rmae) << "the unbiased mode stopped converging";
+    EXPECT_NEAR(atLast.meanRatio, 1.0, 0.02) << "the unbiased mode is off on average";
     // Biased 1/M darkens where neighbours cannot produce a sample: measurably, and not by much.
-    EXPECT_LT(biased.meanRatio, at256.meanRatio);
+    EXPECT_LT(biased.meanRatio, atLast.meanRatio);
     EXPECT_GT(biased.meanRatio, 0.8);
 }
 
