@@ -71,11 +71,12 @@ TEST_P(PapersFindings, ResampledBeatsPltAtEqualSamples) {
     const std::string scene = GetParam();
     const Image ref = reference(scene);
     quality::SceneReport report{scene};
-    // plt frames are independent of each other: one frame is as good as the last of 16.
-    report.add("plt 1 spp", render(scene, Mode::Plt, 1, 1, kSeed), ref);
+    // As issue #4 asks: the last of 16 frames in every mode (plt frames are independent,
+    // so plt's last frame is distributed like its first).
+    report.add("plt 1 spp", render(scene, Mode::Plt, 1, kFrames, kSeed), ref);
     report.add("temporal", render(scene, Mode::Temporal, 1, kFrames, kSeed), ref);
     report.add("spatiotemporal", render(scene, Mode::Spatiotemporal, 1, kFrames, kSeed), ref);
-    report.add("plt 2 spp", render(scene, Mode::Plt, 2, 1, kSeed), ref);
+    report.add("plt 2 spp", render(scene, Mode::Plt, 2, kFrames, kSeed), ref);
     report.addReference(ref);
     for (int spp : {1, 2, 4, 8})
         report.addConvergence(spp, metrics::compare(render(scene, Mode::Plt, spp, 1, kSeed + 100 + spp), ref));
@@ -122,14 +123,13 @@ TEST_F(ResamplingQualityTest, UnbiasedModeKeepsConverging) {
             o.resampling.bias = bias;
         });
     };
-    // 32 -> 128 frames: 4x the frames, so an unbiased mode's error about halves (the
-    // reference's own noise, ~0.012, matters less here than it would further on).
-    const metrics::Scores atFirst = metrics::compare(accumulated(32, Bias::Unbiased), ref);
-    const metrics::Scores atLast = metrics::compare(accumulated(128, Bias::Unbiased), ref);
-    const metrics::Scores biased = metrics::compare(accumulated(32, Bias::Biased), ref);
-    RecordProperty("unbiased rmae 32/128", std::to_string(atFirst.rmae) + " " + std::to_string(atLast.rmae));
-    RecordProperty("unbiased mean ratio 128", std::to_string(atLast.meanRatio));
-    RecordProperty("biased mean ratio 32", std::to_string(biased.meanRatio));
+    // 64 -> 256 frames (issue #4): 4x the frames, so an unbiased mode's error about halves.
+    const metrics::Scores atFirst = metrics::compare(accumulated(64, Bias::Unbiased), ref);
+    const metrics::Scores atLast = metrics::compare(accumulated(256, Bias::Unbiased), ref);
+    const metrics::Scores biased = metrics::compare(accumulated(64, Bias::Biased), ref);
+    RecordProperty("unbiased rmae 64/256", std::to_string(atFirst.rmae) + " " + std::to_string(atLast.rmae));
+    RecordProperty("unbiased mean ratio 256", std::to_string(atLast.meanRatio));
+    RecordProperty("biased mean ratio 64", std::to_string(biased.meanRatio));
     quality::appendLine(quality::reportDir() / "unbiasedness.md",
                         "| " + scene + " | " + std::to_string(atFirst.rmae) + " | " + std::to_string(atLast.rmae) + " | " +
                             std::to_string(atLast.meanRatio) + " | " + std::to_string(biased.meanRatio) + " |");
