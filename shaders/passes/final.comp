@@ -6,6 +6,7 @@
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+#extension GL_EXT_control_flow_attributes : require
 
 #define SCENE_BINDING 5
 #include "shared/frame_layout.h"
@@ -32,7 +33,7 @@ vec3 resolve(Reservoir r, Receiver rc, uvec2 pixel, inout uint invalid) {
         // kLightSampleSpectra spp instead of being frozen into the reused sample.
         RandomStream pathRng = pathStream(pixel, tile.sampleIndex, frame.seed);
         float u = nextRandom(pathRng);
-        for (uint set = 0u; set < kLightSampleSpectra; ++set) {
+        [[dont_unroll]] for (uint set = 0u; set < kLightSampleSpectra; ++set) {
             WavelengthSample wl = sourceWavelengths(u, set, kLightSampleSpectra);
             Beam beam = sourceBeam(lightSampleValue(r.h, rc.position, wl.lambda_nm), r.beams[0].frame.direction,
                                    r.beams[0].coherence);

@@ -10,6 +10,7 @@
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+#extension GL_EXT_control_flow_attributes : require
 
 #define SCENE_BINDING 7
 #include "shared/frame_layout.h"
@@ -228,7 +229,7 @@ vec3 directLightAtX1(LightSample ls) {
     float weight = nextEventWeight(0u, ls);
     float toCamera = distance(path[0].position, cameraPosition());
     vec3 rgb = vec3(0.0);
-    for (uint set = 0u; set < kLightSampleSpectra; ++set) {
+    [[dont_unroll]] for (uint set = 0u; set < kLightSampleSpectra; ++set) {
         WavelengthSample wl = sourceWavelengths(sampleWavelengthsU, set, kLightSampleSpectra);
         vec4 value = lightSampleEmission(ls.kind, ls.material, ls.light, path[0].position, wl.lambda_nm);
         Beam beam = sourceBeam(value * weight, ls.beam.frame.direction, ls.beam.coherence);  // ls.beam: propagated
@@ -408,7 +409,7 @@ void main() {
     vec3 toCamera = path[0].toViewer;
     vec3 rgb = vec3(0.0);
     if (path[0].material.emission.w > 0.0) {
-        for (uint set = 0u; set < kEmissionSpectra; ++set) {
+        [[dont_unroll]] for (uint set = 0u; set < kEmissionSpectra; ++set) {
             WavelengthSample wl = sourceWavelengths(sampleWavelengthsU, set, kEmissionSpectra);
             vec4 emitted = emittedRadiance(path[0].material, x1, toCamera, wl.lambda_nm);
             Beam beam = sourceBeam(emitted, toCamera, coherenceFromAreaSource(triangleArea(x1.triangle)));
