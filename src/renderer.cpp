@@ -1,5 +1,6 @@
 #include "huygens/renderer.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -110,6 +111,17 @@ void RenderOptions::validate() const {
 
 namespace {
 bool unlit(const Scene& scene) { return scene.lights.empty() && scene.emissiveTriangles.empty(); }
+// The per-pixel buffers the passes bind whole (g-buffer, accumulation) must fit the
+// device's storage-buffer range: a clear error before any allocation, not an internal one.
+void checkImageFitsDevice(const vk::Context& context, const RenderOptions& o) {
+    const VkDeviceSize perPixel = std::max(sizeof(gpu::GBufferTexel), sizeof(gpu::AccumTexel));
+    const VkDeviceSize bytes = VkDeviceSize(o.width) * VkDeviceSize(o.height) * perPixel;
+    const VkDeviceSize limit = context.limits().maxStorageBufferRange;
+    if (bytes <= limit) return;
+    throw InputError("image size " + std::to_string(o.width) + "x" + std::to_string(o.height) + " needs " +
+                     std::to_string(bytes >> 20) + " MiB per-pixel buffers; this device binds at most " +
+                     std::to_string(limit >> 20) + " MiB (" + std::to_string(limit / perPixel) + " pixels)");
+}
 bool needsDefaultLight(const Scene& scene, const RenderOptions& options) {
     return options.defaultLight && options.mode != Mode::Preview && unlit(scene);
 }
@@ -127,7 +139,7 @@ PunctualLight defaultKeyLight(const Camera& camera) {
 
 struct Renderer::Impl {
     Impl(Engine& engine, const Scene& scene, const RenderOptions& opts)
-        : context(engine.context()), options((opts.validate(), opts)), sceneName(scene.name),
+        : context(engine.context()), options((opts.validate(), checkImageFitsDevice(engine.context(), opts), opts)), sceneName(scene.name),
           camera(scene.selectCamera(opts.camera, float(opts.width) / float(opts.height))),
           defaultLights(needsDefaultLight(scene, opts) ? std::vector<PunctualLight>{defaultKeyLight(camera)}
                                                        : std::vector<PunctualLight>{}),
@@ -373,21 +385,21 @@ struct Renderer::Impl {
         for (Aov aov : options.aovs) {
             switch (aov) {
                 case Aov::Albedo:
-                    addLayer({"albedo.R", "albedo.G", "albedo.B"}, [](const gpu::AccumTexel& t) { return t.albedo; });
+                    addLayer({"albedo.R", "albedo.G", "albedo.B"}, [](const gpu::AccumTexel& t) { return t.albedoDepth; });
                     break;
                 case Aov::Normal:
-                    addLayer({"normal.X", "normal.Y", "normal.Z"}, [](const gpu::AccumTexel& t) { return t.normal; });
+                    addLayer({"normal.X", "normal.Y", "normal.Z"}, [](const gpu::AccumTexel& t) { return t.normalMotionX; });
                     break;
                 case Aov::Depth:
-                    addLayer({"depth.Z"}, [](const gpu::AccumTexel& t) { return glm::vec4(t.depthMotion.x); });
+                    addLayer({"depth.Z"}, [](const gpu::AccumTexel& t) { return glm::vec4(t.albedoDepth.w); });
                     break;
                 case Aov::Position:
                     addLayer({"position.X", "position.Y", "position.Z"},
-                             [](const gpu::AccumTexel& t) { return t.position; });
+                             [](const gpu::AccumTexel& t) { return t.positionMotionY; });
                     break;
                 case Aov::Motion:
                     addLayer({"motion.X", "motion.Y"}, [](const gpu::AccumTexel& t) {
-                        return glm::vec4(t.depthMotion.y, t.depthMotion.z, 0.0f, 0.0f);
+                        return glm::vec4(t.normalMotionX.w, t.positionMotionY.w, 0.0f, 0.0f);
                     });
                     break;
             }

@@ -38,10 +38,10 @@ void main() {
     AccumTexel sampleValue;
     vec3 beauty = push.beautySource == 1u ? radiance[index].rgb : previewShading(g, a.rgb);
     sampleValue.beauty = vec4(beauty, covered ? 1.0 : 0.0);
-    sampleValue.albedo = vec4(a.rgb, covered ? 1.0 : 0.0);
-    sampleValue.normal = vec4(g.shadingNormal, 0.0);
-    sampleValue.position = vec4(g.position, 0.0);
-    sampleValue.depthMotion = vec4(g.depth, g.prevPixel - (vec2(pixel) + 0.5), 0.0);
+    vec2 motion = g.prevPixel - (vec2(pixel) + 0.5);
+    sampleValue.albedoDepth = vec4(a.rgb, g.depth);
+    sampleValue.normalMotionX = vec4(g.shadingNormal, motion.x);
+    sampleValue.positionMotionY = vec4(g.position, motion.y);
 
     // Running mean: exact for any sample count, no final divide pass needed.
     float weight = 1.0 / float(push.sampleIndex + 1u);
@@ -49,10 +49,9 @@ void main() {
     if (push.sampleIndex > 0u) {
         mean = accum[index];  // (a ?: between buffer and local structs miscompiles in glslang 11)
         mean.beauty += (sampleValue.beauty - mean.beauty) * weight;
-        mean.albedo += (sampleValue.albedo - mean.albedo) * weight;
-        mean.normal += (sampleValue.normal - mean.normal) * weight;
-        mean.position += (sampleValue.position - mean.position) * weight;
-        mean.depthMotion += (sampleValue.depthMotion - mean.depthMotion) * weight;
+        mean.albedoDepth += (sampleValue.albedoDepth - mean.albedoDepth) * weight;
+        mean.normalMotionX += (sampleValue.normalMotionX - mean.normalMotionX) * weight;
+        mean.positionMotionY += (sampleValue.positionMotionY - mean.positionMotionY) * weight;
     }
     accum[index] = mean;
 }

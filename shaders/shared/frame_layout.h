@@ -47,14 +47,15 @@ HD_CHECK_OFFSET(GBufferTexel, shadingNormal, 16);
 HD_CHECK_OFFSET(GBufferTexel, prevPixel, 48);
 
 // Running averages of the output layers, one per pixel: 80 bytes.
+// 64 B: a 1920x1080 image's accumulation buffer (133 MB) must stay inside the 128 MiB
+// storage-buffer binding limit.
 struct AccumTexel {
-    vec4 beauty;    // rgb, a = coverage
-    vec4 albedo;    // rgb, a unused
-    vec4 normal;    // xyz shading normal
-    vec4 position;  // xyz
-    vec4 depthMotion;  // x depth, yz motion (prevPixel - pixel), w unused
+    vec4 beauty;           // rgb, a = coverage
+    vec4 albedoDepth;      // rgb albedo, w view depth
+    vec4 normalMotionX;    // xyz shading normal, w motion x (prevPixel - pixel)
+    vec4 positionMotionY;  // xyz position, w motion y
 };
-HD_CHECK_SIZE(AccumTexel, 80);
+HD_CHECK_SIZE(AccumTexel, 64);
 
 // Counters the host reads after a frame, to catch lost work.
 struct FrameStats {

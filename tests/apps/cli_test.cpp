@@ -131,6 +131,14 @@ TEST(Cli, AbsurdResamplingOptionsAreOneLine) {
     EXPECT_FALSE(fs::exists(scratch("bad-resampling.exr")));
 }
 
+// Beyond the device's storage-buffer range the per-pixel buffers cannot be bound: a clear
+// error naming the size (lavapipe binds 128 MiB: about 2.1 megapixels at 64 B each).
+TEST(Cli, ImageTooLargeForTheDeviceIsOneLine) {
+    const std::string out = " -o " + scratch("too-large.exr").string();
+    expectOneLineError(run("render --width 8192 --height 8192" + out), "8192x8192");
+    EXPECT_FALSE(fs::exists(scratch("too-large.exr")));
+}
+
 TEST(Cli, FramePatternWritesEveryFrame) {
     const std::string pattern = scratch("frame_%02d.exr").string();
     const Result r = run("render builtin:cornell-box --width 32 --height 32 --frames 3 --validation -q -o " + pattern);
