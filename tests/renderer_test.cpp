@@ -19,6 +19,7 @@ Scene unlitWall() {
     white.baseColorFactor = glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
     white.metallicFactor = 0.0f;
     white.roughnessFactor = 1.0f;
+    white.specularFactor = 0.0f;  // Lambertian: the analytic value below has no coat
     scene.materials.push_back(white);
     for (glm::vec3 p : {glm::vec3(-1, -1, 0), glm::vec3(1, -1, 0), glm::vec3(1, 1, 0), glm::vec3(-1, 1, 0)})
         scene.vertices.push_back({p, glm::vec3(0, 0, 1), {}});

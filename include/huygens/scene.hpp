@@ -48,6 +48,7 @@ struct Material {
     float emissiveStrength = 1.0f;  // KHR_materials_emissive_strength
     TextureRef emissiveTexture;
     float ior = 1.5f;                // KHR_materials_ior
+    float specularFactor = 1.0f;     // KHR_materials_specular: 0 makes a dielectric Lambertian
     float transmissionFactor = 0.0f; // KHR_materials_transmission
     TextureRef transmissionTexture;
     ThinFilm thinFilm;

@@ -1,25 +1,30 @@
-// Materials for the PLT passes (issue #3), first version: what a glTF material becomes,
-// how the sample pass picks a lobe at the hero wavelength, and the Mueller operator the
-// solve pass applies to a beam for a given lobe (docs/physics.md "Materials").
+// Materials for the PLT passes (issue #3): what a glTF material becomes, how the sample
+// pass picks a lobe at the hero wavelength, and the Mueller operators the solve pass
+// applies to a beam for a given lobe (docs/physics.md "Materials").
 //
-//   diffuse    metallic < 0.5, roughness >= kSmoothRoughness, no film: Lambertian,
-//              depolarizing, reflectance = the uplifted base colour.
-//   coated     metallic < 0.5 and (roughness < kSmoothRoughness or a thin film): a
-//              smooth dielectric interface (KHR_materials_ior), optionally carrying a
-//              thin film (KHR_materials_iridescence), over the Lambertian base.
-//   conductor  metallic >= 0.5: smooth conductor, complex index from the base colour,
-//              or of a named metal in the extras ({"huygens": {"metal": "gold"}}).
+//   diffuse    a dielectric whose specular layer is off (KHR_materials_specular factor 0)
+//              and that has no film: Lambertian, depolarizing, reflectance = the uplifted
+//              base colour.
+//   coated     any other dielectric (metallic < 0.5): a dielectric interface
+//              (KHR_materials_ior, specularFactor), optionally carrying a thin film
+//              (KHR_materials_iridescence), over the Lambertian base.
+//   conductor  metallic >= 0.5: complex index from the base colour, or of a named metal
+//              in the extras ({"huygens": {"metal": "gold"}}).
 //   glass      KHR_materials_transmission > 0: smooth dielectric, reflect or refract.
 //   grating    a 1D grating in the material's extras, on the conductor or dielectric
 //              interface above: reflected orders (dispersive delta lobes).
-// Not yet: GGX glossy lobes (rough specular is treated as smooth or diffuse by the
-// kSmoothRoughness threshold), transmission orders, textured roughness/metallic.
+// The interface of coated and conductor surfaces is rough (glTF roughness): its coherent
+// fraction α_c(λ, θi, θo) reflects as a mirror (a delta lobe), the rest as a GGX glossy
+// lobe (lib/microfacet.glsl). Below kGlossyMinAlpha the whole interface is a mirror.
+// Not yet: rough glass and grating, transmission orders, textured roughness/metallic.
 #ifndef HUYGENS_PLT_MATERIAL_GLSL
 #define HUYGENS_PLT_MATERIAL_GLSL
+#extension GL_EXT_control_flow_attributes : require
 #include "lib/beam.glsl"
 #include "lib/fresnel.glsl"
 #include "lib/grating.glsl"
 #include "lib/metals.glsl"
+#include "lib/microfacet.glsl"
 #include "lib/sampling.glsl"
 #include "lib/scene_buffers.glsl"
 #include "lib/spectrum.glsl"
@@ -33,7 +38,10 @@ const uint kMaterialCoated = 1u;
 const uint kMaterialConductor = 2u;
 const uint kMaterialGlass = 3u;
 const uint kMaterialGrating = 4u;
-const float kSmoothRoughness = 0.2;
+// GGX α below which the glossy lobe is folded into the mirror (roughness < 0.1): a lobe
+// narrower than ~0.6° cannot be told from a mirror at image resolution, and sampling it
+// against area lights would only make fireflies (docs/physics.md "Rough interfaces").
+const float kGlossyMinAlpha = 0.01;
 const float kInvPi = 0.31830988618;
 
 struct PltMaterial {
@@ -42,6 +50,9 @@ struct PltMaterial {
     float textureScale;    // luminance ratio of the base colour texture (1 without one)
     vec3 baseColor;        // linear RGB factor x texture (conductor index mapping)
     float ior;
+    float specularWeight;  // KHR_materials_specular: scales a dielectric's interface
+    float alpha;           // GGX α of the glossy lobe; 0: the interface is a mirror
+    float heightRms_nm;    // RMS height behind the coherent fraction (0: smooth)
     float filmFactor;
     float filmIor;
     float filmThickness_nm;
@@ -68,6 +79,10 @@ PltMaterial pltMaterial(SurfacePoint p) {
     m.baseColor = base.rgb;
     m.reflectance = spectrum.reflectance;
     m.ior = g.ior;
+    m.specularWeight = clamp(g.specular, 0.0, 1.0);
+    float alpha = g.roughness * g.roughness;
+    m.alpha = alpha >= kGlossyMinAlpha ? alpha : 0.0;
+    m.heightRms_nm = m.alpha > 0.0 ? roughnessToHeightRms_nm(g.roughness) : 0.0;
     m.filmFactor = g.filmFactor;
     m.filmIor = g.filmIor;
     m.filmThickness_nm = g.filmThicknessMax_nm;  // no thickness texture yet: glTF's maximum
@@ -83,8 +98,10 @@ PltMaterial pltMaterial(SurfacePoint p) {
     if (m.grating.profile != kGratingProfileNone) m.kind = kMaterialGrating;
     else if (g.transmission > 0.0) m.kind = kMaterialGlass;
     else if (g.metallic >= 0.5) m.kind = kMaterialConductor;
-    else if (g.roughness < kSmoothRoughness || g.filmFactor > 0.0) m.kind = kMaterialCoated;
+    else if (m.specularWeight > 0.0 || g.filmFactor > 0.0) m.kind = kMaterialCoated;
     else m.kind = kMaterialDiffuse;
+    // Smooth surfaces: glass and gratings have no glossy lobe yet.
+    if (m.kind == kMaterialGlass || m.kind == kMaterialGrating || m.kind == kMaterialDiffuse) m.alpha = 0.0;
     return m;
 }
 
@@ -92,32 +109,136 @@ vec4 diffuseReflectance(PltMaterial m, vec4 lambda_nm) {
     return min(sigmoidPolynomial4(m.reflectance, lambda_nm) * m.textureScale, vec4(1.0));
 }
 
+bool conductorInterface(PltMaterial m) {
+    return m.kind == kMaterialConductor || (m.kind == kMaterialGrating && m.conductorBase);
+}
+// n + iκ of a conductor interface: the named metal's table, or the base-colour mapping.
+vec2 conductorIndex(PltMaterial m, float lambda_nm) {
+    return m.metal != kInvalidIndex ? metalIndex(m.metal, lambda_nm) : conductorIndexFromBaseColor(m.baseColor, lambda_nm);
+}
+
 // The interface's Mueller matrix for reflection at cosTheta (beam in the Fresnel frame),
 // with the film blended in by its factor. mu: the film's mutual coherence.
 mat4 interfaceReflection(PltMaterial m, float cosTheta, float lambda_nm, float mu) {
-    if (m.kind == kMaterialConductor || (m.kind == kMaterialGrating && m.conductorBase)) {
-        vec2 index = m.metal != kInvalidIndex ? metalIndex(m.metal, lambda_nm)
-                                              : conductorIndexFromBaseColor(m.baseColor, lambda_nm);
-        return fresnelReflectionMueller(cosTheta, 1.0, index);
-    }
+    if (conductorInterface(m)) return fresnelReflectionMueller(cosTheta, 1.0, conductorIndex(m, lambda_nm));
     mat4 bare = fresnelReflectionMueller(cosTheta, 1.0, vec2(m.ior, 0.0));
-    if (m.filmFactor <= 0.0) return bare;
-    mat4 film = thinFilmReflectionMueller(cosTheta, 1.0, m.filmIor, vec2(m.ior, 0.0), m.filmThickness_nm, lambda_nm, mu);
-    return bare * (1.0 - m.filmFactor) + film * m.filmFactor;
+    if (m.filmFactor > 0.0) {
+        mat4 film = thinFilmReflectionMueller(cosTheta, 1.0, m.filmIor, vec2(m.ior, 0.0), m.filmThickness_nm,
+                                              lambda_nm, mu);
+        bare = bare * (1.0 - m.filmFactor) + film * m.filmFactor;
+    }
+    return m.kind == kMaterialGlass ? bare : bare * m.specularWeight;
 }
 
-// Unpolarized reflectance at the hero wavelength: lobe selection in the sample pass
-// (a coherent film is assumed; only the variance depends on it).
-float heroReflectance(PltMaterial m, float cosTheta, float lambda_nm) {
-    return interfaceReflection(m, cosTheta, lambda_nm, 1.0)[0][0];
+// Unpolarized reflectance of the interface, with the film taken as incoherent (μ = 0):
+// the energy shares behind the diffuse base's transmission, the lobe choice, Russian
+// roulette and the response target. A small part of interfaceReflection's code: every
+// inlined copy of the Mueller version costs llvmpipe seconds of compile time
+// (docs/performance.md "Cold shader compile").
+float interfaceReflectance(PltMaterial m, float cosTheta, float lambda_nm) {
+    if (conductorInterface(m)) return fresnelReflectanceUnpolarized(cosTheta, 1.0, conductorIndex(m, lambda_nm));
+    float bare = fresnelReflectanceUnpolarized(cosTheta, 1.0, vec2(m.ior, 0.0));
+    if (m.filmFactor > 0.0) {
+        float film = thinFilmReflectanceIncoherent(cosTheta, 1.0, m.filmIor, vec2(m.ior, 0.0), m.filmThickness_nm,
+                                                   lambda_nm);
+        bare = mix(bare, film, m.filmFactor);
+    }
+    return m.kind == kMaterialGlass ? bare : bare * m.specularWeight;
 }
 
-// Probability of the specular lobe of a coated surface: its share of the expected
-// reflected energy at the hero wavelength, kept away from 0 and 1.
-float coatedSpecularProbability(PltMaterial m, float cosTheta, float lambda_nm) {
-    float specular = heroReflectance(m, cosTheta, lambda_nm);
-    float diffuse = (1.0 - specular) * sigmoidPolynomial(m.reflectance, lambda_nm) * m.textureScale;
-    return clamp(specular / max(specular + diffuse, 1e-6), 0.05, 0.95);
+bool hasInterfaceLobes(PltMaterial m) { return m.kind == kMaterialCoated || m.kind == kMaterialConductor; }
+bool hasDiffuseBase(PltMaterial m) { return m.kind == kMaterialDiffuse || m.kind == kMaterialCoated; }
+bool hasGlossyLobe(PltMaterial m) { return m.alpha > 0.0 && hasInterfaceLobes(m); }
+// Whether the BSDF has a non-delta part (diffuse or glossy): what NEE, the reservoirs
+// and the final pass work with.
+bool hasNonDeltaLobe(PltMaterial m) { return hasDiffuseBase(m) || hasGlossyLobe(m); }
+
+// The share of a rough interface's reflection that stays coherent (the mirror lobe).
+float mirrorFraction(PltMaterial m, float cosIn, float cosOut, float lambda_nm) {
+    return m.alpha > 0.0 ? coherentFraction(cosIn, cosOut, m.heightRms_nm, lambda_nm) : 1.0;
+}
+
+// Probabilities of the mirror, glossy and diffuse lobes (x, y, z; they sum to 1) for a
+// viewer at cosView: each lobe's expected share of the reflected energy at the hero
+// wavelength, mixed with 10% spread evenly over the lobes that exist at any wavelength,
+// so a lobe dark at the hero is still sampled where it is bright at the others.
+vec3 lobeProbabilities(PltMaterial m, float cosView, float heroLambda_nm) {
+    float specular = hasInterfaceLobes(m) ? interfaceReflectance(m, cosView, heroLambda_nm) : 0.0;
+    float mirrorShare = mirrorFraction(m, cosView, cosView, heroLambda_nm);
+    float diffuse = hasDiffuseBase(m) ? (1.0 - specular) * sigmoidPolynomial(m.reflectance, heroLambda_nm) * m.textureScale : 0.0;
+    vec3 energy = vec3(specular * mirrorShare, specular * (1.0 - mirrorShare), diffuse);
+    // Which lobes exist: the coherent fraction is largest at long wavelengths.
+    vec3 exists = vec3(hasInterfaceLobes(m) && mirrorFraction(m, cosView, cosView, kLambdaMax_nm) > 1e-4 ? 1.0 : 0.0,
+                       hasGlossyLobe(m) ? 1.0 : 0.0, hasDiffuseBase(m) ? 1.0 : 0.0);
+    float total = dot(energy, vec3(1.0));
+    float lobes = dot(exists, vec3(1.0));
+    if (lobes == 0.0) return vec3(0.0);
+    vec3 even = exists / lobes;
+    return total > 1e-8 ? 0.9 * energy / total + 0.1 * even : even;
+}
+
+// GGX with isotropic α needs only cosines: the local vector with the given z.
+vec3 ggxLocal(float cosTheta) { return vec3(sqrt(max(0.0, 1.0 - cosTheta * cosTheta)), 0.0, cosTheta); }
+
+// Solid-angle pdf of the glossy lobe's VNDF sampling of toLight, seen from toViewer.
+float glossyLobePdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight) {
+    float cosView = dot(n, toViewer);
+    vec3 sum = toViewer + toLight;
+    if (cosView <= 0.0 || dot(sum, sum) <= 1e-12) return 0.0;
+    vec3 h = normalize(sum);
+    if (dot(toViewer, h) <= 0.0) return 0.0;
+    return ggxG1(ggxLocal(cosView), m.alpha) * ggxD(ggxLocal(dot(n, h)), m.alpha) / (4.0 * cosView);
+}
+
+// Solid-angle pdf of the non-delta lobes having sampled toLight (what the sample pass
+// records for them, and what NEE's MIS compares with).
+float nonDeltaPdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, float heroLambda_nm) {
+    if (!hasNonDeltaLobe(m)) return 0.0;
+    vec3 p = lobeProbabilities(m, max(dot(n, toViewer), 1e-4), heroLambda_nm);
+    float pdf = p.z * cosineHemispherePdf(dot(n, toLight));
+    if (p.y > 0.0) pdf += p.y * glossyLobePdf(m, n, toViewer, toLight);
+    return pdf;
+}
+
+// f · cos θ_light of the diffuse base per wavelength. A coated base sees light that
+// crossed the interface twice: (1 − R_in)(1 − R_out), R at the macro-normal.
+vec4 diffuseFactor(PltMaterial m, float cosLight, float cosView, vec4 lambda_nm) {
+    vec4 factor = diffuseReflectance(m, lambda_nm) * (kInvPi * max(cosLight, 0.0));
+    if (m.kind == kMaterialCoated) {
+        // One loop over (wavelength, crossing): the interface is a lot of code, and each
+        // unrolled copy costs llvmpipe compile time (docs/performance.md).
+        [[dont_unroll]] for (uint k = 0u; k < 8u; ++k) {
+            float cosTheta = max(k < 4u ? cosLight : cosView, 1e-4);
+            factor[k & 3u] *= 1.0 - interfaceReflectance(m, cosTheta, lambda_nm[k & 3u]);
+        }
+    }
+    return factor;
+}
+
+// The glossy lobe's f · cos θ_light without Fresnel: D G2 / (4 cos θ_view).
+float glossyFactor(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight) {
+    float cosLight = dot(n, toLight);
+    float cosView = dot(n, toViewer);
+    if (cosLight <= 0.0 || cosView <= 0.0) return 0.0;
+    vec3 h = normalize(toLight + toViewer);
+    return ggxD(ggxLocal(dot(n, h)), m.alpha) * ggxG2(ggxLocal(cosView), ggxLocal(cosLight), m.alpha) /
+           (4.0 * cosView);
+}
+
+// The non-delta lobes' f · cos per wavelength for unpolarized light, the film taken as
+// incoherent: Russian roulette and the reservoirs' response target.
+vec4 nonDeltaResponse(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec4 lambda_nm) {
+    float cosLight = dot(n, toLight);
+    float cosView = dot(n, toViewer);
+    vec4 value = hasDiffuseBase(m) ? diffuseFactor(m, cosLight, cosView, lambda_nm) : vec4(0.0);
+    if (hasGlossyLobe(m) && cosLight > 0.0) {
+        float cosH = max(dot(toLight, normalize(toLight + toViewer)), 1e-4);
+        float lobe = glossyFactor(m, n, toViewer, toLight);
+        [[dont_unroll]] for (uint i = 0u; i < 4u; ++i)
+            value[i] += lobe * interfaceReflectance(m, cosH, lambda_nm[i]) *
+                        (1.0 - mirrorFraction(m, cosLight, cosView, lambda_nm[i]));
+    }
+    return value;
 }
 
 // Refractive indices on the viewer's side and on the far side of a glass surface:
@@ -137,13 +258,6 @@ LobeSample sampleLobe(PltMaterial m, vec3 n, vec3 toViewer, bool viewerInFront, 
     LobeSample s;
     float cosView = max(dot(n, toViewer), 1e-4);
     vec3 mirror = reflect(-toViewer, n);
-    if (m.kind == kMaterialConductor) {
-        s.direction = mirror;
-        s.pdf = 1.0;
-        s.lobe = kLobeSpecularReflection | kVertexDelta;
-        s.weight = heroReflectance(m, cosView, heroLambda_nm);
-        return s;
-    }
     if (m.kind == kMaterialGrating) {
         // Orders at the hero wavelength, chosen by the profile's efficiencies (the beam's
         // coherence is unknown here: the solve pass weights the order with it).
@@ -157,7 +271,7 @@ LobeSample sampleLobe(PltMaterial m, vec3 n, vec3 toViewer, bool viewerInFront, 
         s.direction = outgoing;
         s.pdf = pmf;
         s.lobe = kLobeGratingOrder | kVertexDelta | (uint(order + 128) << 8) | (order != 0 ? kVertexDispersive : 0u);
-        s.weight = heroReflectance(m, cosView, heroLambda_nm);
+        s.weight = interfaceReflectance(m, cosView, heroLambda_nm);
         return s;
     }
     if (m.kind == kMaterialGlass) {
@@ -184,57 +298,84 @@ LobeSample sampleLobe(PltMaterial m, vec3 n, vec3 toViewer, bool viewerInFront, 
         }
         return s;
     }
-    float pSpecular = m.kind == kMaterialCoated ? coatedSpecularProbability(m, cosView, heroLambda_nm) : 0.0;
-    if (u.z < pSpecular) {
+    vec3 p = lobeProbabilities(m, cosView, heroLambda_nm);
+    if (u.z < p.x) {
         s.direction = mirror;
-        s.pdf = pSpecular;
+        s.pdf = p.x;
         s.lobe = kLobeSpecularReflection | kVertexDelta;
-        s.weight = heroReflectance(m, cosView, heroLambda_nm) / pSpecular;
+        s.weight = interfaceReflectance(m, cosView, heroLambda_nm) * mirrorFraction(m, cosView, cosView, heroLambda_nm) / p.x;
         return s;
     }
     vec3 t, b;
     orthonormalBasis(n, t, b);
-    vec3 local = sampleCosineHemisphere(u.xy);
-    s.direction = localToWorld(local, t, b, n);
-    s.pdf = (1.0 - pSpecular) * cosineHemispherePdf(local.z);
-    s.lobe = kLobeDiffuse;
-    s.weight = sigmoidPolynomial(m.reflectance, heroLambda_nm) * m.textureScale / (1.0 - pSpecular);
+    vec2 uv = u.xy;
+    if (u.z < p.x + p.y) {
+        vec3 local = vec3(dot(toViewer, t), dot(toViewer, b), cosView);
+        vec3 h = localToWorld(ggxSampleVisibleNormal(normalize(local), m.alpha, uv), t, b, n);
+        s.direction = reflect(-toViewer, h);
+        s.lobe = kLobeGlossyReflection;
+    } else {
+        s.direction = localToWorld(sampleCosineHemisphere(uv), t, b, n);
+        s.lobe = kLobeDiffuse;
+    }
+    s.pdf = nonDeltaPdf(m, n, toViewer, s.direction, heroLambda_nm);
+    s.weight = s.pdf > 0.0 ? nonDeltaResponse(m, n, toViewer, s.direction, vec4(heroLambda_nm)).x / s.pdf : 0.0;
     return s;
 }
 
-bool hasDiffuseLobe(PltMaterial m) { return m.kind == kMaterialDiffuse || m.kind == kMaterialCoated; }
-
-// Solid-angle pdf of sampling `toLight` as the diffuse lobe (what NEE's MIS compares with).
-float diffuseLobePdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, float heroLambda_nm) {
-    if (!hasDiffuseLobe(m)) return 0.0;
-    float pSpecular = m.kind == kMaterialCoated
-                          ? coatedSpecularProbability(m, max(dot(n, toViewer), 1e-4), heroLambda_nm) : 0.0;
-    return (1.0 - pSpecular) * cosineHemispherePdf(dot(n, toLight));
+// The glossy lobe on a beam arriving along beam.frame.direction, toward toViewer: each
+// microfacet reflects with the interface's Mueller matrix at the half vector, in the s/p
+// frame of the plane through both directions, scaled by D G2 / (4 cos θ_view) and the
+// incoherent share 1 − α_c. The beam is left in the outgoing direction with tangent
+// `outTangent`; its coherence is the caller's.
+void applyGlossyStokes(inout Beam beam, PltMaterial m, vec3 n, vec3 toViewer, vec4 lambda_nm, float scale,
+                       vec3 outTangent) {
+    vec3 incoming = beam.frame.direction;
+    vec3 toLight = -incoming;
+    float lobe = glossyFactor(m, n, toViewer, toLight) * scale;
+    vec3 h = normalize(toLight + toViewer);
+    float cosH = max(dot(toLight, h), 1e-4);
+    float cosLight = dot(n, toLight);
+    float cosView = dot(n, toViewer);
+    vec3 s = fresnelSDirection(h, incoming);
+    beamRotateTo(beam, fresnelPDirection(s, incoming));
+    mat4 mm[4];
+    [[dont_unroll]] for (uint i = 0u; i < 4u; ++i) {
+        float mu = m.filmFactor > 0.0 ? thinFilmMutualCoherence(sFirstCoherence(beam), lambda_nm[i], cosH, 1.0,
+                                                                m.filmIor, m.filmThickness_nm)
+                                      : 1.0;
+        mm[i] = interfaceReflection(m, cosH, lambda_nm[i], mu) *
+                (lobe * (1.0 - mirrorFraction(m, cosLight, cosView, lambda_nm[i])));
+    }
+    beamApply(beam, mm[0], mm[1], mm[2], mm[3]);
+    beam.frame = BeamFrame(toViewer, fresnelPDirection(s, toViewer));
+    beamRotateTo(beam, outTangent);
 }
 
-
-// The diffuse lobe applied to a beam arriving along beam.frame.direction and leaving
-// along toViewer: f · |cos θ_light| per wavelength, divided by `pdf` (the probability
-// density the path chose this direction with, or the light's for NEE), depolarized. A
-// coated base sees light that crossed the interface twice: (1 − R_in)(1 − R_out).
-void applyDiffuse(inout Beam beam, PltMaterial m, vec3 n, vec3 toViewer, vec4 lambda_nm, float pdf) {
+// The non-delta lobes (diffuse base and glossy interface) applied to a beam arriving
+// along beam.frame.direction and leaving along toViewer: f · |cos θ_light| per
+// wavelength, divided by `pdf` (the density the path chose this direction with, or the
+// light's for NEE). The diffuse part leaves unpolarized, the glossy part polarized; the
+// coherence is deformed by the rough scatter in the s/p frame of the scattering plane
+// (lib/coherence.glsl roughScatter).
+void applyNonDelta(inout Beam beam, PltMaterial m, vec3 n, vec3 toViewer, vec4 lambda_nm, float pdf) {
     vec3 toLight = -beam.frame.direction;
     float cosLight = max(dot(n, toLight), 0.0);
     float cosView = max(dot(n, toViewer), 0.0);
-    vec4 factor = diffuseReflectance(m, lambda_nm) * (kInvPi * cosLight / max(pdf, 1e-20));
-    if (m.kind == kMaterialCoated) {
-        for (uint i = 0u; i < 4u; ++i)
-            factor[i] *= (1.0 - interfaceReflection(m, max(cosLight, 1e-4), lambda_nm[i], 0.0)[0][0]) *
-                         (1.0 - interfaceReflection(m, max(cosView, 1e-4), lambda_nm[i], 0.0)[0][0]);
-    }
-    vec4 intensity = beamIntensity(beam) * factor;
-    // The outgoing beam: unpolarized, with its coherence deformed by the rough scatter
-    // in the s/p frame of the scattering plane (lib/coherence.glsl roughScatter).
+    float invPdf = 1.0 / max(pdf, 1e-20);
+    vec4 diffuse = hasDiffuseBase(m) ? beamIntensity(beam) * diffuseFactor(m, cosLight, cosView, lambda_nm) * invPdf
+                                     : vec4(0.0);
     vec3 s = fresnelSDirection(n, toViewer);
     beamRotateTo(beam, s);  // old direction; only D needs the s axis here
     Coherence c = roughScatter(beam.coherence, cosView);
-    beam = sourceBeam(intensity, toViewer, c);
-    beam.frame.tangent = transverseTangent(toViewer, s);
+    if (hasGlossyLobe(m) && cosLight > 0.0) {
+        applyGlossyStokes(beam, m, n, toViewer, lambda_nm, invPdf, s);
+        for (uint i = 0u; i < 4u; ++i) beam.stokes[i].x += diffuse[i];
+        beam.coherence = c;
+    } else {
+        beam = sourceBeam(diffuse, toViewer, c);
+        beam.frame.tangent = transverseTangent(toViewer, s);
+    }
 }
 
 // A delta lobe (mirror reflection or refraction) with selection probability `probability`.
@@ -257,7 +398,7 @@ void applySpecular(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint l
     float orderWeight[4] = float[4](1.0, 1.0, 1.0, 1.0);
     if (lobeKind == kLobeGratingOrder) {
         int order = int((lobe >> 8) & 0xffu) - 128;
-        for (uint i = 0u; i < 4u; ++i) {
+        [[dont_unroll]] for (uint i = 0u; i < 4u; ++i) {
             float w = gratingCoherenceWeight(beam.coherence, lambda_nm[i], m.grating.pitch_um, m.gratingVector, inFrame);
             float weights[kGratingSlots];
             gratingReflectionWeights(m.grating, incoming, n, m.gratingVector, lambda_nm[i], 1.0, w, weights);
@@ -265,7 +406,7 @@ void applySpecular(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint l
         }
     }
     mat4 mm[4];
-    for (uint i = 0u; i < 4u; ++i) {
+    [[dont_unroll]] for (uint i = 0u; i < 4u; ++i) {
         if (lobeKind == kLobeSpecularTransmission) {
             // From the far side into the viewer's side; radiance scales by (n_t / n_i)^2.
             float ratio = media.x / media.y;
@@ -277,7 +418,8 @@ void applySpecular(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint l
                            ? thinFilmMutualCoherence(sFirstCoherence(beam), lambda_nm[i], cosIn, 1.0, m.filmIor,
                                                      m.filmThickness_nm)
                            : 1.0;
-            mm[i] = interfaceReflection(m, cosIn, lambda_nm[i], mu) * orderWeight[i];
+            mm[i] = interfaceReflection(m, cosIn, lambda_nm[i], mu) *
+                    (orderWeight[i] * mirrorFraction(m, cosIn, cosIn, lambda_nm[i]));
         }
     }
     beamApply(beam, mm[0], mm[1], mm[2], mm[3]);

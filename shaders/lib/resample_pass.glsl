@@ -14,19 +14,6 @@ layout(set = 0, binding = 3, scalar) buffer StatsBuffer { FrameStats stats; };
 // tile.resample: the layer (temporal, spatial) or which reservoirs to resolve (final).
 layout(push_constant, scalar) uniform Push { TilePush tile; };
 
-ReservoirStore currentStore(uint layer) {
-    return layerStore(resampling.currentHeaders, resampling.currentBeams, layer, resampling.pixelCount,
-                      resampling.beamsPerPixel);
-}
-ReservoirStore historyStore(uint layer) {
-    return layerStore(resampling.historyHeaders, resampling.historyBeams, layer, resampling.pixelCount,
-                      resampling.beamsPerPixel);
-}
-ReservoirStore spatialStore(uint layer) {
-    return layerStore(resampling.spatialHeaders, resampling.spatialBeams, layer, resampling.pixelCount,
-                      resampling.beamsPerPixel);
-}
-
 vec3 cameraPosition() { return frame.worldFromCamera[3].xyz; }
 // View-space distance along the camera's forward axis, as the g-buffer stores depth.
 float viewDepth(vec3 x) { return dot(x - cameraPosition(), -normalize(frame.worldFromCamera[2].xyz)); }

@@ -3,8 +3,10 @@
 #ifndef HUYGENS_RESERVOIR_GLSL
 #define HUYGENS_RESERVOIR_GLSL
 #extension GL_EXT_buffer_reference : require
+#extension GL_EXT_control_flow_attributes : require
 #include "shared/resample_layout.h"
 #include "lib/beam.glsl"
+#include "lib/detector.glsl"
 #include "lib/plt_material.glsl"
 #include "lib/punctual_lights.glsl"
 #include "lib/spectrum.glsl"
@@ -123,6 +125,16 @@ ReservoirStore layerStore(uint64_t headers, uint64_t beams, uint layer, uint pix
     s.beamsPerPixel = layer == kLayerDirect ? 1u : K;
     return s;
 }
+// The three buffer pairs of shared/resample_layout.h, one layer each.
+ReservoirStore currentStore(ResampleConstants rs, uint layer) {
+    return layerStore(rs.currentHeaders, rs.currentBeams, layer, rs.pixelCount, rs.beamsPerPixel);
+}
+ReservoirStore historyStore(ResampleConstants rs, uint layer) {
+    return layerStore(rs.historyHeaders, rs.historyBeams, layer, rs.pixelCount, rs.beamsPerPixel);
+}
+ReservoirStore spatialStore(ResampleConstants rs, uint layer) {
+    return layerStore(rs.spatialHeaders, rs.spatialBeams, layer, rs.pixelCount, rs.beamsPerPixel);
+}
 Reservoir loadFrom(ReservoirStore s, uint pixel) { return loadReservoir(s.headers, s.beams, pixel, s.beamsPerPixel); }
 void storeTo(ReservoirStore s, uint pixel, Reservoir r) { storeReservoir(s.headers, s.beams, pixel, s.beamsPerPixel, r); }
 
@@ -179,7 +191,7 @@ struct Receiver {
 bool wavelengthLaneCounts(uint heroMask, uint k, uint i) { return i == 0u || (heroMask & (1u << k)) == 0u; }
 
 // p̂ of the reservoir's sample at its receiver: Σ S0 of the arriving beams over beams and
-// live wavelengths (kTargetIncident), or of the beams after x1's diffuse scatter toward
+// live wavelengths (kTargetIncident), or of the beams after x1's non-delta scatter toward
 // the camera (kTargetResponse). 0 when x2 is below x1's surface.
 float targetFunction(Reservoir r, Receiver rc, uint target) {
     if (sampleKind(r.h) == kSampleNone) return 0.0;
@@ -190,12 +202,10 @@ float targetFunction(Reservoir r, Receiver rc, uint target) {
     // target must not depend on the wavelengths they were drawn with: fixed ones.
     bool light = isLightSample(r.h);
     if (light) wl = sampleWavelengths(0.5);
-    vec4 response = vec4(1.0);
-    if (target == kTargetResponse) {
-        Beam unit = sourceBeam(vec4(1.0), -toSample, Coherence(vec3(1.0, 0.0, 1.0), 0.0));
-        applyDiffuse(unit, rc.bsdf, rc.normal, rc.toCamera, wl.lambda_nm, 1.0);
-        response = beamIntensity(unit);
-    }
+    // The response is x1's f · cos for unpolarized light (an approximation is enough for
+    // a target: any positive function that all passes agree on keeps the estimate unbiased).
+    vec4 response = target == kTargetResponse ? nonDeltaResponse(rc.bsdf, rc.normal, rc.toCamera, toSample, wl.lambda_nm)
+                                              : vec4(1.0);
     float sum = 0.0;
     for (uint k = 0u; k < beamCount(r.h); ++k) {
         vec4 s0 = (light ? lightSampleValue(r.h, rc.position, wl.lambda_nm) : beamIntensity(r.beams[k])) * response;
@@ -203,6 +213,28 @@ float targetFunction(Reservoir r, Receiver rc, uint target) {
             if (wavelengthLaneCounts(r.heroMask, k, i)) sum += max(s0[i], 0.0);
     }
     return (isnan(sum) || isinf(sum)) ? 0.0 : sum;
+}
+
+// A light sample arriving at the receiver (`arriving`: its direction and coherence at x1),
+// through x1's non-delta lobes to the camera, measured. The light's emission is known at
+// every wavelength, so it is measured at kLightSampleSpectra stratified sets of the
+// pixel's hero number heroU (docs/resampling.md "Wavelengths"); `weight` scales it.
+// Shared by plt's NEE at x1 (solve) and the direct layer's resolve (final).
+vec3 measureLightSample(uint kind, uint emitter, uint light, Beam arriving, float weight, Receiver rc,
+                        float heroU, vec3 cameraPosition, vec3 cameraRight, TilePush tile, inout uint invalid) {
+    float toCamera = distance(rc.position, cameraPosition);
+    vec3 rgb = vec3(0.0);
+    [[dont_unroll]] for (uint set = 0u; set < kLightSampleSpectra; ++set) {
+        WavelengthSample wl = sourceWavelengths(heroU, set, kLightSampleSpectra);
+        vec4 value = lightSampleEmission(kind, emitter, light, rc.position, wl.lambda_nm) * weight;
+        Beam beam = sourceBeam(value, arriving.frame.direction, arriving.coherence);
+        applyNonDelta(beam, rc.bsdf, rc.normal, rc.toCamera, wl.lambda_nm, 1.0);
+        beamPropagate(beam, toCamera);
+        bool valid;
+        rgb += measureBeam(beam, wl, false, cameraRight, tile, valid) / float(kLightSampleSpectra);
+        if (!valid) ++invalid;
+    }
+    return rgb;
 }
 
 // ---- streaming ----------------------------------------------------------------------------

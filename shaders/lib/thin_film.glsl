@@ -131,6 +131,19 @@ mat4 thinFilmReflectionMueller(float cosTheta0, float n0, float n1, vec2 n2, flo
 // Transmission Mueller matrix into the substrate (frames p_in → p_t), scaled to power as
 // fresnelTransmissionMueller (the film drops out of the flux factors), so R + T = 1 for a
 // lossless film on a dielectric at every mu.
+// Unpolarized reflectance of the film with no interference (μ = 0): per polarization
+// |r01|² + |c|² / (1 − |x|²) — the Mueller matrix's M00 at μ = 0, the incoherent sum
+// R01 + T01² R12 / (1 − R01 R12) for a propagating film — without the Mueller algebra.
+float thinFilmReflectanceIncoherent(float cosTheta0, float n0, float n1, vec2 n2, float thickness_nm,
+                                    float lambda_nm) {
+    ThinFilmInterfaces f = thinFilmInterfaces(cosTheta0, n0, n1, n2, thickness_nm, lambda_nm);
+    ThinFilmSeries s = thinFilmSeries(f.r01s, f.r12s, f.t01s, f.t12s, f.roundTrip, f.halfTrip);
+    ThinFilmSeries p = thinFilmSeries(f.r01p, f.r12p, f.t01p, f.t12p, f.roundTrip, f.halfTrip);
+    float Rs = cabs2(s.r01) + cabs2(s.c) / max(1.0 - cabs2(s.x), 1e-12);
+    float Rp = cabs2(p.r01) + cabs2(p.c) / max(1.0 - cabs2(p.x), 1e-12);
+    return 0.5 * (Rs + Rp);
+}
+
 mat4 thinFilmTransmissionMueller(float cosTheta0, float n0, float n1, vec2 n2, float thickness_nm, float lambda_nm,
                                  float mu) {
     ThinFilmInterfaces f = thinFilmInterfaces(cosTheta0, n0, n1, n2, thickness_nm, lambda_nm);

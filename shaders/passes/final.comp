@@ -1,6 +1,6 @@
 #version 460
-// Final pass (docs/resampling.md): each layer's selected sample's beams go through the diffuse
-// scatter at x1 toward the detector, are measured and weighted by the reservoir's
+// Final pass (docs/resampling.md): each layer's selected sample's beams go through the
+// non-delta scatter at x1 toward the detector, are measured and weighted by the reservoir's
 // contribution weight W, and are added to what the solve pass measured directly
 // (emission at x1 and the paths through x1's delta lobes).
 #extension GL_GOOGLE_include_directive : require
@@ -26,29 +26,18 @@ vec3 resolve(Reservoir r, Receiver rc, uvec2 pixel, inout uint invalid) {
     float toCamera = distance(rc.position, cameraPosition());
     vec3 cameraRight = frame.worldFromCamera[0].xyz;
     if (isLightSample(r.h)) {
-        // A light sample's beam is the light's emission, known at every wavelength: it is
-        // measured at this pixel's own wavelengths (the solve pass's stream) and at
-        // kLightSampleSpectra − 1 more stratified sets. The reservoir then resamples only
-        // where on the lights, and the colour noise of direct light falls like plt's at
-        // kLightSampleSpectra spp instead of being frozen into the reused sample.
+        // Measured at this pixel's own wavelengths (the solve pass's stream) and more
+        // stratified sets: the reservoir resamples only where on the lights, and the
+        // colour noise of direct light falls like plt's instead of being frozen into the
+        // reused sample.
         RandomStream pathRng = pathStream(pixel, tile.sampleIndex, frame.seed);
-        float u = nextRandom(pathRng);
-        [[dont_unroll]] for (uint set = 0u; set < kLightSampleSpectra; ++set) {
-            WavelengthSample wl = sourceWavelengths(u, set, kLightSampleSpectra);
-            Beam beam = sourceBeam(lightSampleValue(r.h, rc.position, wl.lambda_nm), r.beams[0].frame.direction,
-                                   r.beams[0].coherence);
-            applyDiffuse(beam, rc.bsdf, rc.normal, rc.toCamera, wl.lambda_nm, 1.0);
-            beamPropagate(beam, toCamera);
-            bool valid;
-            rgb += measureBeam(beam, wl, false, cameraRight, tile, valid) / float(kLightSampleSpectra);
-            if (!valid) ++invalid;
-        }
-        return rgb;
+        return measureLightSample(sampleKind(r.h), r.h.emitter, r.h.n2, r.beams[0], 1.0, rc, nextRandom(pathRng),
+                                  cameraPosition(), cameraRight, tile, invalid);
     }
     WavelengthSample wavelengths = sampleWavelengths(r.h.heroU);
     for (uint k = 0u; k < beamCount(r.h); ++k) {
         Beam beam = r.beams[k];
-        applyDiffuse(beam, rc.bsdf, rc.normal, rc.toCamera, wavelengths.lambda_nm, 1.0);
+        applyNonDelta(beam, rc.bsdf, rc.normal, rc.toCamera, wavelengths.lambda_nm, 1.0);
         beamPropagate(beam, toCamera);
         bool valid;
         rgb += measureBeam(beam, wavelengths, (r.heroMask & (1u << k)) != 0u, cameraRight, tile, valid);
@@ -67,7 +56,9 @@ void main() {
     vec3 rgb = vec3(0.0);
     uint invalid = 0u;
     for (uint layer = 0u; layer < kReservoirLayers; ++layer) {
-        Reservoir r = loadFrom(tile.resample == kFinalFromSpatial ? spatialStore(layer) : currentStore(layer), index);
+        ReservoirStore store = tile.resample == kFinalFromSpatial ? spatialStore(resampling, layer)
+                                                                  : currentStore(resampling, layer);
+        Reservoir r = loadFrom(store, index);
         if (sampleKind(r.h) != kSampleNone && r.h.W > 0.0) rgb += resolve(r, rc, pixel, invalid) * r.h.W;
     }
     if (invalid > 0u) atomicAdd(stats.invalidBeams, invalid);

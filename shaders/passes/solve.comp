@@ -4,9 +4,9 @@
 // with MIS between the two — and carried vertex by vertex to the detector with the
 // materials' Mueller operators. Beams are measured one by one at the detector (never
 // summed before it): S0 per wavelength → spectral MIS → linear Rec.709.
-// With tile.resample the carry stops before the diffuse scatter at the visible point x1:
-// the beams arriving there become this frame's reservoir candidate (docs/resampling.md),
-// and only what does not go through x1's diffuse lobe is measured here.
+// With tile.resample the carry stops before the non-delta scatter at the visible point x1:
+// the beams arriving there become this frame's reservoir candidates (docs/resampling.md),
+// and only what goes through x1's delta lobes is measured here.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
@@ -81,36 +81,29 @@ vec3 measure(Beam beam, bool heroOnly) {
     return rgb;
 }
 
-// Scatters a beam (arriving at vertex i from its light side) with the lobe vertex i
-// recorded, toward vertex i's viewer.
-void scatterRecorded(inout Beam beam, uint i) {
-    VertexData d = path[i];
-    if ((d.lobe & kVertexDelta) != 0u)
-        applySpecular(beam, d.material, d.normal, d.toViewer, d.lobe, d.viewerInFront, wavelengths.lambda_nm, d.pdf);
-    else applyDiffuse(beam, d.material, d.normal, d.toViewer, wavelengths.lambda_nm, d.pdf);
-}
-
 bool dispersive(uint i) { return (path[i].lobe & kVertexDispersive) != 0u; }
 
-// Carries a beam scattered at vertex `from` down the path, scattering at every vertex
-// from − 1 down to `stop`, and propagates it to the receiver of `stop`: the camera for
-// stop = 0, x1 (unscattered) for stop = 1.
-void carry(inout Beam beam, uint from, uint stop, inout bool heroOnly) {
-    vec3 position = path[from].position;
-    for (uint j = from; j > stop; --j) {
-        vec3 next = path[j - 1u].position;
-        beamPropagate(beam, distance(position, next));
-        scatterRecorded(beam, j - 1u);
-        heroOnly = heroOnly || dispersive(j - 1u);
-        position = next;
+// Carries a beam arriving at vertex `from` (unscattered) down the path: it scatters at
+// every vertex from `from` down to `lastScatter` — at `from` through the non-delta lobes
+// with pdf 1 for NEE (the light sample's pdf is in its weight), else with the lobe each
+// vertex recorded — and propagates to the receiver: the camera for lastScatter = 0, x1
+// (unscattered) for lastScatter = 1. This is the pass's only scatter site: each inlined
+// copy of the material operators costs llvmpipe compile time (docs/performance.md).
+void carry(inout Beam beam, uint from, uint lastScatter, bool nee, inout bool heroOnly) {
+    for (int v = int(from); v >= int(lastScatter); --v) {
+        if (v < int(from)) beamPropagate(beam, distance(path[v + 1].position, path[v].position));
+        VertexData d = path[v];
+        bool neeScatter = nee && v == int(from);
+        if (!neeScatter && (d.lobe & kVertexDelta) != 0u) {
+            applySpecular(beam, d.material, d.normal, d.toViewer, d.lobe, d.viewerInFront, wavelengths.lambda_nm,
+                          d.pdf);
+            heroOnly = heroOnly || dispersive(uint(v));
+        } else {
+            applyNonDelta(beam, d.material, d.normal, d.toViewer, wavelengths.lambda_nm, neeScatter ? 1.0 : d.pdf);
+        }
     }
-    vec3 receiver = stop == 0u ? cameraPosition() : path[stop - 1u].position;
-    beamPropagate(beam, distance(position, receiver));
-}
-
-vec3 carryToCamera(Beam beam, uint from, bool heroOnly) {
-    carry(beam, from, 0u, heroOnly);
-    return measure(beam, heroOnly);
+    vec3 receiver = lastScatter == 0u ? cameraPosition() : path[lastScatter - 1u].position;
+    beamPropagate(beam, distance(path[lastScatter].position, receiver));
 }
 
 // How often NEE picks the area lights rather than one punctual light.
@@ -132,7 +125,7 @@ struct LightSample {
 
 bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
     uint choices = lightChoices();
-    if (choices == 0u || !hasDiffuseLobe(path[i].material)) return false;
+    if (choices == 0u || !hasNonDeltaLobe(path[i].material)) return false;
     vec3 position = path[i].position;
     vec3 side = path[i].side;
     uint choice = min(uint(nextRandom(rng) * float(choices)), choices - 1u);
@@ -203,42 +196,37 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
     return true;
 }
 
-// NEE at vertex i: the light sample scattered by i's diffuse lobe toward its viewer,
-// MIS-weighted against the lobe having sampled the same direction.
+// NEE's weight at vertex i: MIS against i's non-delta lobes having sampled the same
+// direction, over the light's pdf.
 float nextEventWeight(uint i, LightSample ls) {
     float misWeight = 1.0;
     if (ls.kind == kSampleSurface) {
-        float pdfLobe = diffuseLobePdf(path[i].material, path[i].normal, path[i].toViewer, ls.toLight,
-                                       wavelengths.lambda_nm.x);
+        float pdfLobe = nonDeltaPdf(path[i].material, path[i].normal, path[i].toViewer, ls.toLight,
+                                    wavelengths.lambda_nm.x);
         misWeight = ls.pdf / (ls.pdf + pdfLobe);
     }
     return misWeight / ls.pdf;
 }
-bool nextEventBeam(uint i, LightSample ls, out Beam beam) {
-    beam = ls.beam;
-    beamScale(beam, vec4(nextEventWeight(i, ls)));
-    applyDiffuse(beam, path[i].material, path[i].normal, path[i].toViewer, wavelengths.lambda_nm, 1.0);
-    return true;
+// x1 as a reservoir receiver: what the final pass rebuilds from the g-buffer.
+Receiver pathReceiver() {
+    Receiver rc;
+    rc.position = path[0].position;
+    rc.normal = path[0].normal;
+    rc.side = path[0].side;
+    rc.toCamera = path[0].toViewer;
+    rc.material = path[0].surface.material;
+    rc.bsdf = path[0].material;
+    return rc;
 }
 
-// NEE at x1, measured: the light's emission is known at every wavelength, so it is
-// measured at kLightSampleSpectra wavelength sets, as the final pass measures a
-// resampled light sample — plt and the resampling modes treat direct light's colour
+// NEE at x1, measured at kLightSampleSpectra wavelength sets, as the final pass measures
+// a resampled light sample: plt and the resampling modes treat direct light's colour
 // noise alike (docs/resampling.md "Wavelengths").
 vec3 directLightAtX1(LightSample ls) {
-    float weight = nextEventWeight(0u, ls);
-    float toCamera = distance(path[0].position, cameraPosition());
-    vec3 rgb = vec3(0.0);
-    [[dont_unroll]] for (uint set = 0u; set < kLightSampleSpectra; ++set) {
-        WavelengthSample wl = sourceWavelengths(sampleWavelengthsU, set, kLightSampleSpectra);
-        vec4 value = lightSampleEmission(ls.kind, ls.material, ls.light, path[0].position, wl.lambda_nm);
-        Beam beam = sourceBeam(value * weight, ls.beam.frame.direction, ls.beam.coherence);  // ls.beam: propagated
-        applyDiffuse(beam, path[0].material, path[0].normal, path[0].toViewer, wl.lambda_nm, 1.0);
-        beamPropagate(beam, toCamera);
-        bool valid;
-        rgb += measureBeam(beam, wl, false, frame.worldFromCamera[0].xyz, tile, valid) / float(kLightSampleSpectra);
-        if (!valid) atomicAdd(stats.invalidBeams, 1u);
-    }
+    uint invalid = 0u;
+    vec3 rgb = measureLightSample(ls.kind, ls.material, ls.light, ls.beam, nextEventWeight(0u, ls), pathReceiver(),
+                                  sampleWavelengthsU, cameraPosition(), frame.worldFromCamera[0].xyz, tile, invalid);
+    if (invalid > 0u) atomicAdd(stats.invalidBeams, invalid);
     return rgb;
 }
 
@@ -254,12 +242,12 @@ float emitterLightPdf(uint i) {
 }
 
 // The emission of vertex i + 1 arriving at vertex i along the path (unscattered),
-// MIS-weighted against NEE from i when `weighted`.
-bool emitterBeam(uint i, bool weighted, out Beam beam) {
+// MIS-weighted against NEE from i where NEE could have sampled it.
+bool emitterBeam(uint i, out Beam beam) {
     SurfacePoint light = path[i + 1u].surface;
     vec3 toLight = normalize(light.position - path[i].position);
     float misWeight = 1.0;
-    if (weighted && (path[i].lobe & kVertexDelta) == 0u && hasDiffuseLobe(path[i].material)) {
+    if ((path[i].lobe & kVertexDelta) == 0u && hasNonDeltaLobe(path[i].material)) {
         float pdfLobe = vertices[slotBase + i].pdf;  // without the survival probability
         misWeight = pdfLobe / (pdfLobe + emitterLightPdf(i));
     }
@@ -272,25 +260,40 @@ bool emitterBeam(uint i, bool weighted, out Beam beam) {
 
 bool emitterHitAt(uint i, uint count) { return (path[i].lobe & kVertexNextIsEmitter) != 0u && i + 1u < count; }
 
-// Every light path through vertices first.. of the pixel, measured (plt: first = 0).
-vec3 solvePlt(uint first, uint count, inout RandomStream rng) {
-    vec3 rgb = vec3(0.0);
-    for (uint i = first; i < count; ++i) {
+// The beam of one light event at vertex i, arriving at i (unscattered) and weighted:
+// NEE from i (MIS-weighted, divided by the light's pdf), or the emitter that i's sampled
+// ray hit (MIS-weighted; the lobe's pdf is applied by the scatter at i).
+bool eventBeam(uint i, bool nee, uint count, inout RandomStream rng, out Beam beam) {
+    if (nee) {
         LightSample ls;
+        if (!sampleLight(i, rng, ls)) return false;
+        beam = ls.beam;
+        beamScale(beam, vec4(nextEventWeight(i, ls)));
+        return true;
+    }
+    return emitterHitAt(i, count) && emitterBeam(i, beam);
+}
+
+// Every light path through vertices first.. of the pixel, NEE and emitter hits in path
+// order (the order the light stream is drawn in), except NEE at x1 (measured by
+// directLightAtX1 in plt, the direct candidate when resampling). lastScatter = 0: carried
+// to the camera and measured; 1: stopped before x1's scatter and added to `r`.
+vec3 solvePaths(uint first, uint lastScatter, uint count, inout RandomStream rng, inout Reservoir r) {
+    vec3 rgb = vec3(0.0);
+    for (uint event = 2u * first; event < 2u * count; ++event) {
+        uint i = event >> 1;
+        bool nee = (event & 1u) == 0u;
         Beam beam;
-        if (sampleLight(i, rng, ls)) {
-            if (i == 0u) rgb += directLightAtX1(ls);
-            else if (nextEventBeam(i, ls, beam)) rgb += carryToCamera(beam, i, false);
-        }
-        if (emitterHitAt(i, count) && emitterBeam(i, true, beam)) {
-            scatterRecorded(beam, i);
-            rgb += carryToCamera(beam, i, dispersive(i));
-        }
+        if ((nee && i == 0u) || !eventBeam(i, nee, count, rng, beam)) continue;
+        bool heroOnly = false;
+        carry(beam, i, lastScatter, nee, heroOnly);
+        if (lastScatter == 0u) rgb += measure(beam, heroOnly);
+        else addStoredBeam(r, beam, heroOnly, resampling.beamsPerPixel);
     }
     return rgb;
 }
 
-// ---- resampling: the candidate reservoir of x1 -------------------------------------------
+// ---- resampling: the candidate reservoirs of x1 ------------------------------------------
 
 // The direct layer's candidate: NEE at x1 (light sampling alone covers every emitter, so
 // the BSDF's own hits of x2's emission need no MIS: they are left out of the indirect layer).
@@ -305,31 +308,16 @@ Reservoir candidateFromLight(LightSample ls, vec3 x1) {
     return r;
 }
 
-// The indirect layer's candidate: the beams that arrive at x1 through x2 = vertex 1 —
-// NEE at x2 and beyond, emitter hits beyond (not x2's own emission: the direct layer
-// has it) — stopped before the scatter at x1.
-Reservoir candidateFromPath(uint count, inout RandomStream rng) {
+// The indirect layer's candidate before its beams: x2 = vertex 1. solvePaths adds the
+// beams that arrive at x1 through x2 — NEE at x2 and beyond, emitter hits beyond (not
+// x2's own emission: the direct layer has it) — stopped before the scatter at x1.
+Reservoir indirectCandidate() {
     Reservoir r = emptyReservoir();
     r.h.x1 = path[0].position;
     r.h.x2 = path[1].position;
     r.h.n2 = packDirection(path[1].surface.geometricNormal);
     bool rough = path[1].material.kind == kMaterialDiffuse;
     r.h.info = sampleInfo(kSampleSurface, rough, 0u, 0u);
-    Beam beam;
-    for (uint i = 1u; i < count; ++i) {
-        LightSample ls;
-        bool heroOnly = false;
-        if (sampleLight(i, rng, ls) && nextEventBeam(i, ls, beam)) {
-            carry(beam, i, 1u, heroOnly);
-            addStoredBeam(r, beam, heroOnly, resampling.beamsPerPixel);
-        }
-        if (emitterHitAt(i, count) && emitterBeam(i, true, beam)) {
-            scatterRecorded(beam, i);
-            heroOnly = dispersive(i);
-            carry(beam, i, 1u, heroOnly);
-            addStoredBeam(r, beam, heroOnly, resampling.beamsPerPixel);
-        }
-    }
     return r;
 }
 
@@ -347,42 +335,8 @@ void finishCandidate(inout Reservoir r, float pdf, Receiver rc) {
     if (!kept) r.h.info = kSampleNone;
 }
 
-// Delta lobes at x1 cannot be resampled (no other receiver can reach the same x2): those
-// paths are solved and measured here. What goes through x1's diffuse lobe becomes the two
-// candidates: direct (NEE at x1) and indirect (the BSDF path).
-vec3 solveResampled(uint count, inout RandomStream rng, Receiver rc, out Reservoir direct, out Reservoir indirect) {
-    vec3 rgb = vec3(0.0);
-    direct = emptyReservoir();
-    indirect = emptyReservoir();
-    LightSample ls;
-    float lightPdf = 0.0;
-    if (sampleLight(0u, rng, ls)) {
-        direct = candidateFromLight(ls, path[0].position);
-        lightPdf = ls.pdf;
-    }
-    bool deltaAtX1 = (path[0].lobe & kVertexDelta) != 0u;
-    if (deltaAtX1) {
-        rgb += solvePlt(1u, count, rng);
-        Beam beam;
-        if (emitterHitAt(0u, count) && emitterBeam(0u, true, beam)) {
-            scatterRecorded(beam, 0u);
-            rgb += carryToCamera(beam, 0u, dispersive(0u));
-        }
-    } else if (count > 1u) {
-        indirect = candidateFromPath(count, rng);
-    }
-    finishCandidate(direct, lightPdf, rc);
-    finishCandidate(indirect, vertices[slotBase].pdf, rc);
-    return rgb;
-}
-
-ReservoirStore currentStore(uint layer) {
-    return layerStore(resampling.currentHeaders, resampling.currentBeams, layer, resampling.pixelCount,
-                      resampling.beamsPerPixel);
-}
-
 void storeEmpty(uint pixelIndex) {
-    for (uint layer = 0u; layer < kReservoirLayers; ++layer) storeTo(currentStore(layer), pixelIndex, emptyReservoir());
+    for (uint layer = 0u; layer < kReservoirLayers; ++layer) storeTo(currentStore(resampling, layer), pixelIndex, emptyReservoir());
 }
 
 void main() {
@@ -419,22 +373,36 @@ void main() {
             if (!valid) atomicAdd(stats.invalidBeams, 1u);
         }
     }
-    Receiver rc;
-    rc.position = path[0].position;
-    rc.normal = path[0].normal;
-    rc.side = path[0].side;
-    rc.toCamera = toCamera;
-    rc.material = x1.material;
-    rc.bsdf = path[0].material;
-    if (resample && hasDiffuseLobe(rc.bsdf)) {
-        Reservoir direct, indirect;
-        rgb += solveResampled(count, rng, rc, direct, indirect);
+    // plt: every path is measured here, NEE at x1 by directLightAtX1. Resampling, where
+    // x1 has non-delta lobes: NEE at x1 is the direct candidate; the BSDF path is the
+    // indirect candidate when x1 sampled a non-delta lobe, and is measured here through
+    // x1's delta lobe otherwise (no other receiver can reach the same x2).
+    Receiver rc = pathReceiver();
+    bool candidates = resample && hasNonDeltaLobe(rc.bsdf);
+    Reservoir direct = emptyReservoir();
+    Reservoir indirect = emptyReservoir();
+    LightSample ls;
+    float lightPdf = 0.0;
+    if (sampleLight(0u, rng, ls)) {
+        if (candidates) {
+            direct = candidateFromLight(ls, path[0].position);
+            lightPdf = ls.pdf;
+        } else {
+            rgb += directLightAtX1(ls);
+        }
+    }
+    bool storesPath = candidates && (path[0].lobe & kVertexDelta) == 0u;
+    if (storesPath && count > 1u) indirect = indirectCandidate();
+    uint first = storesPath ? 1u : 0u;
+    rgb += solvePaths(first, first, count, rng, indirect);
+    if (candidates) {
+        finishCandidate(direct, lightPdf, rc);
+        finishCandidate(indirect, vertices[slotBase].pdf, rc);
         direct.h.depth = indirect.h.depth = gbuffer[pixelIndex].depth;
-        storeTo(currentStore(kLayerDirect), pixelIndex, direct);
-        storeTo(currentStore(kLayerIndirect), pixelIndex, indirect);
-    } else {
-        rgb += solvePlt(0u, count, rng);
-        if (resample) storeEmpty(pixelIndex);
+        storeTo(currentStore(resampling, kLayerDirect), pixelIndex, direct);
+        storeTo(currentStore(resampling, kLayerIndirect), pixelIndex, indirect);
+    } else if (resample) {
+        storeEmpty(pixelIndex);
     }
     radiance[pixelIndex] = vec4(rgb, 1.0);
 }

@@ -28,7 +28,7 @@ void main() {
     if (!tilePixel(frame.dispatch, pixel)) return;
     uint index = pixel.y * frame.dispatch.imageSize.x + pixel.x;
     uint layer = tile.resample;
-    Reservoir own = loadFrom(currentStore(layer), index);
+    Reservoir own = loadFrom(currentStore(resampling, layer), index);
     GBufferTexel g = gbuffer[index];
     Receiver rc;
     bool resamples = g.material != kInvalidIndex;
@@ -37,7 +37,7 @@ void main() {
         resamples = receiverResamples(rc);
     }
     if (!resamples) {
-        storeTo(spatialStore(layer), index, own);
+        storeTo(spatialStore(resampling, layer), index, own);
         return;
     }
 
@@ -65,7 +65,7 @@ void main() {
         if (gq.material == kInvalidIndex ||
             !similarReceivers(rc.normal, g.depth, rc.material, gq.shadingNormal, gq.depth, gq.material, resampling))
             continue;
-        Reservoir neighbour = loadFrom(currentStore(layer), qIndex);
+        Reservoir neighbour = loadFrom(currentStore(resampling, layer), qIndex);
         if (neighbour.h.M <= 0.0) continue;
         sources[sourceCount++] = Source(neighbour.h.x1, unpackDirection(neighbour.h.n1), neighbour.h.M);
         M += neighbour.h.M;
@@ -102,5 +102,5 @@ void main() {
     chosen.h.material = rc.material;
     chosen.h.depth = g.depth;
     if (merge.chosen < 0) chosen.h.info = kSampleNone;
-    storeTo(spatialStore(layer), index, chosen);
+    storeTo(spatialStore(resampling, layer), index, chosen);
 }

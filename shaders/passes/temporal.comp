@@ -20,7 +20,7 @@ void main() {
     if (!tilePixel(frame.dispatch, pixel)) return;
     uint index = pixel.y * frame.dispatch.imageSize.x + pixel.x;
     uint layer = tile.resample;
-    Reservoir current = loadFrom(currentStore(layer), index);
+    Reservoir current = loadFrom(currentStore(resampling, layer), index);
     GBufferTexel g = gbuffer[index];
     if (g.material == kInvalidIndex || resampling.historyValid == 0u) return;
     Receiver rc = receiverAt(g, cameraPosition());
@@ -29,7 +29,7 @@ void main() {
     ivec2 previous = ivec2(floor(g.prevPixel));
     if (any(lessThan(previous, ivec2(0))) || any(greaterThanEqual(previous, ivec2(frame.dispatch.imageSize)))) return;
     uint previousIndex = uint(previous.y) * frame.dispatch.imageSize.x + uint(previous.x);
-    Reservoir history = loadFrom(historyStore(layer), previousIndex);
+    Reservoir history = loadFrom(historyStore(resampling, layer), previousIndex);
     vec3 historyNormal = unpackDirection(history.h.n1);
     if (history.h.M <= 0.0 || sampleAge(history.h) >= resampling.maxAge ||
         !similarReceivers(rc.normal, g.depth, rc.material, historyNormal, viewDepth(history.h.x1),
@@ -76,5 +76,5 @@ void main() {
     uint age = merge.chosen == 1 ? sampleAge(history.h) + 1u : 0u;
     chosen.h.info = (chosen.h.info & ~(255u << kSampleAgeShift)) | (min(age, 255u) << kSampleAgeShift);
     if (merge.chosen < 0) chosen.h.info = kSampleNone;
-    storeTo(currentStore(layer), index, chosen);
+    storeTo(currentStore(resampling, layer), index, chosen);
 }

@@ -79,8 +79,10 @@ struct GpuMaterial {
     uint filmThicknessTexture;
     uint normalTexture;
     uint metal;              // named metal (shared/materials_constants.h) or kInvalidIndex
+    float specular;          // KHR_materials_specular specularFactor (dielectrics)
+    uint reserved0, reserved1, reserved2;
 };
-HD_CHECK_SIZE(GpuMaterial, 96);
+HD_CHECK_SIZE(GpuMaterial, 112);
 HD_CHECK_OFFSET(GpuMaterial, metallic, 32);
 HD_CHECK_OFFSET(GpuMaterial, filmFactor, 64);
 

@@ -70,7 +70,7 @@ struct BuiltinEntry {
 };
 
 // The first entry is Scene::defaultBuiltin().
-const std::array<BuiltinEntry, 7> kBuiltins{{
+const std::array<BuiltinEntry, 8> kBuiltins{{
     {"wave-optics", showcaseScene},
     {"cornell-box", [] { return cornellBox(true); }},
     {"cornell-box-empty", [] { return cornellBox(false); }},
@@ -78,6 +78,7 @@ const std::array<BuiltinEntry, 7> kBuiltins{{
     {"thin-film-sphere-large-light", thinFilmSphereLargeLight},
     {"grating", gratingScene},
     {"brewster", brewsterScene},
+    {"glossy-blocks", glossyBlocksScene},
 }};
 
 std::string knownNames() {

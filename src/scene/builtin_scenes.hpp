@@ -19,5 +19,6 @@ tinygltf::Model thinFilmSphereSmallLight();
 tinygltf::Model thinFilmSphereLargeLight();
 tinygltf::Model gratingScene();
 tinygltf::Model brewsterScene();
+tinygltf::Model glossyBlocksScene();  // GGX lobes and geometric edges (resampling suite)
 
 }  // namespace huygens::detail

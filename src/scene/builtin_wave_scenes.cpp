@@ -16,8 +16,7 @@ using Object = tinygltf::Value::Object;
 // A smooth dielectric with a soap-film-like coating (KHR_materials_iridescence). The
 // dark base keeps the film's reflection the dominant colour.
 int addThinFilmMaterial(tinygltf::Model& model, const std::string& name) {
-    const int index = addDiffuseMaterial(model, name, {0.02, 0.02, 0.02});
-    model.materials[std::size_t(index)].pbrMetallicRoughness.roughnessFactor = 0.02;
+    const int index = addDielectricMaterial(model, name, {0.02, 0.02, 0.02}, 0.02);
     setMaterialExtension(model, index, "KHR_materials_ior", Object{{"ior", tinygltf::Value(1.5)}});
     setMaterialExtension(model, index, "KHR_materials_iridescence",
                          Object{{"iridescenceFactor", tinygltf::Value(1.0)},
@@ -30,10 +29,9 @@ int addThinFilmMaterial(tinygltf::Model& model, const std::string& name) {
 // A silvered sinusoidal phase grating, CD-like pitch; phase 1.84 rad maximises J1².
 // Schema: docs/physics.md ("glTF extras schema").
 int addGratingMaterial(tinygltf::Model& model, const std::string& name) {
-    const int index = addDiffuseMaterial(model, name, {0.95, 0.95, 0.95});
+    const int index = addDielectricMaterial(model, name, {0.95, 0.95, 0.95}, 0.0);
     tinygltf::Material& material = model.materials[std::size_t(index)];
     material.pbrMetallicRoughness.metallicFactor = 1.0;
-    material.pbrMetallicRoughness.roughnessFactor = 0.0;
     material.extras = tinygltf::Value(Object{
         {"huygens", tinygltf::Value(Object{
                         {"grating", tinygltf::Value(Object{{"pitch_um", tinygltf::Value(1.6)},
@@ -112,8 +110,7 @@ tinygltf::Model brewsterPlate() {
     const glm::dvec3 toLight{0.0, std::cos(brewster), -std::sin(brewster)};
 
     const int ground = addDiffuseMaterial(model, "ground", {0.3, 0.3, 0.3});
-    const int glass = addDiffuseMaterial(model, "black-glass", {0.0, 0.0, 0.0});
-    model.materials[std::size_t(glass)].pbrMetallicRoughness.roughnessFactor = 0.0;
+    const int glass = addDielectricMaterial(model, "black-glass", {0.0, 0.0, 0.0}, 0.0);
     setMaterialExtension(model, glass, "KHR_materials_ior", Object{{"ior", tinygltf::Value(1.5)}});
     const int light = addEmissiveMaterial(model, "light", {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}, 20.0);
 
@@ -143,8 +140,33 @@ tinygltf::Model showcase() {
     return model;
 }
 
+// Glossy surfaces and geometric discontinuities (the resampling suite's third scene): the
+// Cornell box with a glossy white floor, a rough gold tall block and a glossy red short
+// block, turned so that their edges cut across the image, under a 22 cm light. Every
+// receiver but the walls has a GGX lobe, and the blocks' glossy reflections in the floor
+// end at their edges.
+tinygltf::Model glossyBlocks() {
+    tinygltf::Model model;
+    std::vector<int> nodes = cornellShell(model, 0.22f);
+    const int floor = addDielectricMaterial(model, "glossy-floor", {0.55, 0.55, 0.55}, 0.3);
+    nodes.push_back(addMeshNode(model, "glossy-floor", addMesh(model, "glossy-floor", plateMesh(0.5f, 0.5f), floor),
+                                {0.0, 0.001, 0.0}));
+    const int gold = addDielectricMaterial(model, "rough-gold", {1.0, 0.78, 0.34}, 0.35);
+    model.materials[std::size_t(gold)].pbrMetallicRoughness.metallicFactor = 1.0;
+    model.materials[std::size_t(gold)].extras =
+        tinygltf::Value(Object{{"huygens", tinygltf::Value(Object{{"metal", tinygltf::Value(std::string("gold"))}})}});
+    const int tall = addMesh(model, "tall-block", blockMesh(0.28f, 0.6f, 0.28f), gold);
+    nodes.push_back(addMeshNode(model, "tall-block", tall, {-0.17, 0.001, -0.15}, 0.35));
+    const int red = addDielectricMaterial(model, "glossy-red", {0.6, 0.08, 0.05}, 0.2);
+    const int low = addMesh(model, "short-block", blockMesh(0.28f, 0.28f, 0.28f), red);
+    nodes.push_back(addMeshNode(model, "short-block", low, {0.19, 0.001, 0.14}, -0.4));
+    finishScene(model, "glossy-blocks", nodes);
+    return model;
+}
+
 }  // namespace
 
+tinygltf::Model glossyBlocksScene() { return glossyBlocks(); }
 tinygltf::Model showcaseScene() { return showcase(); }
 tinygltf::Model thinFilmSphereSmallLight() { return thinFilmSphere(0.06f); }
 tinygltf::Model thinFilmSphereLargeLight() { return thinFilmSphere(0.9f); }

@@ -110,15 +110,22 @@ int addMesh(tinygltf::Model& model, const std::string& name, const MeshData& dat
     return static_cast<int>(model.meshes.size() - 1);
 }
 
-int addDiffuseMaterial(tinygltf::Model& model, const std::string& name, const glm::dvec3& albedo) {
+int addDielectricMaterial(tinygltf::Model& model, const std::string& name, const glm::dvec3& albedo,
+                          double roughness) {
     tinygltf::Material material;
     material.name = name;
     material.pbrMetallicRoughness.baseColorFactor = {albedo.r, albedo.g, albedo.b, 1.0};
     material.pbrMetallicRoughness.metallicFactor = 0.0;
-    material.pbrMetallicRoughness.roughnessFactor = 1.0;
+    material.pbrMetallicRoughness.roughnessFactor = roughness;
     material.emissiveFactor = {0.0, 0.0, 0.0};
     model.materials.push_back(material);
     return static_cast<int>(model.materials.size() - 1);
+}
+
+int addDiffuseMaterial(tinygltf::Model& model, const std::string& name, const glm::dvec3& albedo) {
+    const int index = addDielectricMaterial(model, name, albedo, 1.0);
+    setMaterialExtension(model, index, "KHR_materials_specular", {{"specularFactor", tinygltf::Value(0.0)}});
+    return index;
 }
 
 int addEmissiveMaterial(tinygltf::Model& model, const std::string& name, const glm::dvec3& albedo,

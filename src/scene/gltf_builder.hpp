@@ -30,7 +30,11 @@ MeshData blockMesh(float width, float height, float depth);
 MeshData sphereMesh(float radius, int rings);
 
 int addMesh(tinygltf::Model& model, const std::string& name, const MeshData& data, int material);
-// A rough dielectric (metallic 0, roughness 1): diffuse-looking.
+// A dielectric (metallic 0) of the given roughness: a specular coat over a diffuse base.
+int addDielectricMaterial(tinygltf::Model& model, const std::string& name, const glm::dvec3& albedo,
+                          double roughness);
+// A Lambertian surface: a rough dielectric whose specular layer is switched off
+// (KHR_materials_specular specularFactor 0), as the Cornell box's walls are.
 int addDiffuseMaterial(tinygltf::Model& model, const std::string& name, const glm::dvec3& albedo);
 // glTF clamps emissiveFactor to [0,1]; brighter emitters need the strength extension.
 int addEmissiveMaterial(tinygltf::Model& model, const std::string& name, const glm::dvec3& albedo,

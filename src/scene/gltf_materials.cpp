@@ -239,6 +239,14 @@ Material convertMaterial(const tinygltf::Material& source, const std::string& wh
     if (auto* ior = findExtension(extensions, "KHR_materials_ior", what)) {
         material.ior = numberOr(*ior, "ior", 1.5f, what + " KHR_materials_ior");
     }
+    if (auto* specular = findExtension(extensions, "KHR_materials_specular", what)) {
+        // specularFactor scales the dielectric's whole specular layer (0: Lambertian);
+        // specularColorFactor and the textures are not applied (docs/physics.md).
+        const std::string where = what + " KHR_materials_specular";
+        material.specularFactor = numberOr(*specular, "specularFactor", 1.0f, where);
+        if (material.specularFactor < 0.0f || material.specularFactor > 1.0f)
+            fail(where, "specularFactor must be in [0, 1]");
+    }
     if (auto* transmission = findExtension(extensions, "KHR_materials_transmission", what)) {
         const std::string where = what + " KHR_materials_transmission";
         material.transmissionFactor = numberOr(*transmission, "transmissionFactor", 0.0f, where);

@@ -37,6 +37,7 @@ gpu::GpuMaterial packMaterial(const Material& m) {
     g.filmThicknessTexture = textureIndex(m.thinFilm.thicknessTexture);
     g.normalTexture = textureIndex(m.normalTexture);
     g.metal = parseMetalExtras(m).value_or(gpu::kInvalidIndex);
+    g.specular = m.specularFactor;
     return g;
 }
 

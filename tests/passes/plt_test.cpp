@@ -5,15 +5,19 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <numbers>
 #include <optional>
+#include <vector>
 
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "huygens/renderer.hpp"
 #include "shared/materials_constants.h"
+#include "shared/spectral_constants.h"
 #include "spectrum/spectrum.hpp"
 #include "support/gpu_test.hpp"
+#include "support/ggx_reference.hpp"
 #include "support/image_metrics.hpp"
 
 namespace huygens {
@@ -29,12 +33,13 @@ void addQuad(Scene& scene, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d, g
     scene.triangleMaterial.insert(scene.triangleMaterial.end(), {material, material});
 }
 
-// A Lambertian-looking glTF material (dielectric, roughness 1) of the given albedo.
+// A Lambertian glTF material (rough dielectric, KHR_materials_specular factor 0).
 Material diffuseMaterial(glm::vec3 albedo) {
     Material m;
     m.baseColorFactor = glm::vec4(albedo, 1.0f);
     m.metallicFactor = 0.0f;
     m.roughnessFactor = 1.0f;
+    m.specularFactor = 0.0f;
     return m;
 }
 
@@ -399,30 +404,82 @@ double conductorReflectance(double cos0, std::complex<double> n) {
     return 0.5 * (std::norm(rs) + std::norm(rp));
 }
 
-// A gold mirror declared by name in the extras reflects the colour its tabulated optical
-// constants (Johnson & Christy) give at 45°.
-TEST_F(PltTest, NamedGoldMirrorHasTheTabulatedColour) {
+// Gold's tabulated complex index (Johnson & Christy, shared/materials_constants.h),
+// linearly interpolated and held constant past the table's ends, as the shader does.
+std::complex<double> goldIndex(double lambda) {
+    const std::uint32_t first = gpu::kMetalTableFirst[gpu::kMetalGold];
+    const std::uint32_t last = first + gpu::kMetalTableRows[gpu::kMetalGold] - 1;
+    const double l = std::clamp(lambda, double(gpu::kMetalTableLambda_nm[first]), double(gpu::kMetalTableLambda_nm[last]));
+    std::uint32_t i = first;
+    while (i + 1 < last && l > gpu::kMetalTableLambda_nm[i + 1]) ++i;
+    const double w = (l - gpu::kMetalTableLambda_nm[i]) / (gpu::kMetalTableLambda_nm[i + 1] - gpu::kMetalTableLambda_nm[i]);
+    return {(1 - w) * gpu::kMetalTableN[i] + w * gpu::kMetalTableN[i + 1],
+            (1 - w) * gpu::kMetalTableK[i] + w * gpu::kMetalTableK[i + 1]};
+}
+
+Material namedGold(float roughness) {
     Material gold;
     gold.name = "gold";
     gold.baseColorFactor = glm::vec4(1.0f);  // ignored: the named metal wins
     gold.metallicFactor = 1.0f;
-    gold.roughnessFactor = 0.0f;
+    gold.roughnessFactor = roughness;
     gold.extrasJson = R"({"huygens": {"metal": "gold"}})";
-    const glm::dvec3 rendered = meanRgb(render(mirrorPlate(gold, 0.1f, 10.0f), 8, 32, 1));
+    return gold;
+}
+
+// A gold mirror declared by name in the extras reflects the colour its tabulated optical
+// constants (Johnson & Christy) give at 45°.
+TEST_F(PltTest, NamedGoldMirrorHasTheTabulatedColour) {
+    const glm::dvec3 rendered = meanRgb(render(mirrorPlate(namedGold(0.0f), 0.1f, 10.0f), 8, 32, 1));
     const double c45 = std::sqrt(0.5);
-    const glm::dvec3 expected = reflectedWhite([&](double lambda) {
-        const std::uint32_t first = gpu::kMetalTableFirst[gpu::kMetalGold];
-        const std::uint32_t last = first + gpu::kMetalTableRows[gpu::kMetalGold] - 1;
-        const double l = std::clamp(lambda, double(gpu::kMetalTableLambda_nm[first]), double(gpu::kMetalTableLambda_nm[last]));
-        std::uint32_t i = first;
-        while (i + 1 < last && l > gpu::kMetalTableLambda_nm[i + 1]) ++i;
-        const double w = (l - gpu::kMetalTableLambda_nm[i]) / (gpu::kMetalTableLambda_nm[i + 1] - gpu::kMetalTableLambda_nm[i]);
-        const std::complex<double> n((1 - w) * gpu::kMetalTableN[i] + w * gpu::kMetalTableN[i + 1],
-                                     (1 - w) * gpu::kMetalTableK[i] + w * gpu::kMetalTableK[i + 1]);
-        return conductorReflectance(c45, n);
-    });
+    const glm::dvec3 expected = reflectedWhite([&](double lambda) { return conductorReflectance(c45, goldIndex(lambda)); });
     expectColour(rendered, expected, 0.03, "gold");
     EXPECT_GT(expected.r, 1.5 * expected.b) << "gold is yellow";
+}
+
+// Rough gold (roughness 0.5, GGX α = 0.25) in the mirror geometry of a 40 cm light at
+// 1 m: the plate's radiance is the single-scattering microfacet integral over the light,
+// Σ Le F(λ, θh) D G2 (1 − α_c) / (4 cos θo) · cos θe dA / r², evaluated here with an
+// independent GGX and Fresnel. The light covers a good part of the lobe, so both NEE and
+// BSDF-sampled hits carry weight: a wrong lobe pdf or MIS weight would show.
+TEST_F(PltTest, RoughGoldPlateMatchesTheMicrofacetIntegral) {
+    const float lightSide = 0.4f, lightDistance = 1.0f;
+    const double alpha = 0.25, sigma_nm = 0.5 * alpha * gpu::kSurfaceCorrelationLength_um * 1000.0;
+    const glm::dvec3 rendered = meanRgb(render(mirrorPlate(namedGold(0.5f), lightSide, lightDistance), 16, 32, 2));
+    const double c45 = std::sqrt(0.5);
+    const glm::dvec3 toCamera{0.0, c45, c45}, toLight{0.0, c45, -c45}, n{0.0, 1.0, 0.0};
+    const glm::dvec3 u{1.0, 0.0, 0.0}, v = glm::cross(toLight, u);
+    struct Facet {
+        double cosH, weight, cosSum;  // microfacet angle; D G2 cos θe dA / (4 cos θo r²); cos θi + cos θo
+    };
+    std::vector<Facet> facets;
+    constexpr int kGrid = 64;
+    const double dA = double(lightSide) * lightSide / (kGrid * kGrid);
+    for (int i = 0; i < kGrid; ++i)
+        for (int j = 0; j < kGrid; ++j) {
+            const glm::dvec3 point = double(lightDistance) * toLight + (double(lightSide) * ((i + 0.5) / kGrid - 0.5)) * u +
+                                     (double(lightSide) * ((j + 0.5) / kGrid - 0.5)) * v;
+            const double r = glm::length(point);
+            const glm::dvec3 wi = point / r, h = glm::normalize(wi + toCamera);
+            const double cosE = glm::dot(-wi, -toLight);
+            const glm::dvec3 hl{0.0, glm::length(h - glm::dot(h, n) * n), glm::dot(h, n)};
+            const glm::dvec3 wol{0.0, c45, c45}, wil{glm::length(wi - glm::dot(wi, n) * n), 0.0, glm::dot(wi, n)};
+            facets.push_back({glm::dot(wi, h), testing::ggxD(hl, alpha) * testing::ggxG2(wol, wil, alpha) * cosE * dA /
+                                                   (4.0 * c45 * r * r),
+                              wil.z + c45});
+        }
+    const glm::dvec3 expected = reflectedWhite([&](double lambda) {
+        double sum = 0.0;
+        for (const Facet& f : facets) {
+            const double phase = f.cosSum * sigma_nm * 2.0 * std::numbers::pi / lambda;
+            sum += f.weight * conductorReflectance(f.cosH, goldIndex(lambda)) * (1.0 - std::exp(-phase * phase));
+        }
+        return sum;
+    });
+    RecordProperty("rendered_rgb", std::to_string(rendered.r) + " " + std::to_string(rendered.g) + " " + std::to_string(rendered.b));
+    RecordProperty("analytic_rgb", std::to_string(expected.r) + " " + std::to_string(expected.g) + " " + std::to_string(expected.b));
+    expectColour(rendered, expected, 0.03, "rough gold");
+    EXPECT_GT(expected.r, 1.3 * expected.b) << "rough gold is still yellow";
 }
 
 }  // namespace

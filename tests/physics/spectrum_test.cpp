@@ -15,6 +15,7 @@
 #include "shared/spectral_constants.h"
 #include "shared/spectrum_probe.h"
 #include "spectrum/spectrum.hpp"
+#include "support/ggx_reference.hpp"
 #include "support/gpu_test.hpp"
 #include "vk/buffer.hpp"
 #include "vk/pipeline.hpp"
@@ -117,24 +118,11 @@ const Colour& colour() {
 double d65(double l) { return colour().d65Scale * d65Relative(l); }
 dvec3 rgbWeight(double l) { return colour().xyzToRgb * cmf(l) / colour().luminanceE; }
 
-// GGX in the textbook tan θ form. Inputs come from float vectors, unit only to ~1e-7:
-// normalised here so 1 − cos²θ keeps its precision near the peak.
-double ggxD(const dvec3& hIn, double a) {
-    const dvec3 h = glm::normalize(hIn);
-    if (h.z <= 0) return 0;
-    const double c2 = h.z * h.z, tan2 = (1 - c2) / c2;
-    return 1.0 / (kPi * a * a * c2 * c2 * std::pow(1 + tan2 / (a * a), 2));
-}
-double ggxLambda(const dvec3& wIn, double a) {
-    const dvec3 w = glm::normalize(wIn);
-    const double c2 = w.z * w.z, tan2 = (1 - c2) / c2;
-    return 0.5 * (-1.0 + std::sqrt(1.0 + a * a * tan2));
-}
-double ggxG1(const dvec3& w, double a) { return 1.0 / (1.0 + ggxLambda(w, a)); }
-double ggxG2(const dvec3& wo, const dvec3& wi, double a) {
-    if (wo.z <= 0 || wi.z <= 0) return 0;
-    return 1.0 / (1.0 + ggxLambda(wo, a) + ggxLambda(wi, a));
-}
+using testing::ggxD;
+using testing::ggxG1;
+using testing::ggxG2;
+using testing::ggxLambda;
+
 double ggxReflectionPdf(const dvec3& wo, const dvec3& wi, double a) {
     const dvec3 h = glm::normalize(wo + wi);
     return ggxG1(wo, a) * ggxD(h, a) / (4.0 * wo.z);

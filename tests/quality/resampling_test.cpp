@@ -33,6 +33,8 @@ constexpr std::uint32_t kSeed = 11;
 //   cornell-box       0.99390 / 0.12851, 0.98700  vs  0.99369 / 0.12825, 0.98324
 //   thin-film-sphere  0.50952 / 0.11368, 0.48609  vs  0.50521 / 0.11441, 0.49021
 //   grating           0.37547 / 0.17511, 0.35628  vs  0.37765 / 0.18713, 0.36580
+//   glossy-blocks     0.98349 / 0.13773, 0.96979  vs  0.98012 / 0.14240, 0.96636
+// (thin-film-sphere since GGX changed its lobe choice: 0.51182 / 0.10970, 0.48788.)
 struct Floors {
     double temporalSsim, temporalRmae, spatiotemporalSsim;
 };
@@ -40,6 +42,7 @@ const std::map<std::string, Floors> kFloors = {
     {"cornell-box", {0.9919, 0.134, 0.977}},
     {"thin-film-sphere", {0.4995, 0.119, 0.476}},
     {"grating", {0.3685, 0.195, 0.336}},
+    {"glossy-blocks", {0.975, 0.150, 0.961}},
 };
 
 fs::path referenceDir() { return fs::path(HUYGENS_SCENES_DIR) / "references"; }
@@ -101,7 +104,8 @@ TEST_P(PapersFindings, ResampledBeatsPltAtEqualSamples) {
     EXPECT_GE(st.ssim, floors.spatiotemporalSsim);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, PapersFindings, ::testing::Values("cornell-box", "thin-film-sphere", "grating"),
+INSTANTIATE_TEST_SUITE_P(Scenes, PapersFindings,
+                         ::testing::Values("cornell-box", "thin-film-sphere", "grating", "glossy-blocks"),
                          [](const auto& info) {
                              std::string name = info.param;
                              for (char& c : name)

@@ -392,6 +392,11 @@ TEST_F(GltfFileTest, IridescenceBothIorSpellingsAndDefaults) {
         json{{"extensions", {{"KHR_materials_iridescence", {{"iridescenceIor", "high"}}}}}});
     wrong.write(file("wrong.gltf"));
     expectLoadFails(file("wrong.gltf"), "iridescenceIor must be a number");
+
+    GltfBuilder outOfRange = triangleWithMaterial(
+        json{{"extensions", {{"KHR_materials_specular", {{"specularFactor", 1.5}}}}}});
+    outOfRange.write(file("specular.gltf"));
+    expectLoadFails(file("specular.gltf"), "specularFactor must be in [0, 1]");
 }
 
 TEST_F(GltfFileTest, EveryMaterialField) {
@@ -405,6 +410,7 @@ TEST_F(GltfFileTest, EveryMaterialField) {
         {"extensions",
          {{"KHR_materials_emissive_strength", {{"emissiveStrength", 8}}},
           {"KHR_materials_ior", {{"ior", 1.33}}},
+          {"KHR_materials_specular", {{"specularFactor", 0.5}}},
           {"KHR_materials_transmission", {{"transmissionFactor", 0.9}}}}},
         {"extras", {{"tag", "line1\nline2 \"q\""}, {"n", 1.5}, {"list", {1, true, "x"}}}}});
     const Scene scene = loadBuilt(gltf);
@@ -418,6 +424,7 @@ TEST_F(GltfFileTest, EveryMaterialField) {
     EXPECT_EQ(m.emissiveFactor, glm::vec3(0.5f, 0.25f, 0.0f));
     EXPECT_FLOAT_EQ(m.emissiveStrength, 8.0f);
     EXPECT_FLOAT_EQ(m.ior, 1.33f);
+    EXPECT_FLOAT_EQ(m.specularFactor, 0.5f);
     EXPECT_FLOAT_EQ(m.transmissionFactor, 0.9f);
     EXPECT_EQ(json::parse(m.extrasJson),
               json({{"tag", "line1\nline2 \"q\""}, {"n", 1.5}, {"list", {1, true, "x"}}}));
@@ -435,6 +442,7 @@ TEST_F(GltfFileTest, DefaultMaterialAndGeneratedNormals) {
     EXPECT_EQ(m.baseColorFactor, glm::vec4(1.0f));
     EXPECT_FLOAT_EQ(m.metallicFactor, 0.0f);
     EXPECT_FLOAT_EQ(m.roughnessFactor, 1.0f);
+    EXPECT_FLOAT_EQ(m.specularFactor, 1.0f);  // glTF's default: a specular coat
     EXPECT_EQ(scene.triangleMaterial, std::vector<std::uint32_t>{0});
     for (const auto& v : scene.vertices) EXPECT_NEAR(v.normal.z, 1.0f, 1e-6f);
 }
