@@ -16,7 +16,7 @@
 // The interface of coated and conductor surfaces is rough (glTF roughness): its coherent
 // fraction α_c(λ, θi, θo) reflects as a mirror (a delta lobe), the rest as a GGX glossy
 // lobe (lib/microfacet.glsl). Below kGlossyMinAlpha the whole interface is a mirror.
-// Not yet: rough glass and grating, transmission orders, textured roughness/metallic.
+// Not yet: rough glass and grating, transmission orders.
 #ifndef HUYGENS_PLT_MATERIAL_GLSL
 #define HUYGENS_PLT_MATERIAL_GLSL
 #extension GL_EXT_control_flow_attributes : require
@@ -80,15 +80,30 @@ PltMaterial pltMaterial(SurfacePoint p) {
     m.reflectance = spectrum.reflectance;
     m.ior = g.ior;
     m.specularWeight = clamp(g.specular, 0.0, 1.0);
-    float alpha = g.roughness * g.roughness;
+    // glTF's metallic-roughness texture: roughness in green, metalness in blue (linear).
+    float roughness = g.roughness;
+    float metallic = g.metallic;
+    if (g.metallicRoughnessTexture != kInvalidIndex) {
+        vec4 texel = sampleTexture(g.metallicRoughnessTexture, p.uv, false);
+        roughness *= texel.g;
+        metallic *= texel.b;
+    }
+    float alpha = roughness * roughness;
     m.alpha = alpha >= kGlossyMinAlpha ? alpha : 0.0;
-    m.heightRms_nm = m.alpha > 0.0 ? roughnessToHeightRms_nm(g.roughness) : 0.0;
+    m.heightRms_nm = m.alpha > 0.0 ? roughnessToHeightRms_nm(roughness) : 0.0;
+    // KHR_materials_iridescence: the factor times the texture's red channel; the thickness
+    // from minimum to maximum by the thickness texture's green channel (the maximum
+    // without one).
     m.filmFactor = g.filmFactor;
+    if (g.filmTexture != kInvalidIndex) m.filmFactor *= sampleTexture(g.filmTexture, p.uv, false).r;
     m.filmIor = g.filmIor;
-    m.filmThickness_nm = g.filmThicknessMax_nm;  // no thickness texture yet: glTF's maximum
+    m.filmThickness_nm = g.filmThicknessMax_nm;
+    if (g.filmThicknessTexture != kInvalidIndex)
+        m.filmThickness_nm = mix(g.filmThicknessMin_nm, g.filmThicknessMax_nm,
+                                 sampleTexture(g.filmThicknessTexture, p.uv, false).g);
     m.emission = spectrum.emission;
     m.grating = materialGratings[p.material];
-    m.conductorBase = g.metallic >= 0.5;
+    m.conductorBase = metallic >= 0.5;
     m.metal = g.metal;
     // The grating vector at orientation 0 is world +x projected onto the surface (+z where
     // the surface faces ±x): the same on every triangle of a plate, whatever its meshing.
@@ -97,8 +112,8 @@ PltMaterial pltMaterial(SurfacePoint p) {
     m.gratingVector = gratingVector(p.shadingNormal, axis, m.grating.orientation_rad);
     if (m.grating.profile != kGratingProfileNone) m.kind = kMaterialGrating;
     else if (g.transmission > 0.0) m.kind = kMaterialGlass;
-    else if (g.metallic >= 0.5) m.kind = kMaterialConductor;
-    else if (m.specularWeight > 0.0 || g.filmFactor > 0.0) m.kind = kMaterialCoated;
+    else if (metallic >= 0.5) m.kind = kMaterialConductor;
+    else if (m.specularWeight > 0.0 || m.filmFactor > 0.0) m.kind = kMaterialCoated;
     else m.kind = kMaterialDiffuse;
     // Smooth surfaces: glass and gratings have no glossy lobe yet.
     if (m.kind == kMaterialGlass || m.kind == kMaterialGrating || m.kind == kMaterialDiffuse) m.alpha = 0.0;

@@ -274,6 +274,30 @@ TEST_F(PltTest, ThinFilmPlateMatchesTheAnalyticReflectanceSpectrum) {
     EXPECT_GT(saturation(expected), 1.2) << "interference is visible at all";
 }
 
+// KHR_materials_iridescence's textures: the thickness runs from the minimum to the maximum
+// with the thickness texture's green channel, the factor scales by the iridescence
+// texture's red one. A uniform texel of green 128/255 makes the 250..650 nm film
+// 450.8 nm thick, and the plate shows that thickness's Airy colour, not the maximum's.
+TEST_F(PltTest, ThinFilmThicknessComesFromTheThicknessTexture) {
+    Scene scene = thinFilmPlate(650.0f, 0.1f, 10.0f);
+    Texture texel;
+    texel.name = "film";
+    texel.width = texel.height = 1;
+    texel.rgba8 = {255, 128, 0, 255};
+    scene.textures.push_back(texel);
+    ThinFilm& film = scene.materials[0].thinFilm;
+    film.thicknessMin_nm = 250.0f;
+    film.thicknessTexture.index = film.texture.index = int(scene.textures.size() - 1);
+    scene.finalize();
+    const double c45 = std::sqrt(0.5), thickness = 250.0 + 400.0 * (128.0 / 255.0);
+    const glm::dvec3 rendered = meanRgb(render(scene, 16, 64, 2));
+    const glm::dvec3 expected = reflectedWhite([&](double l) { return airyReflectance(l, c45, 1.33, 1.5, thickness); });
+    const glm::dvec3 untextured = reflectedWhite([&](double l) { return airyReflectance(l, c45, 1.33, 1.5, 650.0); });
+    expectColour(rendered, expected, 0.02, "450.8 nm film from the thickness texture");
+    EXPECT_GT(glm::length(expected - untextured), 0.1 * std::max({expected.r, expected.g, expected.b}))
+        << "the textured and untextured films must look different for this test to mean anything";
+}
+
 // The same plate with a 1200 nm film: under the small light its colours show; under a
 // 1 m light at 0.35 m (triangles of 0.5 m²) the coherence width λr/√A ≈ 0.35 µm at
 // 700 nm is a third of the film's 1.06 µm shear (μ < 0.01 over the visible): the colours
@@ -435,6 +459,25 @@ TEST_F(PltTest, NamedGoldMirrorHasTheTabulatedColour) {
     const glm::dvec3 expected = reflectedWhite([&](double lambda) { return conductorReflectance(c45, goldIndex(lambda)); });
     expectColour(rendered, expected, 0.03, "gold");
     EXPECT_GT(expected.r, 1.5 * expected.b) << "gold is yellow";
+}
+
+// glTF's metallic-roughness texture scales the factors (roughness by green, metalness by
+// blue): roughness factor 1 with a texel of green 0 is a mirror again, and shows the
+// mirror's colour under a small distant light (at roughness 1 it would be nearly black).
+TEST_F(PltTest, MetallicRoughnessTextureScalesTheFactors) {
+    Material gold = namedGold(1.0f);
+    gold.metallicRoughnessTexture.index = 0;
+    Scene scene = mirrorPlate(gold, 0.1f, 10.0f);
+    Texture texel;
+    texel.name = "metallic-roughness";
+    texel.width = texel.height = 1;
+    texel.rgba8 = {255, 0, 255, 255};
+    scene.textures.push_back(texel);
+    scene.finalize();
+    const glm::dvec3 rendered = meanRgb(render(scene, 8, 32, 1));
+    const double c45 = std::sqrt(0.5);
+    const glm::dvec3 expected = reflectedWhite([&](double lambda) { return conductorReflectance(c45, goldIndex(lambda)); });
+    expectColour(rendered, expected, 0.03, "gold, roughness 1 x texel 0");
 }
 
 // Rough gold (roughness 0.5, GGX α = 0.25) in the mirror geometry of a 40 cm light at
