@@ -207,12 +207,15 @@ float glossyLobePdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight) {
 
 // Solid-angle pdf of the non-delta lobes having sampled toLight (what the sample pass
 // records for them, and what NEE's MIS compares with).
-float nonDeltaPdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, float heroLambda_nm) {
-    if (!hasNonDeltaLobe(m)) return 0.0;
-    vec3 p = lobeProbabilities(m, max(dot(n, toViewer), 1e-4), heroLambda_nm);
+// p: lobeProbabilities at the viewer's angle.
+float nonDeltaPdf(PltMaterial m, vec3 p, vec3 n, vec3 toViewer, vec3 toLight) {
     float pdf = p.z * cosineHemispherePdf(dot(n, toLight));
     if (p.y > 0.0) pdf += p.y * glossyLobePdf(m, n, toViewer, toLight);
     return pdf;
+}
+float nonDeltaPdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, float heroLambda_nm) {
+    if (!hasNonDeltaLobe(m)) return 0.0;
+    return nonDeltaPdf(m, lobeProbabilities(m, max(dot(n, toViewer), 1e-4), heroLambda_nm), n, toViewer, toLight);
 }
 
 // f · cos θ_light of the diffuse base per wavelength. A coated base sees light that
@@ -333,7 +336,7 @@ LobeSample sampleLobe(PltMaterial m, vec3 n, vec3 toViewer, bool viewerInFront, 
         s.direction = localToWorld(sampleCosineHemisphere(uv), t, b, n);
         s.lobe = kLobeDiffuse;
     }
-    s.pdf = nonDeltaPdf(m, n, toViewer, s.direction, heroLambda_nm);
+    s.pdf = nonDeltaPdf(m, p, n, toViewer, s.direction);  // this p, not computed again
     s.weight = s.pdf > 0.0 ? nonDeltaResponse(m, n, toViewer, s.direction, vec4(heroLambda_nm)).x / s.pdf : 0.0;
     return s;
 }
