@@ -2,7 +2,9 @@ find_package(CLI11 CONFIG REQUIRED)
 
 add_executable(huygens_cli
   huygens/main.cpp
+  huygens/render_args.cpp
   huygens/render_command.cpp
+  huygens/reference_command.cpp
   huygens/bench_command.cpp
   huygens/compare_command.cpp
   huygens/frame_bench.cpp

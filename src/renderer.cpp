@@ -90,6 +90,9 @@ void RenderOptions::validate() const {
     if (polarizer && !std::isfinite(polarizer->angle_deg))
         throw InputError("--polarizer angle must be a finite number of degrees");
     if (frames < 1 || frames > (1 << 24)) throw InputError("--frames " + std::to_string(frames) + " must be in 1..16777216");
+    if (std::uint64_t(firstSample) + std::uint64_t(samplesPerPixel) * std::uint64_t(frames) > 0xffffffffull)
+        throw InputError("first sample " + std::to_string(firstSample) + " + " + std::to_string(samplesPerPixel) +
+                         " spp x " + std::to_string(frames) + " frames overflows the 32-bit sample index");
     if (!std::isfinite(orbitStartDegrees)) throw InputError("--orbit-start must be a finite angle");
     if (!std::isfinite(orbitDegreesPerFrame) || std::abs(orbitDegreesPerFrame) > 360.0f)
         throw InputError("--orbit " + std::to_string(orbitDegreesPerFrame) + " must be within +-360 degrees per frame");
@@ -160,6 +163,7 @@ struct Renderer::Impl {
                                             "default white key light over the camera's shoulder");
         else if (opts.mode != Mode::Preview && unlit(scene))
             warnings.push_back(scene.name + " has no lights and the default light is off: the image is black");
+        randomIndex = opts.firstSample;
         initialWorldFromCamera = camera.worldFromCamera;
         orbitCentre = scene.bounds.empty() ? glm::vec3(0.0f) : scene.bounds.center();
         dispatch = vk::tileDispatch(opts.width, opts.height, opts.interleaveTiles);
@@ -425,7 +429,7 @@ struct Renderer::Impl {
     std::unique_ptr<passes::ResamplePass> temporalPass, spatialPass, finalPass;  // resampling only
     int currentReservoir = 0;
     bool historyValid = false;
-    std::uint32_t randomIndex = 0;  // rounds rendered so far, over every frame
+    std::uint32_t randomIndex = 0;  // firstSample + rounds rendered so far, over every frame
     std::uint32_t accumulated = 0;  // rounds in the running average (--accumulate)
     glm::mat4 previousWorldToClip{1.0f};
     glm::mat4 initialWorldFromCamera{1.0f};

@@ -67,6 +67,10 @@ struct RenderOptions {
     int height = 512;
     int samplesPerPixel = 1;  // one dispatch round each
     std::uint32_t seed = 0;
+    // Index of the first round in the seed's random sequence. Round i of a render draws
+    // the same numbers as round firstSample + i of one started at 0: a reference can be
+    // rendered in pieces (`huygens reference --resume`) and equal the one-piece image.
+    std::uint32_t firstSample = 0;
     std::optional<std::string> camera;  // name or index; none: first camera or framing
     std::vector<Aov> aovs;              // extra layers in the image
     bool interleaveTiles = true;        // spread workgroups over lavapipe's threads

@@ -152,6 +152,59 @@ TEST(Cli, FramePatternWritesEveryFrame) {
     }
 }
 
+// A reference rendered in pieces (--pause-after, then --resume) is the one-piece image:
+// each piece draws its own rounds of the seed's sequence, so only the order of the sums
+// differs. Reusing the first piece's random numbers would differ by the full noise.
+TEST(Cli, ReferenceResumedInPiecesEqualsTheOnePieceImage) {
+    const std::string scene = "reference builtin:brewster --width 16 --height 16 --validation ";
+    const fs::path one = scratch("ref-one.exr"), pieces = scratch("ref-pieces.exr");
+    const fs::path checkpoint = scratch("ref-pieces.partial.exr");
+    ASSERT_EQ(run(scene + "--spp 6 -q -o " + one.string()).status, 0);
+
+    const Result paused = run(scene + "--spp 6 --checkpoint-every 2 --pause-after 3 -o " + pieces.string());
+    ASSERT_EQ(paused.status, 0) << paused.output;
+    EXPECT_NE(paused.output.find("paused at 3/6 spp"), std::string::npos) << paused.output;
+    EXPECT_FALSE(fs::exists(pieces)) << "no output before the last sample";
+    huygens::ImageMetadata partialMeta;
+    huygens::readExr(checkpoint, &partialMeta);
+    EXPECT_EQ(partialMeta.samplesPerPixel, 3);
+
+    const Result resumed = run(scene + "--spp 6 --checkpoint-every 2 --resume -o " + pieces.string());
+    ASSERT_EQ(resumed.status, 0) << resumed.output;
+    EXPECT_FALSE(fs::exists(checkpoint)) << "the checkpoint goes once the reference is written";
+    huygens::ImageMetadata meta;
+    const huygens::Image a = huygens::readExr(pieces, &meta), b = huygens::readExr(one);
+    EXPECT_EQ(meta.samplesPerPixel, 6);
+    EXPECT_EQ(meta.extra.at("reference.seed"), "0");
+    ASSERT_EQ(a.layers.at(0).pixels.size(), b.layers.at(0).pixels.size());
+    double difference = 0.0, total = 0.0;
+    for (std::size_t i = 0; i < a.layers[0].pixels.size(); ++i) {
+        difference += std::abs(a.layers[0].pixels[i] - b.layers[0].pixels[i]);
+        total += std::abs(b.layers[0].pixels[i]);
+    }
+    ASSERT_GT(total, 0.0);
+    EXPECT_LT(difference / total, 1e-6) << "the pieces drew other samples than the one-piece render";
+
+    // A finished reference extends to more samples the same way.
+    const Result extended = run(scene + "--spp 8 --resume -q -o " + pieces.string());
+    ASSERT_EQ(extended.status, 0) << extended.output;
+    huygens::readExr(pieces, &meta);
+    EXPECT_EQ(meta.samplesPerPixel, 8);
+}
+
+TEST(Cli, ReferenceResumeRefusesWhatItCannotContinue) {
+    const std::string scene = "reference builtin:brewster --width 16 ";
+    const fs::path out = scratch("ref-refuse.exr");
+    expectOneLineError(run(scene + "--spp 4 --resume -o " + out.string()), "nothing to resume");
+    ASSERT_EQ(run(scene + "--height 16 --spp 4 --checkpoint-every 1 --pause-after 1 -q -o " + out.string()).status, 0);
+    expectOneLineError(run(scene + "--height 16 --spp 4 -o " + out.string()), "--resume");
+    expectOneLineError(run(scene + "--height 16 --spp 4 --seed 5 --resume -o " + out.string()), "seed 0");
+    expectOneLineError(run(scene + "--height 12 --spp 4 --resume -o " + out.string()), "height 16");
+    expectOneLineError(run(scene + "--spp 4 --checkpoint-every 0 -o " + out.string()), "--checkpoint-every");
+    expectOneLineError(run(scene + "--spp 4 -o " + scratch("x.partial.exr").string()), ".partial.exr");
+    EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(Cli, UnknownFlagOrMalformedValueIsOneLine) {
     expectOneLineError(run("render --no-such-flag"), "--no-such-flag");
     expectOneLineError(run("render --seed -1"), "--seed");

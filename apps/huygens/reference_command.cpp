@@ -1,0 +1,250 @@
+// `huygens reference`: a PLT image accumulated over many samples, rendered in pieces of
+// --checkpoint-every samples. After each piece the mean so far goes to a checkpoint EXR
+// beside the output, so an interrupted run (Ctrl-C, a session's time limit) loses at most
+// one piece: `--resume` continues it, and a finished reference can be extended to more
+// samples the same way. Piece k renders rounds [first, first + n) of the seed's random
+// sequence (RenderOptions::firstSample), so the pieces together are the one-piece image.
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "progress.hpp"
+#include "render_args.hpp"
+
+namespace huygens::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ReferenceArgs {
+    RenderArgs render;
+    int checkpointEvery = 64;
+    int pauseAfter = 0;  // 0: run to --spp
+    bool resume = false;
+};
+
+volatile std::sig_atomic_t interruptSignal = 0;
+extern "C" void onInterrupt(int signal) { interruptSignal = signal; }
+
+struct Interrupted {};
+
+// "out.exr" -> "out.partial.exr".
+fs::path checkpointPathFor(const fs::path& output) {
+    fs::path path = output;
+    path.replace_extension(".partial.exr");
+    return path;
+}
+
+// Everything that decides the image, as EXR string attributes "reference.KEY": a resumed
+// run must match them all, or it would average two different images.
+std::map<std::string, std::string> fingerprint(const RenderArgs& args) {
+    const RenderOptions& o = args.render;
+    std::string aovs;
+    for (Aov aov : o.aovs) aovs += (aovs.empty() ? "" : ",") + std::string(aovName(aov));
+    std::string polarizer = "none";
+    if (o.polarizer)
+        polarizer = std::to_string(o.polarizer->angle_deg) + " deg, strength " + std::to_string(o.polarizer->strength);
+    return {{"scene", args.scene.empty() ? "builtin:" + Scene::defaultBuiltin() : args.scene},
+            {"width", std::to_string(o.width)},
+            {"height", std::to_string(o.height)},
+            {"seed", std::to_string(o.seed)},
+            {"jitter", o.jitter == RenderOptions::Jitter::On ? "on" : "off"},
+            {"max-depth", std::to_string(o.maxDepth)},
+            {"camera", o.camera.value_or("default")},
+            {"polarizer", polarizer},
+            {"default-light", o.defaultLight ? "on" : "off"},
+            {"aov", aovs.empty() ? "none" : aovs},
+            {"software", versionString()}};
+}
+
+// The running sum of every layer's samples, in double so that 4096 pieces add exactly enough.
+struct Accumulation {
+    Image layout;                          // sizes and channel names; pixels unused
+    std::vector<std::vector<double>> sum;  // per layer
+    int samples = 0;
+    double seconds = 0.0;  // render time over every run that contributed
+
+    void add(const Image& mean, int count) {
+        if (sum.empty()) {
+            layout = mean;
+            for (const ImageLayer& layer : mean.layers) sum.emplace_back(layer.pixels.size(), 0.0);
+        }
+        for (std::size_t l = 0; l < sum.size(); ++l)
+            for (std::size_t i = 0; i < sum[l].size(); ++i) sum[l][i] += double(mean.layers[l].pixels[i]) * count;
+        samples += count;
+    }
+
+    Image mean() const {
+        Image image = layout;
+        for (std::size_t l = 0; l < sum.size(); ++l)
+            for (std::size_t i = 0; i < sum[l].size(); ++i) image.layers[l].pixels[i] = float(sum[l][i] / samples);
+        return image;
+    }
+};
+
+ImageMetadata referenceMetadata(ImageMetadata base, const Accumulation& acc,
+                                const std::map<std::string, std::string>& keys) {
+    base.samplesPerPixel = acc.samples;
+    base.renderTimeSeconds = acc.seconds;
+    for (const auto& [key, value] : keys) base.extra["reference." + key] = value;
+    return base;
+}
+
+// Loads what a resumed run continues from and checks it was made with the same options.
+Accumulation resumeFrom(const fs::path& source, const std::map<std::string, std::string>& keys, int target) {
+    ImageMetadata meta;
+    const Image image = readExr(source, &meta);
+    for (const auto& [key, value] : keys) {
+        const auto found = meta.extra.find("reference." + key);
+        if (found == meta.extra.end())
+            throw InputError("cannot resume '" + source.string() + "': it has no 'reference." + key +
+                             "' attribute (not written by a resumable huygens reference)");
+        if (found->second != value)
+            throw InputError("cannot resume '" + source.string() + "': it was rendered with " + key + " " +
+                             found->second + ", this run asks for " + value);
+    }
+    if (meta.samplesPerPixel < 1 || meta.samplesPerPixel > target)
+        throw InputError("cannot resume '" + source.string() + "': it holds " + std::to_string(meta.samplesPerPixel) +
+                         " spp, this run asks for --spp " + std::to_string(target));
+    Accumulation acc;
+    acc.add(image, meta.samplesPerPixel);
+    acc.seconds = meta.renderTimeSeconds;
+    return acc;
+}
+
+void checkReferenceOptions(const ReferenceArgs& a) {
+    if (a.checkpointEvery < 1) throw InputError("--checkpoint-every " + std::to_string(a.checkpointEvery) + " must be at least 1");
+    if (a.pauseAfter < 0) throw InputError("--pause-after " + std::to_string(a.pauseAfter) + " must be at least 1 (0: run to --spp)");
+    if (a.render.output.size() > 12 && a.render.output.rfind(".partial.exr") == a.render.output.size() - 12)
+        throw InputError("output '" + a.render.output + "' is a checkpoint name; choose one not ending in .partial.exr");
+}
+
+int runReference(ReferenceArgs& a) {
+    RenderArgs& args = a.render;
+    prepareRenderOptions(args);
+    checkReferenceOptions(a);
+    const int target = args.render.samplesPerPixel;
+    // A reference averages jittered rays unless asked for pixel centres: decide once, so
+    // every piece (and a resumed run) agrees whatever its own sample count.
+    if (args.render.jitter == RenderOptions::Jitter::Auto)
+        args.render.jitter = target > 1 ? RenderOptions::Jitter::On : RenderOptions::Jitter::Off;
+    const fs::path output = args.output, checkpoint = checkpointPathFor(output);
+    checkOutputPath(output, "output", ".exr");
+    if (!args.preview.empty()) checkOutputPath(args.preview, "preview", ".png");
+    const auto keys = fingerprint(args);
+
+    Accumulation acc;
+    if (a.resume) {
+        const fs::path source = fs::exists(checkpoint) ? checkpoint : output;
+        if (!fs::exists(source))
+            throw InputError("nothing to resume: neither '" + checkpoint.string() + "' nor '" + output.string() +
+                             "' exists");
+        acc = resumeFrom(source, keys, target);
+        if (acc.samples == target && source == output) {
+            if (!args.quiet) std::fprintf(stderr, "huygens: %s already holds %d spp; nothing to do\n", output.c_str(), target);
+            return 0;
+        }
+        if (!args.quiet) std::fprintf(stderr, "huygens: resuming %s at %d/%d spp\n", source.c_str(), acc.samples, target);
+    } else if (fs::exists(checkpoint)) {
+        throw InputError("'" + checkpoint.string() + "' holds an interrupted reference: pass --resume to continue it, "
+                         "or delete it to start over");
+    }
+    const int stopAt = a.pauseAfter > 0 ? std::min(target, acc.samples + a.pauseAfter) : target;
+    const int firstOfRun = acc.samples;
+
+    Scene scene = loadScene(args.scene);
+    printWarnings(scene.warnings, args.quiet);
+    Engine engine(args.device.engineOptions());
+    std::unique_ptr<Renderer> renderer;
+    int pieceSize = 0;
+    ImageMetadata base;
+    FrameStatistics lastStatistics;
+    interruptSignal = 0;
+    auto previousInt = std::signal(SIGINT, onInterrupt);
+    auto previousTerm = std::signal(SIGTERM, onInterrupt);
+    try {
+        ProgressBar bar("reference", !args.quiet);
+        while (acc.samples < stopAt) {
+            const int piece = std::min(a.checkpointEvery, stopAt - acc.samples);
+            if (!renderer || piece != pieceSize) {
+                RenderOptions options = args.render;
+                options.samplesPerPixel = piece;
+                options.firstSample = std::uint32_t(acc.samples);
+                renderer = std::make_unique<Renderer>(engine, scene, options);
+                if (pieceSize == 0) printWarnings(renderer->warnings(), args.quiet);
+                pieceSize = piece;
+            }
+            const int before = acc.samples;
+            renderer->renderFrame([&](int done, int) {
+                if (interruptSignal) throw Interrupted{};
+                bar.update(before + done, target, firstOfRun);
+            });
+            acc.add(renderer->image(), piece);
+            acc.seconds += renderer->statistics().wallSeconds;
+            base = renderer->metadata();
+            lastStatistics = renderer->statistics();
+            if (acc.samples < target) writeExr(checkpoint, acc.mean(), referenceMetadata(base, acc, keys));
+        }
+    } catch (const Interrupted&) {
+        std::signal(SIGINT, previousInt);
+        std::signal(SIGTERM, previousTerm);
+        if (fs::exists(checkpoint))
+            std::fprintf(stderr, "huygens: interrupted; %d/%d spp are in %s: run the same command with --resume to go on\n",
+                         acc.samples, target, checkpoint.c_str());
+        else
+            std::fprintf(stderr, "huygens: interrupted before the first checkpoint (--checkpoint-every %d); nothing saved\n",
+                         a.checkpointEvery);
+        return 128 + int(interruptSignal);
+    }
+    std::signal(SIGINT, previousInt);
+    std::signal(SIGTERM, previousTerm);
+
+    if (acc.samples < target) {
+        if (!args.quiet)
+            std::fprintf(stderr, "huygens: paused at %d/%d spp in %s: run the same command with --resume to go on\n",
+                         acc.samples, target, checkpoint.c_str());
+        return validationStatus(engine, 0);
+    }
+    const Image image = acc.mean();
+    writeExr(output, image, referenceMetadata(base, acc, keys), {args.halfFloat});
+    std::error_code ignored;
+    fs::remove(checkpoint, ignored);
+    if (!args.preview.empty()) writePngPreview(args.preview, image);
+    if (!args.quiet) {
+        std::fprintf(stderr, "huygens: %s: %dx%d, %d spp (plt) on %s in %.2fs (%d spp in this run) -> %s\n",
+                     scene.name.c_str(), image.width, image.height, target, engine.device().name.c_str(), acc.seconds,
+                     target - firstOfRun, output.c_str());
+        printPassTimes(lastStatistics);
+    }
+    return validationStatus(engine, 0);
+}
+
+}  // namespace
+
+Command addReferenceCommand(CLI::App& app) {
+    auto a = std::make_shared<ReferenceArgs>();
+    RenderArgs& args = a->render;
+    args.mode = "plt";
+    args.output = "reference.exr";
+    args.render.width = 128;
+    args.render.height = 128;
+    args.render.samplesPerPixel = 4096;
+    CLI::App* cmd = app.add_subcommand(
+        "reference", "Accumulate a PLT reference image (many samples, progress and ETA, resumable) for the quality suite");
+    addRenderOptions(cmd, args, true);
+    cmd->add_option("--checkpoint-every", a->checkpointEvery,
+                    "Write the mean so far to OUTPUT.partial.exr after every this many samples")
+        ->capture_default_str();
+    cmd->add_flag("--resume", a->resume,
+                  "Continue OUTPUT.partial.exr (or extend a finished OUTPUT to --spp); the other options must match");
+    cmd->add_option("--pause-after", a->pauseAfter,
+                    "Stop after this many samples of this run, keeping the checkpoint for --resume");
+    return [cmd, a]() -> int { return cmd->parsed() ? runReference(*a) : 0; };
+}
+
+}  // namespace huygens::cli

@@ -1,0 +1,132 @@
+#include "render_args.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace huygens::cli {
+
+namespace {
+
+void parseResamplingChoices(RenderArgs& args) {
+    using Jitter = RenderOptions::Jitter;
+    if (args.jitter == "auto") args.render.jitter = Jitter::Auto;
+    else if (args.jitter == "on") args.render.jitter = Jitter::On;
+    else if (args.jitter == "off") args.render.jitter = Jitter::Off;
+    else throw InputError("unknown --jitter '" + args.jitter + "'; known: auto, on, off");
+    const auto bias = parseBias(args.bias);
+    if (!bias) throw InputError("unknown --bias '" + args.bias + "'; known: biased, unbiased");
+    args.render.resampling.bias = *bias;
+    if (!args.target.empty()) {
+        const auto target = parseTarget(args.target);
+        if (!target) throw InputError("unknown --target '" + args.target + "'; known: incident, response");
+        args.render.resampling.target = *target;
+    }
+}
+
+void addResamplingOptions(CLI::App* cmd, RenderArgs& args) {
+    ResamplingOptions& r = args.render.resampling;
+    cmd->add_option("--frames", args.render.frames, "Frames to render (-o with %04d writes every frame)")
+        ->capture_default_str();
+    cmd->add_flag("--accumulate", args.render.accumulate, "Average all frames into the image (convergence studies)");
+    cmd->add_option("--orbit", args.render.orbitDegreesPerFrame,
+                    "Camera motion: turn about the vertical axis through the scene centre, degrees per frame");
+    cmd->add_option("--orbit-start", args.render.orbitStartDegrees, "Camera motion: the first frame's turn in degrees");
+    cmd->add_option("--beams-per-pixel", r.beamsPerPixel, "Resampling: beams stored per pixel (K)")->capture_default_str();
+    cmd->add_option("--bias", args.bias, "Resampling normalization: biased (1/M, the paper's) or unbiased (1/Z)")
+        ->capture_default_str();
+    cmd->add_option("--target", args.target, "Resampling target: incident (sum of S0 at x1) or response (after x1's scatter)");
+    cmd->add_option("--neighbours", r.neighbours, "Spatial reuse: neighbours per pixel")->capture_default_str();
+    cmd->add_option("--radius", r.radius, "Spatial reuse: radius in pixels")->capture_default_str();
+    cmd->add_option("--history-cap", r.historyCap, "Temporal reuse: history M cap, x the current M")->capture_default_str();
+    cmd->add_option("--max-age", r.maxAge, "Temporal reuse: frames a sample may be reused")->capture_default_str();
+}
+
+}  // namespace
+
+void addRenderOptions(CLI::App* cmd, RenderArgs& args, bool reference) {
+    cmd->add_option("scene", args.scene, "Scene file (.gltf or .glb), or builtin:NAME");
+    cmd->add_option("-o,--outfile", args.output, "Output EXR file")->capture_default_str();
+    cmd->add_option("--width", args.render.width, "Image width in pixels")->capture_default_str();
+    cmd->add_option("--height", args.render.height, "Image height in pixels")->capture_default_str();
+    cmd->add_option("--spp", args.render.samplesPerPixel, "Samples per pixel (one dispatch round each)")
+        ->capture_default_str();
+    cmd->add_option("--seed", args.render.seed, "Random seed")->capture_default_str();
+    cmd->add_option("--camera", args.camera, "glTF camera by name or index (default: first, else framed)");
+    cmd->add_option("--aov", args.aovs, "Extra EXR layers: albedo, normal, depth, position, motion")->delimiter(',');
+    if (!reference)
+        cmd->add_option("--mode", args.mode,
+                        "preview (no light transport), plt (Physical Light Transport), temporal or spatiotemporal "
+                        "(PLT with reservoir resampling of beams); default: plt, spatiotemporal when --frames > 1");
+    if (!reference) addResamplingOptions(cmd, args);
+    cmd->add_flag("!--no-default-light", args.render.defaultLight,
+                  "Render a scene without lights black instead of lighting it with a default key light");
+    cmd->add_option("--max-depth", args.render.maxDepth, "PLT: scattering vertices after the visible point")
+        ->capture_default_str();
+    cmd->add_option("--tile", args.render.tileSize, "PLT: sample/solve tile size in pixels (bounds the vertex buffer)")
+        ->capture_default_str();
+    cmd->add_option("--polarizer", args.polarizerAngle,
+                    "PLT: linear polarizer in front of the detector, transmission axis in degrees from +x");
+    cmd->add_option("--polarizer-strength", args.polarizerStrength, "PLT: polarizer strength in [0, 1]")
+        ->capture_default_str();
+    cmd->add_option("--jitter", args.jitter,
+                    "Camera rays: auto (random in the pixel when spp > 1 or --accumulate), on, off (pixel centres)")
+        ->capture_default_str();
+    cmd->add_flag("--half", args.halfFloat, "Store half floats instead of 32-bit floats");
+    cmd->add_option("--preview", args.preview, "Also write a tone-mapped PNG preview");
+    cmd->add_flag("-q,--quiet", args.quiet, "No progress bar or summary");
+    args.device.add(*cmd);
+}
+
+void prepareRenderOptions(RenderArgs& args) {
+    for (const std::string& name : args.aovs) {
+        const auto aov = parseAov(name);
+        if (!aov) throw InputError("unknown --aov '" + name + "'; known: albedo, normal, depth, position, motion");
+        args.render.aovs.push_back(*aov);
+    }
+    if (!args.camera.empty()) args.render.camera = args.camera;
+    if (args.mode.empty()) args.mode = args.render.frames > 1 ? "spatiotemporal" : "plt";
+    const auto mode = parseMode(args.mode);
+    if (!mode) throw InputError("unknown --mode '" + args.mode + "'; known: preview, plt, temporal, spatiotemporal");
+    args.render.mode = *mode;
+    parseResamplingChoices(args);
+    if (args.polarizerAngle) args.render.polarizer = Polarizer{*args.polarizerAngle, args.polarizerStrength};
+    args.render.validate();
+}
+
+void checkOutputPath(const std::filesystem::path& path, const char* what, const char* extension) {
+    if (path.extension() != extension)
+        throw InputError(std::string(what) + " '" + path.string() + "' must end in " + extension);
+    const auto parent = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(parent, ec))
+        throw InputError(std::string(what) + " '" + path.string() + "': directory '" + parent.string() +
+                         "' does not exist");
+    if (access(parent.c_str(), W_OK) != 0)
+        throw InputError(std::string(what) + " '" + path.string() + "': directory '" + parent.string() +
+                         "' is not writable");
+}
+
+Scene loadScene(const std::string& argument) {
+    if (argument.empty()) return Scene::builtin(Scene::defaultBuiltin());
+    const std::string prefix = "builtin:";
+    if (argument.rfind(prefix, 0) == 0) return Scene::builtin(argument.substr(prefix.size()));
+    return Scene::load(argument);
+}
+
+void printWarnings(const std::vector<std::string>& warnings, bool quiet) {
+    if (quiet) return;
+    for (const std::string& warning : warnings) std::fprintf(stderr, "huygens: warning: %s\n", warning.c_str());
+}
+
+void printPassTimes(const FrameStatistics& statistics) {
+    std::string passes;
+    for (const PassTiming& t : statistics.passes) {
+        char entry[96];
+        std::snprintf(entry, sizeof(entry), "%s%s %.2f ms", passes.empty() ? "" : ", ", t.pass.c_str(), t.milliseconds);
+        passes += entry;
+    }
+    if (!passes.empty()) std::fprintf(stderr, "huygens: GPU time: %s\n", passes.c_str());
+}
+
+}  // namespace huygens::cli

@@ -1,0 +1,52 @@
+// The options `render` and `reference` share, and the checks both make before a long
+// render (the output must be writable, the scene must load).
+#pragma once
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+#include "huygens/huygens.hpp"
+
+namespace huygens::cli {
+
+struct RenderArgs {
+    std::string scene;
+    std::string output = "render.exr";
+    std::string preview;
+    RenderOptions render;
+    std::string camera;
+    std::vector<std::string> aovs;
+    std::string mode;  // default: plt for one frame, spatiotemporal for more
+    std::string bias = "unbiased";
+    std::string jitter = "auto";
+    std::string target;
+    std::optional<float> polarizerAngle;
+    float polarizerStrength = 1.0f;
+    bool halfFloat = false;
+    bool quiet = false;
+    DeviceOptions device;
+};
+
+// Registers the shared options; `reference` has no --mode and no resampling options.
+void addRenderOptions(CLI::App* cmd, RenderArgs& args, bool reference);
+
+// Turns the parsed strings into args.render and validates it (throws InputError).
+void prepareRenderOptions(RenderArgs& args);
+
+// Fails before a long render, not after it: the output must be a writable `extension` file.
+void checkOutputPath(const std::filesystem::path& path, const char* what, const char* extension);
+
+// A scene file, builtin:NAME, or (empty) the default built-in scene.
+Scene loadScene(const std::string& argument);
+
+// Prints warnings unless quiet, one "huygens: warning:" line each.
+void printWarnings(const std::vector<std::string>& warnings, bool quiet);
+
+// "huygens: GPU time: pass 1.23 ms, ..." (nothing when there were no timed passes).
+void printPassTimes(const FrameStatistics& statistics);
+
+}  // namespace huygens::cli
