@@ -50,10 +50,32 @@ huygens_add_shaders(huygens_shaders
     shaders/tests/coherence_probe.comp
   INCLUDE_DIRS shaders)
 
+# ---- the spectral colour code, and the uplift table fitted with it at build time -------
+add_library(huygens_spectrum OBJECT src/spectrum/spectrum.cpp src/spectrum/uplift_table.cpp)
+target_include_directories(huygens_spectrum PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+target_link_libraries(huygens_spectrum PRIVATE glm::glm)
+set_target_properties(huygens_spectrum PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(huygens_spectrum PRIVATE -Wall -Wextra)
+
+add_executable(huygens_uplift_table tools/uplift-table/main.cpp $<TARGET_OBJECTS:huygens_spectrum>)
+target_include_directories(huygens_uplift_table PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+target_link_libraries(huygens_uplift_table PRIVATE glm::glm)
+set(HUYGENS_UPLIFT_TABLE_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/uplift_table_data.cpp)
+add_custom_command(
+  OUTPUT ${HUYGENS_UPLIFT_TABLE_SOURCE}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+  COMMAND huygens_uplift_table ${HUYGENS_UPLIFT_TABLE_SOURCE}
+  DEPENDS huygens_uplift_table
+  COMMENT "Fitting the RGB -> spectrum table of texture colours"
+  VERBATIM)
+
 # ---- the library ------------------------------------------------------------------------
 file(GLOB_RECURSE HUYGENS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+list(FILTER HUYGENS_SOURCES EXCLUDE REGEX "/src/spectrum/")
 add_library(huygens
   ${HUYGENS_SOURCES}
+  $<TARGET_OBJECTS:huygens_spectrum>
+  ${HUYGENS_UPLIFT_TABLE_SOURCE}
   ${HUYGENS_SHADERS_EMBED_SOURCE})
 add_library(huygens::huygens ALIAS huygens)
 add_dependencies(huygens huygens_shaders)

@@ -31,6 +31,7 @@
 #include "lib/surface.glsl"
 #include "lib/textures.glsl"
 #include "lib/thin_film.glsl"
+#include "lib/uplift.glsl"
 #include "shared/plt_layout.h"
 
 const uint kMaterialDiffuse = 0u;
@@ -47,7 +48,6 @@ const float kInvPi = 0.31830988618;
 struct PltMaterial {
     uint kind;
     vec3 reflectance;      // sigmoid coefficients of the base colour
-    float textureScale;    // luminance ratio of the base colour texture (1 without one)
     vec3 baseColor;        // linear RGB factor x texture (conductor index mapping)
     float ior;
     float specularWeight;  // KHR_materials_specular: scales a dielectric's interface
@@ -68,16 +68,13 @@ PltMaterial pltMaterial(SurfacePoint p) {
     GpuMaterialSpectrum spectrum = materialSpectra[p.material];
     PltMaterial m;
     vec4 base = g.baseColor;
-    m.textureScale = 1.0;
+    m.reflectance = spectrum.reflectance;  // fitted on the host for the factor alone
     if (g.baseColorTexture != kInvalidIndex) {
-        // Textures modulate the uplifted factor by their luminance: colour detail from
-        // textures is not uplifted per texel yet.
-        vec4 texel = sampleTexture(g.baseColorTexture, p.uv, true);
-        base *= texel;
-        m.textureScale = dot(texel.rgb, vec3(0.2126, 0.7152, 0.0722));
+        // factor × texel is a new colour: uplifted per texel through the table.
+        base *= sampleTexture(g.baseColorTexture, p.uv, true);
+        m.reflectance = upliftCoefficients(base.rgb);
     }
     m.baseColor = base.rgb;
-    m.reflectance = spectrum.reflectance;
     m.ior = g.ior;
     m.specularWeight = clamp(g.specular, 0.0, 1.0);
     // glTF's metallic-roughness texture: roughness in green, metalness in blue (linear).
@@ -121,7 +118,7 @@ PltMaterial pltMaterial(SurfacePoint p) {
 }
 
 vec4 diffuseReflectance(PltMaterial m, vec4 lambda_nm) {
-    return min(sigmoidPolynomial4(m.reflectance, lambda_nm) * m.textureScale, vec4(1.0));
+    return sigmoidPolynomial4(m.reflectance, lambda_nm);
 }
 
 bool conductorInterface(PltMaterial m) {
@@ -180,7 +177,7 @@ float mirrorFraction(PltMaterial m, float cosIn, float cosOut, float lambda_nm) 
 vec3 lobeProbabilities(PltMaterial m, float cosView, float heroLambda_nm) {
     float specular = hasInterfaceLobes(m) ? interfaceReflectance(m, cosView, heroLambda_nm) : 0.0;
     float mirrorShare = mirrorFraction(m, cosView, cosView, heroLambda_nm);
-    float diffuse = hasDiffuseBase(m) ? (1.0 - specular) * sigmoidPolynomial(m.reflectance, heroLambda_nm) * m.textureScale : 0.0;
+    float diffuse = hasDiffuseBase(m) ? (1.0 - specular) * sigmoidPolynomial(m.reflectance, heroLambda_nm) : 0.0;
     vec3 energy = vec3(specular * mirrorShare, specular * (1.0 - mirrorShare), diffuse);
     // Which lobes exist: the coherent fraction is largest at long wavelengths.
     vec3 exists = vec3(hasInterfaceLobes(m) && mirrorFraction(m, cosView, cosView, kLambdaMax_nm) > 1e-4 ? 1.0 : 0.0,

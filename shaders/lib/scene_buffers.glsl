@@ -1,5 +1,5 @@
 // Scene storage buffers, declared once for every pass. Define SCENE_BINDING before
-// including: the scene takes bindings SCENE_BINDING .. SCENE_BINDING+9 of set 0
+// including: the scene takes bindings SCENE_BINDING .. SCENE_BINDING+10 of set 0
 // (GpuScene::bindings()).
 #ifndef HUYGENS_SCENE_BUFFERS_GLSL
 #define HUYGENS_SCENE_BUFFERS_GLSL
@@ -20,6 +20,7 @@ layout(set = 0, binding = SCENE_BINDING + 6, scalar) readonly buffer SpectrumBuf
 layout(set = 0, binding = SCENE_BINDING + 7, scalar) readonly buffer EmissiveBuffer { GpuEmissiveTriangle emissiveTriangles[]; };
 layout(set = 0, binding = SCENE_BINDING + 8, scalar) readonly buffer LightBuffer { GpuPunctualLight punctualLights[]; };
 layout(set = 0, binding = SCENE_BINDING + 9, scalar) readonly buffer GratingBuffer { GpuGrating materialGratings[]; };
+layout(set = 0, binding = SCENE_BINDING + 10, scalar) readonly buffer UpliftBuffer { float upliftTable[]; };
 
 GpuTriangle loadTriangle(uint index) {
     int base = int(3u * index);

@@ -34,6 +34,8 @@ HD_CONST(uint, kProbeGgxSample, 19u);           // a.xyz wo, a.w α, b.xy u → 
 HD_CONST(uint, kProbeGgxEval, 20u);             // a.xyz wo, a.w α, b.xyz wi → r0 (f, pdf(wi), weight, D_wo(h))
 HD_CONST(uint, kProbeCoherentFraction, 21u);    // a (cos θi, cos θo, σ nm, λ nm) → r0.x
 HD_CONST(uint, kProbeRoughness, 22u);           // a.x roughness → r0.x α, r0.y σ nm
+// uplift.glsl (binding 3: the uplift table)
+HD_CONST(uint, kProbeUplift, 23u);              // a.xyz rgb → r0.xyz upliftCoefficients
 
 struct SpectrumProbeRow {
     uint function;

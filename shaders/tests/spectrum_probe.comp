@@ -1,5 +1,6 @@
 #version 460
-// Test kernel for lib/spectrum.glsl, lib/sampling.glsl and lib/microfacet.glsl: one
+// Test kernel for lib/spectrum.glsl, lib/sampling.glsl, lib/microfacet.glsl and
+// lib/uplift.glsl: one
 // invocation per row evaluates the function named by row.function (shared/spectrum_probe.h).
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_scalar_block_layout : require
@@ -14,7 +15,10 @@ layout(local_size_x = 64) in;
 layout(scalar, binding = 0) readonly buffer Rows { SpectrumProbeRow rows[]; };
 layout(scalar, binding = 1) writeonly buffer Results { SpectrumProbeResult results[]; };
 layout(scalar, binding = 2) readonly buffer AliasTable { GpuEmissiveTriangle aliasTable[]; };
+layout(scalar, binding = 3) readonly buffer UpliftTable { float upliftTable[]; };
 layout(push_constant, scalar) uniform Push { SpectrumProbePush push; };
+
+#include "lib/uplift.glsl"
 
 SpectrumProbeResult evaluateSpectrum(uint function, vec4 a, vec4 b) {
     SpectrumProbeResult r;
@@ -130,7 +134,11 @@ void main() {
     const vec4 a = rows[index].a;
     const vec4 b = rows[index].b;
     SpectrumProbeResult r;
-    if (function <= kProbeEmission) {
+    if (function == kProbeUplift) {
+        r.r0 = vec4(upliftCoefficients(a.xyz), 0.0);
+        r.r1 = vec4(0.0);
+        r.r2 = vec4(0.0);
+    } else if (function <= kProbeEmission) {
         r = evaluateSpectrum(function, a, b);
     } else if (function <= kProbePdfConversions) {
         r = evaluateSampling(function, a, b);

@@ -7,6 +7,7 @@
 #include "scene/grating_extras.hpp"
 #include "scene/metal_extras.hpp"
 #include "spectrum/spectrum.hpp"
+#include "spectrum/uplift_table.hpp"
 #include "vk/context.hpp"
 
 namespace huygens {
@@ -158,6 +159,11 @@ GpuScene::GpuScene(vk::Context& context, const Scene& scene, const std::vector<P
     lights_ = uploadArray(context, "scene punctual lights", packed.lights);
     spectra_ = uploadArray(context, "scene material spectra", packed.materialSpectra);
     gratings_ = uploadArray(context, "scene material gratings", packed.materialGratings);
+    // Texture colours are uplifted per texel through the table; without textures nothing
+    // reads it and a one-element buffer stands in.
+    const std::span<const float> table = spectrum::embeddedUpliftTable();
+    uplift_ = uploadArray(context, "uplift table",
+                          scene.textures.empty() ? std::vector<float>{} : std::vector<float>(table.begin(), table.end()));
     triangleCount_ = static_cast<std::uint32_t>(packed.triangles.size());
     nodeCount_ = static_cast<std::uint32_t>(packed.nodes.size());
     materialCount_ = static_cast<std::uint32_t>(packed.materials.size());
@@ -168,11 +174,13 @@ GpuScene::GpuScene(vk::Context& context, const Scene& scene, const std::vector<P
 }
 
 std::vector<const vk::Buffer*> GpuScene::bindings() const {
-    return {&triangles_, &shading_, &nodes_, &materials_, &textures_, &texels_, &spectra_, &emissive_, &lights_, &gratings_};
+    return {&triangles_, &shading_, &nodes_,  &materials_, &textures_, &texels_,
+            &spectra_,   &emissive_, &lights_, &gratings_, &uplift_};
 }
 
 const std::vector<const vk::Buffer*> GpuScene::allBuffers() const {
-    return {&triangles_, &shading_, &nodes_, &materials_, &textures_, &texels_, &emissive_, &lights_, &spectra_, &gratings_};
+    return {&triangles_, &shading_, &nodes_,  &materials_, &textures_, &texels_,
+            &emissive_,  &lights_,  &spectra_, &gratings_, &uplift_};
 }
 
 }  // namespace huygens

@@ -37,7 +37,7 @@ class GpuScene {
 public:
     GpuScene(vk::Context& context, const Scene& scene, const std::vector<PunctualLight>& extraLights = {});
 
-    // In the order of lib/scene_buffers.glsl (bindings SCENE_BINDING + 0..9).
+    // In the order of lib/scene_buffers.glsl (bindings SCENE_BINDING + 0..10).
     std::vector<const vk::Buffer*> bindings() const;
     // Which of those are texel buffers (triangles, nodes), for a scene at `firstBinding`.
     static std::vector<std::uint32_t> texelBindings(std::uint32_t firstBinding) {
@@ -57,6 +57,7 @@ public:
 
 private:
     vk::Buffer triangles_, shading_, nodes_, materials_, textures_, texels_, emissive_, lights_, spectra_, gratings_;
+    vk::Buffer uplift_;  // shared/uplift_table.h
     std::uint32_t triangleCount_ = 0, nodeCount_ = 0, materialCount_ = 0, textureCount_ = 0;
     std::uint32_t emissiveCount_ = 0, lightCount_ = 0, bvhDepth_ = 0;
 };

@@ -167,7 +167,7 @@ double sigmoidPolynomial(const glm::dvec3& c, double lambda_nm) {
     return sigmoid((c[0] * t + c[1]) * t + c[2]);
 }
 
-ReflectanceFit fitReflectance(const glm::dvec3& rgbIn) {
+ReflectanceFit fitReflectance(const glm::dvec3& rgbIn, const glm::dvec3& start) {
     const glm::dvec3 target = glm::clamp(rgbIn, 0.0, 1.0);
     ReflectanceFit fit;
     if (target.r == target.g && target.g == target.b) {
@@ -175,8 +175,8 @@ ReflectanceFit fitReflectance(const glm::dvec3& rgbIn) {
         fit.error = maxAbs(evaluateUplift(glm::dvec3(fit.coefficients)).rgb - target);
         return fit;
     }
-    // Levenberg–Marquardt on the RGB residual, from the flat ½ spectrum (c = 0).
-    glm::dvec3 c(0.0);
+    // Levenberg–Marquardt on the RGB residual, from `start` (default: the flat ½ spectrum).
+    glm::dvec3 c = start;
     UpliftEvaluation e = evaluateUplift(c);
     double cost = glm::dot(e.rgb - target, e.rgb - target);
     double damping = 1e-3;

@@ -55,8 +55,9 @@ struct ReflectanceFit {
     int iterations = 0;
 };
 // Coefficients whose spectrum reflects `rgb` (linear Rec.709, clamped to [0, 1]) under
-// the white illuminant. Greys give a flat spectrum exactly.
-ReflectanceFit fitReflectance(const glm::dvec3& rgb);
+// the white illuminant. Greys give a flat spectrum exactly. `start`: the coefficients the
+// search begins at (a neighbouring colour's fit converges in a few steps).
+ReflectanceFit fitReflectance(const glm::dvec3& rgb, const glm::dvec3& start = glm::dvec3(0.0));
 
 // Emission: L(λ) = scale · S(poly(t)) · illuminantD65(λ), scale = 2·max(rgb) so the fit
 // target rgb/scale has its largest component at ½ (well inside the sigmoid's range).

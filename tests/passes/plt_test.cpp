@@ -123,6 +123,41 @@ TEST_F(PltTest, WhiteFurnaceReturnsOne) {
     }
 }
 
+// The furnace's sphere with a base colour texture: it sees only walls of radiance 1, so
+// it reads its own reflectance, the texel's linear colour. The texel is uplifted on its
+// own (lib/uplift.glsl); scaling the factor's spectrum by the texel's luminance instead
+// would read grey.
+TEST_F(PltTest, TexturedSphereInTheFurnaceReadsItsTexelColour) {
+    auto srgbToLinear = [](int byte) {
+        const double c = byte / 255.0;
+        return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+    };
+    for (const glm::ivec3 bytes : {glm::ivec3(224, 96, 48), glm::ivec3(40, 120, 220)}) {
+        Scene scene = whiteFurnace();
+        Texture texel;
+        texel.name = "base colour";
+        texel.width = texel.height = 1;
+        texel.rgba8 = {std::uint8_t(bytes.r), std::uint8_t(bytes.g), std::uint8_t(bytes.b), 255};
+        scene.textures.push_back(texel);
+        scene.materials[0].baseColorTexture.index = 0;
+        scene.finalize();
+        const Image image = render(scene, 32, 16);
+        glm::dvec3 sphere(0.0);
+        int count = 0;
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x) {
+                const float dx = x + 0.5f - image.width / 2.0f, dy = y + 0.5f - image.height / 2.0f;
+                if (dx * dx + dy * dy >= 64.0f) continue;
+                const float* p = &image.layers[0].pixels[(std::size_t(y) * image.width + x) * 4];
+                sphere += glm::dvec3(p[0], p[1], p[2]), ++count;
+            }
+        const glm::dvec3 expected(srgbToLinear(bytes.r), srgbToLinear(bytes.g), srgbToLinear(bytes.b));
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(sphere[c] / count, expected[c], 0.02 * std::max({expected.r, expected.g, expected.b}))
+                << "texel (" << bytes.r << ", " << bytes.g << ", " << bytes.b << "), channel " << c;
+    }
+}
+
 }  // namespace
 }  // namespace huygens
 

@@ -15,6 +15,7 @@
 #include "shared/spectral_constants.h"
 #include "shared/spectrum_probe.h"
 #include "spectrum/spectrum.hpp"
+#include "spectrum/uplift_table.hpp"
 #include "support/ggx_reference.hpp"
 #include "support/gpu_test.hpp"
 #include "vk/buffer.hpp"
@@ -238,8 +239,11 @@ protected:
                                vk::MemoryUse::Upload);
         rowBuffer.upload(rows.data(), rowBytes);
         aliasBuffer.upload(alias.data(), alias.size() * sizeof(alias[0]));
-        vk::ComputePipeline pipeline(context(), {"spectrum_probe", 3, sizeof(gpu::SpectrumProbePush), {}});
-        pipeline.bind({&rowBuffer, &resultBuffer, &aliasBuffer});
+        const std::span<const float> uplift = spectrum::embeddedUpliftTable();
+        vk::Buffer upliftBuffer(context(), "spectrum probe uplift table", uplift.size_bytes(), vk::MemoryUse::Upload);
+        upliftBuffer.upload(uplift.data(), uplift.size_bytes());
+        vk::ComputePipeline pipeline(context(), {"spectrum_probe", 4, sizeof(gpu::SpectrumProbePush), {}});
+        pipeline.bind({&rowBuffer, &resultBuffer, &aliasBuffer, &upliftBuffer});
         const gpu::SpectrumProbePush push{std::uint32_t(rows.size()), aliasCount, 0, 0};
         const auto groups = std::uint32_t((rows.size() + 63) / 64);
         vk::submitNow(context(), [&](VkCommandBuffer cmd) {
@@ -559,6 +563,40 @@ TEST_F(SpectrumTest, ReflectanceUpliftRoundTripsAndStaysInZeroOne) {
         EXPECT_LE(highest, 1.0) << c.name;
         if (c.rgb.r == c.rgb.g && c.rgb.g == c.rgb.b) EXPECT_EQ(lowest, highest) << c.name << ": grey is not flat";
     }
+}
+
+// Texture colours go through the table of fitted coefficients (lib/uplift.glsl): the
+// GLSL lookup must be the host's (spectrum::lookupUplift), and the interpolated
+// coefficients must still reflect the colour. Measured over 2000 random colours at
+// N = 32: mean error 0.0011, worst 0.0057 (linear RGB, reflectances ≤ 1).
+TEST_F(SpectrumTest, TextureUpliftTableLookupMatchesTheHostAndReflectsTheColour) {
+    std::vector<glm::vec3> colours;
+    for (const UpliftCase& c : kUpliftCases) colours.push_back(glm::vec3(c.rgb));
+    for (float g : {0.0f, 0.001f, 0.18f, 0.5f, 1.0f}) colours.push_back(glm::vec3(g));
+    colours.insert(colours.end(), {{1, 1, 0}, {0, 1, 1}, {1, 0, 1}, {0.02f, 0.01f, 0.0f}, {2.0f, -1.0f, 0.5f}});
+    std::mt19937 rng(5u);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    for (int i = 0; i < 400; ++i) colours.push_back({unit(rng), unit(rng), unit(rng)});
+    std::vector<Row> rows;
+    for (const glm::vec3& c : colours) rows.push_back(row(gpu::kProbeUplift, glm::vec4(c, 0.0f)));
+    const std::vector<Result> results = run(rows);
+    const std::span<const float> table = spectrum::embeddedUpliftTable();
+    double worst = 0.0, sum = 0.0;
+    for (std::size_t i = 0; i < colours.size(); ++i) {
+        const glm::vec3 host = spectrum::lookupUplift(table, colours[i]);
+        for (int j = 0; j < 3; ++j)
+            EXPECT_NEAR(results[i].r0[j], host[j], 1e-4 * std::max(1.0f, std::abs(host[j])))
+                << "colour " << i << " coefficient " << j;
+        const dvec3 c(results[i].r0);
+        const dvec3 rgb = spectrum::spectrumToRgb(
+            [&](double l) { return spectrum::sigmoidPolynomial(c, l) * spectrum::illuminantD65(l); });
+        const dvec3 difference = glm::abs(rgb - glm::clamp(dvec3(colours[i]), 0.0, 1.0));
+        const double error = std::max({difference.r, difference.g, difference.b});
+        worst = std::max(worst, error);
+        sum += error;
+    }
+    EXPECT_LT(worst, 0.01) << "the table's worst colour error";
+    EXPECT_LT(sum / double(colours.size()), 0.002) << "the table's mean colour error";
 }
 
 TEST_F(SpectrumTest, WhiteReflectanceIsFlatOneAndWhiteEmissionIsD65) {
