@@ -50,6 +50,7 @@ struct Material {
     float ior = 1.5f;                // KHR_materials_ior
     float specularFactor = 1.0f;     // KHR_materials_specular: 0 makes a dielectric Lambertian
     float transmissionFactor = 0.0f; // KHR_materials_transmission
+    float dispersion = 0.0f;         // KHR_materials_dispersion: 20 / Abbe number (0: none)
     TextureRef transmissionTexture;
     ThinFilm thinFilm;
     bool doubleSided = false;

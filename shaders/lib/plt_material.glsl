@@ -50,6 +50,7 @@ struct PltMaterial {
     vec3 reflectance;      // sigmoid coefficients of the base colour
     vec3 baseColor;        // linear RGB factor x texture (conductor index mapping)
     float ior;
+    float dispersion;      // KHR_materials_dispersion: 20 / Abbe number (glass)
     float specularWeight;  // KHR_materials_specular: scales a dielectric's interface
     float alpha;           // GGX α of the glossy lobe; 0: the interface is a mirror
     float heightRms_nm;    // RMS height behind the coherent fraction (0: smooth)
@@ -76,6 +77,7 @@ PltMaterial pltMaterial(SurfacePoint p) {
     }
     m.baseColor = base.rgb;
     m.ior = g.ior;
+    m.dispersion = g.dispersion;
     m.specularWeight = clamp(g.specular, 0.0, 1.0);
     // glTF's metallic-roughness texture: roughness in green, metalness in blue (linear).
     float roughness = g.roughness;
@@ -256,9 +258,20 @@ vec4 nonDeltaResponse(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec4 l
     return value;
 }
 
-// Refractive indices on the viewer's side and on the far side of a glass surface:
+// Glass's index at λ. KHR_materials_dispersion: Cauchy's n(λ) = A + B/λ² through
+// n_d = ior at 587.6 nm with the Abbe number V = 20/dispersion, i.e.
+// n(λ) = max(n_d + (n_d − 1)/V · (523655 nm²/λ² − 1.5168), 1) (docs/physics/optics.md).
+float glassIor(PltMaterial m, float lambda_nm) {
+    if (m.dispersion <= 0.0) return m.ior;
+    return max(m.ior + (m.ior - 1.0) * (m.dispersion / 20.0) * (523655.0 / (lambda_nm * lambda_nm) - 1.5168), 1.0);
+}
+
+// Refractive indices on the viewer's side and on the far side of a glass surface at λ:
 // the geometric front face looks into air.
-vec2 glassMedia(PltMaterial m, bool viewerInFront) { return viewerInFront ? vec2(1.0, m.ior) : vec2(m.ior, 1.0); }
+vec2 glassMedia(PltMaterial m, bool viewerInFront, float lambda_nm) {
+    float n = glassIor(m, lambda_nm);
+    return viewerInFront ? vec2(1.0, n) : vec2(n, 1.0);
+}
 
 struct LobeSample {
     vec3 direction;  // leaving the surface (toward the next vertex)
@@ -290,25 +303,24 @@ LobeSample sampleLobe(PltMaterial m, vec3 n, vec3 toViewer, bool viewerInFront, 
         return s;
     }
     if (m.kind == kMaterialGlass) {
-        vec2 media = glassMedia(m, viewerInFront);
-        float reflectance = fresnelReflectanceUnpolarized(cosView, media.x, vec2(media.y, 0.0));
-        float pReflect = clamp(reflectance, 0.02, 0.98);
+        vec2 media = glassMedia(m, viewerInFront, heroLambda_nm);
+        vec3 refracted = refract(-toViewer, n, media.x / media.y);
+        bool totalInternal = dot(refracted, refracted) == 0.0;
+        float reflectance = totalInternal ? 1.0 : fresnelReflectanceUnpolarized(cosView, media.x, vec2(media.y, 0.0));
+        // Under total internal reflection the mirror is the only lobe (probability 1).
+        float pReflect = totalInternal ? 1.0 : clamp(reflectance, 0.02, 0.98);
+        // With dispersion, the refracted direction belongs to the hero alone, and so does
+        // a total internal reflection (other wavelengths could refract there).
+        uint dispersive = m.dispersion > 0.0 ? kVertexDispersive : 0u;
         if (u.z < pReflect) {
             s.direction = mirror;
             s.pdf = pReflect;
-            s.lobe = kLobeSpecularReflection | kVertexDelta;
+            s.lobe = kLobeSpecularReflection | kVertexDelta | (totalInternal ? dispersive : 0u);
             s.weight = reflectance / pReflect;
         } else {
-            s.direction = refract(-toViewer, n, media.x / media.y);
-            if (dot(s.direction, s.direction) == 0.0) {  // total internal reflection
-                s.direction = mirror;
-                s.pdf = 1.0 - pReflect;
-                s.lobe = kLobeSpecularReflection | kVertexDelta;
-                s.weight = 1.0 / (1.0 - pReflect);
-                return s;
-            }
+            s.direction = refracted;
             s.pdf = 1.0 - pReflect;
-            s.lobe = kLobeSpecularTransmission | kVertexDelta;
+            s.lobe = kLobeSpecularTransmission | kVertexDelta | dispersive;
             s.weight = (1.0 - reflectance) / (1.0 - pReflect);
         }
         return s;
@@ -403,7 +415,6 @@ void applySpecular(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint l
     // refraction; the Fresnel normal faces the light.
     vec3 nLight = lobeKind == kLobeSpecularTransmission ? -n : n;
     float cosIn = max(dot(nLight, -incoming), 1e-4);
-    vec2 media = glassMedia(m, viewerInFront);  // (viewer side, far side)
     vec3 s = fresnelSDirection(nLight, incoming);
     BeamFrame inFrame = BeamFrame(incoming, fresnelPDirection(s, incoming));
     beamRotateTo(beam, inFrame.tangent);
@@ -422,6 +433,7 @@ void applySpecular(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint l
     }
     mat4 mm[4];
     [[dont_unroll]] for (uint i = 0u; i < 4u; ++i) {
+        vec2 media = glassMedia(m, viewerInFront, lambda_nm[i]);  // (viewer side, far side)
         if (lobeKind == kLobeSpecularTransmission) {
             // From the far side into the viewer's side; radiance scales by (n_t / n_i)^2.
             float ratio = media.x / media.y;

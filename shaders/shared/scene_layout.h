@@ -57,7 +57,7 @@ struct GpuBvhNode {
 HD_CHECK_SIZE(GpuBvhNode, 64);
 HD_CHECK_OFFSET(GpuBvhNode, index1, 44);
 
-// Every material parameter the passes read: 96 bytes. Texture fields index GpuTexture
+// Every material parameter the passes read: 112 bytes. Texture fields index GpuTexture
 // entries or are kInvalidIndex.
 struct GpuMaterial {
     vec4 baseColor;          // linear RGBA factor
@@ -80,7 +80,8 @@ struct GpuMaterial {
     uint normalTexture;
     uint metal;              // named metal (shared/materials_constants.h) or kInvalidIndex
     float specular;          // KHR_materials_specular specularFactor (dielectrics)
-    uint reserved0, reserved1, reserved2;
+    float dispersion;        // KHR_materials_dispersion: 20 / Abbe number (glass; 0: none)
+    uint reserved1, reserved2;
 };
 HD_CHECK_SIZE(GpuMaterial, 112);
 HD_CHECK_OFFSET(GpuMaterial, metallic, 32);

@@ -253,6 +253,13 @@ Material convertMaterial(const tinygltf::Material& source, const std::string& wh
         material.transmissionTexture =
             extensionTexture(textures, *transmission, "transmissionTexture", where);
     }
+    if (auto* dispersion = findExtension(extensions, "KHR_materials_dispersion", what)) {
+        // Cauchy's n(λ) = A + B/λ² through n_d = ior at 587.6 nm, with the Abbe number
+        // 20/dispersion (docs/physics/optics.md "Dispersion").
+        const std::string where = what + " KHR_materials_dispersion";
+        material.dispersion = numberOr(*dispersion, "dispersion", 0.0f, where);
+        if (material.dispersion < 0.0f) fail(where, "dispersion must be >= 0");
+    }
     if (auto* film = findExtension(extensions, "KHR_materials_iridescence", what)) {
         const std::string where = what + " KHR_materials_iridescence";
         ThinFilm& thinFilm = material.thinFilm;

@@ -39,6 +39,7 @@ gpu::GpuMaterial packMaterial(const Material& m) {
     g.normalTexture = textureIndex(m.normalTexture);
     g.metal = parseMetalExtras(m).value_or(gpu::kInvalidIndex);
     g.specular = m.specularFactor;
+    g.dispersion = m.dispersion;
     return g;
 }
 

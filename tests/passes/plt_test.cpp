@@ -448,6 +448,122 @@ TEST_F(PltTest, GratingFirstOrderHasTheGratingEquationsWavelength) {
     EXPECT_GT(glm::length(renderedDirection - shifted), 0.05);
 }
 
+// KHR_materials_dispersion's index: Cauchy through n_d at 587.6 nm, Abbe number 20/dispersion.
+double cauchyIndex(double nd, double dispersion, double lambda_nm) {
+    return std::max(nd + (nd - 1.0) * (dispersion / 20.0) * (523655.0 / (lambda_nm * lambda_nm) - 1.5168), 1.0);
+}
+
+// Snell's law for a ray d arriving at a surface whose normal n faces it (dot(d, n) < 0),
+// from index n1 into n2; false under total internal reflection. Also gives the
+// unpolarized-per-component transmittances Ts, Tp (1 − Fresnel R).
+bool refractThrough(glm::dvec3& d, glm::dvec3 n, double n1, double n2, double& ts, double& tp) {
+    const double cosI = -glm::dot(d, n), eta = n1 / n2;
+    const double k = 1.0 - eta * eta * (1.0 - cosI * cosI);
+    if (k < 0.0) return false;
+    const double cosT = std::sqrt(k);
+    const double rs = (n1 * cosI - n2 * cosT) / (n1 * cosI + n2 * cosT);
+    const double rp = (n2 * cosI - n1 * cosT) / (n2 * cosI + n1 * cosT);
+    ts = 1.0 - rs * rs;
+    tp = 1.0 - rp * rp;
+    d = glm::normalize(eta * d + (eta * cosI - cosT) * n);
+    return true;
+}
+
+// Where the ray o + t d meets the plane through p with normal n.
+glm::dvec3 hitPlane(glm::dvec3 o, glm::dvec3 d, glm::dvec3 p, glm::dvec3 n) {
+    return o + d * (glm::dot(p - o, n) / glm::dot(d, n));
+}
+
+// A 60° glass prism (n_d 1.5, dispersion 1: Abbe number 20) seen by a far, narrow camera
+// through its left face at the angle of minimum deviation for 550 nm, and behind it, 20 m
+// along that wavelength's exit direction, a 10 cm light: only a band of wavelengths
+// around 550 nm bends onto the light. The plate's RGB must be this band's, computed here
+// with an independent Snell + Fresnel trace of the same camera rays through the prism for
+// 1360 wavelengths. Without dispersion every wavelength would leave at 587.6 nm's angle,
+// 7 mrad off the light (it spans 5 mrad): the image would be black.
+TEST_F(PltTest, PrismBendsTheCauchyBandOntoTheLight) {
+    const double nd = 1.5, dispersion = 1.0, design_nm = 550.0;
+    const double nDesign = cauchyIndex(nd, dispersion, design_nm);
+    const glm::dvec3 leftNormal(-std::sqrt(0.75), 0.5, 0.0), rightNormal(std::sqrt(0.75), 0.5, 0.0);
+    const glm::dvec3 leftMid(-0.25, std::sqrt(0.75) / 2.0, 0.0), rightMid(0.25, std::sqrt(0.75) / 2.0, 0.0);
+    // Minimum deviation: inside the prism the design ray runs along +x. Reversing it out
+    // through the left face gives the camera's direction.
+    glm::dvec3 toCamera(-1.0, 0.0, 0.0), designOut(1.0, 0.0, 0.0);
+    double ts, tp;
+    ASSERT_TRUE(refractThrough(toCamera, -leftNormal, nDesign, 1.0, ts, tp));
+    ASSERT_TRUE(refractThrough(designOut, -rightNormal, nDesign, 1.0, ts, tp));
+    const glm::dvec3 eye = leftMid + 10.0 * toCamera, lightCenter = rightMid + 20.0 * designOut;
+    const glm::dvec3 lightU(0.0, 0.0, 1.0), lightV = glm::normalize(glm::cross(designOut, lightU));
+    constexpr double kLightHalf = 0.05;
+
+    Scene scene;
+    scene.name = "dispersive prism";
+    Material glass;
+    glass.name = "flint";
+    glass.baseColorFactor = glm::vec4(1.0f);
+    glass.metallicFactor = 0.0f;
+    glass.roughnessFactor = 0.0f;
+    glass.transmissionFactor = 1.0f;
+    glass.ior = float(nd);
+    glass.dispersion = float(dispersion);
+    scene.materials = {glass, blackEmitter(50.0f)};
+    const float h = std::sqrt(0.75f), zl = 1.0f;
+    addQuad(scene, {-0.5f, 0, -zl}, {0, h, -zl}, {0, h, zl}, {-0.5f, 0, zl}, glm::vec3(leftNormal), 0);
+    addQuad(scene, {0.5f, 0, -zl}, {0, h, -zl}, {0, h, zl}, {0.5f, 0, zl}, glm::vec3(rightNormal), 0);
+    addQuad(scene, {-0.5f, 0, -zl}, {0.5f, 0, -zl}, {0.5f, 0, zl}, {-0.5f, 0, zl}, {0, -1, 0}, 0);
+    for (float z : {-zl, zl}) {
+        const auto base = static_cast<std::uint32_t>(scene.vertices.size());
+        for (glm::vec3 p : {glm::vec3(-0.5f, 0, z), glm::vec3(0.5f, 0, z), glm::vec3(0, h, z)})
+            scene.vertices.push_back({p, {0, 0, z > 0 ? 1.0f : -1.0f}, {}});
+        scene.triangles.push_back(z > 0 ? glm::uvec3(base, base + 1, base + 2) : glm::uvec3(base, base + 2, base + 1));
+        scene.triangleMaterial.push_back(0);
+    }
+    const glm::vec3 c = glm::vec3(lightCenter), u = glm::vec3(kLightHalf * lightU), v = glm::vec3(kLightHalf * lightV);
+    addQuad(scene, c - u - v, c + u - v, c + u + v, c - u + v, glm::vec3(-designOut), 1);
+    Camera camera;
+    constexpr float kFov = 0.001f;
+    camera.worldFromCamera = glm::inverse(glm::lookAt(glm::vec3(eye), glm::vec3(leftMid), glm::vec3(0, 0, 1)));
+    camera.yfov = kFov;
+    scene.cameras.push_back(camera);
+    scene.finalize();
+
+    const Image image = render(scene, 8, 1024, 3);
+    const glm::dvec3 rendered = meanRgb(image);
+    ASSERT_GT(glm::length(rendered), 0.0) << "no light through the prism reached the camera";
+
+    // The same camera rays (a 32 x 32 grid over the square image), traced through the
+    // prism per wavelength: light D65 x 50, transmitted (s and p stay s and p: both
+    // faces share the plane of incidence), radiance's n² in and 1/n² out cancel.
+    const glm::dvec3 forward = glm::normalize(leftMid - eye), right = glm::normalize(glm::cross(forward, {0, 0, 1}));
+    const glm::dvec3 up = glm::cross(right, forward);
+    const double tanHalf = std::tan(0.5 * kFov);
+    constexpr int kGrid = 32, kLambdas = 1360;
+    glm::dvec3 expected(0.0);
+    for (int k = 0; k < kLambdas; ++k) {
+        const double lambda = 380.0 + 340.0 * (k + 0.5) / kLambdas, n = cauchyIndex(nd, dispersion, lambda);
+        const glm::dvec3 weight = 50.0 * spectrum::illuminantD65(lambda) * spectrum::wavelengthToRgbWeight(lambda) *
+                                  (340.0 / kLambdas) / double(kGrid * kGrid);
+        for (int i = 0; i < kGrid; ++i)
+            for (int j = 0; j < kGrid; ++j) {
+                glm::dvec3 d = glm::normalize(forward + tanHalf * ((2.0 * (i + 0.5) / kGrid - 1.0) * right +
+                                                                   (2.0 * (j + 0.5) / kGrid - 1.0) * up));
+                double ts1, tp1, ts2, tp2;
+                const glm::dvec3 entry = hitPlane(eye, d, leftMid, leftNormal);
+                if (!refractThrough(d, leftNormal, 1.0, n, ts1, tp1)) continue;
+                const glm::dvec3 exit = hitPlane(entry, d, rightMid, rightNormal);
+                if (!refractThrough(d, -rightNormal, n, 1.0, ts2, tp2)) continue;
+                const glm::dvec3 onLight = hitPlane(exit, d, lightCenter, designOut) - lightCenter;
+                if (std::abs(glm::dot(onLight, lightU)) > kLightHalf || std::abs(glm::dot(onLight, lightV)) > kLightHalf)
+                    continue;
+                expected += 0.5 * (ts1 * ts2 + tp1 * tp2) * weight;
+            }
+    }
+    ASSERT_GT(glm::length(expected), 0.0) << "the test's geometry misses the light";
+    expectColour(rendered, expected, 0.05, "the prism's band");
+    const glm::dvec3 shifted = glm::normalize(spectrum::wavelengthToRgbWeight(design_nm + 40.0));
+    EXPECT_GT(glm::length(glm::normalize(rendered) - shifted), 0.05) << "the colour of 590 nm, not of the band";
+}
+
 }  // namespace
 }  // namespace huygens
 

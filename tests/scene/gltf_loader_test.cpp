@@ -397,6 +397,11 @@ TEST_F(GltfFileTest, IridescenceBothIorSpellingsAndDefaults) {
         json{{"extensions", {{"KHR_materials_specular", {{"specularFactor", 1.5}}}}}});
     outOfRange.write(file("specular.gltf"));
     expectLoadFails(file("specular.gltf"), "specularFactor must be in [0, 1]");
+
+    GltfBuilder negative = triangleWithMaterial(
+        json{{"extensions", {{"KHR_materials_dispersion", {{"dispersion", -0.5}}}}}});
+    negative.write(file("dispersion.gltf"));
+    expectLoadFails(file("dispersion.gltf"), "dispersion must be >= 0");
 }
 
 TEST_F(GltfFileTest, EveryMaterialField) {
@@ -411,7 +416,8 @@ TEST_F(GltfFileTest, EveryMaterialField) {
          {{"KHR_materials_emissive_strength", {{"emissiveStrength", 8}}},
           {"KHR_materials_ior", {{"ior", 1.33}}},
           {"KHR_materials_specular", {{"specularFactor", 0.5}}},
-          {"KHR_materials_transmission", {{"transmissionFactor", 0.9}}}}},
+          {"KHR_materials_transmission", {{"transmissionFactor", 0.9}}},
+          {"KHR_materials_dispersion", {{"dispersion", 0.33}}}}},
         {"extras", {{"tag", "line1\nline2 \"q\""}, {"n", 1.5}, {"list", {1, true, "x"}}}}});
     const Scene scene = loadBuilt(gltf);
     ASSERT_EQ(scene.materials.size(), 1u);
@@ -426,6 +432,7 @@ TEST_F(GltfFileTest, EveryMaterialField) {
     EXPECT_FLOAT_EQ(m.ior, 1.33f);
     EXPECT_FLOAT_EQ(m.specularFactor, 0.5f);
     EXPECT_FLOAT_EQ(m.transmissionFactor, 0.9f);
+    EXPECT_FLOAT_EQ(m.dispersion, 0.33f);
     EXPECT_EQ(json::parse(m.extrasJson),
               json({{"tag", "line1\nline2 \"q\""}, {"n", 1.5}, {"list", {1, true, "x"}}}));
     // The one triangle (area 1/2) is emissive.
