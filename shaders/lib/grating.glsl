@@ -157,23 +157,24 @@ float gratingCoherenceWeight(Coherence c, float lambda_nm, float pitch_um, vec3 
     return mutualCoherence(c, lambda_nm, v);
 }
 
-// Fraction of the reflected power that leaves in each order (slot m + 10); sums to 1.
+// Fraction of the reflected (transmit: transmitted, into nOutgoing) power that leaves in
+// each order (slot m + 10); sums to 1.
 // 1. profile ηm, zero for |m| > maxOrder and for evanescent orders;
 // 2. renormalised over what is left (a lossless grating puts the power of evanescent
 //    orders into propagating ones; proportional sharing is the simplest energy-conserving
 //    rule; it also absorbs the truncated |m| > M tail); if nothing is left (η0 = 0 and all
 //    other orders evanescent) everything goes specular, as for a sub-wavelength grating;
 // 3. coherent fraction w: weight_m = w η'_m + (1 − w) δ_m0.
-void gratingReflectionWeights(GpuGrating g, vec3 incident, vec3 normal, vec3 gHat, float lambda_nm,
-                              float nIncident, float coherenceWeight, out float weight[kGratingSlots]) {
+void gratingOrderWeights(GpuGrating g, vec3 incident, vec3 normal, vec3 gHat, float lambda_nm, float nIncident,
+                         float nOutgoing, bool transmit, float coherenceWeight, out float weight[kGratingSlots]) {
     gratingProfileEfficiencies(g, weight);
     int maxOrder = min(int(g.maxOrder), kGratingMaxOrder);
     float total = 0.0;
     for (int s = 0; s < kGratingSlots; ++s) {
         int m = s - kGratingMaxOrder;
         vec3 unused;
-        bool traced = abs(m) <= maxOrder &&
-                      gratingReflectedOrder(incident, normal, gHat, m, lambda_nm, g.pitch_um, nIncident, unused);
+        bool traced = abs(m) <= maxOrder && gratingOrderDirection(incident, normal, gHat, m, lambda_nm, g.pitch_um,
+                                                                  nIncident, nOutgoing, transmit, unused);
         if (!traced) weight[s] = 0.0;
         total += weight[s];
     }
@@ -185,6 +186,11 @@ void gratingReflectionWeights(GpuGrating g, vec3 incident, vec3 normal, vec3 gHa
     float w = clamp(coherenceWeight, 0.0, 1.0);
     for (int s = 0; s < kGratingSlots; ++s) weight[s] *= w;
     weight[kGratingMaxOrder] += 1.0 - w;
+}
+
+void gratingReflectionWeights(GpuGrating g, vec3 incident, vec3 normal, vec3 gHat, float lambda_nm,
+                              float nIncident, float coherenceWeight, out float weight[kGratingSlots]) {
+    gratingOrderWeights(g, incident, normal, gHat, lambda_nm, nIncident, nIncident, false, coherenceWeight, weight);
 }
 
 // Chooses an order with probability ∝ weight (u uniform in [0, 1)); pmf is the discrete

@@ -59,6 +59,7 @@ struct PltMaterial {
     float filmThickness_nm;
     vec4 emission;         // lib/spectrum.glsl emissionSpectrum coefficients; w = 0: none
     bool conductorBase;    // grating: on a conductor (else on the dielectric)
+    bool gratingTransmits; // grating on glass (KHR_materials_transmission): transmitted orders too
     uint metal;            // named metal (extras) or kInvalidIndex: the base-colour mapping
     GpuGrating grating;
     vec3 gratingVector;    // ĝ in world space
@@ -103,6 +104,7 @@ PltMaterial pltMaterial(SurfacePoint p) {
     m.emission = spectrum.emission;
     m.grating = materialGratings[p.material];
     m.conductorBase = metallic >= 0.5;
+    m.gratingTransmits = !m.conductorBase && g.transmission > 0.0;
     m.metal = g.metal;
     // The grating vector at orientation 0 is world +x projected onto the surface (+z where
     // the surface faces ±x): the same on every triangle of a plate, whatever its meshing.
@@ -273,6 +275,20 @@ vec2 glassMedia(PltMaterial m, bool viewerInFront, float lambda_nm) {
     return viewerInFront ? vec2(1.0, n) : vec2(n, 1.0);
 }
 
+// Whether a lobe crosses the surface (the next vertex is on the far side).
+bool lobeTransmits(uint lobe) {
+    uint kind = lobe & 0xffu;
+    return kind == kLobeSpecularTransmission || kind == kLobeGratingTransmission;
+}
+
+// The indices the incident and outgoing beams of a grating order travel in at λ: air on
+// both sides, except that a grating on glass reflects inside the medium its viewer is in
+// and transmits into the other (media = glassMedia: viewer side, far side).
+vec2 gratingOrderMedia(PltMaterial m, vec2 media, bool transmit) {
+    if (!m.gratingTransmits) return vec2(1.0);
+    return transmit ? media : media.xx;
+}
+
 struct LobeSample {
     vec3 direction;  // leaving the surface (toward the next vertex)
     float pdf;       // solid angle, or a probability for delta lobes
@@ -287,19 +303,34 @@ LobeSample sampleLobe(PltMaterial m, vec3 n, vec3 toViewer, bool viewerInFront, 
     float cosView = max(dot(n, toViewer), 1e-4);
     vec3 mirror = reflect(-toViewer, n);
     if (m.kind == kMaterialGrating) {
-        // Orders at the hero wavelength, chosen by the profile's efficiencies (the beam's
-        // coherence is unknown here: the solve pass weights the order with it).
+        // On glass: reflected or transmitted orders, in proportion to the Fresnel split at
+        // the hero (u.x); then an order by the profile's efficiencies (u.z). The beam's
+        // coherence is unknown here: the solve pass weights the order with it.
+        vec2 media = glassMedia(m, viewerInFront, heroLambda_nm);
+        float reflectance = m.gratingTransmits ? fresnelReflectanceUnpolarized(cosView, media.x, vec2(media.y, 0.0))
+                                               : interfaceReflectance(m, cosView, heroLambda_nm);
+        float pReflect = !m.gratingTransmits || reflectance >= 1.0 ? 1.0 : clamp(reflectance, 0.02, 0.98);
+        bool transmit = u.x >= pReflect;
+        vec2 indices = gratingOrderMedia(m, media, transmit);
         float weights[kGratingSlots];
-        gratingReflectionWeights(m.grating, -toViewer, n, m.gratingVector, heroLambda_nm, 1.0, 1.0, weights);
+        gratingOrderWeights(m.grating, -toViewer, n, m.gratingVector, heroLambda_nm, indices.x, indices.y, transmit,
+                            1.0, weights);
         float pmf;
         int order = sampleGratingOrder(weights, u.z, pmf);
         vec3 outgoing;
-        if (!gratingReflectedOrder(-toViewer, n, m.gratingVector, order, heroLambda_nm, m.grating.pitch_um, 1.0, outgoing))
+        if (!gratingOrderDirection(-toViewer, n, m.gratingVector, order, heroLambda_nm, m.grating.pitch_um, indices.x,
+                                   indices.y, transmit, outgoing)) {
+            // Every order evanescent: the light stays in the specular order, which a
+            // transmission cannot have here (it would be totally reflected).
             outgoing = mirror;
+            if (transmit) pmf = 0.0;
+        }
         s.direction = outgoing;
-        s.pdf = pmf;
-        s.lobe = kLobeGratingOrder | kVertexDelta | (uint(order + 128) << 8) | (order != 0 ? kVertexDispersive : 0u);
-        s.weight = interfaceReflectance(m, cosView, heroLambda_nm);
+        s.pdf = (transmit ? 1.0 - pReflect : pReflect) * pmf;
+        bool dispersive = order != 0 || (transmit && m.dispersion > 0.0);
+        s.lobe = (transmit ? kLobeGratingTransmission : kLobeGratingOrder) | kVertexDelta | (uint(order + 128) << 8) |
+                 (dispersive ? kVertexDispersive : 0u);
+        s.weight = transmit ? (1.0 - reflectance) / (1.0 - pReflect) : reflectance / pReflect;
         return s;
     }
     if (m.kind == kMaterialGlass) {
@@ -413,7 +444,8 @@ void applySpecular(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint l
     vec3 incoming = beam.frame.direction;
     // The light arrives from the viewer's side for reflection, from the far side for
     // refraction; the Fresnel normal faces the light.
-    vec3 nLight = lobeKind == kLobeSpecularTransmission ? -n : n;
+    bool transmits = lobeTransmits(lobe);
+    vec3 nLight = transmits ? -n : n;
     float cosIn = max(dot(nLight, -incoming), 1e-4);
     vec3 s = fresnelSDirection(nLight, incoming);
     BeamFrame inFrame = BeamFrame(incoming, fresnelPDirection(s, incoming));
@@ -422,24 +454,27 @@ void applySpecular(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint l
     // A grating order m carries weight w·η'_m (+ (1 − w) for m = 0), w the beam's
     // coherence across one period (lib/grating.glsl).
     float orderWeight[4] = float[4](1.0, 1.0, 1.0, 1.0);
-    if (lobeKind == kLobeGratingOrder) {
+    if (lobeKind == kLobeGratingOrder || lobeKind == kLobeGratingTransmission) {
         int order = int((lobe >> 8) & 0xffu) - 128;
         [[dont_unroll]] for (uint i = 0u; i < 4u; ++i) {
             float w = gratingCoherenceWeight(beam.coherence, lambda_nm[i], m.grating.pitch_um, m.gratingVector, inFrame);
+            // Forward, a transmitted order goes from the far side into the viewer's.
+            vec2 indices = gratingOrderMedia(m, glassMedia(m, viewerInFront, lambda_nm[i]), transmits);
             float weights[kGratingSlots];
-            gratingReflectionWeights(m.grating, incoming, n, m.gratingVector, lambda_nm[i], 1.0, w, weights);
+            gratingOrderWeights(m.grating, incoming, n, m.gratingVector, lambda_nm[i], transmits ? indices.y : indices.x,
+                                indices.x, transmits, w, weights);
             orderWeight[i] = weights[order + kGratingMaxOrder];
         }
     }
     mat4 mm[4];
     [[dont_unroll]] for (uint i = 0u; i < 4u; ++i) {
         vec2 media = glassMedia(m, viewerInFront, lambda_nm[i]);  // (viewer side, far side)
-        if (lobeKind == kLobeSpecularTransmission) {
+        if (transmits) {
             // From the far side into the viewer's side; radiance scales by (n_t / n_i)^2.
             float ratio = media.x / media.y;
-            mm[i] = fresnelTransmissionMueller(cosIn, media.y, vec2(media.x, 0.0)) * (ratio * ratio);
-        } else if (m.kind == kMaterialGlass) {
-            mm[i] = fresnelReflectionMueller(cosIn, media.x, vec2(media.y, 0.0));
+            mm[i] = fresnelTransmissionMueller(cosIn, media.y, vec2(media.x, 0.0)) * (ratio * ratio * orderWeight[i]);
+        } else if (m.kind == kMaterialGlass || m.gratingTransmits) {
+            mm[i] = fresnelReflectionMueller(cosIn, media.x, vec2(media.y, 0.0)) * orderWeight[i];
         } else {
             float mu = m.filmFactor > 0.0
                            ? thinFilmMutualCoherence(sFirstCoherence(beam), lambda_nm[i], cosIn, 1.0, m.filmIor,

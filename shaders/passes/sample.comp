@@ -56,7 +56,7 @@ void main() {
         LobeSample ls = sampleLobe(m, n, toViewer, viewerInFront, hero_nm, u);
         // Russian roulette from the third vertex on, on the hero's throughput estimate.
         float survival = depth >= 2u ? clamp(throughput * ls.weight, 0.05, 1.0) : 1.0;
-        bool transmits = (ls.lobe & 0xffu) == kLobeSpecularTransmission;
+        bool transmits = lobeTransmits(ls.lobe);
         vec3 side = viewerInFront == !transmits ? p.geometricNormal : -p.geometricNormal;
         if (ls.pdf <= 0.0 || dot(ls.direction, side) <= 0.0 || nextRandom(rng) >= survival) {
             vertices[slot * kPathSlots + depth] = v;  // absorbed: the path ends here

@@ -22,6 +22,7 @@ HD_CONST(uint, kLobeSpecularReflection, 2u);   // delta
 HD_CONST(uint, kLobeSpecularTransmission, 3u); // delta
 HD_CONST(uint, kLobeGratingOrder, 4u);         // delta, dispersive
 HD_CONST(uint, kLobeGlossyTransmission, 5u);
+HD_CONST(uint, kLobeGratingTransmission, 6u);  // delta, dispersive: an order through a glass grating
 
 // PathVertex.lobe bits: kind (8 bits) | (order + 128) << 8 | flags.
 HD_CONST(uint, kVertexDelta, 1u << 16);          // sampled lobe is a delta: pdf is a probability

@@ -564,6 +564,65 @@ TEST_F(PltTest, PrismBendsTheCauchyBandOntoTheLight) {
     EXPECT_GT(glm::length(glm::normalize(rendered) - shifted), 0.05) << "the colour of 590 nm, not of the band";
 }
 
+// The colour of light in a band of wavelengths (the observer's weights, flat spectrum),
+// as a direction in RGB.
+glm::dvec3 bandColour(double centre_nm, double width_nm) {
+    glm::dvec3 sum(0.0);
+    for (int k = 0; k < 64; ++k) sum += spectrum::wavelengthToRgbWeight(centre_nm - 0.5 * width_nm + width_nm * (k + 0.5) / 64);
+    return glm::normalize(sum);
+}
+
+// A 2 cm glass slab (n 1.5) whose top face is a 1.6 µm sinusoidal phase grating, seen
+// from 10° above by a far, narrow camera, with a small light 10 m below on the other side
+// of the normal at 35°. Through the grating (n sin θ gains m λ/Λ) and the plain bottom
+// face (n sin θ kept) the slab obeys the grating equation in air, sin θ_out = sin θ_in +
+// m λ/Λ: only the first transmitted order connects light and camera, at
+// λ* = Λ (sin 35° − sin 10°) = 640 nm, and the slab shows that wavelength's colour.
+TEST_F(PltTest, GlassGratingTransmitsTheFirstOrderWhereTheGratingEquationPutsIt) {
+    Scene scene;
+    scene.name = "transmission grating";
+    Material glass;
+    glass.name = "glass";
+    glass.baseColorFactor = glm::vec4(1.0f);
+    glass.metallicFactor = 0.0f;
+    glass.roughnessFactor = 0.0f;
+    glass.transmissionFactor = 1.0f;
+    glass.ior = 1.5f;
+    Material grating = glass;
+    grating.name = "glass grating";
+    grating.extrasJson = R"({"huygens": {"grating": {"pitch_um": 1.6, "profile": "sinusoidal", "phase_rad": 1.84, "orders": 3}}})";
+    scene.materials = {grating, glass, blackEmitter(50.0f)};
+    const float t = 0.02f;
+    addQuad(scene, {-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, {0, 1, 0}, 0);
+    addQuad(scene, {-1, -t, -1}, {1, -t, -1}, {1, -t, 1}, {-1, -t, 1}, {0, -1, 0}, 1);
+    addQuad(scene, {-1, -t, -1}, {-1, 0, -1}, {-1, 0, 1}, {-1, -t, 1}, {-1, 0, 0}, 1);
+    addQuad(scene, {1, -t, -1}, {1, 0, -1}, {1, 0, 1}, {1, -t, 1}, {1, 0, 0}, 1);
+    addQuad(scene, {-1, -t, -1}, {1, -t, -1}, {1, 0, -1}, {-1, 0, -1}, {0, 0, -1}, 1);
+    addQuad(scene, {-1, -t, 1}, {1, -t, 1}, {1, 0, 1}, {-1, 0, 1}, {0, 0, 1}, 1);
+    const float thetaC = glm::radians(10.0f), thetaL = glm::radians(35.0f);
+    const glm::vec3 toCamera{-std::sin(thetaC), std::cos(thetaC), 0.0f};
+    const glm::vec3 toLight{std::sin(thetaL), -std::cos(thetaL), 0.0f};
+    const glm::vec3 lightCenter = 10.0f * toLight;
+    const glm::vec3 u{0.0f, 0.0f, 0.05f}, v = 0.05f * glm::normalize(glm::cross(toLight, u));
+    addQuad(scene, lightCenter - u - v, lightCenter + u - v, lightCenter + u + v, lightCenter - u + v, -toLight, 2);
+    Camera camera;
+    camera.worldFromCamera = glm::inverse(glm::lookAt(10.0f * toCamera, glm::vec3(0.0f), glm::vec3(0, 0, 1)));
+    camera.yfov = 0.002f;
+    scene.cameras.push_back(camera);
+    scene.finalize();
+
+    const glm::dvec3 rendered = meanRgb(render(scene, 8, 512, 3));
+    ASSERT_GT(glm::length(rendered), 0.0) << "no diffracted light came through the slab";
+    const double lambdaStar = 1600.0 * (std::sin(thetaL) - std::sin(thetaC));
+    ASSERT_NEAR(lambdaStar, 640.0, 0.5);
+    // The light's 0.1 m at 10 m spans Δ(sin θL) ≈ 0.0082: a band of Λ·0.0082 = 13 nm.
+    const glm::dvec3 renderedDirection = glm::normalize(rendered), expected = bandColour(lambdaStar, 13.0);
+    EXPECT_LT(glm::length(renderedDirection - expected), 0.05)
+        << "rendered colour (" << renderedDirection.r << ", " << renderedDirection.g << ", " << renderedDirection.b
+        << ") vs 640 nm (" << expected.r << ", " << expected.g << ", " << expected.b << ")";
+    EXPECT_GT(glm::length(renderedDirection - bandColour(lambdaStar - 30.0, 13.0)), 0.05) << "610 nm, not 640 nm";
+}
+
 }  // namespace
 }  // namespace huygens
 
