@@ -251,7 +251,7 @@ struct Renderer::Impl {
         const passes::PathBuffers paths{&pathVertices, &pathCounts};
         samplePass = std::make_unique<passes::SamplePass>(context, &frame, &gbuffer, paths, &stats, gpuScene);
         solvePass = std::make_unique<passes::SolvePass>(context, &frame, &gbuffer, paths, &stats, &radiance,
-                                                        &resampleConstants, gpuScene);
+                                                        &resampleConstants, gpuScene, resamples(options.mode));
     }
 
     gpu::TilePush tilePush(std::uint32_t rounds) const {

@@ -30,6 +30,9 @@ layout(set = 0, binding = 4, scalar) buffer StatsBuffer { FrameStats stats; };
 layout(set = 0, binding = 5, scalar) writeonly buffer RadianceBuffer { vec4 radiance[]; };
 layout(set = 0, binding = 6, scalar) readonly buffer ResampleBuffer { ResampleConstants resampling; };
 layout(push_constant, scalar) uniform Push { TilePush tile; };
+// 0: the plt-only pipeline. lavapipe executes both sides of every branch under a mask, so
+// code that a pipeline never needs costs time unless a constant removes it.
+layout(constant_id = 0) const uint kResamplingPipeline = 1u;
 
 uint slotBase;
 WavelengthSample wavelengths;
@@ -345,7 +348,7 @@ void main() {
     if (!tilePixel(tile, pixel, slot)) return;
     uint pixelIndex = pixel.y * frame.dispatch.imageSize.x + pixel.x;
     uint count = min(vertexCounts[slot], kPathSlots);
-    bool resample = tile.resample != 0u;
+    bool resample = kResamplingPipeline != 0u && tile.resample != 0u;
     if (count == 0u) {
         radiance[pixelIndex] = vec4(0.0);
         if (resample) storeEmpty(pixelIndex);

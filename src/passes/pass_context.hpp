@@ -32,9 +32,11 @@ class GpuScene;
 
 namespace huygens::passes {
 
-// A pass pipeline whose first bindings are the pass's own buffers and whose next six
-// are the scene's (lib/scene_buffers.glsl with SCENE_BINDING = own.size()).
+// A pass pipeline whose first bindings are the pass's own buffers and whose next ones
+// are the scene's (lib/scene_buffers.glsl with SCENE_BINDING = own.size());
+// specialization: the shader's constant_id values.
 vk::ComputePipeline scenePipeline(vk::Context& context, const char* shader, std::uint32_t pushConstantBytes,
-                                  std::vector<const vk::Buffer*> own, const GpuScene& scene);
+                                  std::vector<const vk::Buffer*> own, const GpuScene& scene,
+                                  std::vector<std::uint32_t> specialization = {});
 
 }  // namespace huygens::passes

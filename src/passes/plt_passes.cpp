@@ -25,10 +25,10 @@ void SamplePass::record(const RecordContext& rc, const gpu::TilePush& tile) cons
 
 SolvePass::SolvePass(vk::Context& context, const vk::Buffer* frame, const vk::Buffer* gbuffer,
                      const PathBuffers& paths, const vk::Buffer* stats, const vk::Buffer* radiance,
-                     const vk::Buffer* resampleConstants, const GpuScene& scene)
+                     const vk::Buffer* resampleConstants, const GpuScene& scene, bool resamples)
     : pipeline_(scenePipeline(context, "solve", sizeof(gpu::TilePush),
                               {frame, gbuffer, paths.vertices, paths.vertexCount, stats, radiance, resampleConstants},
-                              scene)) {}
+                              scene, {resamples ? 1u : 0u})) {}
 
 void SolvePass::record(const RecordContext& rc, const gpu::TilePush& tile) const {
     timed(rc, "solve", [&] { pipeline_.dispatch(rc.commands, tileWorkgroups(tile), 1, 1, &tile); });

@@ -36,10 +36,12 @@ private:
 class SolvePass {
 public:
     // resampleConstants: ResampleConstants (where the candidate reservoirs go when
-    // TilePush.resample is set; bound in every mode).
+    // TilePush.resample is set; bound in every mode). resamples = false builds the plt-only
+    // variant: lavapipe runs both sides of every branch, so leaving the reservoir code
+    // out makes the pass faster (docs/performance.md "Branches on lavapipe").
     SolvePass(vk::Context& context, const vk::Buffer* frame, const vk::Buffer* gbuffer, const PathBuffers& paths,
               const vk::Buffer* stats, const vk::Buffer* radiance, const vk::Buffer* resampleConstants,
-              const GpuScene& scene);
+              const GpuScene& scene, bool resamples);
     void record(const RecordContext& rc, const gpu::TilePush& tile) const;
 
 private:

@@ -4,11 +4,12 @@
 namespace huygens::passes {
 
 vk::ComputePipeline scenePipeline(vk::Context& context, const char* shader, std::uint32_t pushConstantBytes,
-                                  std::vector<const vk::Buffer*> own, const GpuScene& scene) {
+                                  std::vector<const vk::Buffer*> own, const GpuScene& scene,
+                                  std::vector<std::uint32_t> specialization) {
     const auto sceneBinding = static_cast<std::uint32_t>(own.size());
     for (const vk::Buffer* b : scene.bindings()) own.push_back(b);
-    vk::ComputePipeline pipeline(context, {shader, static_cast<std::uint32_t>(own.size()), pushConstantBytes, {},
-                                           GpuScene::texelBindings(sceneBinding)});
+    vk::ComputePipeline pipeline(context, {shader, static_cast<std::uint32_t>(own.size()), pushConstantBytes,
+                                           std::move(specialization), GpuScene::texelBindings(sceneBinding)});
     pipeline.bind(own);
     return pipeline;
 }
