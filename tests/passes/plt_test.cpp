@@ -399,6 +399,20 @@ TEST_F(PltConvergenceTest, ErrorFallsAsOneOverSqrtSpp) {
 namespace huygens {
 namespace {
 
+// A 10 cm square light 10 m from the origin along toLight, facing it, and a camera 10 m
+// along toCamera seeing only the origin's neighbourhood (2 mrad); finalizes the scene.
+void addFarLightAndNarrowCamera(Scene& scene, glm::vec3 toLight, glm::vec3 toCamera, std::uint32_t lightMaterial) {
+    const glm::vec3 lightCenter = 10.0f * toLight;
+    const glm::vec3 u{0.0f, 0.0f, 0.05f}, v = 0.05f * glm::normalize(glm::cross(toLight, u));
+    addQuad(scene, lightCenter - u - v, lightCenter + u - v, lightCenter + u + v, lightCenter - u + v, -toLight,
+            lightMaterial);
+    Camera camera;
+    camera.worldFromCamera = glm::inverse(glm::lookAt(10.0f * toCamera, glm::vec3(0.0f), glm::vec3(0, 0, 1)));
+    camera.yfov = 0.002f;
+    scene.cameras.push_back(camera);
+    scene.finalize();
+}
+
 // A silvered 1.6 µm grating seen from 15° by a far, narrow camera and lit from 7.43° on
 // the camera's side of the normal (both in the plane of the grating vector): the mirror
 // direction misses the light, and only the first order back toward the camera's side
@@ -419,14 +433,7 @@ TEST_F(PltTest, GratingFirstOrderHasTheGratingEquationsWavelength) {
     const float thetaC = glm::radians(15.0f), thetaL = glm::radians(7.43f);
     const glm::vec3 toCamera{-std::sin(thetaC), std::cos(thetaC), 0.0f};
     const glm::vec3 toLight{-std::sin(thetaL), std::cos(thetaL), 0.0f};
-    const glm::vec3 lightCenter = 10.0f * toLight;
-    const glm::vec3 u{0.0f, 0.0f, 0.05f}, v = 0.05f * glm::normalize(glm::cross(toLight, u));
-    addQuad(scene, lightCenter - u - v, lightCenter + u - v, lightCenter + u + v, lightCenter - u + v, -toLight, 1);
-    Camera camera;
-    camera.worldFromCamera = glm::inverse(glm::lookAt(10.0f * toCamera, glm::vec3(0.0f), glm::vec3(0, 0, 1)));
-    camera.yfov = 0.002f;
-    scene.cameras.push_back(camera);
-    scene.finalize();
+    addFarLightAndNarrowCamera(scene, toLight, toCamera, 1);
 
     const Image image = render(scene, 8, 512, 1);
     glm::dvec3 rendered(0.0);
@@ -446,6 +453,19 @@ TEST_F(PltTest, GratingFirstOrderHasTheGratingEquationsWavelength) {
     // And not the colour of a wavelength 30 nm away.
     const glm::dvec3 shifted = glm::normalize(spectrum::wavelengthToRgbWeight(lambdaStar - 30.0));
     EXPECT_GT(glm::length(renderedDirection - shifted), 0.05);
+}
+
+// Clear smooth glass (KHR_materials_transmission 1) of index n_d.
+Material glassMaterial(const char* name, float ior, float dispersion = 0.0f) {
+    Material glass;
+    glass.name = name;
+    glass.baseColorFactor = glm::vec4(1.0f);
+    glass.metallicFactor = 0.0f;
+    glass.roughnessFactor = 0.0f;
+    glass.transmissionFactor = 1.0f;
+    glass.ior = ior;
+    glass.dispersion = dispersion;
+    return glass;
 }
 
 // KHR_materials_dispersion's index: Cauchy through n_d at 587.6 nm, Abbe number 20/dispersion.
@@ -498,15 +518,7 @@ TEST_F(PltTest, PrismBendsTheCauchyBandOntoTheLight) {
 
     Scene scene;
     scene.name = "dispersive prism";
-    Material glass;
-    glass.name = "flint";
-    glass.baseColorFactor = glm::vec4(1.0f);
-    glass.metallicFactor = 0.0f;
-    glass.roughnessFactor = 0.0f;
-    glass.transmissionFactor = 1.0f;
-    glass.ior = float(nd);
-    glass.dispersion = float(dispersion);
-    scene.materials = {glass, blackEmitter(50.0f)};
+    scene.materials = {glassMaterial("flint", float(nd), float(dispersion)), blackEmitter(50.0f)};
     const float h = std::sqrt(0.75f), zl = 1.0f;
     addQuad(scene, {-0.5f, 0, -zl}, {0, h, -zl}, {0, h, zl}, {-0.5f, 0, zl}, glm::vec3(leftNormal), 0);
     addQuad(scene, {0.5f, 0, -zl}, {0, h, -zl}, {0, h, zl}, {0.5f, 0, zl}, glm::vec3(rightNormal), 0);
@@ -581,13 +593,7 @@ glm::dvec3 bandColour(double centre_nm, double width_nm) {
 TEST_F(PltTest, GlassGratingTransmitsTheFirstOrderWhereTheGratingEquationPutsIt) {
     Scene scene;
     scene.name = "transmission grating";
-    Material glass;
-    glass.name = "glass";
-    glass.baseColorFactor = glm::vec4(1.0f);
-    glass.metallicFactor = 0.0f;
-    glass.roughnessFactor = 0.0f;
-    glass.transmissionFactor = 1.0f;
-    glass.ior = 1.5f;
+    const Material glass = glassMaterial("glass", 1.5f);
     Material grating = glass;
     grating.name = "glass grating";
     grating.extrasJson = R"({"huygens": {"grating": {"pitch_um": 1.6, "profile": "sinusoidal", "phase_rad": 1.84, "orders": 3}}})";
@@ -602,14 +608,7 @@ TEST_F(PltTest, GlassGratingTransmitsTheFirstOrderWhereTheGratingEquationPutsIt)
     const float thetaC = glm::radians(10.0f), thetaL = glm::radians(35.0f);
     const glm::vec3 toCamera{-std::sin(thetaC), std::cos(thetaC), 0.0f};
     const glm::vec3 toLight{std::sin(thetaL), -std::cos(thetaL), 0.0f};
-    const glm::vec3 lightCenter = 10.0f * toLight;
-    const glm::vec3 u{0.0f, 0.0f, 0.05f}, v = 0.05f * glm::normalize(glm::cross(toLight, u));
-    addQuad(scene, lightCenter - u - v, lightCenter + u - v, lightCenter + u + v, lightCenter - u + v, -toLight, 2);
-    Camera camera;
-    camera.worldFromCamera = glm::inverse(glm::lookAt(10.0f * toCamera, glm::vec3(0.0f), glm::vec3(0, 0, 1)));
-    camera.yfov = 0.002f;
-    scene.cameras.push_back(camera);
-    scene.finalize();
+    addFarLightAndNarrowCamera(scene, toLight, toCamera, 2);
 
     const glm::dvec3 rendered = meanRgb(render(scene, 8, 512, 3));
     ASSERT_GT(glm::length(rendered), 0.0) << "no diffracted light came through the slab";
