@@ -69,13 +69,21 @@ struct Accumulation {
     int samples = 0;
     double seconds = 0.0;  // render time over every run that contributed
 
+    // Layers are matched by their channel names: an EXR read back lists them in its own
+    // (sorted) order, the renderer in the order of --aov.
     void add(const Image& mean, int count) {
         if (sum.empty()) {
             layout = mean;
             for (const ImageLayer& layer : mean.layers) sum.emplace_back(layer.pixels.size(), 0.0);
         }
-        for (std::size_t l = 0; l < sum.size(); ++l)
-            for (std::size_t i = 0; i < sum[l].size(); ++i) sum[l][i] += double(mean.layers[l].pixels[i]) * count;
+        for (std::size_t l = 0; l < sum.size(); ++l) {
+            const ImageLayer* layer = mean.find(layout.layers[l].channelNames.at(0));
+            if (!layer || layer->channelNames != layout.layers[l].channelNames || layer->pixels.size() != sum[l].size())
+                throw InputError("the checkpoint's layers differ from this run's (layer '" +
+                                 layout.layers[l].channelNames.at(0) + "')");
+            for (std::size_t i = 0; i < sum[l].size(); ++i) sum[l][i] += double(layer->pixels[i]) * count;
+        }
+        if (mean.layers.size() != sum.size()) throw InputError("the checkpoint's layers differ from this run's");
         samples += count;
     }
 

@@ -154,9 +154,11 @@ TEST(Cli, FramePatternWritesEveryFrame) {
 
 // A reference rendered in pieces (--pause-after, then --resume) is the one-piece image:
 // each piece draws its own rounds of the seed's sequence, so only the order of the sums
-// differs. Reusing the first piece's random numbers would differ by the full noise.
+// differs. Reusing the first piece's random numbers would differ by the full noise. The
+// AOVs are asked for out of the EXR's (sorted) layer order: the checkpoint's layers must
+// be matched by name, not by position.
 TEST(Cli, ReferenceResumedInPiecesEqualsTheOnePieceImage) {
-    const std::string scene = "reference builtin:brewster --width 16 --height 16 --validation ";
+    const std::string scene = "reference builtin:brewster --width 16 --height 16 --aov depth,albedo --validation ";
     const fs::path one = scratch("ref-one.exr"), pieces = scratch("ref-pieces.exr");
     const fs::path checkpoint = scratch("ref-pieces.partial.exr");
     ASSERT_EQ(run(scene + "--spp 6 -q -o " + one.string()).status, 0);
@@ -176,14 +178,18 @@ TEST(Cli, ReferenceResumedInPiecesEqualsTheOnePieceImage) {
     const huygens::Image a = huygens::readExr(pieces, &meta), b = huygens::readExr(one);
     EXPECT_EQ(meta.samplesPerPixel, 6);
     EXPECT_EQ(meta.extra.at("reference.seed"), "0");
-    ASSERT_EQ(a.layers.at(0).pixels.size(), b.layers.at(0).pixels.size());
-    double difference = 0.0, total = 0.0;
-    for (std::size_t i = 0; i < a.layers[0].pixels.size(); ++i) {
-        difference += std::abs(a.layers[0].pixels[i] - b.layers[0].pixels[i]);
-        total += std::abs(b.layers[0].pixels[i]);
+    for (const char* first : {"R", "depth.Z", "albedo.R"}) {
+        const huygens::ImageLayer *pa = a.find(first), *pb = b.find(first);
+        ASSERT_TRUE(pa && pb) << first;
+        ASSERT_EQ(pa->pixels.size(), pb->pixels.size()) << first;
+        double difference = 0.0, total = 0.0;
+        for (std::size_t i = 0; i < pa->pixels.size(); ++i) {
+            difference += std::abs(pa->pixels[i] - pb->pixels[i]);
+            total += std::abs(pb->pixels[i]);
+        }
+        ASSERT_GT(total, 0.0) << first;
+        EXPECT_LT(difference / total, 1e-6) << first << ": the pieces differ from the one-piece render";
     }
-    ASSERT_GT(total, 0.0);
-    EXPECT_LT(difference / total, 1e-6) << "the pieces drew other samples than the one-piece render";
 
     // A finished reference extends to more samples the same way.
     const Result extended = run(scene + "--spp 8 --resume -q -o " + pieces.string());
