@@ -289,6 +289,10 @@ vec2 gratingOrderMedia(PltMaterial m, vec2 media, bool transmit) {
     return transmit ? media : media.xx;
 }
 
+// How often a surface that can refract picks reflection at the hero: its Fresnel
+// reflectance kept away from 0 and 1, and 1 under total internal reflection (R = 1).
+float reflectProbability(float reflectance) { return reflectance >= 1.0 ? 1.0 : clamp(reflectance, 0.02, 0.98); }
+
 struct LobeSample {
     vec3 direction;  // leaving the surface (toward the next vertex)
     float pdf;       // solid angle, or a probability for delta lobes
@@ -309,7 +313,7 @@ LobeSample sampleLobe(PltMaterial m, vec3 n, vec3 toViewer, bool viewerInFront, 
         vec2 media = glassMedia(m, viewerInFront, heroLambda_nm);
         float reflectance = m.gratingTransmits ? fresnelReflectanceUnpolarized(cosView, media.x, vec2(media.y, 0.0))
                                                : interfaceReflectance(m, cosView, heroLambda_nm);
-        float pReflect = !m.gratingTransmits || reflectance >= 1.0 ? 1.0 : clamp(reflectance, 0.02, 0.98);
+        float pReflect = m.gratingTransmits ? reflectProbability(reflectance) : 1.0;
         bool transmit = u.x >= pReflect;
         vec2 indices = gratingOrderMedia(m, media, transmit);
         float weights[kGratingSlots];
@@ -339,7 +343,7 @@ LobeSample sampleLobe(PltMaterial m, vec3 n, vec3 toViewer, bool viewerInFront, 
         bool totalInternal = dot(refracted, refracted) == 0.0;
         float reflectance = totalInternal ? 1.0 : fresnelReflectanceUnpolarized(cosView, media.x, vec2(media.y, 0.0));
         // Under total internal reflection the mirror is the only lobe (probability 1).
-        float pReflect = totalInternal ? 1.0 : clamp(reflectance, 0.02, 0.98);
+        float pReflect = reflectProbability(reflectance);
         // With dispersion, the refracted direction belongs to the hero alone, and so does
         // a total internal reflection (other wavelengths could refract there).
         uint dispersive = m.dispersion > 0.0 ? kVertexDispersive : 0u;
@@ -451,37 +455,36 @@ void applySpecular(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint l
     BeamFrame inFrame = BeamFrame(incoming, fresnelPDirection(s, incoming));
     beamRotateTo(beam, inFrame.tangent);
     BeamFrame outFrame = BeamFrame(outgoing, fresnelPDirection(s, outgoing));
-    // A grating order m carries weight w·η'_m (+ (1 − w) for m = 0), w the beam's
-    // coherence across one period (lib/grating.glsl).
-    float orderWeight[4] = float[4](1.0, 1.0, 1.0, 1.0);
-    if (lobeKind == kLobeGratingOrder || lobeKind == kLobeGratingTransmission) {
-        int order = int((lobe >> 8) & 0xffu) - 128;
-        [[dont_unroll]] for (uint i = 0u; i < 4u; ++i) {
-            float w = gratingCoherenceWeight(beam.coherence, lambda_nm[i], m.grating.pitch_um, m.gratingVector, inFrame);
-            // Forward, a transmitted order goes from the far side into the viewer's.
-            vec2 indices = gratingOrderMedia(m, glassMedia(m, viewerInFront, lambda_nm[i]), transmits);
-            float weights[kGratingSlots];
-            gratingOrderWeights(m.grating, incoming, n, m.gratingVector, lambda_nm[i], transmits ? indices.y : indices.x,
-                                indices.x, transmits, w, weights);
-            orderWeight[i] = weights[order + kGratingMaxOrder];
-        }
-    }
+    bool gratingOrder = lobeKind == kLobeGratingOrder || lobeKind == kLobeGratingTransmission;
+    int order = int((lobe >> 8) & 0xffu) - 128;
     mat4 mm[4];
     [[dont_unroll]] for (uint i = 0u; i < 4u; ++i) {
         vec2 media = glassMedia(m, viewerInFront, lambda_nm[i]);  // (viewer side, far side)
+        // A grating order m carries weight w·η'_m (+ (1 − w) for m = 0), w the beam's
+        // coherence across one period (lib/grating.glsl).
+        float orderWeight = 1.0;
+        if (gratingOrder) {
+            float w = gratingCoherenceWeight(beam.coherence, lambda_nm[i], m.grating.pitch_um, m.gratingVector, inFrame);
+            // Forward, a transmitted order goes from the far side into the viewer's.
+            vec2 indices = gratingOrderMedia(m, media, transmits);
+            float weights[kGratingSlots];
+            gratingOrderWeights(m.grating, incoming, n, m.gratingVector, lambda_nm[i], transmits ? indices.y : indices.x,
+                                indices.x, transmits, w, weights);
+            orderWeight = weights[order + kGratingMaxOrder];
+        }
         if (transmits) {
             // From the far side into the viewer's side; radiance scales by (n_t / n_i)^2.
             float ratio = media.x / media.y;
-            mm[i] = fresnelTransmissionMueller(cosIn, media.y, vec2(media.x, 0.0)) * (ratio * ratio * orderWeight[i]);
+            mm[i] = fresnelTransmissionMueller(cosIn, media.y, vec2(media.x, 0.0)) * (ratio * ratio * orderWeight);
         } else if (m.kind == kMaterialGlass || m.gratingTransmits) {
-            mm[i] = fresnelReflectionMueller(cosIn, media.x, vec2(media.y, 0.0)) * orderWeight[i];
+            mm[i] = fresnelReflectionMueller(cosIn, media.x, vec2(media.y, 0.0)) * orderWeight;
         } else {
             float mu = m.filmFactor > 0.0
                            ? thinFilmMutualCoherence(sFirstCoherence(beam), lambda_nm[i], cosIn, 1.0, m.filmIor,
                                                      m.filmThickness_nm)
                            : 1.0;
             mm[i] = interfaceReflection(m, cosIn, lambda_nm[i], mu) *
-                    (orderWeight[i] * mirrorFraction(m, cosIn, cosIn, lambda_nm[i]));
+                    (orderWeight * mirrorFraction(m, cosIn, cosIn, lambda_nm[i]));
         }
     }
     beamApply(beam, mm[0], mm[1], mm[2], mm[3]);
