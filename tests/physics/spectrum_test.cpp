@@ -567,8 +567,8 @@ TEST_F(SpectrumTest, ReflectanceUpliftRoundTripsAndStaysInZeroOne) {
 
 // Texture colours go through the table of fitted coefficients (lib/uplift.glsl): the
 // GLSL lookup must be the host's (spectrum::lookupUplift), and the interpolated
-// coefficients must still reflect the colour. Measured over 2000 random colours at
-// N = 32: mean error 0.0011, worst 0.0057 (linear RGB, reflectances ≤ 1).
+// coefficients must still reflect the colour. Measured here at N = 32 (recorded as test
+// properties): mean error 0.00084, worst 0.0039 (linear RGB, reflectances ≤ 1).
 TEST_F(SpectrumTest, TextureUpliftTableLookupMatchesTheHostAndReflectsTheColour) {
     std::vector<glm::vec3> colours;
     for (const UpliftCase& c : kUpliftCases) colours.push_back(glm::vec3(c.rgb));
@@ -595,6 +595,8 @@ TEST_F(SpectrumTest, TextureUpliftTableLookupMatchesTheHostAndReflectsTheColour)
         worst = std::max(worst, error);
         sum += error;
     }
+    RecordProperty("worst_colour_error", std::to_string(worst));
+    RecordProperty("mean_colour_error", std::to_string(sum / double(colours.size())));
     EXPECT_LT(worst, 0.01) << "the table's worst colour error";
     EXPECT_LT(sum / double(colours.size()), 0.002) << "the table's mean colour error";
 }
