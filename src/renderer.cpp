@@ -146,7 +146,7 @@ struct Renderer::Impl {
           camera(scene.selectCamera(opts.camera, float(opts.width) / float(opts.height))),
           defaultLights(needsDefaultLight(scene, opts) ? std::vector<PunctualLight>{defaultKeyLight(camera)}
                                                        : std::vector<PunctualLight>{}),
-          gpuScene(context, scene, defaultLights),
+          gpuScene(context, scene, defaultLights, options.specializeShaders),
           pixelCount(std::size_t(opts.width) * std::size_t(opts.height)),
           frame(context, "frame constants", sizeof(gpu::FrameConstants), vk::MemoryUse::Upload),
           gbuffer(context, "gbuffer", pixelCount * sizeof(gpu::GBufferTexel)),

@@ -26,6 +26,7 @@ huygens_gtest(huygens_unit_tests unit
   scene/scene_files_test.cpp
   scene/grating_extras_test.cpp
   scene/metal_extras_test.cpp
+  scene/scene_features_test.cpp
   io/exr_test.cpp
   vk/workgroups_test.cpp)
 

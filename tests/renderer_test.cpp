@@ -1,5 +1,6 @@
 // The Renderer's own decisions (src/renderer.cpp): a scene without any light is lit by
-// the default key light, and says so; without it, the image is black and says so.
+// the default key light, and says so; without it, the image is black and says so; the
+// passes are specialized for the scene's features without changing the image.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -83,6 +84,37 @@ TEST_F(RendererTest, LitScenesAndPreviewsGetNoDefaultLight) {
     EXPECT_TRUE(Renderer(engine(), lit, options).warnings().empty());
     options.mode = Mode::Preview;
     EXPECT_TRUE(Renderer(engine(), unlitWall(), options).warnings().empty());
+}
+
+// Pipelines specialized for a scene's features (shared/scene_features.h) leave out code
+// the scene cannot reach: the image must be the one the every-feature pipelines render.
+// The two scenes leave out different code (grating: the film; thin film: the grating).
+TEST_F(RendererTest, SceneSpecializedPipelinesRenderTheEveryFeatureImage) {
+    for (const char* name : {"grating", "thin-film-sphere-large-light"}) {
+        const Scene scene = Scene::builtin(name);
+        RenderOptions options = smallPlt();
+        options.width = options.height = 24;
+        options.samplesPerPixel = 2;
+        options.seed = 5;
+        options.jitter = RenderOptions::Jitter::Off;
+        Renderer specialized(engine(), scene, options);
+        options.specializeShaders = false;
+        Renderer everyFeature(engine(), scene, options);
+        specialized.renderFrame();
+        everyFeature.renderFrame();
+        const Image imageA = specialized.image(), imageB = everyFeature.image();
+        const std::vector<float>& a = imageA.layers[0].pixels;
+        const std::vector<float>& b = imageB.layers[0].pixels;
+        ASSERT_EQ(a.size(), b.size());
+        double difference = 0.0, total = 0.0;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            difference += std::abs(double(a[i]) - double(b[i]));
+            total += std::abs(double(b[i]));
+        }
+        EXPECT_GT(total, 0.0) << name;
+        // Same arithmetic in both; only the compiler's instruction choices may differ.
+        EXPECT_LE(difference, 1e-5 * total) << name;
+    }
 }
 
 }  // namespace

@@ -75,6 +75,7 @@ struct BenchArgs {
     int threads = 0;  // Embree threads; 0 = hardware concurrency
     std::string scene;  // a scene: the frame benchmark
     bool frame = false;
+    bool specialization = false;
     DeviceOptions device;
 };
 
@@ -152,13 +153,15 @@ void benchTiles(Engine& engine, const BenchArgs& args) {
 }
 
 int runBench(const BenchArgs& args) {
-    const bool frames = args.frame || !args.scene.empty();
-    if (!args.traversal && !args.tiles && !frames) {
-        std::fprintf(stderr, "huygens: error: choose a benchmark: a scene (frame passes), --frame, --traversal or --tiles\n");
+    const bool frames = !args.specialization && (args.frame || !args.scene.empty());
+    if (!args.traversal && !args.tiles && !frames && !args.specialization) {
+        std::fprintf(stderr, "huygens: error: choose a benchmark: a scene (frame passes), --frame, --specialization, "
+                             "--traversal or --tiles\n");
         return 1;
     }
     Engine engine(args.device.engineOptions());
     if (frames) benchFrames(engine, {args.scene, args.width, args.height, args.repeats});
+    if (args.specialization) benchSpecialization(engine, {args.scene, args.width, args.height, args.repeats});
     if (args.tiles) benchTiles(engine, args);
     if (!args.traversal) return validationStatus(engine, 0);
     if (frames) std::printf("\n");
@@ -213,6 +216,9 @@ Command addBenchCommand(CLI::App& app) {
     cmd->add_option("scene", args->scene, "Frame benchmark of this scene (file or builtin:NAME): per-pass times of plt "
                                           "1 and 2 spp and spatiotemporal 1 spp, buffer bytes, ratios");
     cmd->add_flag("--frame", args->frame, "Frame benchmark of the default scene");
+    cmd->add_flag("--specialization", args->specialization,
+                  "plt frame of the scene (default: the default scene) with pipelines specialized for its features "
+                  "vs one with every feature");
     cmd->add_flag("--traversal", args->traversal, "BVH traversal throughput, primary and secondary rays");
     cmd->add_flag("--tiles", args->tiles, "G-buffer time with scan-order vs interleaved workgroup tiles");
     cmd->add_option("--width", args->width, "Image width (frame) / primary ray grid width")->check(CLI::Range(1, 8192))->capture_default_str();

@@ -14,10 +14,12 @@ struct Run {
     const char* name;
     Mode mode;
     int spp;
+    bool specialize = true;  // RenderOptions::specializeShaders
 };
 
-// GPU milliseconds per pass group of the last frame (best of the repeats); the
-// resampling modes render a warm-up frame first so that history exists.
+// GPU milliseconds per pass group of the last frame (best of the repeats), after a
+// warm-up frame: lavapipe compiles a pipeline at its first dispatch, inside the first
+// frame's timestamps, and the resampling modes need history.
 std::map<std::string, double> timeFrame(Engine& engine, const Scene& scene, const FrameBenchArgs& args, const Run& run,
                                         std::vector<BufferInfo>* buffers) {
     RenderOptions options;
@@ -27,8 +29,9 @@ std::map<std::string, double> timeFrame(Engine& engine, const Scene& scene, cons
     options.mode = run.mode;
     options.frames = 2;
     options.jitter = RenderOptions::Jitter::Off;
+    options.specializeShaders = run.specialize;
     Renderer renderer(engine, scene, options);
-    if (resamples(run.mode)) renderer.renderFrame();
+    renderer.renderFrame();
     std::map<std::string, double> best;
     for (int repeat = 0; repeat < args.repeats; ++repeat) {
         renderer.renderFrame();
@@ -44,12 +47,32 @@ std::map<std::string, double> timeFrame(Engine& engine, const Scene& scene, cons
     return best;
 }
 
+Scene benchScene(const FrameBenchArgs& args) {
+    return args.scene.empty()                    ? Scene::builtin(Scene::defaultBuiltin())
+           : args.scene.rfind("builtin:", 0) == 0 ? Scene::builtin(args.scene.substr(8))
+                                                  : Scene::load(args.scene);
+}
+
 }  // namespace
 
+void benchSpecialization(Engine& engine, const FrameBenchArgs& args) {
+    const Scene scene = benchScene(args);
+    std::printf("scene specialization: %s, %dx%d, plt 1 spp, device %s (GPU timestamps, ms)\n", scene.name.c_str(),
+                args.width, args.height, engine.device().name.c_str());
+    const Run runs[] = {{"every feature", Mode::Plt, 1, false}, {"scene's features", Mode::Plt, 1, true}};
+    double ms[2][2] = {};
+    std::printf("%-18s %12s %12s\n", "pipelines", "sample+solve", "frame");
+    for (int i = 0; i < 2; ++i) {
+        auto times = timeFrame(engine, scene, args, runs[i], nullptr);
+        ms[i][0] = times["sample+solve"];
+        ms[i][1] = times["frame"];
+        std::printf("%-18s %12.2f %12.2f\n", runs[i].name, ms[i][0], ms[i][1]);
+    }
+    std::printf("speed-up           %11.2fx %11.2fx\n", ms[0][0] / ms[1][0], ms[0][1] / ms[1][1]);
+}
+
 void benchFrames(Engine& engine, const FrameBenchArgs& args) {
-    const Scene scene = args.scene.empty()                    ? Scene::builtin(Scene::defaultBuiltin())
-                        : args.scene.rfind("builtin:", 0) == 0 ? Scene::builtin(args.scene.substr(8))
-                                                               : Scene::load(args.scene);
+    const Scene scene = benchScene(args);
     std::printf("frame benchmark: %s, %dx%d, device %s (GPU timestamps, ms)\n", scene.name.c_str(), args.width,
                 args.height, engine.device().name.c_str());
     const Run runs[] = {{"plt 1 spp", Mode::Plt, 1}, {"plt 2 spp", Mode::Plt, 2}, {"spatiotemporal 1 spp", Mode::Spatiotemporal, 1}};

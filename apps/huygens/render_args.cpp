@@ -61,6 +61,9 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& args, bool reference) {
     if (!reference) addResamplingOptions(cmd, args);
     cmd->add_flag("!--no-default-light", args.render.defaultLight,
                   "Render a scene without lights black instead of lighting it with a default key light");
+    cmd->add_flag("!--no-specialize", args.render.specializeShaders,
+                  "One pipeline with every material feature for any scene, instead of pipelines compiled for this "
+                  "scene's features (slower to run, but one shader compile serves every scene)");
     cmd->add_option("--max-depth", args.render.maxDepth, "PLT: scattering vertices after the visible point")
         ->capture_default_str();
     cmd->add_option("--tile", args.render.tileSize, "PLT: sample/solve tile size in pixels (bounds the vertex buffer)")

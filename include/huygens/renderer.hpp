@@ -90,6 +90,12 @@ struct RenderOptions {
     // black: it is lit by a default key light over the first camera's shoulder instead
     // (Renderer::warnings says so). false: render it unlit, black, with the warning.
     bool defaultLight = true;
+    // Compile each pass for the features the scene's materials and lights have (thin
+    // film, gratings, glass, ...), leaving the rest of the code out: on lavapipe, which
+    // runs both sides of every branch, 1.6–3.3x faster on the built-in scenes, the same
+    // image (docs/performance.md "Scene specialization"). false: one pipeline with every
+    // feature, shared by every scene (one shader compile for many scenes).
+    bool specializeShaders = true;
 
     // Throws InputError naming the first absurd value.
     void validate() const;

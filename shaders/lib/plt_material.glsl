@@ -39,10 +39,10 @@ const uint kMaterialCoated = 1u;
 const uint kMaterialConductor = 2u;
 const uint kMaterialGlass = 3u;
 const uint kMaterialGrating = 4u;
-// GGX α below which the glossy lobe is folded into the mirror (roughness < 0.1): a lobe
-// narrower than ~0.6° cannot be told from a mirror at image resolution, and sampling it
-// against area lights would only make fireflies (docs/physics.md "Rough interfaces").
-const float kGlossyMinAlpha = 0.01;
+// kGlossyMinAlpha (shared/scene_features.h): the GGX α below which the glossy lobe is
+// folded into the mirror (roughness < 0.1): a lobe narrower than ~0.6° cannot be told
+// from a mirror at image resolution, and sampling it against area lights would only make
+// fireflies (docs/physics.md "Rough interfaces").
 const float kInvPi = 0.31830988618;
 
 struct PltMaterial {
@@ -65,13 +65,21 @@ struct PltMaterial {
     vec3 gratingVector;    // ĝ in world space
 };
 
+// The kinds, each false by constant where the scene lacks the feature (shared/
+// scene_features.h): the compiler drops the code behind them.
+bool isGrating(PltMaterial m) { return sceneHas(kSceneFeatureGrating) && m.kind == kMaterialGrating; }
+bool isGlass(PltMaterial m) { return sceneHas(kSceneFeatureTransmission) && m.kind == kMaterialGlass; }
+bool isConductor(PltMaterial m) { return sceneHas(kSceneFeatureConductor) && m.kind == kMaterialConductor; }
+bool isCoated(PltMaterial m) { return sceneHas(kSceneFeatureCoated) && m.kind == kMaterialCoated; }
+bool hasFilm(PltMaterial m) { return sceneHas(kSceneFeatureFilm) && m.filmFactor > 0.0; }
+
 PltMaterial pltMaterial(SurfacePoint p) {
     GpuMaterial g = materials[p.material];
     GpuMaterialSpectrum spectrum = materialSpectra[p.material];
     PltMaterial m;
     vec4 base = g.baseColor;
     m.reflectance = spectrum.reflectance;  // fitted on the host for the factor alone
-    if (g.baseColorTexture != kInvalidIndex) {
+    if (sceneHas(kSceneFeatureTextures) && g.baseColorTexture != kInvalidIndex) {
         // factor × texel is a new colour: uplifted per texel through the table.
         base *= sampleTexture(g.baseColorTexture, p.uv, true);
         m.reflectance = upliftCoefficients(base.rgb);
@@ -83,41 +91,42 @@ PltMaterial pltMaterial(SurfacePoint p) {
     // glTF's metallic-roughness texture: roughness in green, metalness in blue (linear).
     float roughness = g.roughness;
     float metallic = g.metallic;
-    if (g.metallicRoughnessTexture != kInvalidIndex) {
+    if (sceneHas(kSceneFeatureTextures) && g.metallicRoughnessTexture != kInvalidIndex) {
         vec4 texel = sampleTexture(g.metallicRoughnessTexture, p.uv, false);
         roughness *= texel.g;
         metallic *= texel.b;
     }
     float alpha = roughness * roughness;
-    m.alpha = alpha >= kGlossyMinAlpha ? alpha : 0.0;
+    m.alpha = sceneHas(kSceneFeatureGlossy) && alpha >= kGlossyMinAlpha ? alpha : 0.0;
     m.heightRms_nm = m.alpha > 0.0 ? roughnessToHeightRms_nm(roughness) : 0.0;
     // KHR_materials_iridescence: the factor times the texture's red channel; the thickness
     // from minimum to maximum by the thickness texture's green channel (the maximum
     // without one).
-    m.filmFactor = g.filmFactor;
-    if (g.filmTexture != kInvalidIndex) m.filmFactor *= sampleTexture(g.filmTexture, p.uv, false).r;
+    m.filmFactor = sceneHas(kSceneFeatureFilm) ? g.filmFactor : 0.0;
+    if (sceneHas(kSceneFeatureTextures) && g.filmTexture != kInvalidIndex)
+        m.filmFactor *= sampleTexture(g.filmTexture, p.uv, false).r;
     m.filmIor = g.filmIor;
     m.filmThickness_nm = g.filmThicknessMax_nm;
-    if (g.filmThicknessTexture != kInvalidIndex)
+    if (sceneHas(kSceneFeatureTextures) && g.filmThicknessTexture != kInvalidIndex)
         m.filmThickness_nm = mix(g.filmThicknessMin_nm, g.filmThicknessMax_nm,
                                  sampleTexture(g.filmThicknessTexture, p.uv, false).g);
-    m.emission = spectrum.emission;
+    m.emission = sceneHas(kSceneFeatureAreaLights) ? spectrum.emission : vec4(0.0);
     m.grating = materialGratings[p.material];
-    m.conductorBase = metallic >= 0.5;
-    m.gratingTransmits = !m.conductorBase && g.transmission > 0.0;
+    m.conductorBase = sceneHas(kSceneFeatureConductor) && metallic >= 0.5;
+    m.gratingTransmits = sceneHas(kSceneFeatureTransmission) && !m.conductorBase && g.transmission > 0.0;
     m.metal = g.metal;
     // The grating vector at orientation 0 is world +x projected onto the surface (+z where
     // the surface faces ±x): the same on every triangle of a plate, whatever its meshing.
     // (UV tangents would let textures orient it; we load no tangents yet.)
     vec3 axis = abs(p.shadingNormal.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 0.0, 1.0);
     m.gratingVector = gratingVector(p.shadingNormal, axis, m.grating.orientation_rad);
-    if (m.grating.profile != kGratingProfileNone) m.kind = kMaterialGrating;
-    else if (g.transmission > 0.0) m.kind = kMaterialGlass;
-    else if (metallic >= 0.5) m.kind = kMaterialConductor;
-    else if (m.specularWeight > 0.0 || m.filmFactor > 0.0) m.kind = kMaterialCoated;
+    if (sceneHas(kSceneFeatureGrating) && m.grating.profile != kGratingProfileNone) m.kind = kMaterialGrating;
+    else if (sceneHas(kSceneFeatureTransmission) && g.transmission > 0.0) m.kind = kMaterialGlass;
+    else if (m.conductorBase) m.kind = kMaterialConductor;
+    else if (sceneHas(kSceneFeatureCoated) && (m.specularWeight > 0.0 || m.filmFactor > 0.0)) m.kind = kMaterialCoated;
     else m.kind = kMaterialDiffuse;
     // Smooth surfaces: glass and gratings have no glossy lobe yet.
-    if (m.kind == kMaterialGlass || m.kind == kMaterialGrating || m.kind == kMaterialDiffuse) m.alpha = 0.0;
+    if (isGlass(m) || isGrating(m) || m.kind == kMaterialDiffuse) m.alpha = 0.0;
     return m;
 }
 
@@ -126,7 +135,7 @@ vec4 diffuseReflectance(PltMaterial m, vec4 lambda_nm) {
 }
 
 bool conductorInterface(PltMaterial m) {
-    return m.kind == kMaterialConductor || (m.kind == kMaterialGrating && m.conductorBase);
+    return isConductor(m) || (isGrating(m) && m.conductorBase);
 }
 // n + iκ of a conductor interface: the named metal's table, or the base-colour mapping.
 vec2 conductorIndex(PltMaterial m, float lambda_nm) {
@@ -138,12 +147,12 @@ vec2 conductorIndex(PltMaterial m, float lambda_nm) {
 mat4 interfaceReflection(PltMaterial m, float cosTheta, float lambda_nm, float mu) {
     if (conductorInterface(m)) return fresnelReflectionMueller(cosTheta, 1.0, conductorIndex(m, lambda_nm));
     mat4 bare = fresnelReflectionMueller(cosTheta, 1.0, vec2(m.ior, 0.0));
-    if (m.filmFactor > 0.0) {
+    if (hasFilm(m)) {
         mat4 film = thinFilmReflectionMueller(cosTheta, 1.0, m.filmIor, vec2(m.ior, 0.0), m.filmThickness_nm,
                                               lambda_nm, mu);
         bare = bare * (1.0 - m.filmFactor) + film * m.filmFactor;
     }
-    return m.kind == kMaterialGlass ? bare : bare * m.specularWeight;
+    return isGlass(m) ? bare : bare * m.specularWeight;
 }
 
 // Unpolarized reflectance of the interface, with the film taken as incoherent (μ = 0):
@@ -154,20 +163,24 @@ mat4 interfaceReflection(PltMaterial m, float cosTheta, float lambda_nm, float m
 float interfaceReflectance(PltMaterial m, float cosTheta, float lambda_nm) {
     if (conductorInterface(m)) return fresnelReflectanceUnpolarized(cosTheta, 1.0, conductorIndex(m, lambda_nm));
     float bare = fresnelReflectanceUnpolarized(cosTheta, 1.0, vec2(m.ior, 0.0));
-    if (m.filmFactor > 0.0) {
+    if (hasFilm(m)) {
         float film = thinFilmReflectanceIncoherent(cosTheta, 1.0, m.filmIor, vec2(m.ior, 0.0), m.filmThickness_nm,
                                                    lambda_nm);
         bare = mix(bare, film, m.filmFactor);
     }
-    return m.kind == kMaterialGlass ? bare : bare * m.specularWeight;
+    return isGlass(m) ? bare : bare * m.specularWeight;
 }
 
-bool hasInterfaceLobes(PltMaterial m) { return m.kind == kMaterialCoated || m.kind == kMaterialConductor; }
-bool hasDiffuseBase(PltMaterial m) { return m.kind == kMaterialDiffuse || m.kind == kMaterialCoated; }
-bool hasGlossyLobe(PltMaterial m) { return m.alpha > 0.0 && hasInterfaceLobes(m); }
+bool hasInterfaceLobes(PltMaterial m) { return isCoated(m) || isConductor(m); }
+bool hasDiffuseBase(PltMaterial m) { return m.kind == kMaterialDiffuse || isCoated(m); }
+bool hasGlossyLobe(PltMaterial m) { return sceneHas(kSceneFeatureGlossy) && m.alpha > 0.0 && hasInterfaceLobes(m); }
 // Whether the BSDF has a non-delta part (diffuse or glossy): what NEE, the reservoirs
 // and the final pass work with.
 bool hasNonDeltaLobe(PltMaterial m) { return hasDiffuseBase(m) || hasGlossyLobe(m); }
+// Whether any material of the scene has a delta lobe (mirror, refraction, grating order).
+bool sceneHasDeltaLobes() {
+    return sceneHas(kSceneFeatureGrating | kSceneFeatureTransmission | kSceneFeatureConductor | kSceneFeatureCoated);
+}
 
 // The share of a rough interface's reflection that stays coherent (the mirror lobe).
 float mirrorFraction(PltMaterial m, float cosIn, float cosOut, float lambda_nm) {
@@ -223,7 +236,7 @@ float nonDeltaPdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, float hero
 // crossed the interface twice: (1 − R_in)(1 − R_out), R at the macro-normal.
 vec4 diffuseFactor(PltMaterial m, float cosLight, float cosView, vec4 lambda_nm) {
     vec4 factor = diffuseReflectance(m, lambda_nm) * (kInvPi * max(cosLight, 0.0));
-    if (m.kind == kMaterialCoated) {
+    if (isCoated(m)) {
         // One loop over (wavelength, crossing): the interface is a lot of code, and each
         // unrolled copy costs llvmpipe compile time (docs/performance.md).
         [[dont_unroll]] for (uint k = 0u; k < 8u; ++k) {
@@ -278,7 +291,7 @@ vec2 glassMedia(PltMaterial m, bool viewerInFront, float lambda_nm) {
 // Whether a lobe crosses the surface (the next vertex is on the far side).
 bool lobeTransmits(uint lobe) {
     uint kind = lobe & 0xffu;
-    return kind == kLobeSpecularTransmission || kind == kLobeGratingTransmission;
+    return sceneHas(kSceneFeatureTransmission) && (kind == kLobeSpecularTransmission || kind == kLobeGratingTransmission);
 }
 
 // The indices the incident and outgoing beams of a grating order travel in at λ: air on
@@ -306,7 +319,7 @@ LobeSample sampleLobe(PltMaterial m, vec3 n, vec3 toViewer, bool viewerInFront, 
     LobeSample s;
     float cosView = max(dot(n, toViewer), 1e-4);
     vec3 mirror = reflect(-toViewer, n);
-    if (m.kind == kMaterialGrating) {
+    if (isGrating(m)) {
         // On glass: reflected or transmitted orders, in proportion to the Fresnel split at
         // the hero (u.x); then an order by the profile's efficiencies (u.z). The beam's
         // coherence is unknown here: the solve pass weights the order with it.
@@ -337,7 +350,7 @@ LobeSample sampleLobe(PltMaterial m, vec3 n, vec3 toViewer, bool viewerInFront, 
         s.weight = transmit ? (1.0 - reflectance) / (1.0 - pReflect) : reflectance / pReflect;
         return s;
     }
-    if (m.kind == kMaterialGlass) {
+    if (isGlass(m)) {
         vec2 media = glassMedia(m, viewerInFront, heroLambda_nm);
         vec3 refracted = refract(-toViewer, n, media.x / media.y);
         bool totalInternal = dot(refracted, refracted) == 0.0;
@@ -403,7 +416,7 @@ void applyGlossyStokes(inout Beam beam, PltMaterial m, vec3 n, vec3 toViewer, ve
     beamRotateTo(beam, fresnelPDirection(s, incoming));
     mat4 mm[4];
     [[dont_unroll]] for (uint i = 0u; i < 4u; ++i) {
-        float mu = m.filmFactor > 0.0 ? thinFilmMutualCoherence(sFirstCoherence(beam), lambda_nm[i], cosH, 1.0,
+        float mu = hasFilm(m) ? thinFilmMutualCoherence(sFirstCoherence(beam), lambda_nm[i], cosH, 1.0,
                                                                 m.filmIor, m.filmThickness_nm)
                                       : 1.0;
         mm[i] = interfaceReflection(m, cosH, lambda_nm[i], mu) *
@@ -455,7 +468,7 @@ void applySpecular(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint l
     BeamFrame inFrame = BeamFrame(incoming, fresnelPDirection(s, incoming));
     beamRotateTo(beam, inFrame.tangent);
     BeamFrame outFrame = BeamFrame(outgoing, fresnelPDirection(s, outgoing));
-    bool gratingOrder = lobeKind == kLobeGratingOrder || lobeKind == kLobeGratingTransmission;
+    bool gratingOrder = sceneHas(kSceneFeatureGrating) && (lobeKind == kLobeGratingOrder || lobeKind == kLobeGratingTransmission);
     int order = int((lobe >> 8) & 0xffu) - 128;
     mat4 mm[4];
     [[dont_unroll]] for (uint i = 0u; i < 4u; ++i) {
@@ -476,10 +489,10 @@ void applySpecular(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint l
             // From the far side into the viewer's side; radiance scales by (n_t / n_i)^2.
             float ratio = media.x / media.y;
             mm[i] = fresnelTransmissionMueller(cosIn, media.y, vec2(media.x, 0.0)) * (ratio * ratio * orderWeight);
-        } else if (m.kind == kMaterialGlass || m.gratingTransmits) {
+        } else if (isGlass(m) || m.gratingTransmits) {
             mm[i] = fresnelReflectionMueller(cosIn, media.x, vec2(media.y, 0.0)) * orderWeight;
         } else {
-            float mu = m.filmFactor > 0.0
+            float mu = hasFilm(m)
                            ? thinFilmMutualCoherence(sFirstCoherence(beam), lambda_nm[i], cosIn, 1.0, m.filmIor,
                                                      m.filmThickness_nm)
                            : 1.0;

@@ -5,6 +5,7 @@
 #define HUYGENS_SCENE_BUFFERS_GLSL
 #include "shared/scene_layout.h"
 #include "shared/grating_layout.h"
+#include "lib/scene_features.glsl"
 
 // Triangles and nodes, the traversal's hot data, are uniform texel buffers of RGBA32UI
 // texels (GpuScene::texelBindings): on lavapipe a texel fetch is one vector gather while

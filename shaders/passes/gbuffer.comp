@@ -61,7 +61,7 @@ void main() {
 
         GpuMaterial material = materials[materialIndex];
         surfaceAlbedo = material.baseColor;
-        if (material.baseColorTexture != kInvalidIndex)
+        if (sceneHas(kSceneFeatureTextures) && material.baseColorTexture != kInvalidIndex)
             surfaceAlbedo *= sampleTexture(material.baseColorTexture, uv, true);
     }
     gbuffer[index] = texel;

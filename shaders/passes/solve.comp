@@ -97,7 +97,7 @@ void carry(inout Beam beam, uint from, uint lastScatter, bool nee, inout bool he
         if (v < int(from)) beamPropagate(beam, distance(path[v + 1].position, path[v].position));
         VertexData d = path[v];
         bool neeScatter = nee && v == int(from);
-        if (!neeScatter && (d.lobe & kVertexDelta) != 0u) {
+        if (sceneHasDeltaLobes() && !neeScatter && (d.lobe & kVertexDelta) != 0u) {
             applySpecular(beam, d.material, d.normal, d.toViewer, d.lobe, d.viewerInFront, wavelengths.lambda_nm,
                           d.pdf);
             heroOnly = heroOnly || dispersive(uint(v));
@@ -110,8 +110,10 @@ void carry(inout Beam beam, uint from, uint lastScatter, bool nee, inout bool he
 }
 
 // How often NEE picks the area lights rather than one punctual light.
-uint lightChoices() { return (tile.emissiveCount > 0u ? 1u : 0u) + tile.lightCount; }
-float areaLightShare() { return tile.emissiveCount > 0u ? 1.0 / float(lightChoices()) : 0.0; }
+bool hasAreaLights() { return sceneHas(kSceneFeatureAreaLights) && tile.emissiveCount > 0u; }
+uint punctualLightCount() { return sceneHas(kSceneFeaturePunctualLights) ? tile.lightCount : 0u; }
+uint lightChoices() { return (hasAreaLights() ? 1u : 0u) + punctualLightCount(); }
+float areaLightShare() { return hasAreaLights() ? 1.0 / float(lightChoices()) : 0.0; }
 
 // One light sample for vertex i: the beam arriving at i (unscattered, not divided by any
 // pdf), where it comes from, and how likely NEE was to pick it.
@@ -135,7 +137,9 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
     float lightDistance;
     vec4 value;
     Coherence coherence;
-    if (tile.emissiveCount > 0u && choice == 0u) {
+    // Without punctual lights the choice is always the area lights (the other side of
+    // the branch compiles out).
+    if (hasAreaLights() && (choice == 0u || !sceneHas(kSceneFeaturePunctualLights))) {
         float uRemapped;
         uint slot = aliasTableSlot(nextRandom(rng), tile.emissiveCount, uRemapped);
         GpuEmissiveTriangle entry = emissiveTriangles[aliasTableChoose(emissiveTriangles[slot], slot, uRemapped)];
@@ -155,7 +159,7 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
         ls.material = light.material;
         ls.kind = kSampleSurface;
     } else {
-        ls.light = choice - (tile.emissiveCount > 0u ? 1u : 0u);
+        ls.light = choice - (hasAreaLights() ? 1u : 0u);
         GpuPunctualLight l = punctualLights[ls.light];
         float intensity = 1.0;
         if (l.type == kPunctualDirectional) {  // irradiance, from infinitely far

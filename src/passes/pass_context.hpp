@@ -34,9 +34,10 @@ namespace huygens::passes {
 
 // A pass pipeline whose first bindings are the pass's own buffers and whose next ones
 // are the scene's (lib/scene_buffers.glsl with SCENE_BINDING = own.size());
-// specialization: the shader's constant_id values.
+// specialization: the shader's own constants (ids below gpu::kSceneFeaturesConstantId);
+// the scene's feature mask is added (shared/scene_features.h).
 vk::ComputePipeline scenePipeline(vk::Context& context, const char* shader, std::uint32_t pushConstantBytes,
                                   std::vector<const vk::Buffer*> own, const GpuScene& scene,
-                                  std::vector<std::uint32_t> specialization = {});
+                                  std::vector<vk::SpecializationConstant> specialization = {});
 
 }  // namespace huygens::passes

@@ -28,7 +28,7 @@ SolvePass::SolvePass(vk::Context& context, const vk::Buffer* frame, const vk::Bu
                      const vk::Buffer* resampleConstants, const GpuScene& scene, bool resamples)
     : pipeline_(scenePipeline(context, "solve", sizeof(gpu::TilePush),
                               {frame, gbuffer, paths.vertices, paths.vertexCount, stats, radiance, resampleConstants},
-                              scene, {resamples ? 1u : 0u})) {}
+                              scene, {{0, resamples ? 1u : 0u}})) {}
 
 void SolvePass::record(const RecordContext& rc, const gpu::TilePush& tile) const {
     timed(rc, "solve", [&] { pipeline_.dispatch(rc.commands, tileWorkgroups(tile), 1, 1, &tile); });

@@ -6,6 +6,8 @@
 #include "huygens/error.hpp"
 #include "scene/grating_extras.hpp"
 #include "scene/metal_extras.hpp"
+#include "scene/scene_features.hpp"
+#include "shared/scene_features.h"
 #include "spectrum/spectrum.hpp"
 #include "spectrum/uplift_table.hpp"
 #include "vk/context.hpp"
@@ -145,10 +147,12 @@ PackedScene packScene(const Scene& scene, const std::vector<PunctualLight>& extr
     }
     for (const PunctualLight& l : scene.lights) packed.lights.push_back(packLight(l));
     for (const PunctualLight& l : extraLights) packed.lights.push_back(packLight(l));
+    packed.features = sceneFeatures(packed);
     return packed;
 }
 
-GpuScene::GpuScene(vk::Context& context, const Scene& scene, const std::vector<PunctualLight>& extraLights) {
+GpuScene::GpuScene(vk::Context& context, const Scene& scene, const std::vector<PunctualLight>& extraLights,
+                   bool specialize) {
     const PackedScene packed = packScene(scene, extraLights);
     triangles_ = uploadArray(context, "scene triangles", packed.triangles);
     shading_ = uploadArray(context, "scene shading", packed.shading);
@@ -172,6 +176,7 @@ GpuScene::GpuScene(vk::Context& context, const Scene& scene, const std::vector<P
     emissiveCount_ = static_cast<std::uint32_t>(packed.emissive.size());
     lightCount_ = static_cast<std::uint32_t>(packed.lights.size());
     bvhDepth_ = packed.bvhDepth;
+    features_ = specialize ? packed.features : gpu::kSceneFeaturesAll;
 }
 
 std::vector<const vk::Buffer*> GpuScene::bindings() const {

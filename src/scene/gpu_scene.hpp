@@ -29,13 +29,17 @@ struct PackedScene {
     std::vector<gpu::GpuEmissiveTriangle> emissive;
     std::vector<gpu::GpuPunctualLight> lights;
     std::uint32_t bvhDepth = 0;
+    std::uint32_t features = 0;  // shared/scene_features.h bits (scene_features.cpp)
 };
 // extraLights: lights the renderer adds to the scene's own (the default key light).
 PackedScene packScene(const Scene& scene, const std::vector<PunctualLight>& extraLights = {});
 
 class GpuScene {
 public:
-    GpuScene(vk::Context& context, const Scene& scene, const std::vector<PunctualLight>& extraLights = {});
+    // specialize: the passes get the scene's feature mask (features()); else every
+    // feature, so one pipeline serves every scene.
+    GpuScene(vk::Context& context, const Scene& scene, const std::vector<PunctualLight>& extraLights = {},
+             bool specialize = true);
 
     // In the order of lib/scene_buffers.glsl (bindings SCENE_BINDING + 0..10).
     std::vector<const vk::Buffer*> bindings() const;
@@ -54,12 +58,14 @@ public:
     std::uint32_t emissiveCount() const { return emissiveCount_; }
     std::uint32_t lightCount() const { return lightCount_; }
     std::uint32_t bvhDepth() const { return bvhDepth_; }
+    // The specialization constant of every scene pass (shared/scene_features.h).
+    std::uint32_t features() const { return features_; }
 
 private:
     vk::Buffer triangles_, shading_, nodes_, materials_, textures_, texels_, emissive_, lights_, spectra_, gratings_;
     vk::Buffer uplift_;  // shared/uplift_table.h
     std::uint32_t triangleCount_ = 0, nodeCount_ = 0, materialCount_ = 0, textureCount_ = 0;
-    std::uint32_t emissiveCount_ = 0, lightCount_ = 0, bvhDepth_ = 0;
+    std::uint32_t emissiveCount_ = 0, lightCount_ = 0, bvhDepth_ = 0, features_ = 0;
 };
 
 }  // namespace huygens

@@ -12,7 +12,7 @@ namespace huygens {
 TraceKernel::TraceKernel(vk::Context& context, const GpuScene& scene, std::uint32_t workgroupSize)
     : context_(context), scene_(scene), workgroupSize_(workgroupSize),
       pipeline_(context, {"bvh_trace", std::uint32_t(2 + scene.bindings().size()), sizeof(gpu::TracePush),
-                                  {workgroupSize}, GpuScene::texelBindings(2)}) {}
+                                  {{0, workgroupSize}}, GpuScene::texelBindings(2)}) {}
 
 TraceKernel::Run TraceKernel::trace(std::span<const gpu::TraceRay> rays, int repeats) {
     const auto count = static_cast<std::uint32_t>(rays.size());

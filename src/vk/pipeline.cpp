@@ -48,11 +48,14 @@ ComputePipeline::ComputePipeline(Context& context, const PipelineDesc& desc)
     layout_ = UniquePipelineLayout(device, layout);
 
     std::vector<VkSpecializationMapEntry> entries(desc.specialization.size());
-    for (std::uint32_t i = 0; i < entries.size(); ++i)
-        entries[i] = {i, static_cast<std::uint32_t>(i * sizeof(std::uint32_t)), sizeof(std::uint32_t)};
+    std::vector<std::uint32_t> values(desc.specialization.size());
+    for (std::uint32_t i = 0; i < entries.size(); ++i) {
+        entries[i] = {desc.specialization[i].id, static_cast<std::uint32_t>(i * sizeof(std::uint32_t)),
+                      sizeof(std::uint32_t)};
+        values[i] = desc.specialization[i].value;
+    }
     VkSpecializationInfo specInfo{static_cast<std::uint32_t>(entries.size()), entries.data(),
-                                  desc.specialization.size() * sizeof(std::uint32_t),
-                                  desc.specialization.data()};
+                                  values.size() * sizeof(std::uint32_t), values.data()};
     VkComputePipelineCreateInfo pipelineInfo{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
     pipelineInfo.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
     pipelineInfo.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;

@@ -1,5 +1,5 @@
 // A compute pipeline over embedded SPIR-V: storage-buffer bindings in set 0, push
-// constants, specialization constants (constant_id = index in the list).
+// constants, specialization constants (32-bit, by constant_id).
 #pragma once
 #include <vulkan/vulkan.h>
 
@@ -18,11 +18,16 @@ class Buffer;
 // The SPIR-V words of shaders/<...>/<name>.comp, embedded at build time.
 std::span<const std::uint32_t> embeddedSpirv(const std::string& name);
 
+struct SpecializationConstant {
+    std::uint32_t id;  // the shader's constant_id
+    std::uint32_t value;
+};
+
 struct PipelineDesc {
     std::string shader;                       // embedded shader name (file stem)
     std::uint32_t bindings = 0;               // bindings 0..n-1 of set 0 (storage buffers)
     std::uint32_t pushConstantBytes = 0;
-    std::vector<std::uint32_t> specialization;  // constant_id i gets specialization[i]
+    std::vector<SpecializationConstant> specialization;
     // Bindings that are uniform texel buffers of RGBA32UI texels (usamplerBuffer) instead:
     // on lavapipe a texel fetch is one vector gather, a storage-buffer load a per-lane loop.
     std::vector<std::uint32_t> texelBuffers;

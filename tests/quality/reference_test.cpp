@@ -72,7 +72,8 @@ TEST_P(ReferenceTest, NoiseIsSmallAndPltConverges) {
     EXPECT_NEAR(e16 / e4, 0.5, 0.15) << e4 << " -> " << e16;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, ReferenceTest, ::testing::Values("brewster", "cornell-box", "thin-film-sphere"));
+INSTANTIATE_TEST_SUITE_P(Scenes, ReferenceTest, ::testing::Values("brewster", "cornell-box", "thin-film-sphere",
+                                                                   "thin-film-sphere-large-light"));
 
 }  // namespace
 }  // namespace huygens

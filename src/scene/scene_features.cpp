@@ -1,0 +1,47 @@
+#include "scene/scene_features.hpp"
+
+#include "scene/gpu_scene.hpp"
+#include "shared/scene_features.h"
+
+namespace huygens {
+namespace {
+
+// The kinds lib/plt_material.glsl pltMaterial can give the material, in its order:
+// grating, else glass, else conductor (metallic >= 0.5), else coated (an interface), else
+// diffuse. A metallic-roughness texture scales metallic and roughness by texels in
+// [0, 1], so with one the material can be either side of the metallic threshold.
+std::uint32_t materialFeatures(const gpu::GpuMaterial& m, const gpu::GpuGrating& grating, bool hasTextures) {
+    const bool scaled = hasTextures && m.metallicRoughnessTexture != gpu::kInvalidIndex;
+    const bool canConduct = m.metallic >= 0.5f;
+    const bool canBeDielectric = m.metallic < 0.5f || scaled;
+    const bool transmits = m.transmission > 0.0f;
+    const bool rough = m.roughness * m.roughness >= gpu::kGlossyMinAlpha;
+    std::uint32_t features = m.filmFactor > 0.0f ? gpu::kSceneFeatureFilm : 0u;
+    if (grating.profile != gpu::kGratingProfileNone) {
+        features |= gpu::kSceneFeatureGrating;
+        if (canConduct) features |= gpu::kSceneFeatureConductor;
+        if (canBeDielectric && transmits) features |= gpu::kSceneFeatureTransmission;
+        return features;  // smooth: no glossy lobe
+    }
+    if (transmits) return features | gpu::kSceneFeatureTransmission;
+    if (canConduct) features |= gpu::kSceneFeatureConductor | (rough ? gpu::kSceneFeatureGlossy : 0u);
+    if (canBeDielectric && (m.specular > 0.0f || m.filmFactor > 0.0f))
+        features |= gpu::kSceneFeatureCoated | (rough ? gpu::kSceneFeatureGlossy : 0u);
+    return features;
+}
+
+}  // namespace
+
+std::uint32_t sceneFeatures(const PackedScene& scene) {
+    const bool hasTextures = !scene.textures.empty();
+    std::uint32_t features = hasTextures ? gpu::kSceneFeatureTextures : 0u;
+    for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+        features |= materialFeatures(scene.materials[i], scene.materialGratings[i], hasTextures);
+        if (scene.materialSpectra[i].emission.w > 0.0f) features |= gpu::kSceneFeatureAreaLights;
+    }
+    if (!scene.emissive.empty()) features |= gpu::kSceneFeatureAreaLights;
+    if (!scene.lights.empty()) features |= gpu::kSceneFeaturePunctualLights;
+    return features;
+}
+
+}  // namespace huygens
