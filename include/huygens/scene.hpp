@@ -43,7 +43,8 @@ struct Material {
     float metallicFactor = 1.0f;      // glTF defaults
     float roughnessFactor = 1.0f;
     TextureRef metallicRoughnessTexture;
-    TextureRef normalTexture;
+    TextureRef normalTexture;         // tangent space, linear (docs/physics.md "Normal maps")
+    float normalScale = 1.0f;         // normalTexture.scale: scales the map's x and y
     glm::vec3 emissiveFactor{0.0f};
     float emissiveStrength = 1.0f;  // KHR_materials_emissive_strength
     TextureRef emissiveTexture;

@@ -81,7 +81,8 @@ struct GpuMaterial {
     uint metal;              // named metal (shared/materials_constants.h) or kInvalidIndex
     float specular;          // KHR_materials_specular specularFactor (dielectrics)
     float dispersion;        // KHR_materials_dispersion: 20 / Abbe number (glass; 0: none)
-    uint reserved1, reserved2;
+    float normalScale;       // normalTexture.scale: the map's x and y are scaled by it
+    uint reserved2;
 };
 HD_CHECK_SIZE(GpuMaterial, 112);
 HD_CHECK_OFFSET(GpuMaterial, metallic, 32);

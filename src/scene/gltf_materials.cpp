@@ -218,6 +218,7 @@ Material convertMaterial(const tinygltf::Material& source, const std::string& wh
                     pbr.metallicRoughnessTexture.texCoord, what + " metallicRoughnessTexture");
     material.normalTexture = coreTexture(textures, source.normalTexture.index,
                                          source.normalTexture.texCoord, what + " normalTexture");
+    material.normalScale = finiteNumber(source.normalTexture.scale, what + " normalTexture.scale");
 
     if (!source.emissiveFactor.empty()) {
         if (source.emissiveFactor.size() != 3) fail(what, "emissiveFactor must have 3 numbers");

@@ -39,6 +39,7 @@ gpu::GpuMaterial packMaterial(const Material& m) {
     g.filmTexture = textureIndex(m.thinFilm.texture);
     g.filmThicknessTexture = textureIndex(m.thinFilm.thicknessTexture);
     g.normalTexture = textureIndex(m.normalTexture);
+    g.normalScale = m.normalScale;
     g.metal = parseMetalExtras(m).value_or(gpu::kInvalidIndex);
     g.specular = m.specularFactor;
     g.dispersion = m.dispersion;

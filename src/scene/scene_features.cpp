@@ -17,6 +17,7 @@ std::uint32_t materialFeatures(const gpu::GpuMaterial& m, const gpu::GpuGrating&
     const bool transmits = m.transmission > 0.0f;
     const bool rough = m.roughness * m.roughness >= gpu::kGlossyMinAlpha;
     std::uint32_t features = m.filmFactor > 0.0f ? gpu::kSceneFeatureFilm : 0u;
+    if (hasTextures && m.normalTexture != gpu::kInvalidIndex) features |= gpu::kSceneFeatureNormalMaps;
     if (grating.profile != gpu::kGratingProfileNone) {
         features |= gpu::kSceneFeatureGrating;
         if (canConduct) features |= gpu::kSceneFeatureConductor;

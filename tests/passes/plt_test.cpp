@@ -158,6 +158,70 @@ TEST_F(PltTest, TexturedSphereInTheFurnaceReadsItsTexelColour) {
     }
 }
 
+// A white Lambertian wall at z = 0 facing +z (the framing camera looks from +z), its
+// UVs glTF-style: u along +x, v down the image (along −y), so the tangent frame of the
+// normal map is (+x, +y, +z). A directional light of irradiance π from `toLight`, and a
+// one-texel normal map of the given bytes.
+Scene normalMappedWall(glm::ivec3 texel, glm::vec3 toLight) {
+    Scene scene;
+    scene.name = "normal-mapped wall";
+    Material white;
+    white.baseColorFactor = glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
+    white.metallicFactor = 0.0f;
+    white.specularFactor = 0.0f;  // Lambertian
+    white.normalTexture.index = 0;
+    scene.materials.push_back(white);
+    Texture map;
+    map.name = "normal map";
+    map.width = map.height = 1;
+    map.rgba8 = {std::uint8_t(texel.x), std::uint8_t(texel.y), std::uint8_t(texel.z), 255};
+    scene.textures.push_back(map);
+    const glm::vec2 uvs[] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+    const glm::vec3 corners[] = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+    for (int i = 0; i < 4; ++i) scene.vertices.push_back({corners[i], glm::vec3(0, 0, 1), uvs[i]});
+    scene.triangles = {{0, 1, 2}, {0, 2, 3}};
+    scene.triangleMaterial = {0, 0};
+    PunctualLight sun;
+    sun.type = LightType::Directional;
+    sun.intensity = glm::pi<float>();
+    sun.direction = -glm::normalize(toLight);
+    scene.lights.push_back(sun);
+    scene.finalize();
+    return scene;
+}
+
+// glTF normal maps (lib/surface.glsl normalMapped): the wall's radiance is ρ E/π n·l with
+// the texel's normal n, so a normal tilted toward the light reads brighter than one tilted
+// away, by the cosines, along x (∂P/∂u) and along y (up in the image: −∂P/∂v).
+TEST_F(PltTest, NormalMappedWallShadesWithTheTexelNormal) {
+    const float tilt = glm::radians(40.0f);
+    struct Case {
+        glm::ivec3 texel;
+        glm::vec3 toLight;
+    };
+    // Texels tilted 30° toward ±x and ±y: 255 (1 + sin 30°) / 2 = 191, (1 − sin 30°) → 64,
+    // cos 30° → 238.
+    const Case cases[] = {{{191, 128, 238}, {std::sin(tilt), 0.0f, std::cos(tilt)}},
+                          {{64, 128, 238}, {std::sin(tilt), 0.0f, std::cos(tilt)}},
+                          {{128, 191, 238}, {0.0f, std::sin(tilt), std::cos(tilt)}},
+                          {{128, 64, 238}, {0.0f, std::sin(tilt), std::cos(tilt)}}};
+    for (const Case& c : cases) {
+        const Image image = render(normalMappedWall(c.texel, c.toLight), 24, 16);
+        // The shader's decoding: byte / 255 · 2 − 1, normalized (scale 1).
+        const glm::dvec3 n = glm::normalize(glm::dvec3(c.texel) / 255.0 * 2.0 - 1.0);
+        const double expected = 0.8 * glm::dot(n, glm::normalize(glm::dvec3(c.toLight)));
+        double sum = 0.0;
+        int count = 0;
+        for (int y = 8; y < 16; ++y)
+            for (int x = 8; x < 16; ++x) {
+                const float* p = &image.layers[0].pixels[(std::size_t(y) * image.width + x) * 4];
+                sum += (p[0] + p[1] + p[2]) / 3.0, ++count;
+            }
+        EXPECT_NEAR(sum / count, expected, 0.02 * expected)
+            << "texel (" << c.texel.x << ", " << c.texel.y << ", " << c.texel.z << ")";
+    }
+}
+
 }  // namespace
 }  // namespace huygens
 

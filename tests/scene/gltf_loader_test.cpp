@@ -581,6 +581,23 @@ TEST_F(GltfFileTest, ExtensionTexturesDecodedOnceEachAsRgba8) {
               (std::vector<std::uint8_t>{0x12, 0x12, 0x12, 255, 0xAB, 0xAB, 0xAB, 255}));
 }
 
+TEST_F(GltfFileTest, NormalTextureAndItsScale) {
+    const std::string rgba8Png =
+        "iVBORw0KGgoAAAANSUhEUgAAAAIAAAABCAYAAAD0In+KAAAAEUlEQVR4nGP4z8Dwn6HhvwMAELoDvkeW"
+        "IKAAAAAASUVORK5CYII=";
+    GltfBuilder gltf = triangleWithMaterial(json{{"normalTexture", {{"index", 0}, {"scale", 0.5}}}});
+    gltf.doc["textures"] = {{{"source", 0}}};
+    gltf.doc["images"] = {{{"name", "normals"}, {"uri", "data:image/png;base64," + rgba8Png}}};
+    const Scene scene = loadBuilt(gltf);
+    EXPECT_EQ(scene.materials[0].normalTexture.index, 0);
+    EXPECT_FLOAT_EQ(scene.materials[0].normalScale, 0.5f);
+    // Without "scale", glTF's default 1.
+    GltfBuilder plain = triangleWithMaterial(json{{"normalTexture", {{"index", 0}}}});
+    plain.doc["textures"] = gltf.doc["textures"];
+    plain.doc["images"] = gltf.doc["images"];
+    EXPECT_FLOAT_EQ(loadBuilt(plain).materials[0].normalScale, 1.0f);
+}
+
 TEST_F(GltfFileTest, MissingImageIsAWarningNotAFailure) {
     GltfBuilder gltf = triangleWithMaterial(
         json{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}},
