@@ -3,8 +3,9 @@
 # two seeds of each scene at 128x128, 4096 spp (wave-optics 8192 and grating 16384: their
 # grating caustics need more for the noise check), one after another. Resumable: each run
 # keeps its samples in SCENE-seedN.partial.exr, and running this script again goes on
-# from there; a finished reference of those two with fewer samples is extended. Usage: scripts/render-references.sh [--list] [DIR] (default
-# scenes/references; --list only prints what it would render).
+# from there; a finished reference of those two with fewer samples is extended.
+# Usage: scripts/render-references.sh [--list] [DIR] (default scenes/references; --list
+# only prints what it would render).
 set -eu
 cd "$(dirname "$0")/.."
 list=0

@@ -416,9 +416,9 @@ void applyGlossyStokes(inout Beam beam, PltMaterial m, vec3 n, vec3 toViewer, ve
     beamRotateTo(beam, fresnelPDirection(s, incoming));
     mat4 mm[4];
     [[dont_unroll]] for (uint i = 0u; i < 4u; ++i) {
-        float mu = hasFilm(m) ? thinFilmMutualCoherence(sFirstCoherence(beam), lambda_nm[i], cosH, 1.0,
-                                                                m.filmIor, m.filmThickness_nm)
-                                      : 1.0;
+        float mu = hasFilm(m) ? thinFilmMutualCoherence(sFirstCoherence(beam), lambda_nm[i], cosH, 1.0, m.filmIor,
+                                                        m.filmThickness_nm)
+                              : 1.0;
         mm[i] = interfaceReflection(m, cosH, lambda_nm[i], mu) *
                 (lobe * (1.0 - mirrorFraction(m, cosLight, cosView, lambda_nm[i])));
     }

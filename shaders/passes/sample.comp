@@ -77,7 +77,8 @@ void main() {
             break;
         }
         SurfacePoint next = surfaceAt(hit.triangle, vec2(hit.u, hit.v));
-        if (sceneHas(kSceneFeatureAreaLights) && materialSpectra[next.material].emission.w > 0.0 && dot(next.geometricNormal, -ls.direction) > 0.0)
+        if (sceneHas(kSceneFeatureAreaLights) && materialSpectra[next.material].emission.w > 0.0 &&
+            dot(next.geometricNormal, -ls.direction) > 0.0)
             v.lobe |= kVertexNextIsEmitter;
         vertices[slot * kPathSlots + depth] = v;
         throughput *= ls.weight / survival;

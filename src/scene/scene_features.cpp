@@ -15,7 +15,7 @@ std::uint32_t materialFeatures(const gpu::GpuMaterial& m, const gpu::GpuGrating&
     const bool canConduct = m.metallic >= 0.5f;
     const bool canBeDielectric = m.metallic < 0.5f || scaled;
     const bool transmits = m.transmission > 0.0f;
-    const bool rough = m.roughness * m.roughness >= gpu::kGlossyMinAlpha;
+    const std::uint32_t glossy = m.roughness * m.roughness >= gpu::kGlossyMinAlpha ? gpu::kSceneFeatureGlossy : 0u;
     std::uint32_t features = m.filmFactor > 0.0f ? gpu::kSceneFeatureFilm : 0u;
     if (hasTextures && m.normalTexture != gpu::kInvalidIndex) features |= gpu::kSceneFeatureNormalMaps;
     if (grating.profile != gpu::kGratingProfileNone) {
@@ -25,9 +25,8 @@ std::uint32_t materialFeatures(const gpu::GpuMaterial& m, const gpu::GpuGrating&
         return features;  // smooth: no glossy lobe
     }
     if (transmits) return features | gpu::kSceneFeatureTransmission;
-    if (canConduct) features |= gpu::kSceneFeatureConductor | (rough ? gpu::kSceneFeatureGlossy : 0u);
-    if (canBeDielectric && (m.specular > 0.0f || m.filmFactor > 0.0f))
-        features |= gpu::kSceneFeatureCoated | (rough ? gpu::kSceneFeatureGlossy : 0u);
+    if (canConduct) features |= gpu::kSceneFeatureConductor | glossy;
+    if (canBeDielectric && (m.specular > 0.0f || m.filmFactor > 0.0f)) features |= gpu::kSceneFeatureCoated | glossy;
     return features;
 }
 
@@ -38,9 +37,10 @@ std::uint32_t sceneFeatures(const PackedScene& scene) {
     std::uint32_t features = hasTextures ? gpu::kSceneFeatureTextures : 0u;
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
         features |= materialFeatures(scene.materials[i], scene.materialGratings[i], hasTextures);
+        // Every emissive triangle has an emissive material (Scene::finalize), so this
+        // covers the emissive table too.
         if (scene.materialSpectra[i].emission.w > 0.0f) features |= gpu::kSceneFeatureAreaLights;
     }
-    if (!scene.emissive.empty()) features |= gpu::kSceneFeatureAreaLights;
     if (!scene.lights.empty()) features |= gpu::kSceneFeaturePunctualLights;
     return features;
 }
