@@ -42,6 +42,7 @@ huygens_gtest(huygens_gpu_tests gpu
   passes/gbuffer_pass_test.cpp
   passes/real_scenes_test.cpp
   passes/plt_test.cpp
+  passes/emission_test.cpp
   renderer_test.cpp)
 
 # Analytic checks of the GLSL optics libraries (PHYSICS.md), one binary per library so

@@ -21,6 +21,7 @@
 #define HUYGENS_PLT_MATERIAL_GLSL
 #extension GL_EXT_control_flow_attributes : require
 #include "lib/beam.glsl"
+#include "lib/emission.glsl"
 #include "lib/fresnel.glsl"
 #include "lib/grating.glsl"
 #include "lib/metals.glsl"
@@ -110,7 +111,7 @@ PltMaterial pltMaterial(SurfacePoint p) {
     if (sceneHas(kSceneFeatureTextures) && g.filmThicknessTexture != kInvalidIndex)
         m.filmThickness_nm = mix(g.filmThicknessMin_nm, g.filmThicknessMax_nm,
                                  sampleTexture(g.filmThicknessTexture, p.uv, false).g);
-    m.emission = sceneHas(kSceneFeatureAreaLights) ? spectrum.emission : vec4(0.0);
+    m.emission = sceneHas(kSceneFeatureAreaLights) ? surfaceEmission(p.material, p.uv) : vec4(0.0);
     m.grating = materialGratings[p.material];
     m.conductorBase = sceneHas(kSceneFeatureConductor) && metallic >= 0.5;
     m.gratingTransmits = sceneHas(kSceneFeatureTransmission) && !m.conductorBase && g.transmission > 0.0;

@@ -7,6 +7,7 @@
 #include "shared/resample_layout.h"
 #include "lib/beam.glsl"
 #include "lib/detector.glsl"
+#include "lib/emission.glsl"
 #include "lib/plt_material.glsl"
 #include "lib/punctual_lights.glsl"
 #include "lib/spectrum.glsl"
@@ -162,19 +163,24 @@ void addStoredBeam(inout Reservoir r, Beam b, bool heroOnly, uint beamsPerPixel)
 
 // ---- the target function ----------------------------------------------------------------
 
-// A light sample's emitted radiance (area lights) or irradiance-like intensity
-// (punctual lights: x falloff at x1) at any wavelengths: the final pass evaluates light
-// samples at the receiver's own wavelengths (docs/resampling.md "Wavelengths").
-// kind: kSampleSurface (emitter: its material), kSamplePointLight or kSampleDirectional
-// (light: the punctual light's index).
-vec4 lightSampleEmission(uint kind, uint emitter, uint light, vec3 x1, vec4 lambda_nm) {
-    if (kind == kSampleSurface) return emissionSpectrum4(materialSpectra[emitter].emission, lambda_nm);
+// A light sample's emission as lib/spectrum.glsl emissionSpectrum takes it (coefficients
+// xyz, scale w): an area light's at its point x2 (emitter: the emissive triangle, GPU
+// order), or a punctual light's (light: its index) × its falloff at the receiver x1.
+// A spectrum, not values: the final pass reads light samples at the receiver's own
+// wavelengths (docs/resampling.md "Wavelengths"), several sets of them.
+// kind: kSampleSurface, kSamplePointLight or kSampleDirectional.
+vec4 lightSampleSpectrum(uint kind, uint emitter, uint light, vec3 x2, vec3 x1) {
+    if (kind == kSampleSurface) {
+        uint material = loadTriangle(emitter).material;
+        if (!hasEmissiveTexture(material)) return materialSpectra[material].emission;
+        return surfaceEmission(material, surfaceAt(emitter, barycentricsOf(emitter, x2)).uv);
+    }
     GpuPunctualLight l = punctualLights[light];
-    vec4 value = emissionSpectrum4(vec4(l.spectrum, l.spectrumScale), lambda_nm);
-    return kind == kSamplePointLight ? value * punctualFalloff(l, x1) : value;
+    float falloff = kind == kSamplePointLight ? punctualFalloff(l, x1) : 1.0;
+    return vec4(l.spectrum, l.spectrumScale * falloff);
 }
-vec4 lightSampleValue(ReservoirHeader h, vec3 x1, vec4 lambda_nm) {
-    return lightSampleEmission(sampleKind(h), h.emitter, h.n2, x1, lambda_nm);
+vec4 reservoirLightSpectrum(ReservoirHeader h, vec3 x1) {
+    return lightSampleSpectrum(sampleKind(h), h.emitter, h.n2, h.x2, x1);
 }
 
 
@@ -206,35 +212,45 @@ float targetFunction(Reservoir r, Receiver rc, uint target) {
     // a target: any positive function that all passes agree on keeps the estimate unbiased).
     vec4 response = target == kTargetResponse ? nonDeltaResponse(rc.bsdf, rc.normal, rc.toCamera, toSample, wl.lambda_nm)
                                               : vec4(1.0);
+    vec4 emission = light ? reservoirLightSpectrum(r.h, rc.position) : vec4(0.0);
     float sum = 0.0;
     for (uint k = 0u; k < beamCount(r.h); ++k) {
-        vec4 s0 = (light ? lightSampleValue(r.h, rc.position, wl.lambda_nm) : beamIntensity(r.beams[k])) * response;
+        vec4 s0 = (light ? emissionSpectrum4(emission, wl.lambda_nm) : beamIntensity(r.beams[k])) * response;
         for (uint i = 0u; i < kWavelengthsPerPath; ++i)
             if (wavelengthLaneCounts(r.heroMask, k, i)) sum += max(s0[i], 0.0);
     }
     return (isnan(sum) || isinf(sum)) ? 0.0 : sum;
 }
 
-// A light sample arriving at the receiver (`arriving`: its direction and coherence at x1),
-// through x1's non-delta lobes to the camera, measured. The light's emission is known at
-// every wavelength, so it is measured at kLightSampleSpectra stratified sets of the
-// pixel's hero number heroU (docs/resampling.md "Wavelengths"); `weight` scales it.
-// Shared by plt's NEE at x1 (solve) and the direct layer's resolve (final).
-vec3 measureLightSample(uint kind, uint emitter, uint light, Beam arriving, float weight, Receiver rc,
-                        float heroU, vec3 cameraPosition, vec3 cameraRight, TilePush tile, inout uint invalid) {
+// A source of known spectrum (`emission`, as lightSampleSpectrum gives it) × `weight`,
+// measured at `sets` stratified wavelength sets of the pixel's hero number heroU
+// (docs/resampling.md "Wavelengths"): a beam along `direction` with `coherence`, through
+// the receiver's non-delta lobes when `scatter` (else leaving rc.position as it is), to
+// the camera.
+vec3 measureSourceSets(vec4 emission, float weight, vec3 direction, Coherence coherence, bool scatter, uint sets,
+                       Receiver rc, float heroU, vec3 cameraPosition, vec3 cameraRight, TilePush tile,
+                       inout uint invalid) {
     float toCamera = distance(rc.position, cameraPosition);
     vec3 rgb = vec3(0.0);
-    [[dont_unroll]] for (uint set = 0u; set < kLightSampleSpectra; ++set) {
-        WavelengthSample wl = sourceWavelengths(heroU, set, kLightSampleSpectra);
-        vec4 value = lightSampleEmission(kind, emitter, light, rc.position, wl.lambda_nm) * weight;
-        Beam beam = sourceBeam(value, arriving.frame.direction, arriving.coherence);
-        applyNonDelta(beam, rc.bsdf, rc.normal, rc.toCamera, wl.lambda_nm, 1.0);
+    [[dont_unroll]] for (uint set = 0u; set < sets; ++set) {
+        WavelengthSample wl = sourceWavelengths(heroU, set, sets);
+        Beam beam = sourceBeam(emissionSpectrum4(emission, wl.lambda_nm) * weight, direction, coherence);
+        if (scatter) applyNonDelta(beam, rc.bsdf, rc.normal, rc.toCamera, wl.lambda_nm, 1.0);
         beamPropagate(beam, toCamera);
         bool valid;
-        rgb += measureBeam(beam, wl, false, cameraRight, tile, valid) / float(kLightSampleSpectra);
+        rgb += measureBeam(beam, wl, false, cameraRight, tile, valid) / float(sets);
         if (!valid) ++invalid;
     }
     return rgb;
+}
+
+// A light sample arriving at the receiver (`arriving`: its direction and coherence at x1),
+// through x1's non-delta lobes to the camera, at kLightSampleSpectra wavelength sets.
+// Shared by plt's NEE at x1 (solve) and the direct layer's resolve (final).
+vec3 measureLightSample(vec4 emission, Beam arriving, float weight, Receiver rc, float heroU,
+                        vec3 cameraPosition, vec3 cameraRight, TilePush tile, inout uint invalid) {
+    return measureSourceSets(emission, weight, arriving.frame.direction, arriving.coherence, true, kLightSampleSpectra,
+                             rc, heroU, cameraPosition, cameraRight, tile, invalid);
 }
 
 // ---- streaming ----------------------------------------------------------------------------

@@ -66,6 +66,17 @@ SurfacePoint surfaceAt(uint triangleIndex, vec2 barycentrics) {
     return p;
 }
 
+// The barycentrics (of vertices 1 and 2, as surfaceAt takes them) of a point on the
+// triangle: how a stored light point (a reservoir's x2) finds its texture coordinates.
+vec2 barycentricsOf(uint triangleIndex, vec3 point) {
+    GpuTriangle tri = loadTriangle(triangleIndex);
+    vec3 d = point - tri.v0;
+    float e11 = dot(tri.edge1, tri.edge1), e12 = dot(tri.edge1, tri.edge2), e22 = dot(tri.edge2, tri.edge2);
+    float d1 = dot(d, tri.edge1), d2 = dot(d, tri.edge2);
+    float det = e11 * e22 - e12 * e12;
+    return det > 0.0 ? vec2(e22 * d1 - e12 * d2, e11 * d2 - e12 * d1) / det : vec2(0.0);
+}
+
 float triangleArea(uint triangleIndex) {
     GpuTriangle tri = loadTriangle(triangleIndex);
     return 0.5 * length(cross(tri.edge1, tri.edge2));

@@ -9,7 +9,9 @@
 #define SCENE_BINDING 5
 #include "shared/frame_layout.h"
 #include "lib/dispatch.glsl"
+#include "lib/emission.glsl"
 #include "lib/scene_buffers.glsl"
+#include "lib/surface.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -24,7 +26,8 @@ vec3 previewShading(GBufferTexel g, vec3 surfaceAlbedo) {
     if (g.material == kInvalidIndex) return vec3(0.0);
     vec3 toCamera = normalize(frame.worldFromCamera[3].xyz - g.position);
     float headlight = max(dot(g.shadingNormal, toCamera), 0.0);
-    return materials[g.material].emission + surfaceAlbedo * (0.1 + 0.9 * headlight);
+    vec2 uv = hasEmissiveTexture(g.material) ? surfaceAt(g.triangle, g.barycentrics).uv : vec2(0.0);
+    return emissiveRgb(g.material, uv) + surfaceAlbedo * (0.1 + 0.9 * headlight);
 }
 
 void main() {

@@ -31,7 +31,7 @@ vec3 resolve(Reservoir r, Receiver rc, uvec2 pixel, inout uint invalid) {
         // colour noise of direct light falls like plt's instead of being frozen into the
         // reused sample.
         RandomStream pathRng = pathStream(pixel, tile.sampleIndex, frame.seed);
-        return measureLightSample(sampleKind(r.h), r.h.emitter, r.h.n2, r.beams[0], 1.0, rc, nextRandom(pathRng),
+        return measureLightSample(reservoirLightSpectrum(r.h, rc.position), r.beams[0], 1.0, rc, nextRandom(pathRng),
                                   cameraPosition(), cameraRight, tile, invalid);
     }
     WavelengthSample wavelengths = sampleWavelengths(r.h.heroU);

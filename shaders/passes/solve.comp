@@ -123,7 +123,7 @@ struct LightSample {
     vec3 normal;     // area lights: the light's geometric normal
     uint kind;       // kSampleSurface, kSamplePointLight, kSampleDirectional
     uint light;      // punctual light index
-    uint material;   // area lights: the emitter's material
+    uint emitter;    // area lights: the emissive triangle (GPU order)
     float pdf;       // solid angle (area lights) or the choice probability (punctual)
     vec3 toLight;
 };
@@ -156,7 +156,7 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
         coherence = coherenceFromAreaSource(area);
         ls.point = light.position;
         ls.normal = light.geometricNormal;
-        ls.material = light.material;
+        ls.emitter = entry.triangle;
         ls.kind = kSampleSurface;
     } else {
         ls.light = choice - (hasAreaLights() ? 1u : 0u);
@@ -231,8 +231,10 @@ Receiver pathReceiver() {
 // noise alike (docs/resampling.md "Wavelengths").
 vec3 directLightAtX1(LightSample ls) {
     uint invalid = 0u;
-    vec3 rgb = measureLightSample(ls.kind, ls.material, ls.light, ls.beam, nextEventWeight(0u, ls), pathReceiver(),
-                                  sampleWavelengthsU, cameraPosition(), frame.worldFromCamera[0].xyz, tile, invalid);
+    Receiver rc = pathReceiver();
+    vec4 emission = lightSampleSpectrum(ls.kind, ls.emitter, ls.light, ls.point, rc.position);
+    vec3 rgb = measureLightSample(emission, ls.beam, nextEventWeight(0u, ls), rc, sampleWavelengthsU, cameraPosition(),
+                                  frame.worldFromCamera[0].xyz, tile, invalid);
     if (invalid > 0u) atomicAdd(stats.invalidBeams, invalid);
     return rgb;
 }
@@ -310,7 +312,7 @@ Reservoir candidateFromLight(LightSample ls, vec3 x1) {
     r.h.x2 = ls.point;
     r.h.n2 = ls.kind == kSampleSurface ? packDirection(ls.normal) : ls.light;
     r.h.info = sampleInfo(ls.kind, true, 0u, 0u) | kSampleLight;
-    r.h.emitter = ls.kind == kSampleSurface ? ls.material : kInvalidIndex;
+    r.h.emitter = ls.kind == kSampleSurface ? ls.emitter : kInvalidIndex;
     addStoredBeam(r, ls.beam, false, 1u);
     return r;
 }
@@ -365,26 +367,21 @@ void main() {
     wavelengths = sampleWavelengths(sampleWavelengthsU);
     RandomStream rng = lightStream(pixel, tile.sampleIndex, frame.seed);
 
-    // Emission of x1 itself, seen directly, at kEmissionSpectra wavelength sets.
+    // Emission of x1 itself, seen directly (from its front), at kEmissionSpectra wavelength sets.
     SurfacePoint x1 = path[0].surface;
-    vec3 toCamera = path[0].toViewer;
+    Receiver rc = pathReceiver();
     vec3 rgb = vec3(0.0);
-    if (path[0].material.emission.w > 0.0) {
-        [[dont_unroll]] for (uint set = 0u; set < kEmissionSpectra; ++set) {
-            WavelengthSample wl = sourceWavelengths(sampleWavelengthsU, set, kEmissionSpectra);
-            vec4 emitted = emittedRadiance(path[0].material, x1, toCamera, wl.lambda_nm);
-            Beam beam = sourceBeam(emitted, toCamera, coherenceFromAreaSource(triangleArea(x1.triangle)));
-            beamPropagate(beam, distance(x1.position, cameraPosition()));
-            bool valid;
-            rgb += measureBeam(beam, wl, false, frame.worldFromCamera[0].xyz, tile, valid) / float(kEmissionSpectra);
-            if (!valid) atomicAdd(stats.invalidBeams, 1u);
-        }
+    if (path[0].material.emission.w > 0.0 && dot(x1.geometricNormal, rc.toCamera) > 0.0) {
+        uint invalid = 0u;
+        rgb = measureSourceSets(path[0].material.emission, 1.0, rc.toCamera,
+                                coherenceFromAreaSource(triangleArea(x1.triangle)), false, kEmissionSpectra, rc,
+                                sampleWavelengthsU, cameraPosition(), frame.worldFromCamera[0].xyz, tile, invalid);
+        if (invalid > 0u) atomicAdd(stats.invalidBeams, invalid);
     }
     // plt: every path is measured here, NEE at x1 by directLightAtX1. Resampling, where
     // x1 has non-delta lobes: NEE at x1 is the direct candidate; the BSDF path is the
     // indirect candidate when x1 sampled a non-delta lobe, and is measured here through
     // x1's delta lobe otherwise (no other receiver can reach the same x2).
-    Receiver rc = pathReceiver();
     bool candidates = resample && hasNonDeltaLobe(rc.bsdf);
     Reservoir direct = emptyReservoir();
     Reservoir indirect = emptyReservoir();

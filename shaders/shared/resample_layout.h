@@ -52,7 +52,7 @@ struct ReservoirHeader {
     uint material;      // x1's material, for reuse validation
     float targetValue;  // p̂ at x1 (cached for the merge)
     float depth;        // x1's view depth when it was stored, for reuse validation
-    uint emitter;       // light samples on an area light: the emitter's material
+    uint emitter;       // light samples on an area light: the emissive triangle (GPU order)
 };
 HD_CHECK_SIZE(ReservoirHeader, 64);
 HD_CHECK_OFFSET(ReservoirHeader, W, 32);

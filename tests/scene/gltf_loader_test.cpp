@@ -598,6 +598,23 @@ TEST_F(GltfFileTest, NormalTextureAndItsScale) {
     EXPECT_FLOAT_EQ(loadBuilt(plain).materials[0].normalScale, 1.0f);
 }
 
+TEST_F(GltfFileTest, EmissiveTextureWithItsFactorAndStrength) {
+    const std::string rgba8Png =
+        "iVBORw0KGgoAAAANSUhEUgAAAAIAAAABCAYAAAD0In+KAAAAEUlEQVR4nGP4z8Dwn6HhvwMAELoDvkeW"
+        "IKAAAAAASUVORK5CYII=";
+    GltfBuilder gltf = triangleWithMaterial(
+        json{{"emissiveFactor", {1.0, 0.5, 0.25}},
+             {"emissiveTexture", {{"index", 0}}},
+             {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 4.0}}}}}});
+    gltf.doc["extensionsUsed"] = {"KHR_materials_emissive_strength"};
+    gltf.doc["textures"] = {{{"source", 0}}};
+    gltf.doc["images"] = {{{"name", "glow"}, {"uri", "data:image/png;base64," + rgba8Png}}};
+    const Scene scene = loadBuilt(gltf);
+    EXPECT_EQ(scene.materials[0].emissiveTexture.index, 0);
+    EXPECT_EQ(scene.materials[0].emission(), glm::vec3(4.0f, 2.0f, 1.0f));
+    EXPECT_EQ(scene.textures[0].width, 2);
+}
+
 TEST_F(GltfFileTest, MissingImageIsAWarningNotAFailure) {
     GltfBuilder gltf = triangleWithMaterial(
         json{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}},
