@@ -64,6 +64,11 @@ struct PltMaterial {
     uint metal;            // named metal (extras) or kInvalidIndex: the base-colour mapping
     GpuGrating grating;
     vec3 gratingVector;    // ĝ in world space
+    // Whether the side the shading normal is turned to (the viewer's) is the geometric
+    // front: which side of glass is air. Set by whoever knows the viewer (pltMaterial
+    // cannot): the solve's path vertices and sampleLobe; true otherwise (resampling
+    // receivers, which are never glass).
+    bool viewerInFront;
 };
 
 // The kinds, each false by constant where the scene lacks the feature (shared/
@@ -116,6 +121,7 @@ PltMaterial pltMaterial(SurfacePoint p) {
     m.conductorBase = sceneHas(kSceneFeatureConductor) && metallic >= 0.5;
     m.gratingTransmits = sceneHas(kSceneFeatureTransmission) && !m.conductorBase && g.transmission > 0.0;
     m.metal = g.metal;
+    m.viewerInFront = true;
     // The grating vector at orientation 0 is world +x projected onto the surface (+z where
     // the surface faces ±x): the same on every triangle of a plate, whatever its meshing.
     // (UV tangents would let textures orient it; we load no tangents yet.)
@@ -126,8 +132,8 @@ PltMaterial pltMaterial(SurfacePoint p) {
     else if (m.conductorBase) m.kind = kMaterialConductor;
     else if (sceneHas(kSceneFeatureCoated) && (m.specularWeight > 0.0 || m.filmFactor > 0.0)) m.kind = kMaterialCoated;
     else m.kind = kMaterialDiffuse;
-    // Smooth surfaces: glass and gratings have no glossy lobe yet.
-    if (isGlass(m) || isGrating(m) || m.kind == kMaterialDiffuse) m.alpha = 0.0;
+    // Smooth surfaces: gratings have no glossy lobe yet.
+    if (isGrating(m) || m.kind == kMaterialDiffuse) m.alpha = 0.0;
     return m;
 }
 
@@ -175,9 +181,14 @@ float interfaceReflectance(PltMaterial m, float cosTheta, float lambda_nm) {
 bool hasInterfaceLobes(PltMaterial m) { return isCoated(m) || isConductor(m); }
 bool hasDiffuseBase(PltMaterial m) { return m.kind == kMaterialDiffuse || isCoated(m); }
 bool hasGlossyLobe(PltMaterial m) { return sceneHas(kSceneFeatureGlossy) && m.alpha > 0.0 && hasInterfaceLobes(m); }
-// Whether the BSDF has a non-delta part (diffuse or glossy): what NEE, the reservoirs
-// and the final pass work with.
-bool hasNonDeltaLobe(PltMaterial m) { return hasDiffuseBase(m) || hasGlossyLobe(m); }
+// Rough glass: glossy reflection and transmission (lib/glass.glsl).
+bool hasGlassGlossy(PltMaterial m) { return sceneHas(kSceneFeatureGlossy) && m.alpha > 0.0 && isGlass(m); }
+// Whether the BSDF has a non-delta part (diffuse or glossy): what NEE works with.
+bool hasNonDeltaLobe(PltMaterial m) { return hasDiffuseBase(m) || hasGlossyLobe(m) || hasGlassGlossy(m); }
+// Whether x1 on this material is a reservoir receiver (docs/resampling.md): non-delta
+// reflection. Rough glass is solved per pixel as in plt: its receivers would need the
+// media of both sides and light from behind.
+bool resamplesAt(PltMaterial m) { return hasDiffuseBase(m) || hasGlossyLobe(m); }
 // Whether any material of the scene has a delta lobe (mirror, refraction, grating order).
 bool sceneHasDeltaLobes() {
     return sceneHas(kSceneFeatureGrating | kSceneFeatureTransmission | kSceneFeatureConductor | kSceneFeatureCoated);
@@ -210,6 +221,8 @@ vec3 lobeProbabilities(PltMaterial m, float cosView, float heroLambda_nm) {
 // GGX with isotropic α needs only cosines: the local vector with the given z.
 vec3 ggxLocal(float cosTheta) { return vec3(sqrt(max(0.0, 1.0 - cosTheta * cosTheta)), 0.0, cosTheta); }
 
+#include "lib/glass.glsl"
+
 // Solid-angle pdf of the glossy lobe's VNDF sampling of toLight, seen from toViewer.
 float glossyLobePdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight) {
     float cosView = dot(n, toViewer);
@@ -230,6 +243,12 @@ float nonDeltaPdf(PltMaterial m, vec3 p, vec3 n, vec3 toViewer, vec3 toLight) {
 }
 float nonDeltaPdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, float heroLambda_nm) {
     if (!hasNonDeltaLobe(m)) return 0.0;
+    if (hasGlassGlossy(m)) {
+        vec2 media = glassMedia(m, m.viewerInFront, heroLambda_nm);
+        float cosView = max(dot(n, toViewer), 1e-4);
+        return (1.0 - glassCoherentProbability(m, media, cosView, heroLambda_nm)) *
+               glassGlossyPdf(m, n, toViewer, toLight, media);
+    }
     return nonDeltaPdf(m, lobeProbabilities(m, max(dot(n, toViewer), 1e-4), heroLambda_nm), n, toViewer, toLight);
 }
 
@@ -261,6 +280,7 @@ float glossyFactor(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight) {
 // The non-delta lobes' f · cos per wavelength for unpolarized light, the film taken as
 // incoherent: Russian roulette and the reservoirs' response target.
 vec4 nonDeltaResponse(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec4 lambda_nm) {
+    if (hasGlassGlossy(m)) return glassGlossyResponse(m, n, toViewer, toLight, lambda_nm);
     float cosLight = dot(n, toLight);
     float cosView = dot(n, toViewer);
     vec4 value = hasDiffuseBase(m) ? diffuseFactor(m, cosLight, cosView, lambda_nm) : vec4(0.0);
@@ -274,25 +294,11 @@ vec4 nonDeltaResponse(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec4 l
     return value;
 }
 
-// Glass's index at λ. KHR_materials_dispersion: Cauchy's n(λ) = A + B/λ² through
-// n_d = ior at 587.6 nm with the Abbe number V = 20/dispersion, i.e.
-// n(λ) = max(n_d + (n_d − 1)/V · (523655 nm²/λ² − 1.5168), 1) (docs/physics/optics.md).
-float glassIor(PltMaterial m, float lambda_nm) {
-    if (m.dispersion <= 0.0) return m.ior;
-    return max(m.ior + (m.ior - 1.0) * (m.dispersion / 20.0) * (523655.0 / (lambda_nm * lambda_nm) - 1.5168), 1.0);
-}
-
-// Refractive indices on the viewer's side and on the far side of a glass surface at λ:
-// the geometric front face looks into air.
-vec2 glassMedia(PltMaterial m, bool viewerInFront, float lambda_nm) {
-    float n = glassIor(m, lambda_nm);
-    return viewerInFront ? vec2(1.0, n) : vec2(n, 1.0);
-}
-
 // Whether a lobe crosses the surface (the next vertex is on the far side).
 bool lobeTransmits(uint lobe) {
     uint kind = lobe & 0xffu;
-    return sceneHas(kSceneFeatureTransmission) && (kind == kLobeSpecularTransmission || kind == kLobeGratingTransmission);
+    return sceneHas(kSceneFeatureTransmission) &&
+           (kind == kLobeSpecularTransmission || kind == kLobeGratingTransmission || kind == kLobeGlossyTransmission);
 }
 
 // The indices the incident and outgoing beams of a grating order travel in at λ: air on
@@ -302,10 +308,6 @@ vec2 gratingOrderMedia(PltMaterial m, vec2 media, bool transmit) {
     if (!m.gratingTransmits) return vec2(1.0);
     return transmit ? media : media.xx;
 }
-
-// How often a surface that can refract picks reflection at the hero: its Fresnel
-// reflectance kept away from 0 and 1, and 1 under total internal reflection (R = 1).
-float reflectProbability(float reflectance) { return reflectance >= 1.0 ? 1.0 : clamp(reflectance, 0.02, 0.98); }
 
 struct LobeSample {
     vec3 direction;  // leaving the surface (toward the next vertex)
@@ -352,7 +354,26 @@ LobeSample sampleLobe(PltMaterial m, vec3 n, vec3 toViewer, bool viewerInFront, 
         return s;
     }
     if (isGlass(m)) {
+        m.viewerInFront = viewerInFront;
         vec2 media = glassMedia(m, viewerInFront, heroLambda_nm);
+        // Rough glass: the coherent (delta) part or the glossy part first (u.z, reused).
+        float pCoherent = glassCoherentProbability(m, media, cosView, heroLambda_nm);
+        if (u.z >= pCoherent) {
+            uint lobe;
+            vec3 direction;
+            vec3 uGlossy = vec3(u.xy, (u.z - pCoherent) / (1.0 - pCoherent));
+            s.pdf = 0.0;
+            s.weight = 0.0;
+            s.lobe = kLobeGlossyReflection;
+            s.direction = mirror;
+            if (!sampleGlassGlossy(m, n, toViewer, media, uGlossy, direction, lobe)) return s;
+            s.direction = direction;
+            s.lobe = lobe;
+            s.pdf = nonDeltaPdf(m, n, toViewer, direction, heroLambda_nm);
+            s.weight = s.pdf > 0.0 ? glassGlossyResponse(m, n, toViewer, direction, vec4(heroLambda_nm)).x / s.pdf : 0.0;
+            return s;
+        }
+        float uDelta = u.z / pCoherent;
         vec3 refracted = refract(-toViewer, n, media.x / media.y);
         bool totalInternal = dot(refracted, refracted) == 0.0;
         float reflectance = totalInternal ? 1.0 : fresnelReflectanceUnpolarized(cosView, media.x, vec2(media.y, 0.0));
@@ -361,16 +382,17 @@ LobeSample sampleLobe(PltMaterial m, vec3 n, vec3 toViewer, bool viewerInFront, 
         // With dispersion, the refracted direction belongs to the hero alone, and so does
         // a total internal reflection (other wavelengths could refract there).
         uint dispersive = m.dispersion > 0.0 ? kVertexDispersive : 0u;
-        if (u.z < pReflect) {
+        if (uDelta < pReflect) {
             s.direction = mirror;
-            s.pdf = pReflect;
+            s.pdf = pReflect * pCoherent;
             s.lobe = kLobeSpecularReflection | kVertexDelta | (totalInternal ? dispersive : 0u);
-            s.weight = reflectance / pReflect;
+            s.weight = reflectance * glassReflectionCoherence(m, media, cosView, cosView, heroLambda_nm) / s.pdf;
         } else {
             s.direction = refracted;
-            s.pdf = 1.0 - pReflect;
+            s.pdf = (1.0 - pReflect) * pCoherent;
             s.lobe = kLobeSpecularTransmission | kVertexDelta | dispersive;
-            s.weight = (1.0 - reflectance) / (1.0 - pReflect);
+            s.weight = (1.0 - reflectance) *
+                       glassTransmissionCoherence(m, media, cosView, abs(dot(n, refracted)), heroLambda_nm) / s.pdf;
         }
         return s;
     }
@@ -444,7 +466,10 @@ void applyNonDelta(inout Beam beam, PltMaterial m, vec3 n, vec3 toViewer, vec4 l
     vec3 s = fresnelSDirection(n, toViewer);
     beamRotateTo(beam, s);  // old direction; only D needs the s axis here
     Coherence c = roughScatter(beam.coherence, cosView);
-    if (hasGlossyLobe(m) && cosLight > 0.0) {
+    if (hasGlassGlossy(m)) {
+        applyGlassGlossyStokes(beam, m, n, toViewer, lambda_nm, invPdf, s);
+        beam.coherence = c;
+    } else if (hasGlossyLobe(m) && cosLight > 0.0) {
         applyGlossyStokes(beam, m, n, toViewer, lambda_nm, invPdf, s);
         for (uint i = 0u; i < 4u; ++i) beam.stokes[i].x += diffuse[i];
         beam.coherence = c;
@@ -488,10 +513,14 @@ void applySpecular(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint l
         }
         if (transmits) {
             // From the far side into the viewer's side; radiance scales by (n_t / n_i)^2.
+            // Rough glass keeps its coherent fraction here (1 for smooth surfaces).
             float ratio = media.x / media.y;
-            mm[i] = fresnelTransmissionMueller(cosIn, media.y, vec2(media.x, 0.0)) * (ratio * ratio * orderWeight);
+            float coherentShare = glassTransmissionCoherence(m, media, dot(n, outgoing), cosIn, lambda_nm[i]);
+            mm[i] = fresnelTransmissionMueller(cosIn, media.y, vec2(media.x, 0.0)) *
+                    (ratio * ratio * orderWeight * coherentShare);
         } else if (isGlass(m) || m.gratingTransmits) {
-            mm[i] = fresnelReflectionMueller(cosIn, media.x, vec2(media.y, 0.0)) * orderWeight;
+            mm[i] = fresnelReflectionMueller(cosIn, media.x, vec2(media.y, 0.0)) *
+                    (orderWeight * glassReflectionCoherence(m, media, cosIn, cosIn, lambda_nm[i]));
         } else {
             float mu = hasFilm(m)
                            ? thinFilmMutualCoherence(sFirstCoherence(beam), lambda_nm[i], cosIn, 1.0, m.filmIor,

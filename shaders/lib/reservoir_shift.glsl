@@ -24,7 +24,7 @@ Receiver receiverAt(GBufferTexel g, vec3 cameraPosition) {
 
 // A receiver may hold a reservoir only where its scatter has a non-delta lobe (delta lobes
 // at x1 are solved directly, docs/resampling.md).
-bool receiverResamples(Receiver rc) { return hasNonDeltaLobe(rc.bsdf); }
+bool receiverResamples(Receiver rc) { return resamplesAt(rc.bsdf); }
 
 // Reuse validation between two visible points (RESAMPLING.md: normals, depth, material).
 bool similarReceivers(vec3 nA, float depthA, uint materialA, vec3 nB, float depthB, uint materialB,

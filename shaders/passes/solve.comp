@@ -71,6 +71,7 @@ void loadPath(uint count) {
         d.lobe = v.lobe;
         d.pdf = v.pdf * v.survival;
         d.material = pltMaterial(p);
+        d.material.viewerInFront = d.viewerInFront;
         d.surface = p;
         path[i] = d;
         viewer = p.position;
@@ -128,6 +129,12 @@ struct LightSample {
     vec3 toLight;
 };
 
+// Whether vertex i's non-delta lobes reach toLight: the viewer's side, and through rough
+// glass the far side too.
+bool lightSideReachable(uint i, vec3 toLight) {
+    return dot(toLight, path[i].side) > 0.0 || hasGlassGlossy(path[i].material);
+}
+
 bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
     uint choices = lightChoices();
     if (choices == 0u || !hasNonDeltaLobe(path[i].material)) return false;
@@ -149,7 +156,7 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
         lightDistance = length(ls.toLight);
         ls.toLight /= lightDistance;
         float cosLight = dot(light.geometricNormal, -ls.toLight);
-        if (cosLight <= 0.0 || dot(ls.toLight, side) <= 0.0) return false;
+        if (cosLight <= 0.0 || !lightSideReachable(i, ls.toLight)) return false;
         float area = triangleArea(entry.triangle);
         ls.pdf = areaLightShare() * areaToSolidAnglePdf(entry.pdf / area, lightDistance, cosLight);
         value = emittedRadiance(pltMaterial(light), light, -ls.toLight, wavelengths.lambda_nm);
@@ -176,7 +183,7 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
             ls.point = l.position;
             ls.kind = kSamplePointLight;
         }
-        if (dot(ls.toLight, side) <= 0.0 || intensity <= 0.0 || l.spectrumScale <= 0.0) return false;
+        if (!lightSideReachable(i, ls.toLight) || intensity <= 0.0 || l.spectrumScale <= 0.0) return false;
         ls.pdf = 1.0 / float(choices);
         value = emissionSpectrum4(vec4(l.spectrum, l.spectrumScale), wavelengths.lambda_nm) * intensity;
         ls.normal = vec3(0.0);
@@ -185,7 +192,7 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
     // Aim the shadow ray from the lifted origin at the light point itself: aiming it
     // along toLight would reach the light's own plane early by offset / cos θ_light.
     Ray shadow;
-    shadow.origin = offsetRayOrigin(position, side);
+    shadow.origin = offsetRayOrigin(position, dot(ls.toLight, side) > 0.0 ? side : -side);
     float shadowLength = 1.0 / 0.0;
     shadow.direction = ls.toLight;
     if (lightDistance < 1e29) {
@@ -382,7 +389,7 @@ void main() {
     // x1 has non-delta lobes: NEE at x1 is the direct candidate; the BSDF path is the
     // indirect candidate when x1 sampled a non-delta lobe, and is measured here through
     // x1's delta lobe otherwise (no other receiver can reach the same x2).
-    bool candidates = resample && hasNonDeltaLobe(rc.bsdf);
+    bool candidates = resample && resamplesAt(rc.bsdf);
     Reservoir direct = emptyReservoir();
     Reservoir indirect = emptyReservoir();
     LightSample ls;

@@ -24,7 +24,7 @@ std::uint32_t materialFeatures(const gpu::GpuMaterial& m, const gpu::GpuGrating&
         if (canBeDielectric && transmits) features |= gpu::kSceneFeatureTransmission;
         return features;  // smooth: no glossy lobe
     }
-    if (transmits) return features | gpu::kSceneFeatureTransmission;
+    if (transmits) return features | gpu::kSceneFeatureTransmission | glossy;  // rough glass: glossy lobes
     if (canConduct) features |= gpu::kSceneFeatureConductor | glossy;
     if (canBeDielectric && (m.specular > 0.0f || m.filmFactor > 0.0f)) features |= gpu::kSceneFeatureCoated | glossy;
     return features;

@@ -53,10 +53,10 @@ Material blackEmitter(float strength = 1.0f) {
 
 // A white (albedo 1) Lambertian sphere inside a cube whose black walls emit a uniform
 // white radiance 1 (D65, luminance 1): every pixel, wall or sphere, must read (1, 1, 1).
-Scene whiteFurnace() {
+Scene whiteFurnace(const Material& sphere = diffuseMaterial(glm::vec3(1.0f))) {
     Scene scene;
     scene.name = "white furnace";
-    scene.materials = {diffuseMaterial(glm::vec3(1.0f)), blackEmitter()};
+    scene.materials = {sphere, blackEmitter()};
     const float h = 2.0f;
     const glm::vec3 corners[8] = {{-h, -h, -h}, {h, -h, -h}, {h, h, -h}, {-h, h, -h},
                                   {-h, -h, h},  {h, -h, h},  {h, h, h},  {-h, h, h}};
@@ -303,13 +303,14 @@ double incoherentFilmReflectance(double cos0, double n1, double n2) {
 }
 
 // A small plate of `plate` seen at 45° in the mirror image of a square white light of
-// side `lightSide` at `lightDistance` along the mirror direction, by a narrow camera.
-Scene mirrorPlate(const Material& plate, float lightSide, float lightDistance) {
+// side `lightSide` at `lightDistance` along the mirror direction, by a narrow camera. The
+// plate's front faces `facing` (down: the camera and the light see its back).
+Scene mirrorPlate(const Material& plate, float lightSide, float lightDistance, glm::vec3 facing = {0, 1, 0}) {
     Scene scene;
     scene.name = "mirror plate";
     scene.materials = {plate, blackEmitter()};
     // A small plate, so that a large light close to it cannot cut through it.
-    addQuad(scene, {-0.25f, 0, -0.25f}, {0.25f, 0, -0.25f}, {0.25f, 0, 0.25f}, {-0.25f, 0, 0.25f}, {0, 1, 0}, 0);
+    addQuad(scene, {-0.25f, 0, -0.25f}, {0.25f, 0, -0.25f}, {0.25f, 0, 0.25f}, {-0.25f, 0, 0.25f}, facing, 0);
     const float c45 = std::sqrt(0.5f);
     const glm::vec3 toLight{0.0f, c45, -c45}, lightCenter = lightDistance * toLight;
     const glm::vec3 u{0.5f * lightSide, 0.0f, 0.0f}, v = 0.5f * lightSide * glm::cross(toLight, glm::vec3(1, 0, 0));
@@ -753,15 +754,15 @@ TEST_F(PltTest, MetallicRoughnessTextureScalesTheFactors) {
     expectColour(rendered, expected, 0.03, "gold, roughness 1 x texel 0");
 }
 
-// Rough gold (roughness 0.5, GGX α = 0.25) in the mirror geometry of a 40 cm light at
-// 1 m: the plate's radiance is the single-scattering microfacet integral over the light,
-// Σ Le F(λ, θh) D G2 (1 − α_c) / (4 cos θo) · cos θe dA / r², evaluated here with an
-// independent GGX and Fresnel. The light covers a good part of the lobe, so both NEE and
-// BSDF-sampled hits carry weight: a wrong lobe pdf or MIS weight would show.
-TEST_F(PltTest, RoughGoldPlateMatchesTheMicrofacetIntegral) {
-    const float lightSide = 0.4f, lightDistance = 1.0f;
-    const double alpha = 0.25, sigma_nm = 0.5 * alpha * gpu::kSurfaceCorrelationLength_um * 1000.0;
-    const glm::dvec3 rendered = meanRgb(render(mirrorPlate(namedGold(0.5f), lightSide, lightDistance), 16, 32, 2));
+// The single-scattering microfacet reflection of mirrorPlate's light off a plate of GGX
+// α seen at 45°: Σ Le F(λ, θh) D G2 (1 − α_c) / (4 cos θo) · cos θe dA / r², with an
+// independent GGX; `reflectance(cosH, λ)` is the interface's Fresnel reflectance and
+// `index` the medium the viewer is in (the coherent fraction's path difference
+// n (cos θi + cos θo) σ).
+template <typename Reflectance>
+glm::dvec3 microfacetReflection(float lightSide, float lightDistance, double alpha, double index,
+                                Reflectance reflectance) {
+    const double sigma_nm = 0.5 * alpha * gpu::kSurfaceCorrelationLength_um * 1000.0;
     const double c45 = std::sqrt(0.5);
     const glm::dvec3 toCamera{0.0, c45, c45}, toLight{0.0, c45, -c45}, n{0.0, 1.0, 0.0};
     const glm::dvec3 u{1.0, 0.0, 0.0}, v = glm::cross(toLight, u);
@@ -784,13 +785,25 @@ TEST_F(PltTest, RoughGoldPlateMatchesTheMicrofacetIntegral) {
                                                    (4.0 * c45 * r * r),
                               wil.z + c45});
         }
-    const glm::dvec3 expected = reflectedWhite([&](double lambda) {
+    return reflectedWhite([&](double lambda) {
         double sum = 0.0;
         for (const Facet& f : facets) {
-            const double phase = f.cosSum * sigma_nm * 2.0 * std::numbers::pi / lambda;
-            sum += f.weight * conductorReflectance(f.cosH, goldIndex(lambda)) * (1.0 - std::exp(-phase * phase));
+            const double phase = index * f.cosSum * sigma_nm * 2.0 * std::numbers::pi / lambda;
+            sum += f.weight * reflectance(f.cosH, lambda) * (1.0 - std::exp(-phase * phase));
         }
         return sum;
+    });
+}
+
+// Rough gold (roughness 0.5, GGX α = 0.25) in the mirror geometry of a 40 cm light at
+// 1 m: the plate's radiance is microfacetReflection's integral with gold's Fresnel. The
+// light covers a good part of the lobe, so both NEE and BSDF-sampled hits carry weight:
+// a wrong lobe pdf or MIS weight would show.
+TEST_F(PltTest, RoughGoldPlateMatchesTheMicrofacetIntegral) {
+    const float lightSide = 0.4f, lightDistance = 1.0f;
+    const glm::dvec3 rendered = meanRgb(render(mirrorPlate(namedGold(0.5f), lightSide, lightDistance), 16, 32, 2));
+    const glm::dvec3 expected = microfacetReflection(lightSide, lightDistance, 0.25, 1.0, [](double cosH, double lambda) {
+        return conductorReflectance(cosH, goldIndex(lambda));
     });
     RecordProperty("rendered_rgb", std::to_string(rendered.r) + " " + std::to_string(rendered.g) + " " + std::to_string(rendered.b));
     RecordProperty("analytic_rgb", std::to_string(expected.r) + " " + std::to_string(expected.g) + " " + std::to_string(expected.b));
@@ -848,6 +861,150 @@ TEST_F(PltTest, SameSeedSameImage) {
     const auto a = renderWithSeed(5), b = renderWithSeed(5), c = renderWithSeed(6);
     EXPECT_EQ(a, b);
     EXPECT_NE(a, c);
+}
+
+}  // namespace
+}  // namespace huygens
+
+namespace huygens {
+namespace {
+
+// Rough glass (lib/glass.glsl) in the white furnace: a lossless dielectric inside a
+// uniformly emitting enclosure is invisible. Smooth glass returns 1. Rough glass may only
+// lose what single scattering leaves out, the microfacet interreflections, and never gain:
+// at roughness 0.3 (α = 0.09) the BSDF's own albedo, integrated numerically, is ≈ 0.99 per
+// passage through the sphere (air → glass → air, near normal incidence), and the light
+// reflected inside loses more on its way out: 0.970 is measured (docs/physics.md "Rough
+// glass"). The exact values are the integral tests below.
+TEST_F(PltTest, RoughGlassInTheFurnaceKeepsItsEnergy) {
+    for (float roughness : {0.0f, 0.3f}) {
+        Material glass = glassMaterial("furnace glass", 1.5f);
+        glass.roughnessFactor = roughness;
+        const Image image = render(whiteFurnace(glass), 32, 32, 8);
+        const double mean = centreLuminance(image, 6);
+        RecordProperty(roughness > 0.0f ? "rough_mean" : "smooth_mean", std::to_string(mean));
+        EXPECT_LE(mean, 1.01) << "roughness " << roughness;
+        EXPECT_GE(mean, roughness > 0.0f ? 0.95 : 0.99) << "roughness " << roughness;
+    }
+}
+
+// A rough glass surface (roughness 0.5, α = 0.25) over a 40 cm light 1 m below it,
+// seen from straight above, once from the air (the light in the glass) and once from the
+// glass (the surface's front faces down: the viewer is in the glass, the light in air):
+// the surface's radiance is the single-scattering transmission integral over the light
+// (Walter et al.'s BTDF), Σ Le (1 − F(i·h)) n_v² D G2 |i·h| (o·h) / (cos θo (n_v o·h +
+// n_f i·h)²) · (1 − α_c) · cos θe dA / r², evaluated here with an independent GGX and
+// Fresnel. The coherent part is nil at this roughness, so NEE and BSDF-sampled hits
+// through the glossy transmission are all there is: a wrong BTDF, Jacobian or MIS
+// weight would show.
+class RoughGlassTransmissionTest : public PltTest {
+protected:
+    static constexpr float kLightSide = 0.4f, kLightOffset = 0.15f, kDepth = 1.0f, kIor = 1.5f;
+    static constexpr double kAlpha = 0.25;
+
+    static Scene scene(bool viewerInGlass) {
+        Scene s;
+        s.name = "rough glass over a light";
+        Material glass = glassMaterial("rough glass", kIor);
+        glass.roughnessFactor = 0.5f;
+        s.materials = {glass, blackEmitter()};
+        addQuad(s, {-2, 0, -2}, {2, 0, -2}, {2, 0, 2}, {-2, 0, 2}, {0, viewerInGlass ? -1.0f : 1.0f, 0}, 0);
+        const float h = 0.5f * kLightSide, x = kLightOffset, y = -kDepth;
+        addQuad(s, {x - h, y, -h}, {x + h, y, -h}, {x + h, y, h}, {x - h, y, h}, {0, 1, 0}, 1);
+        Camera camera;
+        camera.worldFromCamera = glm::inverse(glm::lookAt(glm::vec3(0, 1, 0), glm::vec3(0.0f), glm::vec3(0, 0, -1)));
+        camera.yfov = 0.004f;  // every pixel sees the surface at the origin
+        s.cameras.push_back(camera);
+        s.finalize();
+        return s;
+    }
+
+    static glm::dvec3 expected(bool viewerInGlass) {
+        const double sigma_nm = 0.5 * kAlpha * gpu::kSurfaceCorrelationLength_um * 1000.0;
+        const double nv = viewerInGlass ? kIor : 1.0, nf = viewerInGlass ? 1.0 : kIor;
+        const glm::dvec3 toCamera{0.0, 1.0, 0.0};
+        struct Facet {
+            double weight, pathDifference;  // without the coherent fraction; |cos θo − n cos θi|
+        };
+        std::vector<Facet> facets;
+        constexpr int kGrid = 64;
+        const double dA = double(kLightSide) * kLightSide / (kGrid * kGrid);
+        auto local = [](double cosine) { return glm::dvec3(std::sqrt(std::max(0.0, 1.0 - cosine * cosine)), 0.0, cosine); };
+        for (int i = 0; i < kGrid; ++i)
+            for (int j = 0; j < kGrid; ++j) {
+                const glm::dvec3 point{kLightOffset + kLightSide * ((i + 0.5) / kGrid - 0.5), -double(kDepth),
+                                       kLightSide * ((j + 0.5) / kGrid - 0.5)};
+                const double r = glm::length(point);
+                const glm::dvec3 wi = point / r;  // toward the light, on the far side
+                glm::dvec3 h = glm::normalize(nv * toCamera + nf * wi);
+                if (h.y < 0.0) h = -h;
+                const double ih = glm::dot(wi, h), oh = glm::dot(toCamera, h);
+                if (ih >= 0.0 || oh <= 0.0) continue;
+                glm::dvec3 travel = -wi;  // from the light, through the microfacet facing it (−h)
+                double ts = 0.0, tp = 0.0;
+                if (!refractThrough(travel, -h, nf, nv, ts, tp)) continue;
+                const double g2 = 1.0 / (1.0 + testing::ggxLambda(local(1.0), kAlpha) + testing::ggxLambda(local(-wi.y), kAlpha));
+                const double denominator = nv * oh + nf * ih;
+                const double btdfCos = nv * nv * 0.5 * (ts + tp) * testing::ggxD(local(h.y), kAlpha) * g2 *
+                                       std::abs(ih) * oh / (denominator * denominator);
+                const double cosE = -wi.y;
+                facets.push_back({btdfCos * cosE * dA / (r * r), std::abs(nv - nf * (-wi.y))});
+            }
+        return reflectedWhite([&](double lambda) {
+            double sum = 0.0;
+            for (const Facet& f : facets) {
+                const double phase = f.pathDifference * sigma_nm * 2.0 * std::numbers::pi / lambda;
+                sum += f.weight * (1.0 - std::exp(-phase * phase));
+            }
+            return sum;
+        });
+    }
+};
+
+TEST_F(RoughGlassTransmissionTest, MatchesTheMicrofacetIntegral) {
+    for (bool viewerInGlass : {false, true}) {
+        const glm::dvec3 rendered = meanRgb(render(scene(viewerInGlass), 16, 64, 1));
+        const glm::dvec3 analytic = expected(viewerInGlass);
+        const std::string side = viewerInGlass ? "from_glass" : "from_air";
+        RecordProperty("rendered_" + side, std::to_string(rendered.r) + " " + std::to_string(rendered.g) + " " + std::to_string(rendered.b));
+        RecordProperty("analytic_" + side, std::to_string(analytic.r) + " " + std::to_string(analytic.g) + " " + std::to_string(analytic.b));
+        ASSERT_GT(analytic.g, 0.01) << "the light is outside the lobe: the test checks nothing";
+        expectColour(rendered, analytic, 0.03, viewerInGlass ? "rough glass, seen from the glass" : "rough glass, seen from the air");
+    }
+}
+
+// Rough glass reflects like any rough interface: microfacetReflection with the
+// dielectric's Fresnel, from the air (n 1 → 1.5) and from inside the glass (1.5 → 1,
+// total internal reflection past each microfacet's critical angle).
+TEST_F(PltTest, RoughGlassReflectionMatchesTheMicrofacetIntegral) {
+    Material glass = glassMaterial("rough glass", 1.5f);
+    glass.roughnessFactor = 0.5f;
+    for (bool fromGlass : {false, true}) {
+        const double n1 = fromGlass ? 1.5 : 1.0, n2 = fromGlass ? 1.0 : 1.5;
+        const glm::vec3 facing = fromGlass ? glm::vec3(0, -1, 0) : glm::vec3(0, 1, 0);
+        const glm::dvec3 rendered = meanRgb(render(mirrorPlate(glass, 0.4f, 1.0f, facing), 16, 32, 1));
+        const glm::dvec3 expected = microfacetReflection(0.4f, 1.0f, 0.25, n1, [&](double cosH, double) {
+            glm::dvec3 d{std::sqrt(1.0 - cosH * cosH), -cosH, 0.0};
+            double ts = 0.0, tp = 0.0;
+            return refractThrough(d, {0.0, 1.0, 0.0}, n1, n2, ts, tp) ? 1.0 - 0.5 * (ts + tp) : 1.0;
+        });
+        ASSERT_GT(expected.g, 0.01) << "the light is outside the lobe: the test checks nothing";
+        expectColour(rendered, expected, 0.03, fromGlass ? "rough glass reflection inside" : "rough glass reflection");
+    }
+}
+
+// The resampling modes leave x1 on rough glass to the per-pixel solve (docs/resampling.md):
+// the same image as plt, nothing counted twice by a reservoir.
+TEST_F(RoughGlassTransmissionTest, ResamplingModesSolveItPerPixel) {
+    RenderOptions options = pltOptions(16, 1);
+    options.mode = Mode::Spatiotemporal;
+    options.maxDepth = 1;
+    options.frames = 64;
+    options.accumulate = true;
+    Renderer renderer(engine(), scene(false), options);
+    for (int f = 0; f < options.frames; ++f) renderer.renderFrame();
+    EXPECT_EQ(renderer.statistics().invalidBeams, 0u);
+    expectColour(meanRgb(renderer.image()), expected(false), 0.03, "rough glass, spatiotemporal");
 }
 
 }  // namespace

@@ -63,9 +63,11 @@ TEST(SceneFeatures, MetalIsAConductorAndATextureCanMakeItADielectric) {
                                            kSceneFeatureTextures);
 }
 
-TEST(SceneFeatures, GlassTransmitsAndIsSmooth) {
+TEST(SceneFeatures, GlassTransmitsAndIsGlossyWhenRough) {
     gpu::GpuMaterial glass = dielectric(1.0f, 0.5f);
     glass.transmission = 1.0f;
+    EXPECT_EQ(sceneFeatures(withMaterial(glass)), kSceneFeatureTransmission | kSceneFeatureGlossy);
+    glass.roughness = 0.05f;  // below kGlossyMinAlpha: smooth
     EXPECT_EQ(sceneFeatures(withMaterial(glass)), kSceneFeatureTransmission);
 }
 

@@ -1,0 +1,188 @@
+// Glass (KHR_materials_transmission): its index, the media on either side, and the rough
+// interface (docs/physics.md "Rough glass"). A rough glass surface splits like the other
+// rough interfaces: a coherent part (the mirror and the refraction, delta lobes) and an
+// incoherent part scattered by GGX microfacets into a glossy reflection and a glossy
+// transmission (Walter et al. 2007, "Microfacet Models for Refraction through Rough
+// Surfaces"), each with the Fresnel Mueller matrix at its microfacet normal. Part of
+// lib/plt_material.glsl (included there, after PltMaterial and ggxLocal).
+#ifndef HUYGENS_GLASS_GLSL
+#define HUYGENS_GLASS_GLSL
+
+// Glass's index at λ. KHR_materials_dispersion: Cauchy's n(λ) = A + B/λ² through
+// n_d = ior at 587.6 nm with the Abbe number V = 20/dispersion, i.e.
+// n(λ) = max(n_d + (n_d − 1)/V · (523655 nm²/λ² − 1.5168), 1) (docs/physics/optics.md).
+float glassIor(PltMaterial m, float lambda_nm) {
+    if (m.dispersion <= 0.0) return m.ior;
+    return max(m.ior + (m.ior - 1.0) * (m.dispersion / 20.0) * (523655.0 / (lambda_nm * lambda_nm) - 1.5168), 1.0);
+}
+
+// Refractive indices on the viewer's side and on the far side of a glass surface at λ:
+// the geometric front face looks into air.
+vec2 glassMedia(PltMaterial m, bool viewerInFront, float lambda_nm) {
+    float n = glassIor(m, lambda_nm);
+    return viewerInFront ? vec2(1.0, n) : vec2(n, 1.0);
+}
+
+// How often a surface that can refract picks reflection at the hero: its Fresnel
+// reflectance kept away from 0 and 1, and 1 under total internal reflection (R = 1).
+float reflectProbability(float reflectance) { return reflectance >= 1.0 ? 1.0 : clamp(reflectance, 0.02, 0.98); }
+
+// The coherent fraction exp(−(Δ σ k)²) of a wave whose two paths across a height step σ
+// differ by Δ·σ in optical length: reflection on the viewer's side Δ = n_v (cos θ_i +
+// cos θ_o), as for the other interfaces; transmission Δ = |n_v cos θ_v − n_f cos θ_f|,
+// smaller, so rough glass stays clearer in transmission than in reflection.
+float glassCoherence(PltMaterial m, float pathDifference, float lambda_nm) {
+    if (m.alpha <= 0.0) return 1.0;
+    float phase = pathDifference * m.heightRms_nm * (2.0 * kSamplingPi / lambda_nm);
+    return exp(-phase * phase);
+}
+float glassReflectionCoherence(PltMaterial m, vec2 media, float cosIn, float cosOut, float lambda_nm) {
+    return glassCoherence(m, media.x * (abs(cosIn) + abs(cosOut)), lambda_nm);
+}
+float glassTransmissionCoherence(PltMaterial m, vec2 media, float cosViewer, float cosFar, float lambda_nm) {
+    return glassCoherence(m, abs(media.x * abs(cosViewer) - media.y * abs(cosFar)), lambda_nm);
+}
+
+// The cosine on the far side of the smooth refraction of a viewer at cosView (0 under
+// total internal reflection).
+float glassRefractedCosine(vec2 media, float cosView) {
+    float eta = media.x / media.y;
+    float sin2 = eta * eta * max(0.0, 1.0 - cosView * cosView);
+    return sin2 >= 1.0 ? 0.0 : sqrt(1.0 - sin2);
+}
+
+// How often the hero samples the coherent (delta) lobes rather than the glossy ones: the
+// coherent share of the smooth split at the viewer's angle, mixed with 10% spread evenly
+// over the two parts where both exist (the coherent part is largest at long λ).
+float glassCoherentProbability(PltMaterial m, vec2 media, float cosView, float heroLambda_nm) {
+    if (m.alpha <= 0.0) return 1.0;
+    float cosFar = glassRefractedCosine(media, cosView);
+    float reflectance = cosFar > 0.0 ? fresnelReflectanceUnpolarized(cosView, media.x, vec2(media.y, 0.0)) : 1.0;
+    float coherentShare = reflectance * glassReflectionCoherence(m, media, cosView, cosView, heroLambda_nm) +
+                     (1.0 - reflectance) * glassTransmissionCoherence(m, media, cosView, cosFar, heroLambda_nm);
+    bool coherentExists = glassReflectionCoherence(m, media, cosView, cosView, kLambdaMax_nm) > 1e-4 ||
+                          glassTransmissionCoherence(m, media, cosView, cosFar, kLambdaMax_nm) > 1e-4;
+    return coherentExists ? 0.9 * coherentShare + 0.05 : 0.0;
+}
+
+// The microfacet normal (on n's side) that sends light from toLight to toViewer:
+// toViewer + toLight in reflection (toLight above the surface), n_v toViewer + n_f toLight
+// in transmission (below). False where no microfacet can: the viewer must see its front,
+// and the light arrive on its front (reflection) or its back (transmission).
+bool glassHalfVector(vec3 n, vec3 toViewer, vec3 toLight, vec2 media, out vec3 h, out bool transmits) {
+    transmits = dot(n, toLight) < 0.0;
+    vec3 sum = transmits ? media.x * toViewer + media.y * toLight : toViewer + toLight;
+    h = n;
+    if (dot(sum, sum) < 1e-12) return false;
+    h = normalize(sum);
+    if (dot(h, n) < 0.0) h = -h;
+    float lightSide = dot(toLight, h);
+    return dot(toViewer, h) > 0.0 && (transmits ? lightSide < 0.0 : lightSide > 0.0);
+}
+
+// The glossy part's f · |cos θ_light| without Fresnel and coherent fraction:
+// reflection D G2 / (4 cos θ_v); transmission (Walter's radiance BTDF)
+// n_v² D G2 |i·h| |o·h| / (cos θ_v (n_v o·h + n_f i·h)²), i = toLight, o = toViewer.
+// G2 is the height-correlated 1/(1 + Λ(o) + Λ(i)) on both sides, as pbrt uses it.
+float glassGlossyFactor(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec3 h, bool transmits, vec2 media) {
+    float cosView = dot(n, toViewer);
+    if (cosView <= 0.0) return 0.0;
+    float d = ggxD(ggxLocal(dot(n, h)), m.alpha);
+    float g2 = 1.0 / (1.0 + ggxLambda(ggxLocal(cosView), m.alpha) + ggxLambda(ggxLocal(abs(dot(n, toLight))), m.alpha));
+    if (!transmits) return d * g2 / (4.0 * cosView);
+    float oh = dot(toViewer, h), ih = dot(toLight, h);
+    float denominator = media.x * oh + media.y * ih;
+    return media.x * media.x * d * g2 * abs(ih) * oh / (cosView * denominator * denominator);
+}
+
+// Solid-angle density of the glossy sampling (visible normal, then reflect with the
+// hero's Fresnel reflectance F(o·h), else refract) having produced toLight.
+float glassGlossyPdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec2 media) {
+    vec3 h;
+    bool transmits;
+    float cosView = dot(n, toViewer);
+    if (cosView <= 0.0 || !glassHalfVector(n, toViewer, toLight, media, h, transmits)) return 0.0;
+    float oh = dot(toViewer, h);
+    float reflectance = fresnelReflectanceUnpolarized(oh, media.x, vec2(media.y, 0.0));
+    float visible = ggxG1(ggxLocal(cosView), m.alpha) * oh * ggxD(ggxLocal(dot(n, h)), m.alpha) / cosView;
+    if (!transmits) return reflectance * visible / (4.0 * oh);
+    float ih = dot(toLight, h);
+    float denominator = media.x * oh + media.y * ih;
+    return (1.0 - reflectance) * visible * media.y * media.y * abs(ih) / (denominator * denominator);
+}
+
+// The glossy sampling: a visible normal from u.xy, then reflection with probability F
+// (u.z), else refraction. False when the refraction is impossible at that normal and F
+// was not 1 (cannot happen: F = 1 under total internal reflection), or for a grazing view.
+bool sampleGlassGlossy(PltMaterial m, vec3 n, vec3 toViewer, vec2 media, vec3 u, out vec3 direction, out uint lobe) {
+    vec3 t, b;
+    orthonormalBasis(n, t, b);
+    float cosView = dot(n, toViewer);
+    direction = vec3(0.0);
+    lobe = kLobeGlossyReflection;
+    if (cosView <= 0.0) return false;
+    vec3 local = vec3(dot(toViewer, t), dot(toViewer, b), cosView);
+    vec3 h = localToWorld(ggxSampleVisibleNormal(normalize(local), m.alpha, u.xy), t, b, n);
+    float oh = dot(toViewer, h);
+    float reflectance = fresnelReflectanceUnpolarized(oh, media.x, vec2(media.y, 0.0));
+    if (u.z < reflectance) {
+        direction = reflect(-toViewer, h);
+        return true;
+    }
+    direction = refract(-toViewer, h, media.x / media.y);
+    lobe = kLobeGlossyTransmission;
+    return dot(direction, direction) > 0.0;
+}
+
+// The glossy part on a beam arriving along beam.frame.direction, toward toViewer, each
+// wavelength at its own index (and so its own microfacet normal; all lie in the plane of
+// the two directions, whose s/p frame the Mueller matrices share): the Fresnel
+// reflection or transmission Mueller matrix at h × glassGlossyFactor × (1 − the coherent
+// fraction) × scale. The beam is left along toViewer with tangent `outTangent`.
+void applyGlassGlossyStokes(inout Beam beam, PltMaterial m, vec3 n, vec3 toViewer, vec4 lambda_nm, float scale,
+                            vec3 outTangent) {
+    vec3 incoming = beam.frame.direction;
+    vec3 toLight = -incoming;
+    float cosView = dot(n, toViewer), cosLight = dot(n, toLight);
+    vec3 s = fresnelSDirection(toViewer, incoming);
+    beamRotateTo(beam, fresnelPDirection(s, incoming));
+    mat4 mm[4];
+    [[dont_unroll]] for (uint i = 0u; i < 4u; ++i) {
+        vec2 media = glassMedia(m, m.viewerInFront, lambda_nm[i]);
+        vec3 h;
+        bool transmits;
+        mm[i] = mat4(0.0);
+        if (!glassHalfVector(n, toViewer, toLight, media, h, transmits)) continue;
+        float cosH = abs(dot(toLight, h));  // on the light's side
+        float factor = glassGlossyFactor(m, n, toViewer, toLight, h, transmits, media) * scale;
+        if (transmits)
+            mm[i] = fresnelTransmissionMueller(cosH, media.y, vec2(media.x, 0.0)) *
+                    (factor * (1.0 - glassTransmissionCoherence(m, media, cosView, cosLight, lambda_nm[i])));
+        else
+            mm[i] = fresnelReflectionMueller(cosH, media.x, vec2(media.y, 0.0)) *
+                    (factor * (1.0 - glassReflectionCoherence(m, media, cosLight, cosView, lambda_nm[i])));
+    }
+    beamApply(beam, mm[0], mm[1], mm[2], mm[3]);
+    beam.frame = BeamFrame(toViewer, fresnelPDirection(s, toViewer));
+    beamRotateTo(beam, outTangent);
+}
+
+// glassGlossyFactor × Fresnel × (1 − coherent fraction) per wavelength for unpolarized
+// light: Russian roulette's estimate.
+vec4 glassGlossyResponse(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec4 lambda_nm) {
+    vec4 value = vec4(0.0);
+    float cosView = dot(n, toViewer), cosLight = dot(n, toLight);
+    [[dont_unroll]] for (uint i = 0u; i < 4u; ++i) {
+        vec2 media = glassMedia(m, m.viewerInFront, lambda_nm[i]);
+        vec3 h;
+        bool transmits;
+        if (!glassHalfVector(n, toViewer, toLight, media, h, transmits)) continue;
+        float reflectance = fresnelReflectanceUnpolarized(dot(toViewer, h), media.x, vec2(media.y, 0.0));
+        float coherentShare = transmits ? glassTransmissionCoherence(m, media, cosView, cosLight, lambda_nm[i])
+                                    : glassReflectionCoherence(m, media, cosLight, cosView, lambda_nm[i]);
+        value[i] = glassGlossyFactor(m, n, toViewer, toLight, h, transmits, media) *
+                   (transmits ? 1.0 - reflectance : reflectance) * (1.0 - coherentShare);
+    }
+    return value;
+}
+#endif
