@@ -73,7 +73,7 @@ TEST_P(ReferenceTest, NoiseIsSmallAndPltConverges) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ReferenceTest, ::testing::Values("brewster", "cornell-box", "thin-film-sphere",
-                                                                   "thin-film-sphere-large-light"));
+                                                                   "thin-film-sphere-large-light", "wave-optics"));
 
 }  // namespace
 }  // namespace huygens
