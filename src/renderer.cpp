@@ -45,6 +45,10 @@ bool resamples(Mode mode) { return mode == Mode::Temporal || mode == Mode::Spati
 const char* biasName(Bias bias) { return bias == Bias::Biased ? "biased" : "unbiased"; }
 const char* targetName(Target target) { return target == Target::Incident ? "incident" : "response"; }
 
+std::string describe(const Polarizer& polarizer) {
+    return std::to_string(polarizer.angle_deg) + " deg, strength " + std::to_string(polarizer.strength);
+}
+
 template <typename Enum, std::size_t N>
 static std::optional<Enum> parseName(const std::string& name, const Enum (&values)[N], const char* (*nameOf)(Enum)) {
     for (Enum value : values)
@@ -474,8 +478,7 @@ ImageMetadata Renderer::metadata() const {
     if (impl_->options.mode != Mode::Preview) {
         m.extra["maxDepth"] = std::to_string(impl_->options.maxDepth);
         if (impl_->options.polarizer)
-            m.extra["polarizer"] = std::to_string(impl_->options.polarizer->angle_deg) + " deg, strength " +
-                                   std::to_string(impl_->options.polarizer->strength);
+            m.extra["polarizer"] = describe(*impl_->options.polarizer);
     }
     return m;
 }

@@ -117,5 +117,11 @@ TEST_F(RendererTest, SceneSpecializedPipelinesRenderTheEveryFeatureImage) {
     }
 }
 
+// The one spelling of a polarizer in EXR metadata and in a reference's resume
+// fingerprint: a resumed reference made before must still match it.
+TEST(PolarizerTest, DescribeNamesTheAngleAndTheStrength) {
+    EXPECT_EQ(describe(Polarizer{90.0f, 0.5f}), "90.000000 deg, strength 0.500000");
+}
+
 }  // namespace
 }  // namespace huygens

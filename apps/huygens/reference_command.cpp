@@ -46,9 +46,6 @@ std::map<std::string, std::string> fingerprint(const RenderArgs& args) {
     const RenderOptions& o = args.render;
     std::string aovs;
     for (Aov aov : o.aovs) aovs += (aovs.empty() ? "" : ",") + std::string(aovName(aov));
-    std::string polarizer = "none";
-    if (o.polarizer)
-        polarizer = std::to_string(o.polarizer->angle_deg) + " deg, strength " + std::to_string(o.polarizer->strength);
     return {{"scene", args.scene.empty() ? "builtin:" + Scene::defaultBuiltin() : args.scene},
             {"width", std::to_string(o.width)},
             {"height", std::to_string(o.height)},
@@ -56,7 +53,7 @@ std::map<std::string, std::string> fingerprint(const RenderArgs& args) {
             {"jitter", o.jitter == RenderOptions::Jitter::On ? "on" : "off"},
             {"max-depth", std::to_string(o.maxDepth)},
             {"camera", o.camera.value_or("default")},
-            {"polarizer", polarizer},
+            {"polarizer", o.polarizer ? describe(*o.polarizer) : "none"},
             {"default-light", o.defaultLight ? "on" : "off"},
             {"aov", aovs.empty() ? "none" : aovs},
             {"software", versionString()}};

@@ -56,6 +56,8 @@ struct Polarizer {
     float angle_deg = 0.0f;  // transmission axis, from the image's +x axis toward +y (up)
     float strength = 1.0f;   // s in [0, 1]
 };
+// "ANGLE deg, strength S": how EXR metadata and reference fingerprints name it.
+std::string describe(const Polarizer& polarizer);
 
 // Output layers besides the beauty image.
 enum class Aov { Albedo, Normal, Depth, Position, Motion };
