@@ -95,7 +95,7 @@ struct Camera {
 // An emissive triangle, and the table that picks one with probability ∝ its power.
 struct EmissiveTriangle {
     std::uint32_t triangle = 0;
-    float power = 0.0f;  // luminance(emission) * area * π
+    float power = 0.0f;  // luminance(emission) * area * π (* the emissive texture's mean, for the choice)
 };
 struct AliasSlot {
     float probability = 1.0f;  // keep this slot with this probability, else take alias

@@ -15,6 +15,43 @@ float luminance(const glm::vec3& rgb) {  // Rec. 709 Y
     return 0.2126f * rgb.r + 0.7152f * rgb.g + 0.0722f * rgb.b;
 }
 
+double srgbByteToLinear(std::uint8_t byte) {
+    const double c = byte / 255.0;
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+// glTF's default sampler (bilinear, repeat) on an sRGB texture: the luminance at uv.
+double textureLuminanceAt(const Texture& t, glm::vec2 uv) {
+    const double px = double(uv.x) * t.width - 0.5, py = double(uv.y) * t.height - 0.5;
+    const double x0 = std::floor(px), y0 = std::floor(py), fx = px - x0, fy = py - y0;
+    auto texel = [&](double x, double y) {
+        const int xi = ((int(x) % t.width) + t.width) % t.width, yi = ((int(y) % t.height) + t.height) % t.height;
+        const std::uint8_t* c = &t.rgba8[(std::size_t(yi) * t.width + xi) * 4];
+        return 0.2126 * srgbByteToLinear(c[0]) + 0.7152 * srgbByteToLinear(c[1]) + 0.0722 * srgbByteToLinear(c[2]);
+    };
+    return (1 - fy) * ((1 - fx) * texel(x0, y0) + fx * texel(x0 + 1, y0)) +
+           fy * ((1 - fx) * texel(x0, y0 + 1) + fx * texel(x0 + 1, y0 + 1));
+}
+
+// How much an emissive texture scales a triangle's power, for the light choice only: its
+// mean luminance over the triangle (a 4×4 stratified set of points), at least 1/100 so a
+// triangle these points see as dark can still be chosen where it does emit (a choice
+// probability of 0 there would be a bias; a low one only costs variance).
+double emissiveTextureWeight(const Texture& t, glm::vec2 uv0, glm::vec2 uv1, glm::vec2 uv2) {
+    if (t.width <= 0 || t.height <= 0 || t.rgba8.size() < std::size_t(t.width) * t.height * 4) return 1.0;
+    constexpr int kSide = 4;
+    double sum = 0.0;
+    for (int i = 0; i < kSide; ++i)
+        for (int j = 0; j < kSide; ++j) {
+            // The unit square's cell centre warped onto the triangle (uniform by area).
+            const double su = std::sqrt((i + 0.5) / kSide), v = (j + 0.5) / kSide;
+            const double b1 = su * (1.0 - v), b2 = su * v;
+            const glm::vec2 uv = uv0 + float(b1) * (uv1 - uv0) + float(b2) * (uv2 - uv0);
+            sum += textureLuminanceAt(t, uv);
+        }
+    return std::max(sum / (kSide * kSide), 0.01);
+}
+
 // Vose's alias method: slot i keeps i with probability[i], else yields alias[i]; every
 // slot is picked with probability 1/n, so entry i comes out with weight[i] / Σ weight.
 std::vector<AliasSlot> buildAliasTable(const std::vector<double>& weights, double total) {
@@ -67,7 +104,11 @@ void Scene::finalize() {
         const glm::dvec3 a(vertices[t.x].position), b(vertices[t.y].position),
             c(vertices[t.z].position);
         const double area = 0.5 * glm::length(glm::cross(b - a, c - a));
-        const double power = double(luminance(material.emission())) * area * std::numbers::pi;
+        double power = double(luminance(material.emission())) * area * std::numbers::pi;
+        const TextureRef& texture = material.emissiveTexture;
+        if (texture.valid() && std::size_t(texture.index) < textures.size())
+            power *= emissiveTextureWeight(textures[std::size_t(texture.index)], vertices[t.x].uv, vertices[t.y].uv,
+                                           vertices[t.z].uv);
         if (!(power > 0.0) || !std::isfinite(power)) continue;  // black or zero-area emitters
         emissiveTriangles.push_back({std::uint32_t(i), float(power)});
         powers.push_back(power);

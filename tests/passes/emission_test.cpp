@@ -215,10 +215,11 @@ TEST_F(TexturedLightTest, ResampledLightSamplesKeepTheirTexels) {
     RenderOptions options;
     options.width = options.height = kSize;
     options.mode = Mode::Spatiotemporal;
-    options.frames = 64;
+    options.frames = 256;
     options.accumulate = true;
     // Little reuse, so the accumulated frames are nearly independent: the check is of
-    // what a reused sample contributes, not of how far it travels.
+    // what a reused sample contributes, not of how far it travels. 256 frames: at 64 one
+    // band strays by up to 5% (measured).
     options.resampling.historyCap = 1.0f;
     options.resampling.radius = 3.0f;
     Renderer renderer(engine(), s, options);

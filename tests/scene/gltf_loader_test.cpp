@@ -770,6 +770,32 @@ TEST(SceneFinalize, AliasTableReproducesPowerProportions) {
         EXPECT_NEAR(probability[i], scene.emissiveTriangles[i].power / total, 1e-5) << i;
 }
 
+// An emissive texture scales a triangle's share of the light choice by its mean luminance
+// over the triangle's UVs, never below 1/100 (a choice probability of 0 where it emits
+// would be a bias): a white, a mid-grey (sRGB 188: linear 0.5) and a black triangle.
+TEST(SceneFinalize, EmissiveTextureWeighsTheLightChoice) {
+    Scene scene = emissiveScene({{1, 1, 1}}, 3);
+    scene.materials[0].emissiveTexture.index = 0;
+    huygens::Texture texture;
+    texture.width = 3;
+    texture.height = 1;
+    texture.rgba8 = {255, 255, 255, 255, 188, 188, 188, 255, 0, 0, 0, 255};
+    scene.textures.push_back(texture);
+    // Each triangle maps to a tiny patch at its own texel's centre.
+    for (std::size_t i = 0; i < 3; ++i)
+        for (std::uint32_t v = 0; v < 3; ++v) scene.vertices[scene.triangles[i][v]].uv = {(i + 0.5f) / 3.0f, 0.5f};
+    scene.finalize();
+    ASSERT_EQ(scene.emissiveTriangles.size(), 3u);
+    // emissiveScene: strength 2, legs i + 1.
+    auto untextured = [](std::size_t i) { return 2.0 * 0.5 * double(i + 1) * double(i + 1) * std::numbers::pi; };
+    const double grey = std::pow((188.0 / 255.0 + 0.055) / 1.055, 2.4);
+    const double expected[] = {1.0, grey, 0.01};
+    for (std::size_t i = 0; i < 3; ++i)
+        EXPECT_NEAR(scene.emissiveTriangles[i].power, expected[i] * untextured(scene.emissiveTriangles[i].triangle),
+                    1e-4 * untextured(i))
+            << i;
+}
+
 TEST(SceneFinalize, NoEmittersAndRepeatedFinalize) {
     Scene scene = emissiveScene({{0, 0, 0}}, 3);
     EXPECT_TRUE(scene.emissiveTriangles.empty());
