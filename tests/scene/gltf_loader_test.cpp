@@ -432,6 +432,8 @@ TEST_F(GltfFileTest, EveryMaterialField) {
     EXPECT_FLOAT_EQ(m.ior, 1.33f);
     EXPECT_FLOAT_EQ(m.specularFactor, 0.5f);
     EXPECT_FLOAT_EQ(m.transmissionFactor, 0.9f);
+    // Rendered as all glass, and the loader says so.
+    EXPECT_TRUE(hasWarning(scene, "'Glass': KHR_materials_transmission factor 0.9 is rendered as 1"));
     EXPECT_FLOAT_EQ(m.dispersion, 0.33f);
     EXPECT_EQ(json::parse(m.extrasJson),
               json({{"tag", "line1\nline2 \"q\""}, {"n", 1.5}, {"list", {1, true, "x"}}}));
@@ -613,6 +615,22 @@ TEST_F(GltfFileTest, EmissiveTextureWithItsFactorAndStrength) {
     EXPECT_EQ(scene.materials[0].emissiveTexture.index, 0);
     EXPECT_EQ(scene.materials[0].emission(), glm::vec3(4.0f, 2.0f, 1.0f));
     EXPECT_EQ(scene.textures[0].width, 2);
+}
+
+TEST_F(GltfFileTest, TransmissionTextureIsLoadedAndSaidToBeUnapplied) {
+    const std::string rgba8Png =
+        "iVBORw0KGgoAAAANSUhEUgAAAAIAAAABCAYAAAD0In+KAAAAEUlEQVR4nGP4z8Dwn6HhvwMAELoDvkeW"
+        "IKAAAAAASUVORK5CYII=";
+    GltfBuilder gltf = triangleWithMaterial(json{
+        {"name", "Frosted"},
+        {"extensions", {{"KHR_materials_transmission", {{"transmissionFactor", 1.0}, {"transmissionTexture", {{"index", 0}}}}}}}});
+    gltf.doc["extensionsUsed"] = {"KHR_materials_transmission"};
+    gltf.doc["textures"] = {{{"source", 0}}};
+    gltf.doc["images"] = {{{"name", "mask"}, {"uri", "data:image/png;base64," + rgba8Png}}};
+    const Scene scene = loadBuilt(gltf);
+    EXPECT_EQ(scene.materials[0].transmissionTexture.index, 0);
+    EXPECT_TRUE(hasWarning(scene, "'Frosted': KHR_materials_transmission texture not applied"));
+    EXPECT_FALSE(hasWarning(scene, "is rendered as 1")) << "factor 1 is rendered as it is";
 }
 
 TEST_F(GltfFileTest, MissingImageIsAWarningNotAFailure) {
