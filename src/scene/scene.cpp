@@ -7,6 +7,7 @@
 #include "huygens/error.hpp"
 #include "huygens/image.hpp"
 #include "huygens/scene.hpp"
+#include "spectrum/spectrum.hpp"
 
 namespace huygens {
 namespace {
@@ -27,7 +28,7 @@ double textureLuminanceAt(const Texture& t, glm::vec2 uv) {
     auto texel = [&](double x, double y) {
         const int xi = ((int(x) % t.width) + t.width) % t.width, yi = ((int(y) % t.height) + t.height) % t.height;
         const std::uint8_t* c = &t.rgba8[(std::size_t(yi) * t.width + xi) * 4];
-        return 0.2126 * srgbByteToLinear(c[0]) + 0.7152 * srgbByteToLinear(c[1]) + 0.0722 * srgbByteToLinear(c[2]);
+        return spectrum::rgbLuminance({srgbByteToLinear(c[0]), srgbByteToLinear(c[1]), srgbByteToLinear(c[2])});
     };
     return (1 - fy) * ((1 - fx) * texel(x0, y0) + fx * texel(x0 + 1, y0)) +
            fy * ((1 - fx) * texel(x0, y0 + 1) + fx * texel(x0 + 1, y0 + 1));
