@@ -872,10 +872,10 @@ namespace {
 // Rough glass (lib/glass.glsl) in the white furnace: a lossless dielectric inside a
 // uniformly emitting enclosure is invisible. Smooth glass returns 1. Rough glass may only
 // lose what single scattering leaves out, the microfacet interreflections, and never gain:
-// at roughness 0.3 (α = 0.09) the BSDF's own albedo, integrated numerically, is ≈ 0.99 per
-// passage through the sphere (air → glass → air, near normal incidence), and the light
-// reflected inside loses more on its way out: 0.970 is measured (docs/physics.md "Rough
-// glass"). The exact values are the integral tests below.
+// at roughness 0.3 (α = 0.09) the BSDF's own albedo (a one-off numerical integration) is
+// ≈ 0.99 per passage through the sphere (air → glass → air, near normal incidence), and
+// the light reflected inside loses more on its way out: 0.970 is measured (docs/physics.md
+// "Rough glass"). The exact values are the integral tests below.
 TEST_F(PltTest, RoughGlassInTheFurnaceKeepsItsEnergy) {
     for (float roughness : {0.0f, 0.3f}) {
         Material glass = glassMaterial("furnace glass", 1.5f);
