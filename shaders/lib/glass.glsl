@@ -80,19 +80,28 @@ bool glassHalfVector(vec3 n, vec3 toViewer, vec3 toLight, vec2 media, out vec3 h
     return dot(toViewer, h) > 0.0 && (transmits ? lightSide < 0.0 : lightSide > 0.0);
 }
 
-// The glossy part's f · |cos θ_light| without Fresnel and coherent fraction:
-// reflection D G2 / (4 cos θ_v); transmission (Walter's radiance BTDF)
-// n_v² D G2 |i·h| |o·h| / (cos θ_v (n_v o·h + n_f i·h)²), i = toLight, o = toViewer.
-// G2 is the height-correlated 1/(1 + Λ(o) + Λ(i)) on both sides, as pbrt uses it.
-float glassGlossyFactor(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec3 h, bool transmits, vec2 media) {
+// What the glossy part's factor and pdf share at microfacet normal h: D(h) o·h / cos θ_v
+// times the half vector's Jacobian, 1 / (4 o·h) in reflection and |i·h| / (n_v o·h +
+// n_f i·h)² in transmission (without the n² of the side it is measured on), i = toLight,
+// o = toViewer. 0 for a viewer at or below the horizon.
+float glassMicrofacetMeasure(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec3 h, bool transmits, vec2 media) {
     float cosView = dot(n, toViewer);
     if (cosView <= 0.0) return 0.0;
-    float d = ggxD(ggxLocal(dot(n, h)), m.alpha);
-    float g2 = 1.0 / (1.0 + ggxLambda(ggxLocal(cosView), m.alpha) + ggxLambda(ggxLocal(abs(dot(n, toLight))), m.alpha));
-    if (!transmits) return d * g2 / (4.0 * cosView);
     float oh = dot(toViewer, h), ih = dot(toLight, h);
     float denominator = media.x * oh + media.y * ih;
-    return media.x * media.x * d * g2 * abs(ih) * oh / (cosView * denominator * denominator);
+    float jacobian = transmits ? abs(ih) / (denominator * denominator) : 1.0 / (4.0 * oh);
+    return ggxD(ggxLocal(dot(n, h)), m.alpha) * oh * jacobian / cosView;
+}
+
+// The glossy part's f · |cos θ_light| without Fresnel and coherent fraction:
+// reflection D G2 / (4 cos θ_v); transmission (Walter's radiance BTDF)
+// n_v² D G2 |i·h| |o·h| / (cos θ_v (n_v o·h + n_f i·h)²).
+// G2 is the height-correlated 1/(1 + Λ(o) + Λ(i)) on both sides, as pbrt uses it.
+float glassGlossyFactor(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec3 h, bool transmits, vec2 media) {
+    float g2 = 1.0 / (1.0 + ggxLambda(ggxLocal(dot(n, toViewer)), m.alpha) +
+                      ggxLambda(ggxLocal(abs(dot(n, toLight))), m.alpha));
+    return glassMicrofacetMeasure(m, n, toViewer, toLight, h, transmits, media) * g2 *
+           (transmits ? media.x * media.x : 1.0);
 }
 
 // Solid-angle density of the glossy sampling (visible normal, then reflect with the
@@ -102,13 +111,10 @@ float glassGlossyPdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec2 me
     bool transmits;
     float cosView = dot(n, toViewer);
     if (cosView <= 0.0 || !glassHalfVector(n, toViewer, toLight, media, h, transmits)) return 0.0;
-    float oh = dot(toViewer, h);
-    float reflectance = fresnelReflectanceUnpolarized(oh, media.x, vec2(media.y, 0.0));
-    float visible = ggxG1(ggxLocal(cosView), m.alpha) * oh * ggxD(ggxLocal(dot(n, h)), m.alpha) / cosView;
-    if (!transmits) return reflectance * visible / (4.0 * oh);
-    float ih = dot(toLight, h);
-    float denominator = media.x * oh + media.y * ih;
-    return (1.0 - reflectance) * visible * media.y * media.y * abs(ih) / (denominator * denominator);
+    float reflectance = fresnelReflectanceUnpolarized(dot(toViewer, h), media.x, vec2(media.y, 0.0));
+    float visibleShare = ggxG1(ggxLocal(cosView), m.alpha) *
+                         glassMicrofacetMeasure(m, n, toViewer, toLight, h, transmits, media);
+    return transmits ? (1.0 - reflectance) * visibleShare * media.y * media.y : reflectance * visibleShare;
 }
 
 // The glossy sampling: a visible normal from u.xy, then reflection with probability F

@@ -369,7 +369,7 @@ LobeSample sampleLobe(PltMaterial m, vec3 n, vec3 toViewer, bool viewerInFront, 
             if (!sampleGlassGlossy(m, n, toViewer, media, uGlossy, direction, lobe)) return s;
             s.direction = direction;
             s.lobe = lobe;
-            s.pdf = nonDeltaPdf(m, n, toViewer, direction, heroLambda_nm);
+            s.pdf = (1.0 - pCoherent) * glassGlossyPdf(m, n, toViewer, direction, media);  // = nonDeltaPdf
             s.weight = s.pdf > 0.0 ? glassGlossyResponse(m, n, toViewer, direction, vec4(heroLambda_nm)).x / s.pdf : 0.0;
             return s;
         }

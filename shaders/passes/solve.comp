@@ -127,6 +127,7 @@ struct LightSample {
     uint emitter;    // area lights: the emissive triangle (GPU order)
     float pdf;       // solid angle (area lights) or the choice probability (punctual)
     vec3 toLight;
+    vec4 emission;   // the source's spectrum as lightSampleSpectrum gives it (falloff in w)
 };
 
 // Whether vertex i's non-delta lobes reach toLight: the viewer's side, and through rough
@@ -142,7 +143,6 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
     vec3 side = path[i].side;
     uint choice = min(uint(nextRandom(rng) * float(choices)), choices - 1u);
     float lightDistance;
-    vec4 value;
     Coherence coherence;
     // Without punctual lights the choice is always the area lights (the other side of
     // the branch compiles out).
@@ -159,7 +159,7 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
         if (cosLight <= 0.0 || !lightSideReachable(i, ls.toLight)) return false;
         float area = triangleArea(entry.triangle);
         ls.pdf = areaLightShare() * areaToSolidAnglePdf(entry.pdf / area, lightDistance, cosLight);
-        value = emittedRadiance(pltMaterial(light), light, -ls.toLight, wavelengths.lambda_nm);
+        ls.emission = surfaceEmission(light.material, light.uv);  // front face: cosLight > 0
         coherence = coherenceFromAreaSource(area);
         ls.point = light.position;
         ls.normal = light.geometricNormal;
@@ -185,9 +185,11 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
         }
         if (!lightSideReachable(i, ls.toLight) || intensity <= 0.0 || l.spectrumScale <= 0.0) return false;
         ls.pdf = 1.0 / float(choices);
-        value = emissionSpectrum4(vec4(l.spectrum, l.spectrumScale), wavelengths.lambda_nm) * intensity;
+        ls.emission = vec4(l.spectrum, l.spectrumScale * intensity);
         ls.normal = vec3(0.0);
     }
+    if (ls.emission.w <= 0.0) return false;
+    vec4 value = emissionSpectrum4(ls.emission, wavelengths.lambda_nm);
     if (all(equal(value, vec4(0.0)))) return false;
     // Aim the shadow ray from the lifted origin at the light point itself: aiming it
     // along toLight would reach the light's own plane early by offset / cos θ_light.
@@ -239,8 +241,7 @@ Receiver pathReceiver() {
 vec3 directLightAtX1(LightSample ls) {
     uint invalid = 0u;
     Receiver rc = pathReceiver();
-    vec4 emission = lightSampleSpectrum(ls.kind, ls.emitter, ls.light, ls.point, rc.position);
-    vec3 rgb = measureLightSample(emission, ls.beam, nextEventWeight(0u, ls), rc, sampleWavelengthsU, cameraPosition(),
+    vec3 rgb = measureLightSample(ls.emission, ls.beam, nextEventWeight(0u, ls), rc, sampleWavelengthsU, cameraPosition(),
                                   frame.worldFromCamera[0].xyz, tile, invalid);
     if (invalid > 0u) atomicAdd(stats.invalidBeams, invalid);
     return rgb;
