@@ -65,6 +65,23 @@ float glassCoherentProbability(PltMaterial m, vec2 media, float cosView, float h
     return coherentExists ? 0.9 * coherentShare + 0.05 : 0.0;
 }
 
+// What glass refracts of the light its interface lets through at λ: the transmission
+// share, tinted by the base colour (glTF's specular BTDF × baseColor).
+float glassTransmittance(PltMaterial m, float lambda_nm) {
+    return m.transmission * sigmoidPolynomial(m.reflectance, lambda_nm);
+}
+
+// How often the hero samples glass's diffuse base: the base's share of the energy,
+// (1 − R)(1 − t)ρ against R + (1 − R)t for the interface's lobes, mixed with 10% spread
+// evenly over the two. 0 without a base (t = 1, or seen from inside).
+float glassBaseProbability(PltMaterial m, float cosView, float heroLambda_nm) {
+    if (!glassHasBase(m)) return 0.0;
+    float reflectance = interfaceReflectance(m, cosView, heroLambda_nm);
+    float base = (1.0 - reflectance) * (1.0 - m.transmission) * sigmoidPolynomial(m.reflectance, heroLambda_nm);
+    float interfaceShare = reflectance + (1.0 - reflectance) * m.transmission;
+    return 0.9 * base / max(base + interfaceShare, 1e-8) + 0.05;
+}
+
 // The microfacet normal (on n's side) that sends light from toLight to toViewer:
 // toViewer + toLight in reflection (toLight above the surface), n_v toViewer + n_f toLight
 // in transmission (below). False where no microfacet can: the viewer must see its front,
@@ -117,6 +134,14 @@ float glassGlossyPdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec2 me
     return transmits ? (1.0 - reflectance) * visibleShare * media.y * media.y : reflectance * visibleShare;
 }
 
+// Solid-angle density of glass's non-delta sampling having produced toLight: the base's
+// cosine hemisphere with probability pBase, the glossy part with (1 − pBase)(1 − pCoherent).
+float glassNonDeltaPdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec2 media, float pBase, float pCoherent) {
+    float pdf = pBase * cosineHemispherePdf(dot(n, toLight));
+    if (hasGlassGlossy(m)) pdf += (1.0 - pBase) * (1.0 - pCoherent) * glassGlossyPdf(m, n, toViewer, toLight, media);
+    return pdf;
+}
+
 // The glossy sampling: a visible normal from u.xy, then reflection with probability F
 // (u.z), else refraction. False when the refraction is impossible at that normal and F
 // was not 1 (cannot happen: F = 1 under total internal reflection), or for a grazing view.
@@ -163,7 +188,8 @@ void applyGlassGlossyStokes(inout Beam beam, PltMaterial m, vec3 n, vec3 toViewe
         float factor = glassGlossyFactor(m, n, toViewer, toLight, h, transmits, media) * scale;
         if (transmits)
             mm[i] = fresnelTransmissionMueller(cosH, media.y, vec2(media.x, 0.0)) *
-                    (factor * (1.0 - glassTransmissionCoherence(m, media, cosView, cosLight, lambda_nm[i])));
+                    (factor * glassTransmittance(m, lambda_nm[i]) *
+                     (1.0 - glassTransmissionCoherence(m, media, cosView, cosLight, lambda_nm[i])));
         else
             mm[i] = fresnelReflectionMueller(cosH, media.x, vec2(media.y, 0.0)) *
                     (factor * (1.0 - glassReflectionCoherence(m, media, cosLight, cosView, lambda_nm[i])));
@@ -187,7 +213,8 @@ vec4 glassGlossyResponse(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec
         float coherentShare = transmits ? glassTransmissionCoherence(m, media, cosView, cosLight, lambda_nm[i])
                                     : glassReflectionCoherence(m, media, cosLight, cosView, lambda_nm[i]);
         value[i] = glassGlossyFactor(m, n, toViewer, toLight, h, transmits, media) *
-                   (transmits ? 1.0 - reflectance : reflectance) * (1.0 - coherentShare);
+                   (transmits ? (1.0 - reflectance) * glassTransmittance(m, lambda_nm[i]) : reflectance) *
+                   (1.0 - coherentShare);
     }
     return value;
 }

@@ -10,13 +10,16 @@
 //              (KHR_materials_iridescence), over the Lambertian base.
 //   conductor  metallic >= 0.5: complex index from the base colour, or of a named metal
 //              in the extras ({"huygens": {"metal": "gold"}}).
-//   glass      KHR_materials_transmission > 0: smooth dielectric, reflect or refract.
+//   glass      KHR_materials_transmission t > 0 (factor × texture): a dielectric interface
+//              that reflects, and refracts t of what it lets through (tinted by the base
+//              colour); the other 1 − t goes to the Lambertian base, as on a coated
+//              surface, seen from the front (glTF's mix of the BTDF and the diffuse base).
 //   grating    a 1D grating in the material's extras, on the conductor or dielectric
 //              interface above: reflected orders (dispersive delta lobes).
 // The interface of coated and conductor surfaces is rough (glTF roughness): its coherent
 // fraction α_c(λ, θi, θo) reflects as a mirror (a delta lobe), the rest as a GGX glossy
 // lobe (lib/microfacet.glsl). Below kGlossyMinAlpha the whole interface is a mirror.
-// Not yet: rough glass and grating, transmission orders.
+// Not yet: rough gratings.
 #ifndef HUYGENS_PLT_MATERIAL_GLSL
 #define HUYGENS_PLT_MATERIAL_GLSL
 #extension GL_EXT_control_flow_attributes : require
@@ -52,6 +55,7 @@ struct PltMaterial {
     vec3 baseColor;        // linear RGB factor x texture (conductor index mapping)
     float ior;
     float dispersion;      // KHR_materials_dispersion: 20 / Abbe number (glass)
+    float transmission;    // KHR_materials_transmission factor × texture: glass's refracted share
     float specularWeight;  // KHR_materials_specular: scales a dielectric's interface
     float alpha;           // GGX α of the glossy lobe; 0: the interface is a mirror
     float heightRms_nm;    // RMS height behind the coherent fraction (0: smooth)
@@ -119,7 +123,11 @@ PltMaterial pltMaterial(SurfacePoint p) {
     m.emission = sceneHas(kSceneFeatureAreaLights) ? surfaceEmission(p.material, p.uv) : vec4(0.0);
     m.grating = materialGratings[p.material];
     m.conductorBase = sceneHas(kSceneFeatureConductor) && metallic >= 0.5;
-    m.gratingTransmits = sceneHas(kSceneFeatureTransmission) && !m.conductorBase && g.transmission > 0.0;
+    // KHR_materials_transmission: the factor times the texture's red channel (linear).
+    m.transmission = sceneHas(kSceneFeatureTransmission) ? g.transmission : 0.0;
+    if (sceneHas(kSceneFeatureTransmission | kSceneFeatureTextures) && g.transmissionTexture != kInvalidIndex)
+        m.transmission *= sampleTexture(g.transmissionTexture, p.uv, false).r;
+    m.gratingTransmits = sceneHas(kSceneFeatureTransmission) && !m.conductorBase && m.transmission > 0.0;
     m.metal = g.metal;
     m.viewerInFront = true;
     // The grating vector at orientation 0 is world +x projected onto the surface (+z where
@@ -128,7 +136,7 @@ PltMaterial pltMaterial(SurfacePoint p) {
     vec3 axis = abs(p.shadingNormal.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 0.0, 1.0);
     m.gratingVector = gratingVector(p.shadingNormal, axis, m.grating.orientation_rad);
     if (sceneHas(kSceneFeatureGrating) && m.grating.profile != kGratingProfileNone) m.kind = kMaterialGrating;
-    else if (sceneHas(kSceneFeatureTransmission) && g.transmission > 0.0) m.kind = kMaterialGlass;
+    else if (sceneHas(kSceneFeatureTransmission) && m.transmission > 0.0) m.kind = kMaterialGlass;
     else if (m.conductorBase) m.kind = kMaterialConductor;
     else if (sceneHas(kSceneFeatureCoated) && (m.specularWeight > 0.0 || m.filmFactor > 0.0)) m.kind = kMaterialCoated;
     else m.kind = kMaterialDiffuse;
@@ -179,16 +187,19 @@ float interfaceReflectance(PltMaterial m, float cosTheta, float lambda_nm) {
 }
 
 bool hasInterfaceLobes(PltMaterial m) { return isCoated(m) || isConductor(m); }
-bool hasDiffuseBase(PltMaterial m) { return m.kind == kMaterialDiffuse || isCoated(m); }
+// Glass that refracts only part of what enters (transmission < 1) has the Lambertian base
+// for the rest, on its front: seen from inside, that share is absorbed.
+bool glassHasBase(PltMaterial m) { return isGlass(m) && m.transmission < 1.0 && m.viewerInFront; }
+bool hasDiffuseBase(PltMaterial m) { return m.kind == kMaterialDiffuse || isCoated(m) || glassHasBase(m); }
 bool hasGlossyLobe(PltMaterial m) { return sceneHas(kSceneFeatureGlossy) && m.alpha > 0.0 && hasInterfaceLobes(m); }
 // Rough glass: glossy reflection and transmission (lib/glass.glsl).
 bool hasGlassGlossy(PltMaterial m) { return sceneHas(kSceneFeatureGlossy) && m.alpha > 0.0 && isGlass(m); }
 // Whether the BSDF has a non-delta part (diffuse or glossy): what NEE works with.
 bool hasNonDeltaLobe(PltMaterial m) { return hasDiffuseBase(m) || hasGlossyLobe(m) || hasGlassGlossy(m); }
 // Whether x1 on this material is a reservoir receiver (docs/resampling.md): non-delta
-// reflection. Rough glass is solved per pixel as in plt: its receivers would need the
-// media of both sides and light from behind.
-bool resamplesAt(PltMaterial m) { return hasDiffuseBase(m) || hasGlossyLobe(m); }
+// reflection. Glass (rough, or with a diffuse base) is solved per pixel as in plt: its
+// receivers would need the media of both sides and light from behind.
+bool resamplesAt(PltMaterial m) { return (hasDiffuseBase(m) || hasGlossyLobe(m)) && !isGlass(m); }
 // Whether any material of the scene has a delta lobe (mirror, refraction, grating order).
 bool sceneHasDeltaLobes() {
     return sceneHas(kSceneFeatureGrating | kSceneFeatureTransmission | kSceneFeatureConductor | kSceneFeatureCoated);
@@ -243,11 +254,12 @@ float nonDeltaPdf(PltMaterial m, vec3 p, vec3 n, vec3 toViewer, vec3 toLight) {
 }
 float nonDeltaPdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, float heroLambda_nm) {
     if (!hasNonDeltaLobe(m)) return 0.0;
-    if (hasGlassGlossy(m)) {
+    if (isGlass(m)) {
         vec2 media = glassMedia(m, m.viewerInFront, heroLambda_nm);
         float cosView = max(dot(n, toViewer), 1e-4);
-        return (1.0 - glassCoherentProbability(m, media, cosView, heroLambda_nm)) *
-               glassGlossyPdf(m, n, toViewer, toLight, media);
+        float pBase = glassBaseProbability(m, cosView, heroLambda_nm);
+        return glassNonDeltaPdf(m, n, toViewer, toLight, media, pBase,
+                                glassCoherentProbability(m, media, cosView, heroLambda_nm));
     }
     return nonDeltaPdf(m, lobeProbabilities(m, max(dot(n, toViewer), 1e-4), heroLambda_nm), n, toViewer, toLight);
 }
@@ -256,7 +268,8 @@ float nonDeltaPdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, float hero
 // crossed the interface twice: (1 − R_in)(1 − R_out), R at the macro-normal.
 vec4 diffuseFactor(PltMaterial m, float cosLight, float cosView, vec4 lambda_nm) {
     vec4 factor = diffuseReflectance(m, lambda_nm) * (kInvPi * max(cosLight, 0.0));
-    if (isCoated(m)) {
+    if (isGlass(m)) factor *= 1.0 - m.transmission;
+    if (isCoated(m) || isGlass(m)) {
         // One loop over (wavelength, crossing): the interface is a lot of code, and each
         // unrolled copy costs llvmpipe compile time (docs/performance.md).
         [[dont_unroll]] for (uint k = 0u; k < 8u; ++k) {
@@ -280,10 +293,10 @@ float glossyFactor(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight) {
 // The non-delta lobes' f · cos per wavelength for unpolarized light, the film taken as
 // incoherent: Russian roulette and the reservoirs' response target.
 vec4 nonDeltaResponse(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec4 lambda_nm) {
-    if (hasGlassGlossy(m)) return glassGlossyResponse(m, n, toViewer, toLight, lambda_nm);
     float cosLight = dot(n, toLight);
     float cosView = dot(n, toViewer);
     vec4 value = hasDiffuseBase(m) ? diffuseFactor(m, cosLight, cosView, lambda_nm) : vec4(0.0);
+    if (hasGlassGlossy(m)) return value + glassGlossyResponse(m, n, toViewer, toLight, lambda_nm);
     if (hasGlossyLobe(m) && cosLight > 0.0) {
         float cosH = max(dot(toLight, normalize(toLight + toViewer)), 1e-4);
         float lobe = glossyFactor(m, n, toViewer, toLight);
@@ -356,24 +369,28 @@ LobeSample sampleLobe(PltMaterial m, vec3 n, vec3 toViewer, bool viewerInFront, 
     if (isGlass(m)) {
         m.viewerInFront = viewerInFront;
         vec2 media = glassMedia(m, viewerInFront, heroLambda_nm);
-        // Rough glass: the coherent (delta) part or the glossy part first (u.z, reused).
+        // u.z (reused) picks the diffuse base, the coherent (delta) part or the rough
+        // glossy part, in that order along [0, 1).
+        float pBase = glassBaseProbability(m, cosView, heroLambda_nm);
         float pCoherent = glassCoherentProbability(m, media, cosView, heroLambda_nm);
-        if (u.z >= pCoherent) {
-            uint lobe;
-            vec3 direction;
-            vec3 uGlossy = vec3(u.xy, (u.z - pCoherent) / (1.0 - pCoherent));
+        float pDelta = (1.0 - pBase) * pCoherent;
+        bool glossy = hasGlassGlossy(m) && u.z >= pBase + pDelta;
+        if (u.z < pBase || glossy) {
             s.pdf = 0.0;
             s.weight = 0.0;
-            s.lobe = kLobeGlossyReflection;
-            s.direction = mirror;
-            if (!sampleGlassGlossy(m, n, toViewer, media, uGlossy, direction, lobe)) return s;
-            s.direction = direction;
-            s.lobe = lobe;
-            s.pdf = (1.0 - pCoherent) * glassGlossyPdf(m, n, toViewer, direction, media);  // = nonDeltaPdf
-            s.weight = s.pdf > 0.0 ? glassGlossyResponse(m, n, toViewer, direction, vec4(heroLambda_nm)).x / s.pdf : 0.0;
+            s.lobe = kLobeDiffuse;
+            vec3 t, b;
+            orthonormalBasis(n, t, b);
+            s.direction = localToWorld(sampleCosineHemisphere(u.xy), t, b, n);
+            if (glossy) {
+                vec3 uGlossy = vec3(u.xy, (u.z - pBase - pDelta) / (1.0 - pBase - pDelta));
+                if (!sampleGlassGlossy(m, n, toViewer, media, uGlossy, s.direction, s.lobe)) return s;
+            }
+            s.pdf = glassNonDeltaPdf(m, n, toViewer, s.direction, media, pBase, pCoherent);
+            s.weight = s.pdf > 0.0 ? nonDeltaResponse(m, n, toViewer, s.direction, vec4(heroLambda_nm)).x / s.pdf : 0.0;
             return s;
         }
-        float uDelta = u.z / pCoherent;
+        float uDelta = (u.z - pBase) / pDelta;
         vec3 refracted = refract(-toViewer, n, media.x / media.y);
         bool totalInternal = dot(refracted, refracted) == 0.0;
         float reflectance = totalInternal ? 1.0 : fresnelReflectanceUnpolarized(cosView, media.x, vec2(media.y, 0.0));
@@ -384,14 +401,14 @@ LobeSample sampleLobe(PltMaterial m, vec3 n, vec3 toViewer, bool viewerInFront, 
         uint dispersive = m.dispersion > 0.0 ? kVertexDispersive : 0u;
         if (uDelta < pReflect) {
             s.direction = mirror;
-            s.pdf = pReflect * pCoherent;
+            s.pdf = pReflect * pDelta;
             s.lobe = kLobeSpecularReflection | kVertexDelta | (totalInternal ? dispersive : 0u);
             s.weight = reflectance * glassReflectionCoherence(m, media, cosView, cosView, heroLambda_nm) / s.pdf;
         } else {
             s.direction = refracted;
-            s.pdf = (1.0 - pReflect) * pCoherent;
+            s.pdf = (1.0 - pReflect) * pDelta;
             s.lobe = kLobeSpecularTransmission | kVertexDelta | dispersive;
-            s.weight = (1.0 - reflectance) *
+            s.weight = (1.0 - reflectance) * glassTransmittance(m, heroLambda_nm) *
                        glassTransmissionCoherence(m, media, cosView, abs(dot(n, refracted)), heroLambda_nm) / s.pdf;
         }
         return s;
@@ -466,11 +483,10 @@ void applyNonDelta(inout Beam beam, PltMaterial m, vec3 n, vec3 toViewer, vec4 l
     vec3 s = fresnelSDirection(n, toViewer);
     beamRotateTo(beam, s);  // old direction; only D needs the s axis here
     Coherence c = roughScatter(beam.coherence, cosView);
-    if (hasGlassGlossy(m)) {
-        applyGlassGlossyStokes(beam, m, n, toViewer, lambda_nm, invPdf, s);
-        beam.coherence = c;
-    } else if (hasGlossyLobe(m) && cosLight > 0.0) {
-        applyGlossyStokes(beam, m, n, toViewer, lambda_nm, invPdf, s);
+    bool glassGlossy = hasGlassGlossy(m);
+    if (glassGlossy || (hasGlossyLobe(m) && cosLight > 0.0)) {
+        if (glassGlossy) applyGlassGlossyStokes(beam, m, n, toViewer, lambda_nm, invPdf, s);
+        else applyGlossyStokes(beam, m, n, toViewer, lambda_nm, invPdf, s);
         for (uint i = 0u; i < 4u; ++i) beam.stokes[i].x += diffuse[i];
         beam.coherence = c;
     } else {
@@ -516,8 +532,9 @@ void applySpecular(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint l
             // Rough glass keeps its coherent fraction here (1 for smooth surfaces).
             float ratio = media.x / media.y;
             float coherentShare = glassTransmissionCoherence(m, media, dot(n, outgoing), cosIn, lambda_nm[i]);
+            float tint = isGlass(m) ? glassTransmittance(m, lambda_nm[i]) : 1.0;
             mm[i] = fresnelTransmissionMueller(cosIn, media.y, vec2(media.x, 0.0)) *
-                    (ratio * ratio * orderWeight * coherentShare);
+                    (ratio * ratio * orderWeight * coherentShare * tint);
         } else if (isGlass(m) || m.gratingTransmits) {
             mm[i] = fresnelReflectionMueller(cosIn, media.x, vec2(media.y, 0.0)) *
                     (orderWeight * glassReflectionCoherence(m, media, cosIn, cosIn, lambda_nm[i]));

@@ -6,7 +6,6 @@
 #include <cstring>
 #include <map>
 #include <optional>
-#include <sstream>
 
 #include "huygens/error.hpp"
 
@@ -385,25 +384,11 @@ Material defaultMaterial() {
     return material;
 }
 
-// What glTF's transmission asks that we do not render yet, said once per material: a
-// factor between 0 and 1 (a blend of glass and the base) and the texture.
-void warnAboutPartialTransmission(const Material& m, const std::string& what, Scene& scene) {
-    if (m.transmissionFactor > 0.0f && m.transmissionFactor < 1.0f) {
-        std::ostringstream factor;
-        factor << m.transmissionFactor;
-        scene.warnings.push_back(what + ": KHR_materials_transmission factor " + factor.str() +
-                                 " is rendered as 1 (all glass; no blend with the base yet)");
-    }
-    if (m.transmissionTexture.valid())
-        scene.warnings.push_back(what + ": KHR_materials_transmission texture not applied (glass wherever the factor > 0)");
-}
-
 void convertMaterials(const tinygltf::Model& model, Scene& scene) {
     TextureTable textures(model, scene);
     for (std::size_t i = 0; i < model.materials.size(); ++i) {
         const std::string what = materialLabel(model.materials[i], i);
         scene.materials.push_back(convertMaterial(model.materials[i], what, textures));
-        warnAboutPartialTransmission(scene.materials.back(), what, scene);
     }
     textures.warnAboutOtherTexCoords();
 }

@@ -7,9 +7,9 @@ namespace huygens {
 namespace {
 
 // The kinds lib/plt_material.glsl pltMaterial can give the material, in its order:
-// grating, else glass, else conductor (metallic >= 0.5), else coated (an interface), else
-// diffuse. A metallic-roughness texture scales metallic and roughness by texels in
-// [0, 1], so with one the material can be either side of the metallic threshold.
+// grating, else glass (transmission > 0), else conductor (metallic >= 0.5), else coated (an
+// interface), else diffuse. A metallic-roughness texture scales metallic and roughness by
+// texels in [0, 1], so with one the material can be either side of the metallic threshold.
 std::uint32_t materialFeatures(const gpu::GpuMaterial& m, const gpu::GpuGrating& grating, bool hasTextures) {
     const bool scaled = hasTextures && m.metallicRoughnessTexture != gpu::kInvalidIndex;
     const bool canConduct = m.metallic >= 0.5f;
@@ -24,7 +24,12 @@ std::uint32_t materialFeatures(const gpu::GpuMaterial& m, const gpu::GpuGrating&
         if (canBeDielectric && transmits) features |= gpu::kSceneFeatureTransmission;
         return features;  // smooth: no glossy lobe
     }
-    if (transmits) return features | gpu::kSceneFeatureTransmission | glossy;  // rough glass: glossy lobes
+    if (transmits) {
+        features |= gpu::kSceneFeatureTransmission | glossy;  // rough glass: glossy lobes
+        // A transmission texture scales the factor by texels in [0, 1]: where one is 0 the
+        // material is what it would be without transmission.
+        if (!hasTextures || m.transmissionTexture == gpu::kInvalidIndex) return features;
+    }
     if (canConduct) features |= gpu::kSceneFeatureConductor | glossy;
     if (canBeDielectric && (m.specular > 0.0f || m.filmFactor > 0.0f)) features |= gpu::kSceneFeatureCoated | glossy;
     return features;

@@ -888,6 +888,24 @@ TEST_F(PltTest, RoughGlassInTheFurnaceKeepsItsEnergy) {
     }
 }
 
+// A glass plane y = 0 (its front facing up, or down: the camera then looks from inside
+// the glass) over a white square light of side `lightSide` at depth `depth`, offset along
+// x, seen straight down by a narrow camera at the origin.
+Scene glassOverLight(const Material& glass, bool viewerInGlass, float lightSide, float lightOffset, float depth) {
+    Scene s;
+    s.name = "glass over a light";
+    s.materials = {glass, blackEmitter()};
+    addQuad(s, {-2, 0, -2}, {2, 0, -2}, {2, 0, 2}, {-2, 0, 2}, {0, viewerInGlass ? -1.0f : 1.0f, 0}, 0);
+    const float h = 0.5f * lightSide, x = lightOffset, y = -depth;
+    addQuad(s, {x - h, y, -h}, {x + h, y, -h}, {x + h, y, h}, {x - h, y, h}, {0, 1, 0}, 1);
+    Camera camera;
+    camera.worldFromCamera = glm::inverse(glm::lookAt(glm::vec3(0, 1, 0), glm::vec3(0.0f), glm::vec3(0, 0, -1)));
+    camera.yfov = 0.004f;  // every pixel sees the surface at the origin
+    s.cameras.push_back(camera);
+    s.finalize();
+    return s;
+}
+
 // A rough glass surface (roughness 0.5, α = 0.25) over a 40 cm light 1 m below it,
 // seen from straight above, once from the air (the light in the glass) and once from the
 // glass (the surface's front faces down: the viewer is in the glass, the light in air):
@@ -903,20 +921,9 @@ protected:
     static constexpr double kAlpha = 0.25;
 
     static Scene scene(bool viewerInGlass) {
-        Scene s;
-        s.name = "rough glass over a light";
         Material glass = glassMaterial("rough glass", kIor);
         glass.roughnessFactor = 0.5f;
-        s.materials = {glass, blackEmitter()};
-        addQuad(s, {-2, 0, -2}, {2, 0, -2}, {2, 0, 2}, {-2, 0, 2}, {0, viewerInGlass ? -1.0f : 1.0f, 0}, 0);
-        const float h = 0.5f * kLightSide, x = kLightOffset, y = -kDepth;
-        addQuad(s, {x - h, y, -h}, {x + h, y, -h}, {x + h, y, h}, {x - h, y, h}, {0, 1, 0}, 1);
-        Camera camera;
-        camera.worldFromCamera = glm::inverse(glm::lookAt(glm::vec3(0, 1, 0), glm::vec3(0.0f), glm::vec3(0, 0, -1)));
-        camera.yfov = 0.004f;  // every pixel sees the surface at the origin
-        s.cameras.push_back(camera);
-        s.finalize();
-        return s;
+        return glassOverLight(glass, viewerInGlass, kLightSide, kLightOffset, kDepth);
     }
 
     static glm::dvec3 expected(bool viewerInGlass) {
@@ -990,6 +997,68 @@ TEST_F(PltTest, RoughGlassReflectionMatchesTheMicrofacetIntegral) {
         });
         ASSERT_GT(expected.g, 0.01) << "the light is outside the lobe: the test checks nothing";
         expectColour(rendered, expected, 0.03, fromGlass ? "rough glass reflection inside" : "rough glass reflection");
+    }
+}
+
+// KHR_materials_transmission below 1 (glTF's mix of the specular BTDF and the diffuse
+// base under one dielectric interface): the plate reflects its mirror image of the light
+// as glass does, and its base takes the share 1 − t of what the interface lets through,
+// as the same material without transmission (a coated dielectric) does. A single plate
+// over nothing: the refracted light never comes back, so the image is linear in t.
+TEST_F(PltTest, PartialTransmissionMixesGlassWithItsBase) {
+    // Smooth, and rough (roughness 0.5: the glossy reflection and transmission beside the
+    // base, the sum of their pdfs in MIS).
+    for (float roughness : {0.0f, 0.5f}) {
+        auto plate = [&](float transmission) {
+            Material m = glassMaterial("part glass", 1.5f);
+            m.baseColorFactor = glm::vec4(0.9f, 0.6f, 0.3f, 1.0f);
+            m.roughnessFactor = roughness;
+            m.transmissionFactor = transmission;
+            return m;
+        };
+        const std::string name = roughness > 0.0f ? "rough_t" : "smooth_t";
+        glm::dvec3 rendered[3];
+        const float shares[3] = {0.0f, 0.5f, 1.0f};
+        // 256k paths each: the smooth mirror image is a delta lobe picked with probability
+        // ≈ R, whose Bernoulli noise at 16k paths (5% of it) would be as large as the tolerance.
+        for (int k = 0; k < 3; ++k) {
+            rendered[k] = meanRgb(render(mirrorPlate(plate(shares[k]), 0.6f, 1.0f), 32, 256));
+            RecordProperty(name + std::to_string(k), std::to_string(rendered[k].r) + " " + std::to_string(rendered[k].g) +
+                                                         " " + std::to_string(rendered[k].b));
+        }
+        ASSERT_GT(rendered[0].r - rendered[2].r, 0.3 * rendered[0].r) << "the base must be a large part: the test checks nothing";
+        expectColour(rendered[1], 0.5 * (rendered[0] + rendered[2]), 0.02,
+                     roughness > 0.0f ? "rough, transmission 0.5 against the mean of 0 and 1"
+                                      : "transmission 0.5 against the mean of 0 and 1");
+    }
+}
+
+// What glass refracts is tinted by the base colour (glTF's BTDF × baseColor) and scaled
+// by the transmission factor times the transmission texture's red channel; seen from
+// inside, the share 1 − t is absorbed (the base faces the front). The light is straight
+// below: the smooth refraction sees it, the base cannot.
+TEST_F(PltTest, TransmissionIsTintedAndScaledByItsFactorAndTexture) {
+    const glm::vec3 colour{0.9f, 0.6f, 0.3f};
+    for (bool viewerInGlass : {false, true}) {
+        const Material clear = glassMaterial("clear glass", 1.5f);
+        const glm::dvec3 white = meanRgb(render(glassOverLight(clear, viewerInGlass, 0.4f, 0.0f, 1.0f), 16, 16));
+        ASSERT_GT(white.g, 0.01) << "the light must be seen through the glass";
+        Material tinted = clear;
+        tinted.baseColorFactor = glm::vec4(colour, 1.0f);
+        tinted.transmissionFactor = 0.5f;
+        expectColour(meanRgb(render(glassOverLight(tinted, viewerInGlass, 0.4f, 0.0f, 1.0f), 16, 16)),
+                     0.5 * glm::dvec3(colour) * white, 0.02, viewerInGlass ? "factor 0.5, from inside" : "factor 0.5");
+        Scene textured = glassOverLight(tinted, viewerInGlass, 0.4f, 0.0f, 1.0f);
+        Texture mask;
+        mask.name = "transmission 128";
+        mask.width = mask.height = 1;
+        mask.rgba8 = {128, 0, 0, 255};  // linear: 128/255, in the red channel
+        textured.textures.push_back(mask);
+        textured.materials[0].transmissionFactor = 1.0f;
+        textured.materials[0].transmissionTexture.index = 0;
+        textured.finalize();
+        expectColour(meanRgb(render(textured, 16, 16)), (128.0 / 255.0) * glm::dvec3(colour) * white, 0.02,
+                     viewerInGlass ? "texture 128, from inside" : "texture 128");
     }
 }
 

@@ -432,8 +432,6 @@ TEST_F(GltfFileTest, EveryMaterialField) {
     EXPECT_FLOAT_EQ(m.ior, 1.33f);
     EXPECT_FLOAT_EQ(m.specularFactor, 0.5f);
     EXPECT_FLOAT_EQ(m.transmissionFactor, 0.9f);
-    // Rendered as all glass, and the loader says so.
-    EXPECT_TRUE(hasWarning(scene, "'Glass': KHR_materials_transmission factor 0.9 is rendered as 1"));
     EXPECT_FLOAT_EQ(m.dispersion, 0.33f);
     EXPECT_EQ(json::parse(m.extrasJson),
               json({{"tag", "line1\nline2 \"q\""}, {"n", 1.5}, {"list", {1, true, "x"}}}));
@@ -617,7 +615,7 @@ TEST_F(GltfFileTest, EmissiveTextureWithItsFactorAndStrength) {
     EXPECT_EQ(scene.textures[0].width, 2);
 }
 
-TEST_F(GltfFileTest, TransmissionTextureIsLoadedAndSaidToBeUnapplied) {
+TEST_F(GltfFileTest, TransmissionTextureIsLoaded) {
     const std::string rgba8Png =
         "iVBORw0KGgoAAAANSUhEUgAAAAIAAAABCAYAAAD0In+KAAAAEUlEQVR4nGP4z8Dwn6HhvwMAELoDvkeW"
         "IKAAAAAASUVORK5CYII=";
@@ -629,8 +627,7 @@ TEST_F(GltfFileTest, TransmissionTextureIsLoadedAndSaidToBeUnapplied) {
     gltf.doc["images"] = {{{"name", "mask"}, {"uri", "data:image/png;base64," + rgba8Png}}};
     const Scene scene = loadBuilt(gltf);
     EXPECT_EQ(scene.materials[0].transmissionTexture.index, 0);
-    EXPECT_TRUE(hasWarning(scene, "'Frosted': KHR_materials_transmission texture not applied"));
-    EXPECT_FALSE(hasWarning(scene, "is rendered as 1")) << "factor 1 is rendered as it is";
+    EXPECT_TRUE(scene.warnings.empty()) << scene.warnings.front();
 }
 
 TEST_F(GltfFileTest, MissingImageIsAWarningNotAFailure) {

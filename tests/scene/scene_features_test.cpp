@@ -71,6 +71,17 @@ TEST(SceneFeatures, GlassTransmitsAndIsGlossyWhenRough) {
     EXPECT_EQ(sceneFeatures(withMaterial(glass)), kSceneFeatureTransmission);
 }
 
+// A transmission texture scales the factor by texels in [0, 1]: where a texel is 0 the
+// material is the coated dielectric it would be without transmission.
+TEST(SceneFeatures, TransmissionTextureKeepsTheOpaqueKind) {
+    gpu::GpuMaterial glass = dielectric(1.0f, 0.05f);
+    glass.transmission = 1.0f;
+    glass.transmissionTexture = 0;
+    PackedScene textured = withMaterial(glass);
+    textured.textures.push_back({0, 1, 1, 0});
+    EXPECT_EQ(sceneFeatures(textured), kSceneFeatureTextures | kSceneFeatureTransmission | kSceneFeatureCoated);
+}
+
 TEST(SceneFeatures, FilmMakesACoatingEvenWithoutSpecular) {
     gpu::GpuMaterial film = dielectric(0.0f, 0.02f);
     film.filmFactor = 1.0f;
