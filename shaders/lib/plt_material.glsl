@@ -125,7 +125,7 @@ PltMaterial pltMaterial(SurfacePoint p) {
     m.conductorBase = sceneHas(kSceneFeatureConductor) && metallic >= 0.5;
     // KHR_materials_transmission: the factor times the texture's red channel (linear).
     m.transmission = sceneHas(kSceneFeatureTransmission) ? g.transmission : 0.0;
-    if (sceneHas(kSceneFeatureTransmission | kSceneFeatureTextures) && g.transmissionTexture != kInvalidIndex)
+    if (sceneHas(kSceneFeatureTransmission) && sceneHas(kSceneFeatureTextures) && g.transmissionTexture != kInvalidIndex)
         m.transmission *= sampleTexture(g.transmissionTexture, p.uv, false).r;
     m.gratingTransmits = sceneHas(kSceneFeatureTransmission) && !m.conductorBase && m.transmission > 0.0;
     m.metal = g.metal;
