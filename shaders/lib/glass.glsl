@@ -142,6 +142,14 @@ float glassNonDeltaPdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec2 
     return pdf;
 }
 
+// What a glossy microfacet event keeps at λ besides glassGlossyFactor and its Fresnel
+// term: the incoherent share 1 − α_c, and in transmission the tinted transmittance.
+float glassGlossyShare(PltMaterial m, vec2 media, bool transmits, float cosView, float cosLight, float lambda_nm) {
+    if (transmits)
+        return glassTransmittance(m, lambda_nm) * (1.0 - glassTransmissionCoherence(m, media, cosView, cosLight, lambda_nm));
+    return 1.0 - glassReflectionCoherence(m, media, cosLight, cosView, lambda_nm);
+}
+
 // The glossy sampling: a visible normal from u.xy, then reflection with probability F
 // (u.z), else refraction. False when the refraction is impossible at that normal and F
 // was not 1 (cannot happen: F = 1 under total internal reflection), or for a grazing view.
@@ -168,8 +176,8 @@ bool sampleGlassGlossy(PltMaterial m, vec3 n, vec3 toViewer, vec2 media, vec3 u,
 // The glossy part on a beam arriving along beam.frame.direction, toward toViewer, each
 // wavelength at its own index (and so its own microfacet normal; all lie in the plane of
 // the two directions, whose s/p frame the Mueller matrices share): the Fresnel
-// reflection or transmission Mueller matrix at h × glassGlossyFactor × (1 − the coherent
-// fraction) × scale. The beam is left along toViewer with tangent `outTangent`.
+// reflection or transmission Mueller matrix at h × glassGlossyFactor × glassGlossyShare
+// × scale. The beam is left along toViewer with tangent `outTangent`.
 void applyGlassGlossyStokes(inout Beam beam, PltMaterial m, vec3 n, vec3 toViewer, vec4 lambda_nm, float scale,
                             vec3 outTangent) {
     vec3 incoming = beam.frame.direction;
@@ -185,22 +193,18 @@ void applyGlassGlossyStokes(inout Beam beam, PltMaterial m, vec3 n, vec3 toViewe
         mm[i] = mat4(0.0);
         if (!glassHalfVector(n, toViewer, toLight, media, h, transmits)) continue;
         float cosH = abs(dot(toLight, h));  // on the light's side
-        float factor = glassGlossyFactor(m, n, toViewer, toLight, h, transmits, media) * scale;
-        if (transmits)
-            mm[i] = fresnelTransmissionMueller(cosH, media.y, vec2(media.x, 0.0)) *
-                    (factor * glassTransmittance(m, lambda_nm[i]) *
-                     (1.0 - glassTransmissionCoherence(m, media, cosView, cosLight, lambda_nm[i])));
-        else
-            mm[i] = fresnelReflectionMueller(cosH, media.x, vec2(media.y, 0.0)) *
-                    (factor * (1.0 - glassReflectionCoherence(m, media, cosLight, cosView, lambda_nm[i])));
+        float factor = glassGlossyFactor(m, n, toViewer, toLight, h, transmits, media) * scale *
+                       glassGlossyShare(m, media, transmits, cosView, cosLight, lambda_nm[i]);
+        if (transmits) mm[i] = fresnelTransmissionMueller(cosH, media.y, vec2(media.x, 0.0)) * factor;
+        else mm[i] = fresnelReflectionMueller(cosH, media.x, vec2(media.y, 0.0)) * factor;
     }
     beamApply(beam, mm[0], mm[1], mm[2], mm[3]);
     beam.frame = BeamFrame(toViewer, fresnelPDirection(s, toViewer));
     beamRotateTo(beam, outTangent);
 }
 
-// glassGlossyFactor × Fresnel × (1 − coherent fraction) per wavelength for unpolarized
-// light: Russian roulette's estimate.
+// glassGlossyFactor × Fresnel × glassGlossyShare per wavelength for unpolarized light:
+// Russian roulette's estimate.
 vec4 glassGlossyResponse(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec4 lambda_nm) {
     vec4 value = vec4(0.0);
     float cosView = dot(n, toViewer), cosLight = dot(n, toLight);
@@ -210,11 +214,9 @@ vec4 glassGlossyResponse(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec
         bool transmits;
         if (!glassHalfVector(n, toViewer, toLight, media, h, transmits)) continue;
         float reflectance = fresnelReflectanceUnpolarized(dot(toViewer, h), media.x, vec2(media.y, 0.0));
-        float coherentShare = transmits ? glassTransmissionCoherence(m, media, cosView, cosLight, lambda_nm[i])
-                                    : glassReflectionCoherence(m, media, cosLight, cosView, lambda_nm[i]);
         value[i] = glassGlossyFactor(m, n, toViewer, toLight, h, transmits, media) *
-                   (transmits ? (1.0 - reflectance) * glassTransmittance(m, lambda_nm[i]) : reflectance) *
-                   (1.0 - coherentShare);
+                   (transmits ? 1.0 - reflectance : reflectance) *
+                   glassGlossyShare(m, media, transmits, cosView, cosLight, lambda_nm[i]);
     }
     return value;
 }

@@ -378,13 +378,14 @@ LobeSample sampleLobe(PltMaterial m, vec3 n, vec3 toViewer, bool viewerInFront, 
         if (u.z < pBase || glossy) {
             s.pdf = 0.0;
             s.weight = 0.0;
-            s.lobe = kLobeDiffuse;
-            vec3 t, b;
-            orthonormalBasis(n, t, b);
-            s.direction = localToWorld(sampleCosineHemisphere(u.xy), t, b, n);
             if (glossy) {
                 vec3 uGlossy = vec3(u.xy, (u.z - pBase - pDelta) / (1.0 - pBase - pDelta));
                 if (!sampleGlassGlossy(m, n, toViewer, media, uGlossy, s.direction, s.lobe)) return s;
+            } else {
+                vec3 t, b;
+                orthonormalBasis(n, t, b);
+                s.direction = localToWorld(sampleCosineHemisphere(u.xy), t, b, n);
+                s.lobe = kLobeDiffuse;
             }
             s.pdf = glassNonDeltaPdf(m, n, toViewer, s.direction, media, pBase, pCoherent);
             s.weight = s.pdf > 0.0 ? nonDeltaResponse(m, n, toViewer, s.direction, vec4(heroLambda_nm)).x / s.pdf : 0.0;
