@@ -386,10 +386,8 @@ Material defaultMaterial() {
 
 void convertMaterials(const tinygltf::Model& model, Scene& scene) {
     TextureTable textures(model, scene);
-    for (std::size_t i = 0; i < model.materials.size(); ++i) {
-        const std::string what = materialLabel(model.materials[i], i);
-        scene.materials.push_back(convertMaterial(model.materials[i], what, textures));
-    }
+    for (std::size_t i = 0; i < model.materials.size(); ++i)
+        scene.materials.push_back(convertMaterial(model.materials[i], materialLabel(model.materials[i], i), textures));
     textures.warnAboutOtherTexCoords();
 }
 
