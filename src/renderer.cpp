@@ -271,6 +271,7 @@ struct Renderer::Impl {
             tile.polarizerStrength = options.polarizer->strength;
         }
         tile.resample = resamples(options.mode) ? 1u : 0u;
+        tile.gratingPlanes = options.gratingConnections ? gpuScene.gratingPlaneCount() : 0u;
         return tile;
     }
 
@@ -477,6 +478,7 @@ ImageMetadata Renderer::metadata() const {
     }
     if (impl_->options.mode != Mode::Preview) {
         m.extra["maxDepth"] = std::to_string(impl_->options.maxDepth);
+        if (!impl_->options.gratingConnections) m.extra["gratingConnections"] = "off";
         if (impl_->options.polarizer)
             m.extra["polarizer"] = describe(*impl_->options.polarizer);
     }

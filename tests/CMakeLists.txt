@@ -25,6 +25,7 @@ huygens_gtest(huygens_unit_tests unit
   scene/bvh_test.cpp
   scene/scene_files_test.cpp
   scene/grating_extras_test.cpp
+  scene/grating_planes_test.cpp
   scene/metal_extras_test.cpp
   scene/scene_features_test.cpp
   io/exr_test.cpp
@@ -42,6 +43,7 @@ huygens_gtest(huygens_gpu_tests gpu
   passes/gbuffer_pass_test.cpp
   passes/real_scenes_test.cpp
   passes/plt_test.cpp
+  passes/grating_connection_test.cpp
   passes/emission_test.cpp
   renderer_test.cpp)
 

@@ -55,6 +55,7 @@ std::map<std::string, std::string> fingerprint(const RenderArgs& args) {
             {"camera", o.camera.value_or("default")},
             {"polarizer", o.polarizer ? describe(*o.polarizer) : "none"},
             {"default-light", o.defaultLight ? "on" : "off"},
+            {"grating-connections", o.gratingConnections ? "on" : "off"},
             {"aov", aovs.empty() ? "none" : aovs},
             {"software", versionString()}};
 }

@@ -64,6 +64,9 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& args, bool reference) {
     cmd->add_flag("!--no-specialize", args.render.specializeShaders,
                   "One pipeline with every material feature for any scene, instead of pipelines compiled for this "
                   "scene's features (slower to run, but one shader compile serves every scene)");
+    cmd->add_flag("!--no-grating-connections", args.render.gratingConnections,
+                  "PLT: find the light a grating plane reflects onto a surface by BSDF sampling alone, without "
+                  "connecting through the grating's orders (slower to converge, the same mean)");
     cmd->add_option("--max-depth", args.render.maxDepth, "PLT: scattering vertices after the visible point")
         ->capture_default_str();
     cmd->add_option("--tile", args.render.tileSize, "PLT: sample/solve tile size in pixels (bounds the vertex buffer)")

@@ -80,6 +80,11 @@ struct RenderOptions {
     int maxDepth = 5;                   // PLT: scattering vertices after the visible point
     int tileSize = 128;                 // PLT: sample/solve work on tiles of this many pixels square
     std::optional<Polarizer> polarizer; // PLT: none = an ideal unpolarized detector
+    // PLT: at x1 and x2, also connect to the area lights through each grating plane's
+    // orders (docs/physics.md "Grating connections"): the wall-lit caustics of a grating
+    // converge as 1/sqrt(spp) instead of waiting for a BSDF sample to hit a small light.
+    // false: BSDF sampling alone finds them (the same mean, for comparisons).
+    bool gratingConnections = true;
     ResamplingOptions resampling;       // temporal and spatiotemporal modes
     int frames = 1;                     // frames the caller will render (jitter, metadata)
     bool accumulate = false;            // average every frame into the image (else: the last)

@@ -83,6 +83,14 @@ bool isConductor(PltMaterial m) { return sceneHas(kSceneFeatureConductor) && m.k
 bool isCoated(PltMaterial m) { return sceneHas(kSceneFeatureCoated) && m.kind == kMaterialCoated; }
 bool hasFilm(PltMaterial m) { return sceneHas(kSceneFeatureFilm) && m.filmFactor > 0.0; }
 
+// ĝ on a surface of normal n: at orientation 0, world +x projected onto the surface (+z
+// where the surface faces ±x), the same on every triangle of a plate, whatever its
+// meshing. (UV tangents would let textures orient it; we load no tangents yet.)
+vec3 surfaceGratingVector(vec3 n, float orientation_rad) {
+    vec3 axis = abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 0.0, 1.0);
+    return gratingVector(n, axis, orientation_rad);
+}
+
 PltMaterial pltMaterial(SurfacePoint p) {
     GpuMaterial g = materials[p.material];
     GpuMaterialSpectrum spectrum = materialSpectra[p.material];
@@ -130,11 +138,7 @@ PltMaterial pltMaterial(SurfacePoint p) {
     m.gratingTransmits = sceneHas(kSceneFeatureTransmission) && !m.conductorBase && m.transmission > 0.0;
     m.metal = g.metal;
     m.viewerInFront = true;
-    // The grating vector at orientation 0 is world +x projected onto the surface (+z where
-    // the surface faces ±x): the same on every triangle of a plate, whatever its meshing.
-    // (UV tangents would let textures orient it; we load no tangents yet.)
-    vec3 axis = abs(p.shadingNormal.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 0.0, 1.0);
-    m.gratingVector = gratingVector(p.shadingNormal, axis, m.grating.orientation_rad);
+    m.gratingVector = surfaceGratingVector(p.shadingNormal, m.grating.orientation_rad);
     if (sceneHas(kSceneFeatureGrating) && m.grating.profile != kGratingProfileNone) m.kind = kMaterialGrating;
     else if (sceneHas(kSceneFeatureTransmission) && m.transmission > 0.0) m.kind = kMaterialGlass;
     else if (m.conductorBase) m.kind = kMaterialConductor;

@@ -1,5 +1,5 @@
 // Scene storage buffers, declared once for every pass. Define SCENE_BINDING before
-// including: the scene takes bindings SCENE_BINDING .. SCENE_BINDING+10 of set 0
+// including: the scene takes bindings SCENE_BINDING .. SCENE_BINDING+11 of set 0
 // (GpuScene::bindings()).
 #ifndef HUYGENS_SCENE_BUFFERS_GLSL
 #define HUYGENS_SCENE_BUFFERS_GLSL
@@ -22,6 +22,7 @@ layout(set = 0, binding = SCENE_BINDING + 7, scalar) readonly buffer EmissiveBuf
 layout(set = 0, binding = SCENE_BINDING + 8, scalar) readonly buffer LightBuffer { GpuPunctualLight punctualLights[]; };
 layout(set = 0, binding = SCENE_BINDING + 9, scalar) readonly buffer GratingBuffer { GpuGrating materialGratings[]; };
 layout(set = 0, binding = SCENE_BINDING + 10, scalar) readonly buffer UpliftBuffer { float upliftTable[]; };
+layout(set = 0, binding = SCENE_BINDING + 11, scalar) readonly buffer GratingPlaneBuffer { GpuGratingPlane gratingPlanes[]; };
 
 GpuTriangle loadTriangle(uint index) {
     int base = int(3u * index);

@@ -16,6 +16,7 @@
 #include "shared/frame_layout.h"
 #include "shared/plt_layout.h"
 #include "lib/detector.glsl"
+#include "lib/grating_connection.glsl"
 #include "lib/plt_path.glsl"
 #include "lib/punctual_lights.glsl"
 #include "lib/reservoir.glsl"
@@ -35,6 +36,7 @@ layout(push_constant, scalar) uniform Push { TilePush tile; };
 layout(constant_id = 0) const uint kResamplingPipeline = 1u;
 
 uint slotBase;
+bool resampleFrame;  // this frame stores reservoirs (tile.resample in a resampling pipeline)
 WavelengthSample wavelengths;
 float sampleWavelengthsU;  // the uniform the wavelengths came from (stored with samples)
 
@@ -136,6 +138,17 @@ bool lightSideReachable(uint i, vec3 toLight) {
     return dot(toLight, path[i].side) > 0.0 || hasGlassGlossy(path[i].material);
 }
 
+// A point on the area lights: a triangle by power (the alias table), then uniformly on it.
+// pdfArea: the probability per unit area of that point.
+SurfacePoint sampleAreaLightPoint(inout RandomStream rng, out float pdfArea) {
+    float uRemapped;
+    uint slot = aliasTableSlot(nextRandom(rng), tile.emissiveCount, uRemapped);
+    GpuEmissiveTriangle entry = emissiveTriangles[aliasTableChoose(emissiveTriangles[slot], slot, uRemapped)];
+    vec3 bary = sampleTriangleBarycentrics(vec2(nextRandom(rng), nextRandom(rng)));
+    pdfArea = entry.pdf / triangleArea(entry.triangle);
+    return surfaceAt(entry.triangle, bary.yz);
+}
+
 bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
     uint choices = lightChoices();
     if (choices == 0u || !hasNonDeltaLobe(path[i].material)) return false;
@@ -147,23 +160,19 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
     // Without punctual lights the choice is always the area lights (the other side of
     // the branch compiles out).
     if (hasAreaLights() && (choice == 0u || !sceneHas(kSceneFeaturePunctualLights))) {
-        float uRemapped;
-        uint slot = aliasTableSlot(nextRandom(rng), tile.emissiveCount, uRemapped);
-        GpuEmissiveTriangle entry = emissiveTriangles[aliasTableChoose(emissiveTriangles[slot], slot, uRemapped)];
-        vec3 bary = sampleTriangleBarycentrics(vec2(nextRandom(rng), nextRandom(rng)));
-        SurfacePoint light = surfaceAt(entry.triangle, bary.yz);
+        float pdfArea;
+        SurfacePoint light = sampleAreaLightPoint(rng, pdfArea);
         ls.toLight = light.position - position;
         lightDistance = length(ls.toLight);
         ls.toLight /= lightDistance;
         float cosLight = dot(light.geometricNormal, -ls.toLight);
         if (cosLight <= 0.0 || !lightSideReachable(i, ls.toLight)) return false;
-        float area = triangleArea(entry.triangle);
-        ls.pdf = areaLightShare() * areaToSolidAnglePdf(entry.pdf / area, lightDistance, cosLight);
+        ls.pdf = areaLightShare() * areaToSolidAnglePdf(pdfArea, lightDistance, cosLight);
         ls.emission = surfaceEmission(light.material, light.uv);  // front face: cosLight > 0
-        coherence = coherenceFromAreaSource(area);
+        coherence = coherenceFromAreaSource(triangleArea(light.triangle));
         ls.point = light.position;
         ls.normal = light.geometricNormal;
-        ls.emitter = entry.triangle;
+        ls.emitter = light.triangle;
         ls.kind = kSampleSurface;
     } else {
         ls.light = choice - (hasAreaLights() ? 1u : 0u);
@@ -247,15 +256,109 @@ vec3 directLightAtX1(LightSample ls) {
     return rgb;
 }
 
+// sampleAreaLightPoint's pdf per unit area of a point on this emitter.
+float areaLightPointPdf(SurfacePoint light) {
+    uint emissiveSlot = light.flags >> kTriangleEmissiveSlotShift;
+    float pdfSelect = (light.flags & kTriangleEmissive) != 0u ? emissiveTriangles[emissiveSlot].pdf : 0.0;
+    return pdfSelect / triangleArea(light.triangle);
+}
+
 // NEE's solid-angle pdf of reaching the emitter that vertex i's sampled ray hit.
 float emitterLightPdf(uint i) {
     SurfacePoint light = path[i + 1u].surface;
     vec3 toLight = light.position - path[i].position;
     float lightDistance = length(toLight);
-    uint emissiveSlot = light.flags >> kTriangleEmissiveSlotShift;
-    float pdfSelect = (light.flags & kTriangleEmissive) != 0u ? emissiveTriangles[emissiveSlot].pdf : 0.0;
-    return areaLightShare() * areaToSolidAnglePdf(pdfSelect / triangleArea(light.triangle), lightDistance,
+    return areaLightShare() * areaToSolidAnglePdf(areaLightPointPdf(light), lightDistance,
                                                   dot(light.geometricNormal, -toLight / lightDistance));
+}
+
+// ---- grating connections (lib/grating_connection.glsl) -----------------------------------
+
+// Whether the solve pass connects from vertex i through the grating planes: at x1 and x2,
+// where i has non-delta lobes; not at x1 when resampling (x1's light paths are its
+// reservoir candidates there, and these are not one of them).
+bool connectsAt(uint i) {
+    return sceneHas(kSceneFeatureGrating) && tile.gratingPlanes > 0u && hasAreaLights() &&
+           i < kGratingConnectionVertices && !(resampleFrame && i == 0u) && hasNonDeltaLobe(path[i].material);
+}
+
+// The connection's pdf of the path vertex i → i + 1 (a grating) → i + 2 (the emitter it
+// hit), which vertex i's lobe and i + 1's order sampled; 0 where no connection could have
+// made it.
+float connectionPdfOfPath(uint i) {
+    VertexData g = path[i + 1u];
+    if (!connectsAt(i) || (path[i].lobe & kVertexDelta) != 0u || (g.lobe & 0xffu) != kLobeGratingOrder ||
+        g.material.gratingTransmits)
+        return 0.0;
+    uint plane = gratingPlaneOf(g.surface, tile.gratingPlanes);
+    if (plane == kInvalidIndex) return 0.0;
+    SurfacePoint light = path[i + 2u].surface;
+    return connectionPdf(path[i].position, g.position, light, areaLightPointPdf(light), plane, tile.gratingPlanes,
+                         int((g.lobe >> 8) & 0xffu) - 128);
+}
+
+// A grating connection from vertex i: a plane, an order and a light point; the point g on
+// the plane where that order joins them; both segments traced. The beam arrives at i
+// (unscattered), weighted by 1 / (pdf_connection + pdf_path): the balance heuristic
+// against i's lobes having sampled the direction to g and g's lobe the order.
+bool gratingConnectionBeam(uint i, inout RandomStream rng, out Beam beam, out bool heroOnly) {
+    heroOnly = false;
+    uint plane = min(uint(nextRandom(rng) * float(tile.gratingPlanes)), tile.gratingPlanes - 1u);
+    GpuGratingPlane surface = gratingPlanes[plane];
+    GpuGrating grating = materialGratings[surface.material];
+    float orders[kGratingSlots];
+    connectionOrderProbabilities(grating, orders);
+    float orderPmf;
+    int order = sampleGratingOrder(orders, nextRandom(rng), orderPmf);
+    float lightPdfArea;
+    SurfacePoint light = sampleAreaLightPoint(rng, lightPdfArea);
+    vec3 x = path[i].position;
+    float c = float(order) * wavelengths.lambda_nm.x * 1e-3 / grating.pitch_um;
+    vec3 g;
+    if (!solveGratingPoint(x, light.position, surface.point, surface.normal,
+                           surfaceGratingVector(surface.normal, grating.orientation_rad), c, g))
+        return false;
+    vec3 toGrating = g - x, toLight = light.position - g;
+    float gratingDistance = length(toGrating), lightDistance = length(toLight);
+    toGrating /= gratingDistance;
+    toLight /= lightDistance;
+    if (dot(light.geometricNormal, -toLight) <= 0.0 || !lightSideReachable(i, toGrating)) return false;
+    // x must see g itself on one of the plane's triangles, and g the light.
+    Ray ray;
+    ray.origin = offsetRayOrigin(x, dot(toGrating, path[i].side) > 0.0 ? path[i].side : -path[i].side);
+    ray.direction = toGrating;
+    Hit hit = traceClosest(ray, gratingDistance * 1.01 + 1e-3);
+    if (hit.truncated) atomicAdd(stats.truncatedRays, 1u);
+    if (hit.triangle == kInvalidIndex) return false;
+    SurfacePoint at = surfaceAt(hit.triangle, vec2(hit.u, hit.v));
+    if (gratingPlaneOf(at, tile.gratingPlanes) != plane || distance(at.position, g) > 1e-3 * (1.0 + gratingDistance))
+        return false;
+    PltMaterial m = pltMaterial(at);
+    if (!isGrating(m) || m.gratingTransmits) return false;
+    m.viewerInFront = dot(at.geometricNormal, toGrating) < 0.0;
+    vec3 n = m.viewerInFront ? at.shadingNormal : -at.shadingNormal;  // x's side
+    Ray shadow;
+    shadow.origin = offsetRayOrigin(g, m.viewerInFront ? at.geometricNormal : -at.geometricNormal);
+    vec3 segment = light.position - shadow.origin;
+    shadow.direction = normalize(segment);
+    bool truncated;
+    bool blocked = traceAny(shadow, length(segment) * (1.0 - 1e-4), truncated);
+    if (truncated) atomicAdd(stats.truncatedRays, 1u);
+    if (blocked) return false;
+
+    float pdfConnection = connectionPdf(x, g, light, lightPdfArea, plane, tile.gratingPlanes, order);
+    float pdfPath = nonDeltaPdf(path[i].material, path[i].normal, path[i].toViewer, toGrating, wavelengths.lambda_nm.x) *
+                    gratingOrderSamplePmf(m, n, toGrating, order, wavelengths.lambda_nm.x);
+    vec4 value = emissionSpectrum4(surfaceEmission(light.material, light.uv), wavelengths.lambda_nm);
+    if (!(pdfConnection > 0.0) || all(equal(value, vec4(0.0)))) return false;
+    beam = sourceBeam(value, -toLight, coherenceFromAreaSource(triangleArea(light.triangle)));
+    beamPropagate(beam, lightDistance);
+    uint lobe = kLobeGratingOrder | kVertexDelta | (uint(order + 128) << 8) | (order != 0 ? kVertexDispersive : 0u);
+    applySpecular(beam, m, n, -toGrating, lobe, m.viewerInFront, wavelengths.lambda_nm, 1.0);
+    beamPropagate(beam, gratingDistance);
+    beamScale(beam, vec4(1.0 / (pdfConnection + pdfPath)));
+    heroOnly = order != 0;  // the point is the hero's: other wavelengths leave elsewhere
+    return true;
 }
 
 // The emission of vertex i + 1 arriving at vertex i along the path (unscattered),
@@ -267,6 +370,11 @@ bool emitterBeam(uint i, out Beam beam) {
     if ((path[i].lobe & kVertexDelta) == 0u && hasNonDeltaLobe(path[i].material)) {
         float pdfLobe = vertices[slotBase + i].pdf;  // without the survival probability
         misWeight = pdfLobe / (pdfLobe + emitterLightPdf(i));
+    } else if (sceneHas(kSceneFeatureGrating) && i > 0u) {
+        // Through a grating order from vertex i − 1, which a connection could have made.
+        float pdfConnection = connectionPdfOfPath(i - 1u);
+        float pdfPath = vertices[slotBase + i - 1u].pdf * vertices[slotBase + i].pdf;
+        if (pdfConnection > 0.0) misWeight = pdfPath / (pdfPath + pdfConnection);
     }
     vec4 value = emittedRadiance(path[i + 1u].material, light, -toLight, wavelengths.lambda_nm) * misWeight;
     if (all(equal(value, vec4(0.0)))) return false;
@@ -291,19 +399,22 @@ bool eventBeam(uint i, bool nee, uint count, inout RandomStream rng, out Beam be
     return emitterHitAt(i, count) && emitterBeam(i, beam);
 }
 
-// Every light path through vertices first.. of the pixel, NEE and emitter hits in path
-// order (the order the light stream is drawn in), except NEE at x1 (measured by
-// directLightAtX1 in plt, the direct candidate when resampling). lastScatter = 0: carried
-// to the camera and measured; 1: stopped before x1's scatter and added to `r`.
+// Every light path through vertices first.. of the pixel, per vertex NEE, the emitter hit
+// and the grating connection, in path order (the order the light stream is drawn in),
+// except NEE at x1 (measured by directLightAtX1 in plt, the direct candidate when
+// resampling). lastScatter = 0: carried to the camera and measured; 1: stopped before
+// x1's scatter and added to `r`.
 vec3 solvePaths(uint first, uint lastScatter, uint count, inout RandomStream rng, inout Reservoir r) {
     vec3 rgb = vec3(0.0);
-    for (uint event = 2u * first; event < 2u * count; ++event) {
-        uint i = event >> 1;
-        bool nee = (event & 1u) == 0u;
+    for (uint event = 3u * first; event < 3u * count; ++event) {
+        uint i = event / 3u;
+        uint kind = event % 3u;  // 0: NEE, 1: emitter hit, 2: grating connection
         Beam beam;
-        if ((nee && i == 0u) || !eventBeam(i, nee, count, rng, beam)) continue;
         bool heroOnly = false;
-        carry(beam, i, lastScatter, nee, heroOnly);
+        bool found = kind == 2u ? connectsAt(i) && gratingConnectionBeam(i, rng, beam, heroOnly)
+                                : !(kind == 0u && i == 0u) && eventBeam(i, kind == 0u, count, rng, beam);
+        if (!found) continue;
+        carry(beam, i, lastScatter, kind != 1u, heroOnly);
         if (lastScatter == 0u) rgb += measure(beam, heroOnly);
         else addStoredBeam(r, beam, heroOnly, resampling.beamsPerPixel);
     }
@@ -363,6 +474,7 @@ void main() {
     uint pixelIndex = pixel.y * frame.dispatch.imageSize.x + pixel.x;
     uint count = min(vertexCounts[slot], kPathSlots);
     bool resample = kResamplingPipeline != 0u && tile.resample != 0u;
+    resampleFrame = resample;
     if (count == 0u) {
         radiance[pixelIndex] = vec4(0.0);
         if (resample) storeEmpty(pixelIndex);

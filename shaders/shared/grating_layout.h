@@ -28,5 +28,20 @@ HD_CHECK_SIZE(GpuGrating, 32);
 HD_CHECK_OFFSET(GpuGrating, orientation_rad, 12);
 HD_CHECK_OFFSET(GpuGrating, duty, 20);
 
+// A plane of grating triangles (one material, one oriented normal): what the solve pass's
+// grating connection aims at (shaders/lib/grating_connection.glsl). src/scene/
+// grating_planes.cpp groups the scene's reflective grating triangles into at most
+// kMaxGratingPlanes of them; triangles of further planes are rendered, not aimed at.
+HD_CONST(uint, kMaxGratingPlanes, 8u);
+
+struct GpuGratingPlane {
+    vec3 point;     // a vertex of one of its triangles
+    uint material;  // the grating's material index
+    vec3 normal;    // the triangles' geometric normal (unit, as wound)
+    uint pad0;
+};
+HD_CHECK_SIZE(GpuGratingPlane, 32);
+HD_CHECK_OFFSET(GpuGratingPlane, normal, 16);
+
 HD_END_NAMESPACE
 #endif

@@ -10,10 +10,14 @@ HD_BEGIN_NAMESPACE
 
 // Vertices after the visible point x1 that a path may record (x2 .. x_{1+k}).
 HD_CONST(uint, kMaxPathVertices, 8u);
-// Rays one sample or solve invocation may trace: one per vertex including x1. Each ray
-// may take up to 2 x kTraversalBudget loop trips (steps plus culled pops), and lavapipe
-// ends an invocation after 65,535 trips in total: 9 x 2 x 2048 plus the carry loops fit.
-HD_CONST(uint, kMaxRaysPerInvocation, 9u);
+// Vertices (x1, x2, ...) at which the solve pass also connects to the area lights
+// through a grating plane's orders, two rays each (lib/grating_connection.glsl).
+HD_CONST(uint, kGratingConnectionVertices, 2u);
+// Rays one sample or solve invocation may trace: one per vertex including x1, plus the
+// grating connections' two. Each ray may take up to 2 x kTraversalBudget loop trips
+// (steps plus culled pops), and lavapipe ends an invocation after 65,535 trips in
+// total: 13 x 2 x 2048 plus the carry loops fit.
+HD_CONST(uint, kMaxRaysPerInvocation, kMaxPathVertices + 1u + 2u * kGratingConnectionVertices);
 
 // Lobe kinds a vertex's outgoing direction was sampled from.
 HD_CONST(uint, kLobeDiffuse, 0u);
@@ -58,7 +62,8 @@ struct TilePush {
     float polarizerAngle_rad;
     float polarizerStrength;
     uint resample;         // 1: solve stores the beams arriving at x1 in reservoirs (issue #4)
-    uint pad0, pad1, pad2;
+    uint gratingPlanes;    // grating planes the solve pass connects through (0: none, or turned off)
+    uint pad1, pad2;
 };
 HD_CHECK_SIZE(TilePush, 64);
 

@@ -5,6 +5,7 @@
 
 #include "huygens/error.hpp"
 #include "scene/grating_extras.hpp"
+#include "scene/grating_planes.hpp"
 #include "scene/metal_extras.hpp"
 #include "scene/scene_features.hpp"
 #include "shared/scene_features.h"
@@ -130,6 +131,7 @@ PackedScene packScene(const Scene& scene, const std::vector<PunctualLight>& extr
         const std::optional<GratingParams> grating = parseGratingExtras(m);
         packed.materialGratings.push_back(grating ? packGrating(*grating) : gpu::GpuGrating{});
     }
+    packed.gratingPlanes = findGratingPlanes(packed.triangles, packed.materialGratings);
     for (const Texture& t : scene.textures) {
         packed.textures.push_back({static_cast<std::uint32_t>(packed.texels.size()), static_cast<std::uint32_t>(t.width),
                                    static_cast<std::uint32_t>(t.height), 0u});
@@ -165,6 +167,7 @@ GpuScene::GpuScene(vk::Context& context, const Scene& scene, const std::vector<P
     lights_ = uploadArray(context, "scene punctual lights", packed.lights);
     spectra_ = uploadArray(context, "scene material spectra", packed.materialSpectra);
     gratings_ = uploadArray(context, "scene material gratings", packed.materialGratings);
+    gratingPlanes_ = uploadArray(context, "scene grating planes", packed.gratingPlanes);
     // Texture colours are uplifted per texel through the table; without textures nothing
     // reads it and a one-element buffer stands in.
     const std::span<const float> table = spectrum::embeddedUpliftTable();
@@ -176,18 +179,19 @@ GpuScene::GpuScene(vk::Context& context, const Scene& scene, const std::vector<P
     textureCount_ = static_cast<std::uint32_t>(packed.textures.size());
     emissiveCount_ = static_cast<std::uint32_t>(packed.emissive.size());
     lightCount_ = static_cast<std::uint32_t>(packed.lights.size());
+    gratingPlaneCount_ = static_cast<std::uint32_t>(packed.gratingPlanes.size());
     bvhDepth_ = packed.bvhDepth;
     features_ = specialize ? packed.features : gpu::kSceneFeaturesAll;
 }
 
 std::vector<const vk::Buffer*> GpuScene::bindings() const {
     return {&triangles_, &shading_, &nodes_,  &materials_, &textures_, &texels_,
-            &spectra_,   &emissive_, &lights_, &gratings_, &uplift_};
+            &spectra_,   &emissive_, &lights_, &gratings_, &uplift_, &gratingPlanes_};
 }
 
 const std::vector<const vk::Buffer*> GpuScene::allBuffers() const {
     return {&triangles_, &shading_, &nodes_,  &materials_, &textures_, &texels_,
-            &emissive_,  &lights_,  &spectra_, &gratings_, &uplift_};
+            &emissive_,  &lights_,  &spectra_, &gratings_, &uplift_, &gratingPlanes_};
 }
 
 }  // namespace huygens

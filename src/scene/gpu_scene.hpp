@@ -24,6 +24,7 @@ struct PackedScene {
     std::vector<gpu::GpuMaterial> materials;
     std::vector<gpu::GpuMaterialSpectrum> materialSpectra;
     std::vector<gpu::GpuGrating> materialGratings;  // profile none where there is no grating
+    std::vector<gpu::GpuGratingPlane> gratingPlanes;  // scene/grating_planes.hpp
     std::vector<gpu::GpuTexture> textures;
     std::vector<std::uint32_t> texels;
     std::vector<gpu::GpuEmissiveTriangle> emissive;
@@ -41,7 +42,7 @@ public:
     GpuScene(vk::Context& context, const Scene& scene, const std::vector<PunctualLight>& extraLights = {},
              bool specialize = true);
 
-    // In the order of lib/scene_buffers.glsl (bindings SCENE_BINDING + 0..10).
+    // In the order of lib/scene_buffers.glsl (bindings SCENE_BINDING + 0..11).
     std::vector<const vk::Buffer*> bindings() const;
     // Which of those are texel buffers (triangles, nodes), for a scene at `firstBinding`.
     static std::vector<std::uint32_t> texelBindings(std::uint32_t firstBinding) {
@@ -57,15 +58,17 @@ public:
     std::uint32_t textureCount() const { return textureCount_; }
     std::uint32_t emissiveCount() const { return emissiveCount_; }
     std::uint32_t lightCount() const { return lightCount_; }
+    std::uint32_t gratingPlaneCount() const { return gratingPlaneCount_; }
     std::uint32_t bvhDepth() const { return bvhDepth_; }
     // The specialization constant of every scene pass (shared/scene_features.h).
     std::uint32_t features() const { return features_; }
 
 private:
-    vk::Buffer triangles_, shading_, nodes_, materials_, textures_, texels_, emissive_, lights_, spectra_, gratings_;
+    vk::Buffer triangles_, shading_, nodes_, materials_, textures_, texels_, emissive_, lights_, spectra_, gratings_,
+        gratingPlanes_;
     vk::Buffer uplift_;  // shared/uplift_table.h
     std::uint32_t triangleCount_ = 0, nodeCount_ = 0, materialCount_ = 0, textureCount_ = 0;
-    std::uint32_t emissiveCount_ = 0, lightCount_ = 0, bvhDepth_ = 0, features_ = 0;
+    std::uint32_t emissiveCount_ = 0, lightCount_ = 0, gratingPlaneCount_ = 0, bvhDepth_ = 0, features_ = 0;
 };
 
 }  // namespace huygens

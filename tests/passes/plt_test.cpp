@@ -19,37 +19,14 @@
 #include "support/gpu_test.hpp"
 #include "support/ggx_reference.hpp"
 #include "support/image_metrics.hpp"
+#include "support/scene_builders.hpp"
 
 namespace huygens {
 namespace {
 
-// Appends an axis-aligned quad facing `normal` (winding follows the normal).
-void addQuad(Scene& scene, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d, glm::vec3 normal, std::uint32_t material) {
-    const auto base = static_cast<std::uint32_t>(scene.vertices.size());
-    for (glm::vec3 p : {a, b, c, d}) scene.vertices.push_back({p, normal, {}});
-    const bool ccw = glm::dot(glm::cross(b - a, c - a), normal) > 0.0f;
-    if (ccw) scene.triangles.insert(scene.triangles.end(), {{base, base + 1, base + 2}, {base, base + 2, base + 3}});
-    else scene.triangles.insert(scene.triangles.end(), {{base, base + 2, base + 1}, {base, base + 3, base + 2}});
-    scene.triangleMaterial.insert(scene.triangleMaterial.end(), {material, material});
-}
-
-// A Lambertian glTF material (rough dielectric, KHR_materials_specular factor 0).
-Material diffuseMaterial(glm::vec3 albedo) {
-    Material m;
-    m.baseColorFactor = glm::vec4(albedo, 1.0f);
-    m.metallicFactor = 0.0f;
-    m.roughnessFactor = 1.0f;
-    m.specularFactor = 0.0f;
-    return m;
-}
-
-// A black surface emitting white (D65, luminance 1) times `strength`.
-Material blackEmitter(float strength = 1.0f) {
-    Material m = diffuseMaterial(glm::vec3(0.0f));
-    m.emissiveFactor = glm::vec3(1.0f);
-    m.emissiveStrength = strength;
-    return m;
-}
+using testing::addQuad;
+using testing::blackEmitter;
+using testing::diffuseMaterial;
 
 // A white (albedo 1) Lambertian sphere inside a cube whose black walls emit a uniform
 // white radiance 1 (D65, luminance 1): every pixel, wall or sphere, must read (1, 1, 1).

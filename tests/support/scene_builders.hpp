@@ -1,0 +1,40 @@
+// Small hand-built scenes for the end-to-end tests: quads and the plain materials.
+#pragma once
+#include <cstdint>
+
+#include <glm/geometric.hpp>
+
+#include "huygens/scene.hpp"
+
+namespace huygens::testing {
+
+// Appends an axis-aligned quad facing `normal` (winding follows the normal).
+inline void addQuad(Scene& scene, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d, glm::vec3 normal,
+                    std::uint32_t material) {
+    const auto base = static_cast<std::uint32_t>(scene.vertices.size());
+    for (glm::vec3 p : {a, b, c, d}) scene.vertices.push_back({p, normal, {}});
+    const bool ccw = glm::dot(glm::cross(b - a, c - a), normal) > 0.0f;
+    if (ccw) scene.triangles.insert(scene.triangles.end(), {{base, base + 1, base + 2}, {base, base + 2, base + 3}});
+    else scene.triangles.insert(scene.triangles.end(), {{base, base + 2, base + 1}, {base, base + 3, base + 2}});
+    scene.triangleMaterial.insert(scene.triangleMaterial.end(), {material, material});
+}
+
+// A Lambertian glTF material (rough dielectric, KHR_materials_specular factor 0).
+inline Material diffuseMaterial(glm::vec3 albedo) {
+    Material m;
+    m.baseColorFactor = glm::vec4(albedo, 1.0f);
+    m.metallicFactor = 0.0f;
+    m.roughnessFactor = 1.0f;
+    m.specularFactor = 0.0f;
+    return m;
+}
+
+// A black surface emitting white (D65, luminance 1) times `strength`.
+inline Material blackEmitter(float strength = 1.0f) {
+    Material m = diffuseMaterial(glm::vec3(0.0f));
+    m.emissiveFactor = glm::vec3(1.0f);
+    m.emissiveStrength = strength;
+    return m;
+}
+
+}  // namespace huygens::testing
