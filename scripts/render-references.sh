@@ -1,9 +1,10 @@
 #!/bin/bash
 # Renders the stored PLT references that are still missing (scenes/references/README.md):
-# two seeds of each scene at 128x128, 4096 spp (wave-optics 8192 and grating 16384: their
-# grating caustics need more for the noise check), one after another. Resumable: each run
-# keeps its samples in SCENE-seedN.partial.exr, and running this script again goes on
-# from there; a finished reference of those two with fewer samples is extended.
+# two seeds of each scene at 128x128, 4096 spp (wave-optics 8192: its references predate
+# the grating connections, and its caustic needed more for the noise check), one after
+# another. Resumable: each run keeps its samples in SCENE-seedN.partial.exr, and running
+# this script again goes on from there. A finished reference is left as it is (extend one
+# by hand with `huygens reference ... --resume --spp N`).
 # Usage: scripts/render-references.sh [--list] [DIR] (default scenes/references; --list
 # only prints what it would render).
 set -eu
@@ -18,14 +19,10 @@ for scene in brewster cornell-box thin-film-sphere thin-film-sphere-large-light 
     out="$dir/$scene-seed$seed.exr"
     spp=4096
     [ "$scene" = wave-optics ] && spp=8192
-    [ "$scene" = grating ] && spp=16384
     resume=()
-    if [ -f "$out" ]; then
-      # References from before --resume cannot be extended; only those two need to be.
-      [ "$spp" = 4096 ] && continue
-      resume=(--resume)
+    if [ -f "$dir/$scene-seed$seed.partial.exr" ]; then resume=(--resume)
+    elif [ -f "$out" ]; then continue
     fi
-    [ -f "$dir/$scene-seed$seed.partial.exr" ] && resume=(--resume)
     echo "render-references: $out ${resume[*]:-}"
     [ "$list" = 1 ] && continue
     start=$(date +%s)

@@ -76,6 +76,7 @@ struct BenchArgs {
     std::string scene;  // a scene: the frame benchmark
     bool frame = false;
     bool specialization = false;
+    bool gratingConnections = false;
     DeviceOptions device;
 };
 
@@ -153,15 +154,17 @@ void benchTiles(Engine& engine, const BenchArgs& args) {
 }
 
 int runBench(const BenchArgs& args) {
-    const bool frames = !args.specialization && (args.frame || !args.scene.empty());
-    if (!args.traversal && !args.tiles && !frames && !args.specialization) {
+    const bool pairs = args.specialization || args.gratingConnections;
+    const bool frames = !pairs && (args.frame || !args.scene.empty());
+    if (!args.traversal && !args.tiles && !frames && !pairs) {
         std::fprintf(stderr, "huygens: error: choose a benchmark: a scene (frame passes), --frame, --specialization, "
-                             "--traversal or --tiles\n");
+                             "--grating-connections, --traversal or --tiles\n");
         return 1;
     }
     Engine engine(args.device.engineOptions());
     if (frames) benchFrames(engine, {args.scene, args.width, args.height, args.repeats});
     if (args.specialization) benchSpecialization(engine, {args.scene, args.width, args.height, args.repeats});
+    if (args.gratingConnections) benchGratingConnections(engine, {args.scene, args.width, args.height, args.repeats});
     if (args.tiles) benchTiles(engine, args);
     if (!args.traversal) return validationStatus(engine, 0);
     if (frames) std::printf("\n");
@@ -219,6 +222,8 @@ Command addBenchCommand(CLI::App& app) {
     cmd->add_flag("--specialization", args->specialization,
                   "plt frame of the scene (default: the default scene) with pipelines specialized for its features "
                   "vs one with every feature");
+    cmd->add_flag("--grating-connections", args->gratingConnections,
+                  "plt frame of the scene (default: the default scene) with and without the grating connections");
     cmd->add_flag("--traversal", args->traversal, "BVH traversal throughput, primary and secondary rays");
     cmd->add_flag("--tiles", args->tiles, "G-buffer time with scan-order vs interleaved workgroup tiles");
     cmd->add_option("--width", args->width, "Image width (frame) / primary ray grid width")->check(CLI::Range(1, 8192))->capture_default_str();

@@ -15,6 +15,7 @@ struct Run {
     Mode mode;
     int spp;
     bool specialize = true;  // RenderOptions::specializeShaders
+    bool gratingConnections = true;
 };
 
 // GPU milliseconds per pass group of the last frame (best of the repeats), after a
@@ -30,6 +31,7 @@ std::map<std::string, double> timeFrame(Engine& engine, const Scene& scene, cons
     options.frames = 2;
     options.jitter = RenderOptions::Jitter::Off;
     options.specializeShaders = run.specialize;
+    options.gratingConnections = run.gratingConnections;
     Renderer renderer(engine, scene, options);
     renderer.renderFrame();
     std::map<std::string, double> best;
@@ -53,22 +55,33 @@ Scene benchScene(const FrameBenchArgs& args) {
                                                   : Scene::load(args.scene);
 }
 
-}  // namespace
-
-void benchSpecialization(Engine& engine, const FrameBenchArgs& args) {
+// Two plt 1-spp runs of the scene that differ in one option: both rows and their ratio.
+void benchPair(Engine& engine, const FrameBenchArgs& args, const char* what, const char* column, const Run (&runs)[2],
+               const char* ratio) {
     const Scene scene = benchScene(args);
-    std::printf("scene specialization: %s, %dx%d, plt 1 spp, device %s (GPU timestamps, ms)\n", scene.name.c_str(),
-                args.width, args.height, engine.device().name.c_str());
-    const Run runs[] = {{"every feature", Mode::Plt, 1, false}, {"scene's features", Mode::Plt, 1, true}};
+    std::printf("%s: %s, %dx%d, plt 1 spp, device %s (GPU timestamps, ms)\n", what, scene.name.c_str(), args.width,
+                args.height, engine.device().name.c_str());
     double ms[2][2] = {};
-    std::printf("%-18s %12s %12s\n", "pipelines", "sample+solve", "frame");
+    std::printf("%-22s %12s %12s\n", column, "sample+solve", "frame");
     for (int i = 0; i < 2; ++i) {
         auto times = timeFrame(engine, scene, args, runs[i], nullptr);
         ms[i][0] = times["sample+solve"];
         ms[i][1] = times["frame"];
-        std::printf("%-18s %12.2f %12.2f\n", runs[i].name, ms[i][0], ms[i][1]);
+        std::printf("%-22s %12.2f %12.2f\n", runs[i].name, ms[i][0], ms[i][1]);
     }
-    std::printf("speed-up           %11.2fx %11.2fx\n", ms[0][0] / ms[1][0], ms[0][1] / ms[1][1]);
+    std::printf("%-22s %11.2fx %11.2fx\n", ratio, ms[0][0] / ms[1][0], ms[0][1] / ms[1][1]);
+}
+
+}  // namespace
+
+void benchSpecialization(Engine& engine, const FrameBenchArgs& args) {
+    const Run runs[] = {{"every feature", Mode::Plt, 1, false}, {"scene's features", Mode::Plt, 1, true}};
+    benchPair(engine, args, "scene specialization", "pipelines", runs, "speed-up");
+}
+
+void benchGratingConnections(Engine& engine, const FrameBenchArgs& args) {
+    const Run runs[] = {{"with", Mode::Plt, 1, true, true}, {"without", Mode::Plt, 1, true, false}};
+    benchPair(engine, args, "grating connections", "grating connections", runs, "cost (with / without)");
 }
 
 void benchFrames(Engine& engine, const FrameBenchArgs& args) {

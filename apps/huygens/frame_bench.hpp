@@ -19,5 +19,7 @@ void benchFrames(Engine& engine, const FrameBenchArgs& args);
 // plt 1 spp with pipelines specialized for the scene's features vs with every feature
 // (RenderOptions::specializeShaders), per pass group and the ratio.
 void benchSpecialization(Engine& engine, const FrameBenchArgs& args);
+// plt 1 spp with and without the grating connections (RenderOptions::gratingConnections).
+void benchGratingConnections(Engine& engine, const FrameBenchArgs& args);
 
 }  // namespace huygens::cli
