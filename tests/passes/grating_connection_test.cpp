@@ -1,7 +1,7 @@
 // Grating connections (shaders/lib/grating_connection.glsl, docs/physics.md "Grating
 // connections"): next-event estimation through a grating plane's orders. They must keep
-// the image's mean (the same integral as BSDF sampling alone) and take the noise of a
-// small light's caustic down.
+// the image's mean (the same integral as BSDF sampling alone), take the noise of a
+// small light's caustic down, and stay out of the resampling modes' frames.
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -88,6 +88,25 @@ TEST_F(GratingConnectionTest, TakeASmallLightsCausticNoiseDown) {
     RecordProperty("noise_with_connections", std::to_string(with));
     RecordProperty("noise_without_connections", std::to_string(without));
     EXPECT_LT(with, 0.25 * without) << "seed-to-seed RMAE " << with << " with connections, " << without << " without";
+}
+
+// Resampling frames use BSDF sampling alone for the grating caustics (docs/resampling.md
+// "Grating connections"): a temporal run of the grating scene, whose walls are x2 of
+// paths to the light through the plate, is the same image with and without the option.
+TEST_F(GratingConnectionTest, ResamplingFramesLeaveThemOut) {
+    const Scene scene = Scene::builtin("grating");
+    auto temporal = [&](bool connections) {
+        RenderOptions options = pltOptions(32, 1, 5);
+        options.mode = Mode::Temporal;
+        options.frames = 2;
+        options.gratingConnections = connections;
+        Renderer renderer(engine(), scene, options);
+        for (int f = 0; f < options.frames; ++f) renderer.renderFrame();
+        return renderer.image();
+    };
+    const Image with = temporal(true), without = temporal(false);
+    ASSERT_GT(meanLuminance(without), 0.0);
+    EXPECT_EQ(with.layers[0].pixels, without.layers[0].pixels);
 }
 
 }  // namespace
