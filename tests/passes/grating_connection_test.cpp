@@ -24,13 +24,7 @@ using testing::addQuad;
 Scene floorUnderGrating(float lightSide) {
     Scene scene;
     scene.name = "floor under a grating";
-    Material grating;
-    grating.name = "grating";
-    grating.baseColorFactor = glm::vec4(0.95f, 0.95f, 0.95f, 1.0f);
-    grating.metallicFactor = 1.0f;
-    grating.roughnessFactor = 0.0f;
-    grating.extrasJson = R"({"huygens": {"grating": {"pitch_um": 1.6, "profile": "sinusoidal", "phase_rad": 1.84, "orders": 3}}})";
-    scene.materials = {testing::diffuseMaterial(glm::vec3(0.8f)), grating,
+    scene.materials = {testing::diffuseMaterial(glm::vec3(0.8f)), testing::silverGrating(),
                        testing::blackEmitter(0.25f / (lightSide * lightSide))};
     addQuad(scene, {-2, 0, -2}, {2, 0, -2}, {2, 0, 2}, {-2, 0, 2}, {0, 1, 0}, 0);
     addQuad(scene, {-0.6f, 1, -0.6f}, {0.6f, 1, -0.6f}, {0.6f, 1, 0.6f}, {-0.6f, 1, 0.6f}, {0, -1, 0}, 1);

@@ -27,6 +27,7 @@ namespace {
 using testing::addQuad;
 using testing::blackEmitter;
 using testing::diffuseMaterial;
+using testing::silverGrating;
 
 // A white (albedo 1) Lambertian sphere inside a cube whose black walls emit a uniform
 // white radiance 1 (D65, luminance 1): every pixel, wall or sphere, must read (1, 1, 1).
@@ -463,13 +464,7 @@ void addFarLightAndNarrowCamera(Scene& scene, glm::vec3 toLight, glm::vec3 toCam
 TEST_F(PltTest, GratingFirstOrderHasTheGratingEquationsWavelength) {
     Scene scene;
     scene.name = "grating equation";
-    Material grating;
-    grating.name = "grating";
-    grating.baseColorFactor = glm::vec4(0.95f, 0.95f, 0.95f, 1.0f);
-    grating.metallicFactor = 1.0f;
-    grating.roughnessFactor = 0.0f;
-    grating.extrasJson = R"({"huygens": {"grating": {"pitch_um": 1.6, "profile": "sinusoidal", "phase_rad": 1.84, "orders": 3}}})";
-    scene.materials = {grating, blackEmitter(50.0f)};
+    scene.materials = {silverGrating(), blackEmitter(50.0f)};
     // Grooves along z: the first edge of the plate's triangles runs along x.
     addQuad(scene, {-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, {0, 1, 0}, 0);
     const float thetaC = glm::radians(15.0f), thetaL = glm::radians(7.43f);

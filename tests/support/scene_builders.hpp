@@ -37,4 +37,16 @@ inline Material blackEmitter(float strength = 1.0f) {
     return m;
 }
 
+// A silvered, smooth 1.6 µm sinusoidal phase grating (orders up to ±3) in the material's
+// extras (docs/physics.md "Grating").
+inline Material silverGrating() {
+    Material m;
+    m.name = "grating";
+    m.baseColorFactor = glm::vec4(0.95f, 0.95f, 0.95f, 1.0f);
+    m.metallicFactor = 1.0f;
+    m.roughnessFactor = 0.0f;
+    m.extrasJson = R"({"huygens": {"grating": {"pitch_um": 1.6, "profile": "sinusoidal", "phase_rad": 1.84, "orders": 3}}})";
+    return m;
+}
+
 }  // namespace huygens::testing
