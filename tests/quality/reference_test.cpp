@@ -69,11 +69,12 @@ TEST_P(ReferenceTest, NoiseIsSmallAndPltConverges) {
     // ratio strays by more than the tolerance (0.38 .. 0.68 over three seeds measured).
     const double e4 = meanError(scene, 4, 1002, meta, reference);
     const double e16 = meanError(scene, 16, 1003, meta, reference);
+    RecordProperty("rmae_4_16_spp", std::to_string(e4) + " " + std::to_string(e16));
     EXPECT_NEAR(e16 / e4, 0.5, 0.15) << e4 << " -> " << e16;
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ReferenceTest, ::testing::Values("brewster", "cornell-box", "thin-film-sphere",
-                                                                   "thin-film-sphere-large-light", "wave-optics"));
+                                                                   "thin-film-sphere-large-light", "wave-optics", "grating"));
 
 }  // namespace
 }  // namespace huygens
