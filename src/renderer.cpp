@@ -271,7 +271,10 @@ struct Renderer::Impl {
             tile.polarizerStrength = options.polarizer->strength;
         }
         tile.resample = resamples(options.mode) ? 1u : 0u;
-        tile.gratingPlanes = options.gratingConnections ? gpuScene.gratingPlaneCount() : 0u;
+        // plt frames only: resampling frames keep BSDF sampling alone for grating caustics
+        // (docs/resampling.md "Grating connections").
+        const bool connections = options.gratingConnections && !resamples(options.mode);
+        tile.gratingPlanes = connections ? gpuScene.gratingPlaneCount() : 0u;
         return tile;
     }
 

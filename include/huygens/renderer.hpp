@@ -80,7 +80,7 @@ struct RenderOptions {
     int maxDepth = 5;                   // PLT: scattering vertices after the visible point
     int tileSize = 128;                 // PLT: sample/solve work on tiles of this many pixels square
     std::optional<Polarizer> polarizer; // PLT: none = an ideal unpolarized detector
-    // PLT: at x1 and x2, also connect to the area lights through each grating plane's
+    // PLT (plt frames only): at x1 and x2, also connect to the area lights through each grating plane's
     // orders (docs/physics.md "Grating connections"): the wall-lit caustics of a grating
     // converge as 1/sqrt(spp) instead of waiting for a BSDF sample to hit a small light.
     // false: BSDF sampling alone finds them (the same mean, for comparisons).

@@ -275,12 +275,11 @@ float emitterLightPdf(uint i) {
 // ---- grating connections (lib/grating_connection.glsl) -----------------------------------
 
 // Whether the solve pass connects from vertex i through the grating planes: at x1 and x2,
-// where i has non-delta lobes; plt only. Resampling frames keep BSDF sampling alone: x1's
-// light paths are its reservoir candidates, and with x2 connecting the 16-frame temporal
-// SSIM on the grating scene fell 0.3755 -> 0.3642 (docs/resampling.md "Grating connections").
+// where i has non-delta lobes. The host gives no planes to resampling frames (plt only:
+// docs/resampling.md "Grating connections").
 bool connectsAt(uint i) {
     return sceneHas(kSceneFeatureGrating) && tile.gratingPlanes > 0u && hasAreaLights() &&
-           i < kGratingConnectionVertices && !resampleFrame && hasNonDeltaLobe(path[i].material);
+           i < kGratingConnectionVertices && hasNonDeltaLobe(path[i].material);
 }
 
 // The connection's pdf of the path vertex i → i + 1 (a grating) → i + 2 (the emitter it
