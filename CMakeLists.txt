@@ -24,6 +24,8 @@ find_package(Vulkan REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
 find_package(OpenEXR CONFIG REQUIRED)
+# SPIR-V reflection: pipelines check the host's bindings against each kernel's (private).
+find_package(spirv_cross_c_shared CONFIG REQUIRED)
 # Image metrics (src/metrics); private, so consumers of the shared library never see it.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_program(GLSLANG_VALIDATOR NAMES glslangValidator glslang REQUIRED)
@@ -90,7 +92,7 @@ target_include_directories(huygens
     /usr/include/stb)
 target_link_libraries(huygens
   PUBLIC glm::glm
-  PRIVATE Vulkan::Vulkan TinyGLTF::TinyGLTF OpenEXR::OpenEXR opencv_core opencv_imgproc
+  PRIVATE Vulkan::Vulkan TinyGLTF::TinyGLTF OpenEXR::OpenEXR opencv_core opencv_imgproc spirv-cross-c-shared
           ${STB_LIBRARY})
 target_compile_definitions(huygens PRIVATE HUYGENS_VERSION="${PROJECT_VERSION}")
 target_compile_options(huygens PRIVATE -Wall -Wextra -Wno-missing-field-initializers)

@@ -3,9 +3,9 @@
 # Runs as root (or through sudo when it is there). Safe to run again.
 set -euo pipefail
 packages=(
-  build-essential cmake pkg-config git
+  build-essential cmake pkg-config git python3
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
-  glslang-tools glslang-dev spirv-tools
+  glslang-tools glslang-dev spirv-tools libspirv-cross-c-shared-dev
   libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev
   libopenexr-dev libopencv-dev libopencv-contrib-dev
   libgtest-dev libgmock-dev libcli11-dev

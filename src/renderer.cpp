@@ -3,14 +3,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "huygens/error.hpp"
 #include "passes/accumulate_pass.hpp"
 #include "passes/gbuffer_pass.hpp"
-#include "passes/plt_passes.hpp"
-#include "passes/resample_passes.hpp"
+#include "frame/frame_pipeline.hpp"
 #include "scene/gpu_scene.hpp"
 #include "shared/plt_layout.h"
 #include "shared/resample_layout.h"
@@ -74,6 +74,10 @@ std::optional<Aov> parseAov(const std::string& name) {
     return std::nullopt;
 }
 
+static OptionError optionError(std::string field, std::string problem) {
+    return OptionError("RenderOptions", std::move(field), std::move(problem));
+}
+
 void RenderOptions::validate() const {
     constexpr int kMaxSide = 16384;
     if (width <= 0 || height <= 0)
@@ -81,37 +85,39 @@ void RenderOptions::validate() const {
     if (width > kMaxSide || height > kMaxSide)
         throw InputError("image size " + std::to_string(width) + "x" + std::to_string(height) + " exceeds " +
                          std::to_string(kMaxSide) + " pixels per side");
-    if (samplesPerPixel <= 0) throw InputError("--spp " + std::to_string(samplesPerPixel) + " must be at least 1");
-    if (samplesPerPixel > (1 << 24)) throw InputError("--spp " + std::to_string(samplesPerPixel) + " is absurd");
+    if (samplesPerPixel <= 0) throw optionError("samplesPerPixel", std::to_string(samplesPerPixel) + " must be at least 1");
+    if (samplesPerPixel > (1 << 24)) throw optionError("samplesPerPixel", std::to_string(samplesPerPixel) + " is absurd");
     if (maxDepth < 0 || maxDepth > int(gpu::kMaxPathVertices))
-        throw InputError("--max-depth " + std::to_string(maxDepth) + " must be in 0.." +
+        throw optionError("maxDepth", std::to_string(maxDepth) + " must be in 0.." +
                          std::to_string(gpu::kMaxPathVertices));
     if (tileSize < int(gpu::kTileSize) || tileSize > 4096 || tileSize % int(gpu::kTileSize) != 0)
-        throw InputError("--tile " + std::to_string(tileSize) + " must be a multiple of " +
+        throw optionError("tileSize", std::to_string(tileSize) + " must be a multiple of " +
                          std::to_string(gpu::kTileSize) + " in " + std::to_string(gpu::kTileSize) + "..4096");
     if (polarizer && !(polarizer->strength >= 0.0f && polarizer->strength <= 1.0f))
-        throw InputError("--polarizer-strength " + std::to_string(polarizer->strength) + " must be in [0, 1]");
+        throw optionError("polarizer.strength", std::to_string(polarizer->strength) + " must be in [0, 1]");
     if (polarizer && !std::isfinite(polarizer->angle_deg))
-        throw InputError("--polarizer angle must be a finite number of degrees");
-    if (frames < 1 || frames > (1 << 24)) throw InputError("--frames " + std::to_string(frames) + " must be in 1..16777216");
+        throw optionError("polarizer.angle_deg", "must be a finite number of degrees");
+    if (frames < 1 || frames > (1 << 24)) throw optionError("frames", std::to_string(frames) + " must be in 1..16777216");
     if (std::uint64_t(firstSample) + std::uint64_t(samplesPerPixel) * std::uint64_t(frames) > 0xffffffffull)
         throw InputError("first sample " + std::to_string(firstSample) + " + " + std::to_string(samplesPerPixel) +
                          " spp x " + std::to_string(frames) + " frames overflows the 32-bit sample index");
-    if (!std::isfinite(orbitStartDegrees)) throw InputError("--orbit-start must be a finite angle");
+    if (!std::isfinite(orbitStartDegrees)) throw optionError("orbitStartDegrees", "must be a finite angle");
     if (!std::isfinite(orbitDegreesPerFrame) || std::abs(orbitDegreesPerFrame) > 360.0f)
-        throw InputError("--orbit " + std::to_string(orbitDegreesPerFrame) + " must be within +-360 degrees per frame");
+        throw optionError("orbitDegreesPerFrame",
+                          std::to_string(orbitDegreesPerFrame) + " must be within +-360 degrees per frame");
     const ResamplingOptions& r = resampling;
     if (r.beamsPerPixel < 1 || r.beamsPerPixel > int(gpu::kMaxStoredBeams))
-        throw InputError("--beams-per-pixel " + std::to_string(r.beamsPerPixel) + " must be in 1.." +
+        throw optionError("resampling.beamsPerPixel", std::to_string(r.beamsPerPixel) + " must be in 1.." +
                          std::to_string(gpu::kMaxStoredBeams));
     if (r.neighbours < 1 || r.neighbours > int(gpu::kMaxSpatialNeighbours))
-        throw InputError("--neighbours " + std::to_string(r.neighbours) + " must be in 1.." +
+        throw optionError("resampling.neighbours", std::to_string(r.neighbours) + " must be in 1.." +
                          std::to_string(gpu::kMaxSpatialNeighbours));
     if (!(r.radius >= 1.0f && r.radius <= 512.0f))
-        throw InputError("--radius " + std::to_string(r.radius) + " must be in 1..512 pixels");
+        throw optionError("resampling.radius", std::to_string(r.radius) + " must be in 1..512 pixels");
     if (!(r.historyCap >= 0.0f && r.historyCap <= 1000.0f))
-        throw InputError("--history-cap " + std::to_string(r.historyCap) + " must be in 0..1000");
-    if (r.maxAge < 1 || r.maxAge > 255) throw InputError("--max-age " + std::to_string(r.maxAge) + " must be in 1..255");
+        throw optionError("resampling.historyCap", std::to_string(r.historyCap) + " must be in 0..1000");
+    if (r.maxAge < 1 || r.maxAge > 255)
+        throw optionError("resampling.maxAge", std::to_string(r.maxAge) + " must be in 1..255");
     if (!(r.normalThreshold >= -1.0f && r.normalThreshold <= 1.0f) || !(r.depthThreshold >= 0.0f))
         throw InputError("reuse thresholds out of range (normal in [-1, 1], depth >= 0)");
 }
@@ -130,7 +136,7 @@ void checkImageFitsDevice(const vk::Context& context, const RenderOptions& o) {
                      std::to_string(limit >> 20) + " MiB (" + std::to_string(limit / perPixel) + " pixels)");
 }
 bool needsDefaultLight(const Scene& scene, const RenderOptions& options) {
-    return options.defaultLight && options.mode != Mode::Preview && unlit(scene);
+    return options.defaultLight && frame::transportsLight(options.mode) && unlit(scene);
 }
 }  // namespace
 
@@ -138,7 +144,7 @@ PunctualLight defaultKeyLight(const Camera& camera) {
     PunctualLight light;
     light.name = "huygens default key light";
     light.type = LightType::Directional;
-    light.intensity = 0.8f * 3.14159265f;
+    light.intensity = 0.8f * std::numbers::pi_v<float>;
     const glm::vec3 travelInCamera = glm::normalize(glm::vec3(0.4f, -0.5f, -1.0f));  // camera looks down -Z
     light.direction = glm::normalize(glm::mat3(camera.worldFromCamera) * travelInCamera);
     return light;
@@ -146,7 +152,8 @@ PunctualLight defaultKeyLight(const Camera& camera) {
 
 struct Renderer::Impl {
     Impl(Engine& engine, const Scene& scene, const RenderOptions& opts)
-        : context(engine.context()), options((opts.validate(), checkImageFitsDevice(engine.context(), opts), opts)), sceneName(scene.name),
+        : context(engine.context()),
+          options((opts.validate(), checkImageFitsDevice(engine.context(), opts), opts)), sceneName(scene.name),
           camera(scene.selectCamera(opts.camera, float(opts.width) / float(opts.height))),
           defaultLights(needsDefaultLight(scene, opts) ? std::vector<PunctualLight>{defaultKeyLight(camera)}
                                                        : std::vector<PunctualLight>{}),
@@ -157,15 +164,14 @@ struct Renderer::Impl {
           albedo(context, "albedo", pixelCount * sizeof(glm::vec4)),
           stats(context, "frame stats", sizeof(gpu::FrameStats), vk::MemoryUse::Readback),
           accum(context, "accumulation", pixelCount * sizeof(gpu::AccumTexel)),
-          radiance(context, "plt radiance", opts.mode != Mode::Preview ? pixelCount * sizeof(glm::vec4) : sizeof(glm::vec4)),
-          resampleConstants(context, "resample constants", sizeof(gpu::ResampleConstants), vk::MemoryUse::Upload),
+          modePipeline(frame::makeFramePipeline({context, options, gpuScene, frame, gbuffer, stats, pixelCount})),
           gbufferPass(context, {&frame, &gpuScene}, {&gbuffer, &albedo, &stats}),
-          accumulatePass(context, {&frame, &gbuffer, &albedo, &radiance, &gpuScene}, &accum),
+          accumulatePass(context, {&frame, &gbuffer, &albedo, &modePipeline->radiance(), &gpuScene}, &accum),
           sequence(context), timer(context) {
         if (!defaultLights.empty())
             warnings.push_back(scene.name + " has no lights (no emissive material, no KHR_lights_punctual): lit by a "
                                             "default white key light over the camera's shoulder");
-        else if (opts.mode != Mode::Preview && unlit(scene))
+        else if (modePipeline->transportsLight() && unlit(scene))
             warnings.push_back(scene.name + " has no lights and the default light is off: the image is black");
         randomIndex = opts.firstSample;
         initialWorldFromCamera = camera.worldFromCamera;
@@ -174,90 +180,9 @@ struct Renderer::Impl {
         placeCamera();
         previousWorldToClip = worldToClip();
         uploadFrameConstants();
-        if (opts.mode != Mode::Preview) createPlt();
-        if (resamples(opts.mode)) createResampling();
     }
 
-    // Full-frame reservoir buffers (two: current and history, whose roles swap) and the
-    // temporal, spatial and final passes.
-    void createResampling() {
-        const std::size_t K = std::size_t(options.resampling.beamsPerPixel);
-        for (int i = 0; i < 2; ++i) {
-            const std::string name = "reservoirs " + std::string(i == 0 ? "A" : "B");
-            // Both layers (shared/resample_layout.h): direct (one beam) and indirect (K).
-            reservoirHeaders[i] = vk::Buffer(context, name + " headers",
-                                             gpu::kReservoirLayers * pixelCount * sizeof(gpu::ReservoirHeader));
-            reservoirBeams[i] = vk::Buffer(context, name + " beams", pixelCount * (K + 1) * sizeof(gpu::StoredBeam));
-        }
-        const passes::ResampleBindings bindings{&frame, &gbuffer, &resampleConstants, &stats};
-        temporalPass = std::make_unique<passes::ResamplePass>(context, "temporal", bindings, std::vector<const vk::Buffer*>{}, gpuScene);
-        if (options.mode == Mode::Spatiotemporal)
-            spatialPass = std::make_unique<passes::ResamplePass>(context, "spatial", bindings, std::vector<const vk::Buffer*>{}, gpuScene);
-        finalPass = std::make_unique<passes::ResamplePass>(context, "final", bindings, std::vector<const vk::Buffer*>{&radiance}, gpuScene);
-    }
-
-    // This round's reservoir roles (docs/resampling.md "Buffers"): the solve writes its
-    // candidates into `current`, temporal merges `history` into it in place; spatial
-    // writes into `history`'s buffer, which stays the history. Temporal-only swaps.
-    void uploadResampleConstants() {
-        const ResamplingOptions& r = options.resampling;
-        gpu::ResampleConstants c{};
-        const int current = currentReservoir, history = 1 - currentReservoir;
-        c.currentHeaders = reservoirHeaders[current].address();
-        c.currentBeams = reservoirBeams[current].address();
-        c.historyHeaders = reservoirHeaders[history].address();
-        c.historyBeams = reservoirBeams[history].address();
-        c.spatialHeaders = c.historyHeaders;
-        c.spatialBeams = c.historyBeams;
-        c.beamsPerPixel = std::uint32_t(r.beamsPerPixel);
-        c.bias = r.bias == Bias::Unbiased ? gpu::kBiasUnbiased : gpu::kBiasBiased;
-        c.target = r.target == Target::Response ? gpu::kTargetResponse : gpu::kTargetIncident;
-        c.historyValid = historyValid ? 1u : 0u;
-        c.historyCap = r.historyCap;
-        c.maxAge = std::uint32_t(r.maxAge);
-        c.neighbours = std::uint32_t(r.neighbours);
-        c.radius_px = r.radius;
-        c.normalThreshold = r.normalThreshold;
-        c.depthThreshold = r.depthThreshold;
-        c.frameIndex = randomIndex;
-        c.pixelCount = std::uint32_t(pixelCount);
-        resampleConstants.upload(&c, sizeof(c));
-    }
-
-    void recordResampling(const passes::RecordContext& rc, gpu::TilePush push) {
-        const bool spatial = options.mode == Mode::Spatiotemporal;
-        for (std::uint32_t layer = 0; layer < gpu::kReservoirLayers; ++layer) {
-            push.resample = layer;  // temporal and spatial reuse work on one layer at a time
-            temporalPass->record(rc, dispatch, push);
-            if (spatial) {
-                vk::computeBarrier(rc.commands);
-                spatialPass->record(rc, dispatch, push);
-            }
-        }
-        vk::computeBarrier(rc.commands);
-        push.resample = spatial ? gpu::kFinalFromSpatial : gpu::kFinalFromCurrent;
-        finalPass->record(rc, dispatch, push);
-        vk::computeBarrier(rc.commands);
-    }
-
-    // After a round: the final reservoirs become the history.
-    void advanceReservoirs() {
-        historyValid = true;
-        if (options.mode == Mode::Temporal) currentReservoir = 1 - currentReservoir;
-    }
-
-    // The PLT passes and their tile-sized path buffers.
-    void createPlt() {
-        const std::size_t side = std::size_t(options.tileSize);
-        const std::size_t tilePixels = std::min(side * side, pixelCount);
-        pathVertices = vk::Buffer(context, "plt path vertices", tilePixels * gpu::kPathSlots * sizeof(gpu::PathVertex));
-        pathCounts = vk::Buffer(context, "plt path vertex counts", tilePixels * sizeof(std::uint32_t));
-        const passes::PathBuffers paths{&pathVertices, &pathCounts};
-        samplePass = std::make_unique<passes::SamplePass>(context, &frame, &gbuffer, paths, &stats, gpuScene);
-        solvePass = std::make_unique<passes::SolvePass>(context, &frame, &gbuffer, paths, &stats, &radiance,
-                                                        &resampleConstants, gpuScene, resamples(options.mode));
-    }
-
+    // What every mode's round shares; the mode pipeline sets its own fields.
     gpu::TilePush tilePush(std::uint32_t rounds) const {
         gpu::TilePush tile{};
         tile.sampleIndex = randomIndex;
@@ -270,27 +195,7 @@ struct Renderer::Impl {
             tile.polarizerAngle_rad = glm::radians(options.polarizer->angle_deg);
             tile.polarizerStrength = options.polarizer->strength;
         }
-        tile.resample = resamples(options.mode) ? 1u : 0u;
-        // plt frames only: resampling frames keep BSDF sampling alone for grating caustics
-        // (docs/resampling.md "Grating connections").
-        const bool connections = options.gratingConnections && !resamples(options.mode);
-        tile.gratingPlanes = connections ? gpuScene.gratingPlaneCount() : 0u;
         return tile;
-    }
-
-    // One dispatch round of sample + solve over every tile of the image.
-    void recordPlt(const passes::RecordContext& rc, gpu::TilePush tile) {
-        const auto side = std::uint32_t(options.tileSize);
-        for (std::uint32_t y = 0; y < std::uint32_t(options.height); y += side)
-            for (std::uint32_t x = 0; x < std::uint32_t(options.width); x += side) {
-                // Tiles reuse the path buffers: the barrier orders them.
-                tile.origin = {x, y};
-                tile.size = {std::min(side, std::uint32_t(options.width) - x), std::min(side, std::uint32_t(options.height) - y)};
-                samplePass->record(rc, tile);
-                vk::computeBarrier(rc.commands);
-                solvePass->record(rc, tile);
-                vk::computeBarrier(rc.commands);
-            }
     }
 
     glm::mat4 projection() const {
@@ -334,28 +239,26 @@ struct Renderer::Impl {
         timer.clearTotals();
         const int rounds = options.samplesPerPixel;
         placeCamera();
-        const bool plt = options.mode != Mode::Preview;
+        const bool transport = modePipeline->transportsLight();
         const bool jitter = options.jitter == RenderOptions::Jitter::Auto ? rounds > 1 || options.accumulate
                                                                            : options.jitter == RenderOptions::Jitter::On;
         for (int round = 0; round < rounds; ++round) {
             // One sample per dispatch round: no sample loop inside an invocation.
             uploadFrameConstants();
-            if (resamples(options.mode)) uploadResampleConstants();
+            modePipeline->beginRound(randomIndex);
             const std::uint32_t meanIndex = options.accumulate ? accumulated : std::uint32_t(round);
-            const gpu::SamplePush push{meanIndex, randomIndex, plt ? 1u : 0u, jitter ? 1u : 0u};
+            const gpu::SamplePush push{meanIndex, randomIndex, transport ? 1u : 0u, jitter ? 1u : 0u};
             VkCommandBuffer commands = sequence.begin();
             timer.reset(commands);
             const passes::RecordContext rc{commands, &timer};
             gbufferPass.record(rc, dispatch, push);
             vk::computeBarrier(commands);
-            const gpu::TilePush tile = tilePush(std::uint32_t(rounds));
-            if (plt) recordPlt(rc, tile);
-            if (resamples(options.mode)) recordResampling(rc, tile);
+            modePipeline->record(rc, dispatch, tilePush(std::uint32_t(rounds)));
             accumulatePass.record(rc, dispatch, push);
             vk::computeBarrier(commands);
             sequence.submitAndWait();
             timer.collect();
-            if (resamples(options.mode)) advanceReservoirs();
+            modePipeline->endRound();
             previousWorldToClip = worldToClip();
             ++randomIndex;
             ++accumulated;
@@ -427,16 +330,10 @@ struct Renderer::Impl {
     GpuScene gpuScene;
     std::vector<std::string> warnings;
     std::size_t pixelCount;
-    vk::Buffer frame, gbuffer, albedo, stats, accum, radiance, resampleConstants;
-    vk::Buffer pathVertices, pathCounts;  // PLT only
-    vk::Buffer reservoirHeaders[2], reservoirBeams[2];  // resampling only
+    vk::Buffer frame, gbuffer, albedo, stats, accum;
+    std::unique_ptr<frame::FramePipeline> modePipeline;  // the mode's buffers and passes
     passes::GBufferPass gbufferPass;
     passes::AccumulatePass accumulatePass;
-    std::unique_ptr<passes::SamplePass> samplePass;  // PLT only
-    std::unique_ptr<passes::SolvePass> solvePass;
-    std::unique_ptr<passes::ResamplePass> temporalPass, spatialPass, finalPass;  // resampling only
-    int currentReservoir = 0;
-    bool historyValid = false;
     std::uint32_t randomIndex = 0;  // firstSample + rounds rendered so far, over every frame
     std::uint32_t accumulated = 0;  // rounds in the running average (--accumulate)
     glm::mat4 previousWorldToClip{1.0f};
@@ -472,30 +369,16 @@ ImageMetadata Renderer::metadata() const {
     m.extra["device"] = impl_->context.info().name;
     m.extra["mode"] = modeName(impl_->options.mode);
     if (!impl_->defaultLights.empty()) m.extra["lighting"] = "default key light (the scene has no lights)";
-    if (resamples(impl_->options.mode)) {
-        const ResamplingOptions& r = impl_->options.resampling;
-        m.extra["bias"] = biasName(r.bias);
-        m.extra["target"] = targetName(r.target);
-        m.extra["beamsPerPixel"] = std::to_string(r.beamsPerPixel);
-        m.extra["frame"] = std::to_string(impl_->frameIndex);
-    }
-    if (impl_->options.mode != Mode::Preview) {
-        m.extra["maxDepth"] = std::to_string(impl_->options.maxDepth);
-        if (!impl_->options.gratingConnections) m.extra["gratingConnections"] = "off";
-        if (impl_->options.polarizer)
-            m.extra["polarizer"] = describe(*impl_->options.polarizer);
-    }
+    impl_->modePipeline->describe(m, impl_->frameIndex);
     return m;
 }
 
 std::vector<BufferInfo> Renderer::buffers() const {
     std::vector<BufferInfo> list;
-    for (const vk::Buffer* b : impl_->gpuScene.allBuffers()) list.push_back({b->name(), b->size()});
-    for (const vk::Buffer* b : {&impl_->frame, &impl_->gbuffer, &impl_->albedo, &impl_->stats, &impl_->accum,
-                                &impl_->radiance, &impl_->resampleConstants, &impl_->pathVertices, &impl_->pathCounts,
-                                &impl_->reservoirHeaders[0], &impl_->reservoirBeams[0], &impl_->reservoirHeaders[1],
-                                &impl_->reservoirBeams[1]})
-        if (*b) list.push_back({b->name(), b->size()});
+    for (const vk::Binding& b : impl_->gpuScene.bindings(0)) list.push_back({b.buffer->name(), b.buffer->size()});
+    for (const vk::Buffer* b : {&impl_->frame, &impl_->gbuffer, &impl_->albedo, &impl_->stats, &impl_->accum})
+        list.push_back({b->name(), b->size()});
+    impl_->modePipeline->listBuffers(list);
     return list;
 }
 

@@ -40,6 +40,7 @@ huygens_gtest(huygens_gpu_tests gpu
   vk/bvh_traversal_test.cpp
   vk/big_buffer_test.cpp
   vk/loop_cap_test.cpp
+  vk/shader_interface_test.cpp
   passes/gbuffer_pass_test.cpp
   passes/real_scenes_test.cpp
   passes/plt_test.cpp
@@ -47,7 +48,7 @@ huygens_gtest(huygens_gpu_tests gpu
   passes/emission_test.cpp
   renderer_test.cpp)
 
-# Analytic checks of the GLSL optics libraries (PHYSICS.md), one binary per library so
+# Analytic checks of the GLSL optics libraries (docs/physics.md "Checks"), one binary per library so
 # each can be built alone.
 huygens_gtest(huygens_optics_tests physics physics/optics_test.cpp)
 huygens_gtest(huygens_spectrum_tests physics physics/spectrum_test.cpp)
@@ -66,6 +67,12 @@ target_compile_definitions(huygens_resampling_quality_tests PRIVATE
 huygens_gtest(huygens_cli_tests cli apps/cli_test.cpp)
 target_compile_definitions(huygens_cli_tests PRIVATE HUYGENS_CLI="$<TARGET_FILE:huygens_cli>")
 add_dependencies(huygens_cli_tests huygens_cli)
+
+# Docs and code comments: dead links, missing files, stale section citations, references
+# outside the repository (scripts/check-doc-links.py).
+add_test(NAME docs_links COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-doc-links.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_links PROPERTIES LABELS unit)
 
 # Every embedded SPIR-V module passes spirv-val.
 if(SPIRV_VAL)

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "render_args.hpp"
 #include "huygens/error.hpp"
 
 int main(int argc, char** argv) {
@@ -33,6 +34,9 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("devices")) return devices();
         if (app.got_subcommand("bench")) return bench();
         if (app.got_subcommand("compare")) return compare();
+    } catch (const OptionError& e) {
+        std::fprintf(stderr, "huygens: error: %s\n", cli::describeWithFlags(e).c_str());
+        return 1;
     } catch (const Error& e) {
         std::fprintf(stderr, "huygens: error: %s\n", e.what());
         return 1;

@@ -135,4 +135,26 @@ void printPassTimes(const FrameStatistics& statistics) {
     if (!passes.empty()) std::fprintf(stderr, "huygens: GPU time: %s\n", passes.c_str());
 }
 
+std::string describeWithFlags(const OptionError& error) {
+    static const std::pair<const char*, const char*> flags[] = {
+        {"samplesPerPixel", "--spp"},
+        {"maxDepth", "--max-depth"},
+        {"tileSize", "--tile"},
+        {"polarizer.strength", "--polarizer-strength"},
+        {"polarizer.angle_deg", "--polarizer"},
+        {"frames", "--frames"},
+        {"orbitStartDegrees", "--orbit-start"},
+        {"orbitDegreesPerFrame", "--orbit"},
+        {"resampling.beamsPerPixel", "--beams-per-pixel"},
+        {"resampling.neighbours", "--neighbours"},
+        {"resampling.radius", "--radius"},
+        {"resampling.historyCap", "--history-cap"},
+        {"resampling.maxAge", "--max-age"},
+        {"device", "--device"},
+    };
+    for (const auto& [field, flag] : flags)
+        if (error.field() == field) return std::string(flag) + " " + error.problem();
+    return error.what();
+}
+
 }  // namespace huygens::cli

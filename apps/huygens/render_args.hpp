@@ -43,6 +43,10 @@ void checkOutputPath(const std::filesystem::path& path, const char* what, const 
 // A scene file, builtin:NAME, or (empty) the default built-in scene.
 Scene loadScene(const std::string& argument);
 
+// An option error in the words of the command line: the library names a RenderOptions or
+// EngineOptions field, the CLI its flag ("--spp 0 must be at least 1").
+std::string describeWithFlags(const OptionError& error);
+
 // Prints warnings unless quiet, one "huygens: warning:" line each.
 void printWarnings(const std::vector<std::string>& warnings, bool quiet);
 

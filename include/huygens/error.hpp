@@ -3,6 +3,7 @@
 #pragma once
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace huygens {
 
@@ -16,6 +17,21 @@ public:
 class InputError : public Error {
 public:
     using Error::Error;
+};
+
+// An option value out of range. what() names the option by its field, e.g.
+// "RenderOptions::samplesPerPixel 0 must be at least 1"; field() ("samplesPerPixel",
+// "resampling.radius") and problem() ("0 must be at least 1") let a front end name the
+// option its own way (the CLI names its flag).
+class OptionError : public InputError {
+public:
+    OptionError(const std::string& options, std::string field, std::string problem)
+        : InputError(options + "::" + field + " " + problem), field_(std::move(field)), problem_(std::move(problem)) {}
+    const std::string& field() const { return field_; }
+    const std::string& problem() const { return problem_; }
+
+private:
+    std::string field_, problem_;
 };
 
 // The Vulkan device is missing, lacks a feature, runs out of memory, or a call failed.

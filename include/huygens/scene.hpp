@@ -36,6 +36,26 @@ struct ThinFilm {  // KHR_materials_iridescence
     TextureRef thicknessTexture;  // green channel lerps min..max
 };
 
+// A 1D diffraction grating on a surface (docs/physics/coherence_and_gratings.md). In glTF
+// it is declared in a material's extras: {"huygens": {"grating": {"pitch_um": 1.6, ...}}}.
+enum class GratingProfile : std::uint32_t {
+    Sinusoidal = 1,  // phase φ0 sin(2πx/Λ): order efficiency Jm²(φ0)
+    Binary = 2,      // phase step φ on a fraction `duty` of the period
+};
+struct Grating {
+    float pitch_um = 1.0f;  // period Λ > 0
+    GratingProfile profile = GratingProfile::Sinusoidal;
+    float phase_rad = 1.84f;       // φ0 or φ, in [0, kMaxGratingPhase_rad]
+    std::uint32_t orders = 3;      // orders −M..M, M <= the renderer's maximum (10)
+    float orientation_deg = 0.0f;  // grating vector from the surface tangent, about n
+    float duty = 0.5f;             // binary only, in (0, 1)
+};
+inline constexpr float kMaxGratingPhase_rad = 10.0f;  // the GLSL Bessel functions are checked to here
+
+// A conductor whose complex index comes from measured optical constants instead of the
+// base-colour mapping; glTF extras {"huygens": {"metal": "gold"}}.
+enum class Metal : std::uint32_t { Gold, Silver, Copper, Aluminium };
+
 struct Material {
     std::string name;
     glm::vec4 baseColorFactor{1.0f};  // linear RGBA
@@ -55,7 +75,8 @@ struct Material {
     TextureRef transmissionTexture;
     ThinFilm thinFilm;
     bool doubleSided = false;
-    std::string extrasJson;  // the material's glTF "extras" as JSON text ("" if none)
+    std::optional<Grating> grating;  // a diffraction grating on the surface
+    std::optional<Metal> metal;      // measured optical constants for the conductor
 
     glm::vec3 emission() const { return emissiveFactor * emissiveStrength; }
     bool isEmissive() const { return glm::any(glm::greaterThan(emission(), glm::vec3(0.0f))); }
@@ -135,7 +156,9 @@ struct Scene {
     static std::vector<std::string> builtinNames();
     static std::string defaultBuiltin() { return "wave-optics"; }
 
-    // Fills emissiveTriangles / emissiveAlias / emissivePowerTotal and bounds.
+    // Checks the scene's data (triangle materials, every material's grating) and fills
+    // emissiveTriangles / emissiveAlias / emissivePowerTotal and bounds. Throws
+    // InputError naming the material and the field of a value out of range.
     void finalize();
     // A camera framing the bounds (looking along -Z from +Z), for scenes without one.
     Camera framingCamera(float aspect) const;

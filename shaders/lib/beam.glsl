@@ -1,4 +1,4 @@
-// A PLT beam (PHYSICS.md "Beam state"): per wavelength a Stokes vector, one polarization
+// A PLT beam (docs/physics.md "The beam"): per wavelength a Stokes vector, one polarization
 // frame and one Gaussian-Schell coherence state shared by its wavelengths. Beams are
 // never summed before the detector.
 //
@@ -58,5 +58,5 @@ vec4 beamIntensity(Beam b) { return vec4(b.stokes[0].x, b.stokes[1].x, b.stokes[
 
 // The beam's coherence in the s-first interface frame lib/coherence.glsl expects, when
 // the beam is in the Fresnel (p-tangent) frame.
-Coherence sFirstCoherence(Beam b) { return rotateFrame(b.coherence, 0.5 * 3.14159265358979); }
+Coherence sFirstCoherence(Beam b) { return rotateFrame(b.coherence, 0.5 * kPi); }
 #endif

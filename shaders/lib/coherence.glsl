@@ -10,12 +10,12 @@
 // and the spectral Monte Carlo integral over λ washes out long path differences itself.
 #ifndef HUYGENS_COHERENCE_GLSL
 #define HUYGENS_COHERENCE_GLSL
+#include "lib/constants.glsl"
 
 #include "shared/beam_coherence.h"
 #include "lib/frames.glsl"
 
 const float kMetresPerNanometre = 1.0e-9;
-const float kCoherencePi = 3.14159265358979;
 
 // ---- sources ---------------------------------------------------------------------------
 
@@ -122,7 +122,7 @@ float coherenceArea_m2(Coherence c, float lambda_nm) {
     float det = c.D.x * c.D.z - c.D.y * c.D.y;
     if (det <= 0.0) return uintBitsToFloat(0x7f800000u);
     float lambdaR_m2 = lambda_nm * kMetresPerNanometre * c.distance_m;
-    return kCoherencePi * lambdaR_m2 * (lambdaR_m2 / sqrt(det));
+    return kPi * lambdaR_m2 * (lambdaR_m2 / sqrt(det));
 }
 
 // Coherence between the wave reflected at a film's top and the one reflected at its

@@ -5,8 +5,8 @@
 // exp(+i 2π L / λ). See docs/physics/optics.md.
 #ifndef HUYGENS_COMPLEX_GLSL
 #define HUYGENS_COMPLEX_GLSL
+#include "lib/constants.glsl"
 
-const float kOpticsPi = 3.14159265358979323846;
 const float kOpticsTwoPi = 6.28318530717958647692;
 
 vec2 complexFromReal(float x) { return vec2(x, 0.0); }

@@ -33,7 +33,7 @@ float reflectProbability(float reflectance) { return reflectance >= 1.0 ? 1.0 : 
 // smaller, so rough glass stays clearer in transmission than in reflection.
 float glassCoherence(PltMaterial m, float pathDifference, float lambda_nm) {
     if (m.alpha <= 0.0) return 1.0;
-    float phase = pathDifference * m.heightRms_nm * (2.0 * kSamplingPi / lambda_nm);
+    float phase = pathDifference * m.heightRms_nm * (2.0 * kPi / lambda_nm);
     return exp(-phase * phase);
 }
 float glassReflectionCoherence(PltMaterial m, vec2 media, float cosIn, float cosOut, float lambda_nm) {

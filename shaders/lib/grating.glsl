@@ -16,13 +16,13 @@
 // across one period (gratingCoherenceWeight). Reflection orders only are sampled.
 #ifndef HUYGENS_GRATING_GLSL
 #define HUYGENS_GRATING_GLSL
+#include "lib/constants.glsl"
 
 #include "shared/grating_layout.h"
 #include "lib/coherence.glsl"
 
 const int kGratingMaxOrder = int(kMaxGratingOrder);
 const int kGratingSlots = int(kGratingOrderSlots);
-const float kGratingPi = 3.14159265358979;
 
 // ---- Bessel functions of the first kind ------------------------------------------------
 
@@ -123,7 +123,7 @@ float binaryGratingEfficiency(int m, float phase_rad, float duty) {
     float f = clamp(duty, 0.0, 1.0);
     float s = sin(0.5 * phase_rad);
     if (m == 0) return 1.0 - 4.0 * f * (1.0 - f) * s * s;
-    float a = 2.0 * s * sin(kGratingPi * fract(float(abs(m)) * f)) / (kGratingPi * float(m));
+    float a = 2.0 * s * sin(kPi * fract(float(abs(m)) * f)) / (kPi * float(m));
     return a * a;
 }
 

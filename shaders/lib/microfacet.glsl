@@ -1,7 +1,7 @@
 // GGX (Trowbridge–Reitz) microfacets and the coherent fraction of a rough surface
-// (PHYSICS.md "Microfacet roughness"; docs/physics/spectrum.md). Local frame: the
-// macro-normal is +z, wo points away from the surface (towards the viewer / source it
-// came from), wi is the scattered direction, both unit. Fresnel is not included here.
+// (docs/physics/spectrum.md "GGX microfacets"). Local frame: the macro-normal is +z, wo
+// points away from the surface (towards the viewer / source it came from), wi is the
+// scattered direction, both unit. Fresnel is not included here.
 #ifndef HUYGENS_MICROFACET_GLSL
 #define HUYGENS_MICROFACET_GLSL
 
@@ -22,7 +22,7 @@ float ggxD(vec3 h, float alpha) {
     if (h.z <= 0.0) return 0.0;
     const float a2 = alpha * alpha;
     const float t = (h.x * h.x + h.y * h.y) / a2 + h.z * h.z;
-    return 1.0 / (kSamplingPi * a2 * t * t);
+    return 1.0 / (kPi * a2 * t * t);
 }
 
 // Smith Λ(w) = (√(1 + α² tan²θ) − 1) / 2, as q / (2(√(1 + q) + 1)) with q = α² tan²θ
@@ -55,7 +55,7 @@ vec3 ggxSampleVisibleNormal(vec3 wo, float alpha, vec2 u) {
     if (lensq > 0.0) t1 = vec3(-vh.y, vh.x, 0.0) * inversesqrt(lensq);
     const vec3 t2 = cross(vh, t1);
     const float r = sqrt(u.x);
-    const float phi = 2.0 * kSamplingPi * u.y;
+    const float phi = 2.0 * kPi * u.y;
     const float p1 = r * cos(phi);
     const float s = 0.5 * (1.0 + vh.z);
     const float p2 = (1.0 - s) * sqrt(max(0.0, 1.0 - p1 * p1)) + s * r * sin(phi);
@@ -108,7 +108,7 @@ float roughnessToHeightRms_nm(float roughness) {
 // Coherent fraction (Beckmann–Kirchhoff / Davies): α_c = exp(−[(|cos θi| + |cos θo|) σ k]²),
 // k = 2π/λ. 1 for a smooth surface, → 0 as σ grows past λ; increases with λ.
 float coherentFraction(float cosThetaI, float cosThetaO, float sigma_nm, float lambda_nm) {
-    const float phase = (abs(cosThetaI) + abs(cosThetaO)) * sigma_nm * (2.0 * kSamplingPi / lambda_nm);
+    const float phase = (abs(cosThetaI) + abs(cosThetaO)) * sigma_nm * (2.0 * kPi / lambda_nm);
     return exp(-phase * phase);
 }
 

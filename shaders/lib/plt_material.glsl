@@ -47,7 +47,6 @@ const uint kMaterialGrating = 4u;
 // folded into the mirror (roughness < 0.1): a lobe narrower than ~0.6° cannot be told
 // from a mirror at image resolution, and sampling it against area lights would only make
 // fireflies (docs/physics.md "Rough interfaces").
-const float kInvPi = 0.31830988618;
 
 struct PltMaterial {
     uint kind;
@@ -178,7 +177,7 @@ mat4 interfaceReflection(PltMaterial m, float cosTheta, float lambda_nm, float m
 // the energy shares behind the diffuse base's transmission, the lobe choice, Russian
 // roulette and the response target. A small part of interfaceReflection's code: every
 // inlined copy of the Mueller version costs llvmpipe seconds of compile time
-// (docs/performance.md "Cold shader compile").
+// (docs/performance.md "Shader compile time").
 float interfaceReflectance(PltMaterial m, float cosTheta, float lambda_nm) {
     if (conductorInterface(m)) return fresnelReflectanceUnpolarized(cosTheta, 1.0, conductorIndex(m, lambda_nm));
     float bare = fresnelReflectanceUnpolarized(cosTheta, 1.0, vec2(m.ior, 0.0));

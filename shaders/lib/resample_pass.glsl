@@ -6,10 +6,10 @@
 #include "shared/resample_layout.h"
 #include "lib/reservoir.glsl"
 
-layout(set = 0, binding = 0, scalar) readonly buffer FrameBuffer { FrameConstants frame; };
-layout(set = 0, binding = 1, scalar) readonly buffer GBuffer { GBufferTexel gbuffer[]; };
-layout(set = 0, binding = 2, scalar) readonly buffer ResampleBuffer { ResampleConstants resampling; };
-layout(set = 0, binding = 3, scalar) buffer StatsBuffer { FrameStats stats; };
+layout(set = 0, binding = kResampleFrameBinding, scalar) readonly buffer FrameBuffer { FrameConstants frame; };
+layout(set = 0, binding = kResampleGBufferBinding, scalar) readonly buffer GBuffer { GBufferTexel gbuffer[]; };
+layout(set = 0, binding = kResampleConstantsBinding, scalar) readonly buffer ResampleBuffer { ResampleConstants resampling; };
+layout(set = 0, binding = kResampleStatsBinding, scalar) buffer StatsBuffer { FrameStats stats; };
 
 // tile.resample: the layer (temporal, spatial) or which reservoirs to resolve (final).
 layout(push_constant, scalar) uniform Push { TilePush tile; };

@@ -1,4 +1,4 @@
-// Reservoirs of stored PLT beams (docs/resampling.md, ../RESAMPLING.md): storage through
+// Reservoirs of stored PLT beams (docs/resampling.md): storage through
 // device addresses, packing of beams, the target function, weighted streaming.
 #ifndef HUYGENS_RESERVOIR_GLSL
 #define HUYGENS_RESERVOIR_GLSL
@@ -264,8 +264,9 @@ struct Merge {
 
 Merge beginMerge() { return Merge(0.0, 0.0, -1); }
 
-// Streams source `index` with resampling weight w (RESAMPLING.md: p̂_r(y)·W·M·|J|);
-// returns true when it becomes the chosen sample. Non-finite weights never enter.
+// Streams source `index` with resampling weight w = p̂_r(y)·W·M·|J| (docs/resampling.md
+// "Merging reservoirs"); returns true when it becomes the chosen sample. Non-finite
+// weights never enter.
 bool streamSource(inout Merge merge, int index, float w, float u) {
     if (!(w > 0.0) || isinf(w) || isnan(w)) return false;
     merge.weightSum += w;

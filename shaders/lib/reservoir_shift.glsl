@@ -26,7 +26,8 @@ Receiver receiverAt(GBufferTexel g, vec3 cameraPosition) {
 // at x1 are solved directly, docs/resampling.md).
 bool receiverResamples(Receiver rc) { return resamplesAt(rc.bsdf); }
 
-// Reuse validation between two visible points (RESAMPLING.md: normals, depth, material).
+// Reuse validation between two visible points (docs/resampling.md "Reuse": normals,
+// depth, material).
 bool similarReceivers(vec3 nA, float depthA, uint materialA, vec3 nB, float depthB, uint materialB,
                       ResampleConstants rs) {
     return materialA == materialB && dot(nA, nB) >= rs.normalThreshold &&

@@ -3,11 +3,10 @@
 // function says otherwise; pdfs are per steradian, per m² or per slot as named.
 #ifndef HUYGENS_SAMPLING_GLSL
 #define HUYGENS_SAMPLING_GLSL
+#include "lib/constants.glsl"
 
 #include "shared/scene_layout.h"
 
-const float kSamplingPi = 3.14159265358979323846;
-const float kSamplingInvPi = 0.31830988618379067154;
 
 // ---- directions -----------------------------------------------------------------------
 
@@ -15,31 +14,31 @@ const float kSamplingInvPi = 0.31830988618379067154;
 // to z = √(1 − r²). pdf = cos θ / π.
 vec3 sampleCosineHemisphere(vec2 u) {
     const float r = sqrt(u.x);
-    const float phi = 2.0 * kSamplingPi * u.y;
+    const float phi = 2.0 * kPi * u.y;
     return vec3(r * cos(phi), r * sin(phi), sqrt(max(0.0, 1.0 - u.x)));
 }
 
-float cosineHemispherePdf(float cosTheta) { return max(cosTheta, 0.0) * kSamplingInvPi; }
+float cosineHemispherePdf(float cosTheta) { return max(cosTheta, 0.0) * kInvPi; }
 
 // Uniform sphere: z = 1 − 2 u1 (Archimedes), φ = 2π u2. pdf = 1/(4π).
 vec3 sampleUniformSphere(vec2 u) {
     const float z = 1.0 - 2.0 * u.x;
     const float r = sqrt(max(0.0, 1.0 - z * z));
-    const float phi = 2.0 * kSamplingPi * u.y;
+    const float phi = 2.0 * kPi * u.y;
     return vec3(r * cos(phi), r * sin(phi), z);
 }
 
-float uniformSpherePdf() { return 0.25 * kSamplingInvPi; }
+float uniformSpherePdf() { return 0.25 * kInvPi; }
 
 // Uniform upper hemisphere: z = u1, φ = 2π u2. pdf = 1/(2π).
 vec3 sampleUniformHemisphere(vec2 u) {
     const float z = u.x;
     const float r = sqrt(max(0.0, 1.0 - z * z));
-    const float phi = 2.0 * kSamplingPi * u.y;
+    const float phi = 2.0 * kPi * u.y;
     return vec3(r * cos(phi), r * sin(phi), z);
 }
 
-float uniformHemispherePdf() { return 0.5 * kSamplingInvPi; }
+float uniformHemispherePdf() { return 0.5 * kInvPi; }
 
 // ---- frames ---------------------------------------------------------------------------
 

@@ -1,6 +1,6 @@
-// Scene storage buffers, declared once for every pass. Define SCENE_BINDING before
-// including: the scene takes bindings SCENE_BINDING .. SCENE_BINDING+11 of set 0
-// (GpuScene::bindings()).
+// Scene storage buffers, declared once for every pass. Define SCENE_BINDING (the pass's
+// k<Pass>SceneBinding) before including: the scene takes bindings SCENE_BINDING +
+// kScene* of set 0 (shared/scene_layout.h), bound by GpuScene::bindings().
 #ifndef HUYGENS_SCENE_BUFFERS_GLSL
 #define HUYGENS_SCENE_BUFFERS_GLSL
 #include "shared/scene_layout.h"
@@ -11,18 +11,18 @@
 // texels (GpuScene::texelBindings): on lavapipe a texel fetch is one vector gather while
 // a storage-buffer load loops over the SIMD lanes. loadTriangle / loadNode rebuild the
 // shared structs (GpuTriangle: 3 texels, GpuBvhNode: 4 texels).
-layout(set = 0, binding = SCENE_BINDING + 0) uniform usamplerBuffer triangleTexels;
-layout(set = 0, binding = SCENE_BINDING + 1, scalar) readonly buffer ShadingBuffer { GpuTriangleShading triangleShading[]; };
-layout(set = 0, binding = SCENE_BINDING + 2) uniform usamplerBuffer nodeTexels;
-layout(set = 0, binding = SCENE_BINDING + 3, scalar) readonly buffer MaterialBuffer { GpuMaterial materials[]; };
-layout(set = 0, binding = SCENE_BINDING + 4, scalar) readonly buffer TextureBuffer { GpuTexture textures[]; };
-layout(set = 0, binding = SCENE_BINDING + 5, scalar) readonly buffer TexelBuffer { uint texels[]; };
-layout(set = 0, binding = SCENE_BINDING + 6, scalar) readonly buffer SpectrumBuffer { GpuMaterialSpectrum materialSpectra[]; };
-layout(set = 0, binding = SCENE_BINDING + 7, scalar) readonly buffer EmissiveBuffer { GpuEmissiveTriangle emissiveTriangles[]; };
-layout(set = 0, binding = SCENE_BINDING + 8, scalar) readonly buffer LightBuffer { GpuPunctualLight punctualLights[]; };
-layout(set = 0, binding = SCENE_BINDING + 9, scalar) readonly buffer GratingBuffer { GpuGrating materialGratings[]; };
-layout(set = 0, binding = SCENE_BINDING + 10, scalar) readonly buffer UpliftBuffer { float upliftTable[]; };
-layout(set = 0, binding = SCENE_BINDING + 11, scalar) readonly buffer GratingPlaneBuffer { GpuGratingPlane gratingPlanes[]; };
+layout(set = 0, binding = SCENE_BINDING + kSceneTriangleTexels) uniform usamplerBuffer triangleTexels;
+layout(set = 0, binding = SCENE_BINDING + kSceneShading, scalar) readonly buffer ShadingBuffer { GpuTriangleShading triangleShading[]; };
+layout(set = 0, binding = SCENE_BINDING + kSceneNodeTexels) uniform usamplerBuffer nodeTexels;
+layout(set = 0, binding = SCENE_BINDING + kSceneMaterials, scalar) readonly buffer MaterialBuffer { GpuMaterial materials[]; };
+layout(set = 0, binding = SCENE_BINDING + kSceneTextures, scalar) readonly buffer TextureBuffer { GpuTexture textures[]; };
+layout(set = 0, binding = SCENE_BINDING + kSceneTexels, scalar) readonly buffer TexelBuffer { uint texels[]; };
+layout(set = 0, binding = SCENE_BINDING + kSceneMaterialSpectra, scalar) readonly buffer SpectrumBuffer { GpuMaterialSpectrum materialSpectra[]; };
+layout(set = 0, binding = SCENE_BINDING + kSceneEmissive, scalar) readonly buffer EmissiveBuffer { GpuEmissiveTriangle emissiveTriangles[]; };
+layout(set = 0, binding = SCENE_BINDING + kScenePunctualLights, scalar) readonly buffer LightBuffer { GpuPunctualLight punctualLights[]; };
+layout(set = 0, binding = SCENE_BINDING + kSceneGratings, scalar) readonly buffer GratingBuffer { GpuGrating materialGratings[]; };
+layout(set = 0, binding = SCENE_BINDING + kSceneUpliftTable, scalar) readonly buffer UpliftBuffer { float upliftTable[]; };
+layout(set = 0, binding = SCENE_BINDING + kSceneGratingPlanes, scalar) readonly buffer GratingPlaneBuffer { GpuGratingPlane gratingPlanes[]; };
 
 GpuTriangle loadTriangle(uint index) {
     int base = int(3u * index);

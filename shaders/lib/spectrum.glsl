@@ -1,5 +1,5 @@
-// Spectral sampling and measurement (PHYSICS.md "Spectral sampling", "Detector";
-// docs/physics/spectrum.md). Wavelengths in nm; a path carries N = kWavelengthsPerPath
+// Spectral sampling and measurement (docs/physics/spectrum.md "Hero wavelength sampling",
+// "Measurement"). Wavelengths in nm; a path carries N = kWavelengthsPerPath
 // wavelengths in one vec4, lanes i >= N dead.
 #ifndef HUYGENS_SPECTRUM_GLSL
 #define HUYGENS_SPECTRUM_GLSL

@@ -66,8 +66,8 @@ mat4 muellerIdealPolarizer(float axis_rad) {
                                  vec4(0.0));
 }
 
-// Partial polarizer of the detector (PHYSICS.md): M = (1 − strength) I + strength Mpol(θ),
-// strength in [0, 1] (0: no filter, 1: ideal polarizer).
+// Partial polarizer of the detector (docs/physics.md "The detector"): M = (1 − strength) I
+// + strength Mpol(θ), strength in [0, 1] (0: no filter, 1: ideal polarizer).
 mat4 muellerLinearPolarizer(float axis_rad, float strength) {
     return (1.0 - strength) * mat4(1.0) + strength * muellerIdealPolarizer(axis_rad);
 }

@@ -6,20 +6,20 @@
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 
-#define SCENE_BINDING 5
+#define SCENE_BINDING kAccumulateSceneBinding
 #include "shared/frame_layout.h"
 #include "lib/dispatch.glsl"
 #include "lib/emission.glsl"
 #include "lib/scene_buffers.glsl"
 #include "lib/surface.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = kTileSize, local_size_y = kTileSize) in;
 
-layout(set = 0, binding = 0, scalar) readonly buffer FrameBuffer { FrameConstants frame; };
-layout(set = 0, binding = 1, scalar) readonly buffer GBuffer { GBufferTexel gbuffer[]; };
-layout(set = 0, binding = 2, scalar) readonly buffer AlbedoBuffer { vec4 albedo[]; };
-layout(set = 0, binding = 3, scalar) buffer AccumBuffer { AccumTexel accum[]; };
-layout(set = 0, binding = 4, scalar) readonly buffer RadianceBuffer { vec4 radiance[]; };
+layout(set = 0, binding = kAccumulateFrameBinding, scalar) readonly buffer FrameBuffer { FrameConstants frame; };
+layout(set = 0, binding = kAccumulateGBufferBinding, scalar) readonly buffer GBuffer { GBufferTexel gbuffer[]; };
+layout(set = 0, binding = kAccumulateAlbedoBinding, scalar) readonly buffer AlbedoBuffer { vec4 albedo[]; };
+layout(set = 0, binding = kAccumulateOutputBinding, scalar) buffer AccumBuffer { AccumTexel accum[]; };
+layout(set = 0, binding = kAccumulateRadianceBinding, scalar) readonly buffer RadianceBuffer { vec4 radiance[]; };
 layout(push_constant, scalar) uniform Push { SamplePush push; };
 
 vec3 previewShading(GBufferTexel g, vec3 surfaceAlbedo) {

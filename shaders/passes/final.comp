@@ -8,17 +8,18 @@
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 #extension GL_EXT_control_flow_attributes : require
 
-#define SCENE_BINDING 5
+#define SCENE_BINDING kFinalSceneBinding
 #include "shared/frame_layout.h"
+#include "shared/resample_layout.h"
 #include "shared/plt_layout.h"
 #include "lib/detector.glsl"
 #include "lib/dispatch.glsl"
 #include "lib/reservoir_shift.glsl"
 #include "lib/resample_pass.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = kTileSize, local_size_y = kTileSize) in;
 
-layout(set = 0, binding = 4, scalar) buffer RadianceBuffer { vec4 radiance[]; };
+layout(set = 0, binding = kFinalRadianceBinding, scalar) buffer RadianceBuffer { vec4 radiance[]; };
 
 // The contribution of one reservoir's sample, measured at the camera (W not applied).
 vec3 resolve(Reservoir r, Receiver rc, uvec2 pixel, inout uint invalid) {

@@ -5,7 +5,7 @@
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 
-#define SCENE_BINDING 4
+#define SCENE_BINDING kGBufferSceneBinding
 #include "shared/frame_layout.h"
 #include "lib/dispatch.glsl"
 #include "lib/random.glsl"
@@ -13,12 +13,12 @@
 #include "lib/textures.glsl"
 #include "lib/surface.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = kTileSize, local_size_y = kTileSize) in;
 
-layout(set = 0, binding = 0, scalar) readonly buffer FrameBuffer { FrameConstants frame; };
-layout(set = 0, binding = 1, scalar) writeonly buffer GBuffer { GBufferTexel gbuffer[]; };
-layout(set = 0, binding = 2, scalar) writeonly buffer AlbedoBuffer { vec4 albedo[]; };
-layout(set = 0, binding = 3, scalar) buffer StatsBuffer { FrameStats stats; };
+layout(set = 0, binding = kGBufferFrameBinding, scalar) readonly buffer FrameBuffer { FrameConstants frame; };
+layout(set = 0, binding = kGBufferOutputBinding, scalar) writeonly buffer GBuffer { GBufferTexel gbuffer[]; };
+layout(set = 0, binding = kGBufferAlbedoBinding, scalar) writeonly buffer AlbedoBuffer { vec4 albedo[]; };
+layout(set = 0, binding = kGBufferStatsBinding, scalar) buffer StatsBuffer { FrameStats stats; };
 layout(push_constant, scalar) uniform Push { SamplePush push; };
 
 void main() {

@@ -6,18 +6,18 @@
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 
-#define SCENE_BINDING 5
+#define SCENE_BINDING kSampleSceneBinding
 #include "shared/frame_layout.h"
 #include "shared/plt_layout.h"
 #include "lib/plt_path.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = kTileSize, local_size_y = kTileSize) in;
 
-layout(set = 0, binding = 0, scalar) readonly buffer FrameBuffer { FrameConstants frame; };
-layout(set = 0, binding = 1, scalar) readonly buffer GBuffer { GBufferTexel gbuffer[]; };
-layout(set = 0, binding = 2, scalar) writeonly buffer VertexBuffer { PathVertex vertices[]; };
-layout(set = 0, binding = 3, scalar) writeonly buffer CountBuffer { uint vertexCounts[]; };
-layout(set = 0, binding = 4, scalar) buffer StatsBuffer { FrameStats stats; };
+layout(set = 0, binding = kSampleFrameBinding, scalar) readonly buffer FrameBuffer { FrameConstants frame; };
+layout(set = 0, binding = kSampleGBufferBinding, scalar) readonly buffer GBuffer { GBufferTexel gbuffer[]; };
+layout(set = 0, binding = kSampleVerticesBinding, scalar) writeonly buffer VertexBuffer { PathVertex vertices[]; };
+layout(set = 0, binding = kSampleCountsBinding, scalar) writeonly buffer CountBuffer { uint vertexCounts[]; };
+layout(set = 0, binding = kSampleStatsBinding, scalar) buffer StatsBuffer { FrameStats stats; };
 layout(push_constant, scalar) uniform Push { TilePush tile; };
 
 void main() {

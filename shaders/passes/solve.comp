@@ -12,7 +12,7 @@
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 #extension GL_EXT_control_flow_attributes : require
 
-#define SCENE_BINDING 7
+#define SCENE_BINDING kSolveSceneBinding
 #include "shared/frame_layout.h"
 #include "shared/plt_layout.h"
 #include "lib/detector.glsl"
@@ -21,22 +21,21 @@
 #include "lib/punctual_lights.glsl"
 #include "lib/reservoir.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = kTileSize, local_size_y = kTileSize) in;
 
-layout(set = 0, binding = 0, scalar) readonly buffer FrameBuffer { FrameConstants frame; };
-layout(set = 0, binding = 1, scalar) readonly buffer GBuffer { GBufferTexel gbuffer[]; };
-layout(set = 0, binding = 2, scalar) readonly buffer VertexBuffer { PathVertex vertices[]; };
-layout(set = 0, binding = 3, scalar) readonly buffer CountBuffer { uint vertexCounts[]; };
-layout(set = 0, binding = 4, scalar) buffer StatsBuffer { FrameStats stats; };
-layout(set = 0, binding = 5, scalar) writeonly buffer RadianceBuffer { vec4 radiance[]; };
-layout(set = 0, binding = 6, scalar) readonly buffer ResampleBuffer { ResampleConstants resampling; };
+layout(set = 0, binding = kSolveFrameBinding, scalar) readonly buffer FrameBuffer { FrameConstants frame; };
+layout(set = 0, binding = kSolveGBufferBinding, scalar) readonly buffer GBuffer { GBufferTexel gbuffer[]; };
+layout(set = 0, binding = kSolveVerticesBinding, scalar) readonly buffer VertexBuffer { PathVertex vertices[]; };
+layout(set = 0, binding = kSolveCountsBinding, scalar) readonly buffer CountBuffer { uint vertexCounts[]; };
+layout(set = 0, binding = kSolveStatsBinding, scalar) buffer StatsBuffer { FrameStats stats; };
+layout(set = 0, binding = kSolveRadianceBinding, scalar) writeonly buffer RadianceBuffer { vec4 radiance[]; };
+layout(set = 0, binding = kSolveResampleBinding, scalar) readonly buffer ResampleBuffer { ResampleConstants resampling; };
 layout(push_constant, scalar) uniform Push { TilePush tile; };
 // 0: the plt-only pipeline. lavapipe executes both sides of every branch under a mask, so
 // code that a pipeline never needs costs time unless a constant removes it.
-layout(constant_id = 0) const uint kResamplingPipeline = 1u;
+layout(constant_id = kSolveResamplingConstantId) const uint kResamplingPipeline = 1u;
 
 uint slotBase;
-bool resampleFrame;  // this frame stores reservoirs (tile.resample in a resampling pipeline)
 WavelengthSample wavelengths;
 float sampleWavelengthsU;  // the uniform the wavelengths came from (stored with samples)
 
@@ -474,7 +473,6 @@ void main() {
     uint pixelIndex = pixel.y * frame.dispatch.imageSize.x + pixel.x;
     uint count = min(vertexCounts[slot], kPathSlots);
     bool resample = kResamplingPipeline != 0u && tile.resample != 0u;
-    resampleFrame = resample;
     if (count == 0u) {
         radiance[pixelIndex] = vec4(0.0);
         if (resample) storeEmpty(pixelIndex);

@@ -7,13 +7,14 @@
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 
-#define SCENE_BINDING 4
+#define SCENE_BINDING kTemporalSceneBinding
 #include "shared/frame_layout.h"
+#include "shared/resample_layout.h"
 #include "lib/dispatch.glsl"
 #include "lib/reservoir_shift.glsl"
 #include "lib/resample_pass.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = kTileSize, local_size_y = kTileSize) in;
 
 void main() {
     uvec2 pixel;

@@ -6,6 +6,21 @@
 
 HD_BEGIN_NAMESPACE
 
+// gbuffer.comp's bindings (set 0); the scene's follow from kGBufferSceneBinding.
+HD_CONST(uint, kGBufferFrameBinding, 0u);   // FrameConstants
+HD_CONST(uint, kGBufferOutputBinding, 1u);  // GBufferTexel per pixel (written)
+HD_CONST(uint, kGBufferAlbedoBinding, 2u);  // vec4 per pixel (written)
+HD_CONST(uint, kGBufferStatsBinding, 3u);   // FrameStats
+HD_CONST(uint, kGBufferSceneBinding, 4u);
+
+// accumulate.comp's bindings; the scene's follow from kAccumulateSceneBinding.
+HD_CONST(uint, kAccumulateFrameBinding, 0u);
+HD_CONST(uint, kAccumulateGBufferBinding, 1u);
+HD_CONST(uint, kAccumulateAlbedoBinding, 2u);
+HD_CONST(uint, kAccumulateOutputBinding, 3u);    // AccumTexel per pixel
+HD_CONST(uint, kAccumulateRadianceBinding, 4u);  // this round's beauty (plt and resampling)
+HD_CONST(uint, kAccumulateSceneBinding, 5u);
+
 struct FrameConstants {
     mat4 worldFromCamera;    // camera looks down -Z
     mat4 prevWorldToClip;    // previous frame's view-projection, for motion vectors

@@ -19,6 +19,27 @@ HD_CONST(uint, kGratingConnectionVertices, 2u);
 // total: 13 x 2 x 2048 plus the carry loops fit.
 HD_CONST(uint, kMaxRaysPerInvocation, kMaxPathVertices + 1u + 2u * kGratingConnectionVertices);
 
+// sample.comp's bindings (set 0); the scene's follow from kSampleSceneBinding.
+HD_CONST(uint, kSampleFrameBinding, 0u);     // FrameConstants
+HD_CONST(uint, kSampleGBufferBinding, 1u);   // GBufferTexel per pixel
+HD_CONST(uint, kSampleVerticesBinding, 2u);  // PathVertex, kPathSlots per tile pixel (written)
+HD_CONST(uint, kSampleCountsBinding, 3u);    // vertices recorded per tile pixel (written)
+HD_CONST(uint, kSampleStatsBinding, 4u);     // FrameStats
+HD_CONST(uint, kSampleSceneBinding, 5u);
+
+// solve.comp's bindings; the scene's follow from kSolveSceneBinding.
+HD_CONST(uint, kSolveFrameBinding, 0u);
+HD_CONST(uint, kSolveGBufferBinding, 1u);
+HD_CONST(uint, kSolveVerticesBinding, 2u);
+HD_CONST(uint, kSolveCountsBinding, 3u);
+HD_CONST(uint, kSolveStatsBinding, 4u);
+HD_CONST(uint, kSolveRadianceBinding, 5u);  // vec4 per pixel: this round's RGB (written)
+HD_CONST(uint, kSolveResampleBinding, 6u);  // ResampleConstants (read in resampling frames)
+HD_CONST(uint, kSolveSceneBinding, 7u);
+// solve.comp's specialization constant: 1 builds the resampling variant (stores
+// candidate reservoirs), 0 the plt-only one.
+HD_CONST(uint, kSolveResamplingConstantId, 0u);
+
 // Lobe kinds a vertex's outgoing direction was sampled from.
 HD_CONST(uint, kLobeDiffuse, 0u);
 HD_CONST(uint, kLobeGlossyReflection, 1u);

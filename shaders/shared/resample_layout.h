@@ -67,7 +67,7 @@ struct StoredBeam {
 HD_CHECK_SIZE(StoredBeam, 60);
 HD_CHECK_OFFSET(StoredBeam, coherence, 44);
 
-// StoredBeam flags (s3Frame.z >> 16).
+// StoredBeam flags (frameFlags >> 16).
 HD_CONST(uint, kBeamHeroOnly, 1u);  // a dispersive vertex collapsed the beam to the hero
 
 // Which estimator normalizes a merged reservoir (--bias).
@@ -82,6 +82,18 @@ HD_CONST(uint, kTargetResponse, 1u);  // luminance after x1's scatter toward the
 // TilePush.resample says which.
 HD_CONST(uint, kFinalFromCurrent, 1u);
 HD_CONST(uint, kFinalFromSpatial, 2u);
+
+// The bindings every resampling pass (temporal, spatial, final) shares (set 0,
+// lib/resample_pass.glsl); final adds kFinalRadianceBinding; the scene's follow from
+// kTemporalSceneBinding, kSpatialSceneBinding and kFinalSceneBinding.
+HD_CONST(uint, kResampleFrameBinding, 0u);      // FrameConstants
+HD_CONST(uint, kResampleGBufferBinding, 1u);    // GBufferTexel per pixel
+HD_CONST(uint, kResampleConstantsBinding, 2u);  // ResampleConstants
+HD_CONST(uint, kResampleStatsBinding, 3u);      // FrameStats
+HD_CONST(uint, kTemporalSceneBinding, 4u);
+HD_CONST(uint, kSpatialSceneBinding, 4u);
+HD_CONST(uint, kFinalRadianceBinding, 4u);  // vec4 per pixel: the resolved RGB (written)
+HD_CONST(uint, kFinalSceneBinding, 5u);
 
 // Per frame, uploaded by the host; bound as a storage buffer by every resampling pass.
 struct ResampleConstants {

@@ -15,6 +15,23 @@ HD_CONST(uint, kBvhMaxLeafCount, 31u);   // what the 5 remaining bits can hold
 // as truncated, never silently shortened. Far below lavapipe's 65,535 total loop cap.
 HD_CONST(uint, kTraversalBudget, 2048u);
 
+// The scene's buffers in set 0, relative to a pass's first scene binding (its
+// k<Pass>SceneBinding): declared once in lib/scene_buffers.glsl, bound by GpuScene.
+// Triangles and nodes are uniform texel buffers (RGBA32UI), the rest storage buffers.
+HD_CONST(uint, kSceneTriangleTexels, 0u);   // GpuTriangle, 3 texels each
+HD_CONST(uint, kSceneShading, 1u);          // GpuTriangleShading
+HD_CONST(uint, kSceneNodeTexels, 2u);       // GpuBvhNode, 4 texels each
+HD_CONST(uint, kSceneMaterials, 3u);        // GpuMaterial
+HD_CONST(uint, kSceneTextures, 4u);         // GpuTexture
+HD_CONST(uint, kSceneTexels, 5u);           // packed RGBA8 texels
+HD_CONST(uint, kSceneMaterialSpectra, 6u);  // GpuMaterialSpectrum
+HD_CONST(uint, kSceneEmissive, 7u);         // GpuEmissiveTriangle alias table
+HD_CONST(uint, kScenePunctualLights, 8u);   // GpuPunctualLight
+HD_CONST(uint, kSceneGratings, 9u);         // GpuGrating per material
+HD_CONST(uint, kSceneUpliftTable, 10u);     // shared/uplift_table.h
+HD_CONST(uint, kSceneGratingPlanes, 11u);   // GpuGratingPlane
+HD_CONST(uint, kSceneBindingCount, 12u);
+
 // Geometry for intersection: 48 bytes.
 struct GpuTriangle {
     vec3 v0;

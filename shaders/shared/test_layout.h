@@ -5,6 +5,18 @@
 
 HD_BEGIN_NAMESPACE
 
+// bvh_trace.comp: rays in, results out, the scene from kTraceSceneBinding; its
+// workgroup size is specialization constant kTraceWorkgroupSizeConstantId.
+HD_CONST(uint, kTraceRaysBinding, 0u);
+HD_CONST(uint, kTraceResultsBinding, 1u);
+HD_CONST(uint, kTraceSceneBinding, 2u);
+HD_CONST(uint, kTraceWorkgroupSizeConstantId, 0u);
+
+// loop_counter.comp and big_buffer.comp: one storage buffer each.
+HD_CONST(uint, kLoopCounterBinding, 0u);
+HD_CONST(uint, kBigBufferMismatchesBinding, 0u);
+HD_CONST(uint, kBigBufferWorkgroupSize, 64u);
+
 struct TraceRay {
     vec3 origin;
     float tMax;

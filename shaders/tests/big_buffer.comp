@@ -9,8 +9,8 @@
 
 layout(buffer_reference, scalar, buffer_reference_align = 4) buffer Words { uint word[]; };
 
-layout(local_size_x = 64) in;
-layout(set = 0, binding = 0, scalar) buffer Mismatches { uint mismatches; };
+layout(local_size_x = kBigBufferWorkgroupSize) in;
+layout(set = 0, binding = kBigBufferMismatchesBinding, scalar) buffer Mismatches { uint mismatches; };
 layout(push_constant, scalar) uniform Push { BigBufferPush push; };
 
 void main() {

@@ -4,14 +4,14 @@
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 
-#define SCENE_BINDING 2
 #include "shared/test_layout.h"
+#define SCENE_BINDING kTraceSceneBinding
 #include "lib/bvh.glsl"
 
-// Workgroup size is a specialization constant (constant_id 0), set by the host.
-layout(local_size_x_id = 0) in;
-layout(set = 0, binding = 0, scalar) readonly buffer Rays { TraceRay rays[]; };
-layout(set = 0, binding = 1, scalar) writeonly buffer Results { TraceResult results[]; };
+// Workgroup size is a specialization constant, set by the host.
+layout(local_size_x_id = kTraceWorkgroupSizeConstantId) in;
+layout(set = 0, binding = kTraceRaysBinding, scalar) readonly buffer Rays { TraceRay rays[]; };
+layout(set = 0, binding = kTraceResultsBinding, scalar) writeonly buffer Results { TraceResult results[]; };
 layout(push_constant, scalar) uniform Push { TracePush push; };
 
 void main() {

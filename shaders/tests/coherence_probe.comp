@@ -5,11 +5,12 @@
 #extension GL_EXT_scalar_block_layout : require
 
 #include "shared/coherence_probe.h"
+#include "shared/probe_layout.h"
 #include "lib/grating.glsl"
 
-layout(local_size_x = 64) in;
-layout(set = 0, binding = 0, scalar) readonly buffer Rows { CoherenceProbeRow rows[]; };
-layout(set = 0, binding = 1, scalar) writeonly buffer Results { CoherenceProbeResult results[]; };
+layout(local_size_x = kProbeWorkgroupSize) in;
+layout(set = 0, binding = kProbeRowsBinding, scalar) readonly buffer Rows { CoherenceProbeRow rows[]; };
+layout(set = 0, binding = kProbeResultsBinding, scalar) writeonly buffer Results { CoherenceProbeResult results[]; };
 layout(push_constant, scalar) uniform Push { CoherenceProbePush push; };
 
 float value[kCoherenceProbeValues];

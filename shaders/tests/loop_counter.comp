@@ -7,7 +7,7 @@
 #include "shared/test_layout.h"
 
 layout(local_size_x = 1) in;
-layout(set = 0, binding = 0, scalar) buffer Counter { uint trips; uint finished; };
+layout(set = 0, binding = kLoopCounterBinding, scalar) buffer Counter { uint trips; uint finished; };
 layout(push_constant, scalar) uniform Push { LoopPush push; };
 
 void main() {

@@ -4,15 +4,16 @@
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_scalar_block_layout : require
 #include "shared/optics_probe.h"
+#include "shared/probe_layout.h"
 #include "lib/complex.glsl"
 #include "lib/stokes.glsl"
 #include "lib/fresnel.glsl"
 #include "lib/metals.glsl"
 #include "lib/thin_film.glsl"
 
-layout(local_size_x = 64) in;
-layout(set = 0, binding = 0, scalar) readonly buffer Inputs { OpticsProbeInput rows[]; };
-layout(set = 0, binding = 1, scalar) writeonly buffer Outputs { OpticsProbeOutput results[]; };
+layout(local_size_x = kProbeWorkgroupSize) in;
+layout(set = 0, binding = kProbeRowsBinding, scalar) readonly buffer Inputs { OpticsProbeInput rows[]; };
+layout(set = 0, binding = kProbeResultsBinding, scalar) writeonly buffer Outputs { OpticsProbeOutput results[]; };
 layout(push_constant, scalar) uniform Push { OpticsProbePush push; };
 
 OpticsProbeOutput evaluate(OpticsProbeInput row) {

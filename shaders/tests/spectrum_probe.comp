@@ -6,16 +6,17 @@
 #extension GL_EXT_scalar_block_layout : require
 
 #include "shared/spectrum_probe.h"
+#include "shared/probe_layout.h"
 #include "lib/spectrum.glsl"
 #include "lib/sampling.glsl"
 #include "lib/microfacet.glsl"
 
-layout(local_size_x = 64) in;
+layout(local_size_x = kProbeWorkgroupSize) in;
 
-layout(scalar, binding = 0) readonly buffer Rows { SpectrumProbeRow rows[]; };
-layout(scalar, binding = 1) writeonly buffer Results { SpectrumProbeResult results[]; };
-layout(scalar, binding = 2) readonly buffer AliasTable { GpuEmissiveTriangle aliasTable[]; };
-layout(scalar, binding = 3) readonly buffer UpliftTable { float upliftTable[]; };
+layout(scalar, binding = kProbeRowsBinding) readonly buffer Rows { SpectrumProbeRow rows[]; };
+layout(scalar, binding = kProbeResultsBinding) writeonly buffer Results { SpectrumProbeResult results[]; };
+layout(scalar, binding = kProbeAliasTableBinding) readonly buffer AliasTable { GpuEmissiveTriangle aliasTable[]; };
+layout(scalar, binding = kProbeUpliftTableBinding) readonly buffer UpliftTable { float upliftTable[]; };
 layout(push_constant, scalar) uniform Push { SpectrumProbePush push; };
 
 #include "lib/uplift.glsl"

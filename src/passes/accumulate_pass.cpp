@@ -4,7 +4,12 @@ namespace huygens::passes {
 
 AccumulatePass::AccumulatePass(vk::Context& context, const Inputs& in, const vk::Buffer* accum)
     : pipeline_(scenePipeline(context, "accumulate", sizeof(gpu::SamplePush),
-                              {in.frame, in.gbuffer, in.albedo, accum, in.radiance}, *in.scene)) {}
+                              {{gpu::kAccumulateFrameBinding, in.frame},
+                               {gpu::kAccumulateGBufferBinding, in.gbuffer},
+                               {gpu::kAccumulateAlbedoBinding, in.albedo},
+                               {gpu::kAccumulateOutputBinding, accum},
+                               {gpu::kAccumulateRadianceBinding, in.radiance}},
+                              gpu::kAccumulateSceneBinding, *in.scene)) {}
 
 void AccumulatePass::record(const RecordContext& rc, const gpu::TileDispatch& dispatch,
                             const gpu::SamplePush& push) const {

@@ -4,7 +4,11 @@ namespace huygens::passes {
 
 GBufferPass::GBufferPass(vk::Context& context, const Inputs& in, const Outputs& out)
     : pipeline_(scenePipeline(context, "gbuffer", sizeof(gpu::SamplePush),
-                              {in.frame, out.gbuffer, out.albedo, out.stats}, *in.scene)) {}
+                              {{gpu::kGBufferFrameBinding, in.frame},
+                               {gpu::kGBufferOutputBinding, out.gbuffer},
+                               {gpu::kGBufferAlbedoBinding, out.albedo},
+                               {gpu::kGBufferStatsBinding, out.stats}},
+                              gpu::kGBufferSceneBinding, *in.scene)) {}
 
 void GBufferPass::record(const RecordContext& rc, const gpu::TileDispatch& dispatch,
                          const gpu::SamplePush& push) const {

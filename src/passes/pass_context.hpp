@@ -32,12 +32,13 @@ class GpuScene;
 
 namespace huygens::passes {
 
-// A pass pipeline whose first bindings are the pass's own buffers and whose next ones
-// are the scene's (lib/scene_buffers.glsl with SCENE_BINDING = own.size());
-// specialization: the shader's own constants (ids below gpu::kSceneFeaturesConstantId);
-// the scene's feature mask is added (shared/scene_features.h).
+// A pass pipeline over the pass's own bindings (ids from its shared/*_layout.h) and the
+// scene's, from `sceneBinding` on (lib/scene_buffers.glsl with SCENE_BINDING the pass's
+// k<Pass>SceneBinding); specialization: the shader's own constants (ids below
+// gpu::kSceneFeaturesConstantId); the scene's feature mask is added
+// (shared/scene_features.h).
 vk::ComputePipeline scenePipeline(vk::Context& context, const char* shader, std::uint32_t pushConstantBytes,
-                                  std::vector<const vk::Buffer*> own, const GpuScene& scene,
+                                  std::vector<vk::Binding> own, std::uint32_t sceneBinding, const GpuScene& scene,
                                   std::vector<vk::SpecializationConstant> specialization = {});
 
 }  // namespace huygens::passes

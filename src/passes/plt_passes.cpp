@@ -17,7 +17,12 @@ std::uint32_t tileWorkgroups(const gpu::TilePush& tile) {
 SamplePass::SamplePass(vk::Context& context, const vk::Buffer* frame, const vk::Buffer* gbuffer,
                        const PathBuffers& paths, const vk::Buffer* stats, const GpuScene& scene)
     : pipeline_(scenePipeline(context, "sample", sizeof(gpu::TilePush),
-                              {frame, gbuffer, paths.vertices, paths.vertexCount, stats}, scene)) {}
+                              {{gpu::kSampleFrameBinding, frame},
+                               {gpu::kSampleGBufferBinding, gbuffer},
+                               {gpu::kSampleVerticesBinding, paths.vertices},
+                               {gpu::kSampleCountsBinding, paths.vertexCount},
+                               {gpu::kSampleStatsBinding, stats}},
+                              gpu::kSampleSceneBinding, scene)) {}
 
 void SamplePass::record(const RecordContext& rc, const gpu::TilePush& tile) const {
     timed(rc, "sample", [&] { pipeline_.dispatch(rc.commands, tileWorkgroups(tile), 1, 1, &tile); });
@@ -27,8 +32,14 @@ SolvePass::SolvePass(vk::Context& context, const vk::Buffer* frame, const vk::Bu
                      const PathBuffers& paths, const vk::Buffer* stats, const vk::Buffer* radiance,
                      const vk::Buffer* resampleConstants, const GpuScene& scene, bool resamples)
     : pipeline_(scenePipeline(context, "solve", sizeof(gpu::TilePush),
-                              {frame, gbuffer, paths.vertices, paths.vertexCount, stats, radiance, resampleConstants},
-                              scene, {{0, resamples ? 1u : 0u}})) {}
+                              {{gpu::kSolveFrameBinding, frame},
+                               {gpu::kSolveGBufferBinding, gbuffer},
+                               {gpu::kSolveVerticesBinding, paths.vertices},
+                               {gpu::kSolveCountsBinding, paths.vertexCount},
+                               {gpu::kSolveStatsBinding, stats},
+                               {gpu::kSolveRadianceBinding, radiance},
+                               {gpu::kSolveResampleBinding, resampleConstants}},
+                              gpu::kSolveSceneBinding, scene, {{gpu::kSolveResamplingConstantId, resamples ? 1u : 0u}})) {}
 
 void SolvePass::record(const RecordContext& rc, const gpu::TilePush& tile) const {
     timed(rc, "solve", [&] { pipeline_.dispatch(rc.commands, tileWorkgroups(tile), 1, 1, &tile); });

@@ -11,11 +11,14 @@ static_assert(2 * gpu::kMaxSpatialNeighbours * 2 * gpu::kTraversalBudget + 8192 
               "spatial reuse's loop budget exceeds lavapipe's per-invocation loop cap");
 
 ResamplePass::ResamplePass(vk::Context& context, const char* shader, const ResampleBindings& b,
-                           std::vector<const vk::Buffer*> extra, const GpuScene& scene)
+                           std::vector<vk::Binding> extra, std::uint32_t sceneBinding, const GpuScene& scene)
     : name_(shader) {
-    std::vector<const vk::Buffer*> own{b.frame, b.gbuffer, b.constants, b.stats};
+    std::vector<vk::Binding> own{{gpu::kResampleFrameBinding, b.frame},
+                                 {gpu::kResampleGBufferBinding, b.gbuffer},
+                                 {gpu::kResampleConstantsBinding, b.constants},
+                                 {gpu::kResampleStatsBinding, b.stats}};
     own.insert(own.end(), extra.begin(), extra.end());
-    pipeline_ = scenePipeline(context, shader, sizeof(gpu::TilePush), own, scene);
+    pipeline_ = scenePipeline(context, shader, sizeof(gpu::TilePush), own, sceneBinding, scene);
 }
 
 void ResamplePass::record(const RecordContext& rc, const gpu::TileDispatch& dispatch, const gpu::TilePush& push) const {

@@ -17,11 +17,12 @@ struct ResampleBindings {
     const vk::Buffer* stats;
 };
 
-// One full-frame resampling pass; `extra` buffers follow the shared four.
+// One full-frame resampling pass: the shared four bindings, the pass's `extra` ones and
+// the scene's from `sceneBinding` (shared/resample_layout.h names them).
 class ResamplePass {
 public:
     ResamplePass(vk::Context& context, const char* shader, const ResampleBindings& bindings,
-                 std::vector<const vk::Buffer*> extra, const GpuScene& scene);
+                 std::vector<vk::Binding> extra, std::uint32_t sceneBinding, const GpuScene& scene);
     void record(const RecordContext& rc, const gpu::TileDispatch& dispatch, const gpu::TilePush& push) const;
 
 private:

@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "huygens/error.hpp"
+#include "scene/gltf_error.hpp"
 
 namespace huygens::detail {
 namespace {
@@ -70,10 +71,6 @@ T load(const unsigned char* bytes) {  // glTF data is little-endian and may be u
     T value;
     std::memcpy(&value, bytes, sizeof(T));
     return value;
-}
-
-[[noreturn]] void fail(const std::string& what, const std::string& problem) {
-    throw InputError(what + ": " + problem);
 }
 
 void requireType(const AccessorData& data, int type, const std::string& what) {

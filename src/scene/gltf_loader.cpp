@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "huygens/error.hpp"
+#include "scene/gltf_error.hpp"
 #include "scene/gltf_materials.hpp"
 #include "scene/gltf_model.hpp"
 #include "scene/gltf_primitives.hpp"
@@ -23,10 +24,6 @@
 namespace huygens {
 namespace detail {
 namespace {
-
-[[noreturn]] void fail(const std::string& what, const std::string& problem) {
-    throw InputError(what + ": " + problem);
-}
 
 std::string label(const char* kind, const std::string& name, std::size_t index) {
     return name.empty() ? std::string(kind) + " " + std::to_string(index)

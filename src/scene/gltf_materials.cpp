@@ -1,20 +1,18 @@
 #include "scene/gltf_materials.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <map>
 #include <optional>
 
 #include "huygens/error.hpp"
+#include "scene/gltf_error.hpp"
+#include "scene/grating_extras.hpp"
+#include "scene/metal_extras.hpp"
 
 namespace huygens::detail {
 namespace {
-
-[[noreturn]] void fail(const std::string& what, const std::string& problem) {
-    throw InputError(what + ": " + problem);
-}
 
 std::string materialLabel(const tinygltf::Material& material, std::size_t index) {
     return material.name.empty() ? "material " + std::to_string(index)
@@ -230,7 +228,9 @@ Material convertMaterial(const tinygltf::Material& source, const std::string& wh
                                            source.emissiveTexture.texCoord,
                                            what + " emissiveTexture");
     material.doubleSided = source.doubleSided;
-    material.extrasJson = toJsonText(source.extras);
+    const nlohmann::json extras = toJson(source.extras);
+    material.grating = parseGratingExtras(extras, material.name);
+    material.metal = parseMetalExtras(extras, material.name);
 
     const tinygltf::ExtensionMap& extensions = source.extensions;
     if (auto* strength = findExtension(extensions, "KHR_materials_emissive_strength", what)) {
@@ -277,83 +277,26 @@ Material convertMaterial(const tinygltf::Material& source, const std::string& wh
     return material;
 }
 
-// ---- JSON text ------------------------------------------------------------------------
-
-void appendJsonString(const std::string& text, std::string& out) {
-    out += '"';
-    for (unsigned char c : text) {
-        switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\b': out += "\\b"; break;
-        case '\f': out += "\\f"; break;
-        case '\n': out += "\\n"; break;
-        case '\r': out += "\\r"; break;
-        case '\t': out += "\\t"; break;
-        default:
-            if (c < 0x20) {
-                static const char hex[] = "0123456789abcdef";
-                out += "\\u00";
-                out += hex[c >> 4];
-                out += hex[c & 15];
-            } else {
-                out += char(c);  // UTF-8 passes through unchanged
-            }
-        }
-    }
-    out += '"';
-}
-
-void appendJson(const tinygltf::Value& value, std::string& out) {
-    switch (value.Type()) {
-    case tinygltf::BOOL_TYPE: out += value.Get<bool>() ? "true" : "false"; break;
-    case tinygltf::INT_TYPE: out += std::to_string(value.Get<int>()); break;
-    case tinygltf::REAL_TYPE: {
-        const double number = value.Get<double>();
-        if (!std::isfinite(number)) {
-            out += "null";  // JSON has no infinities
-            break;
-        }
-        char buffer[32];
-        auto result = std::to_chars(buffer, buffer + sizeof buffer, number);
-        out.append(buffer, result.ptr);
-        break;
-    }
-    case tinygltf::STRING_TYPE: appendJsonString(value.Get<std::string>(), out); break;
-    case tinygltf::ARRAY_TYPE: {
-        out += '[';
-        const auto& array = value.Get<tinygltf::Value::Array>();
-        for (std::size_t i = 0; i < array.size(); ++i) {
-            if (i) out += ',';
-            appendJson(array[i], out);
-        }
-        out += ']';
-        break;
-    }
-    case tinygltf::OBJECT_TYPE: {
-        out += '{';
-        bool first = true;
-        for (const auto& [key, member] : value.Get<tinygltf::Value::Object>()) {
-            if (!first) out += ',';
-            first = false;
-            appendJsonString(key, out);
-            out += ':';
-            appendJson(member, out);
-        }
-        out += '}';
-        break;
-    }
-    default: out += "null"; break;  // null, and binary (which JSON parsing never yields)
-    }
-}
-
 }  // namespace
 
-std::string toJsonText(const tinygltf::Value& value) {
-    if (value.Type() == tinygltf::NULL_TYPE) return {};
-    std::string out;
-    appendJson(value, out);
-    return out;
+nlohmann::json toJson(const tinygltf::Value& value) {
+    switch (value.Type()) {
+        case tinygltf::BOOL_TYPE: return value.Get<bool>();
+        case tinygltf::INT_TYPE: return value.Get<int>();
+        case tinygltf::REAL_TYPE: return value.Get<double>();
+        case tinygltf::STRING_TYPE: return value.Get<std::string>();
+        case tinygltf::ARRAY_TYPE: {
+            nlohmann::json array = nlohmann::json::array();
+            for (const tinygltf::Value& element : value.Get<tinygltf::Value::Array>()) array.push_back(toJson(element));
+            return array;
+        }
+        case tinygltf::OBJECT_TYPE: {
+            nlohmann::json object = nlohmann::json::object();
+            for (const auto& [key, member] : value.Get<tinygltf::Value::Object>()) object[key] = toJson(member);
+            return object;
+        }
+        default: return nullptr;  // null, and binary (which JSON parsing never yields)
+    }
 }
 
 std::string oneLine(const std::string& text) {

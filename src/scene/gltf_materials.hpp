@@ -3,6 +3,7 @@
 #pragma once
 #include <string>
 
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include "huygens/scene.hpp"
@@ -19,8 +20,8 @@ void convertMaterials(const tinygltf::Model& model, Scene& scene);
 // own default has metallic 1, which renders as a grey conductor, not as "no material".
 Material defaultMaterial();
 
-// Serializes a tinygltf value as JSON text ("" for a null value: no extras).
-std::string toJsonText(const tinygltf::Value& value);
+// A tinygltf value (a material's extras) as JSON.
+nlohmann::json toJson(const tinygltf::Value& value);
 
 // A tinygltf error or warning text (several lines) as one trimmed line.
 std::string oneLine(const std::string& text);

@@ -6,14 +6,11 @@
 #include <vector>
 
 #include "huygens/error.hpp"
+#include "scene/gltf_error.hpp"
 #include "scene/gltf_accessors.hpp"
 
 namespace huygens::detail {
 namespace {
-
-[[noreturn]] void fail(const std::string& what, const std::string& problem) {
-    throw InputError(what + ": " + problem);
-}
 
 bool finite(const glm::dvec3& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);

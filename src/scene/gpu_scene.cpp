@@ -41,7 +41,7 @@ gpu::GpuMaterial packMaterial(const Material& m) {
     g.filmThicknessTexture = textureIndex(m.thinFilm.thicknessTexture);
     g.normalTexture = textureIndex(m.normalTexture);
     g.normalScale = m.normalScale;
-    g.metal = parseMetalExtras(m).value_or(gpu::kInvalidIndex);
+    g.metal = m.metal ? gpuMetalId(*m.metal) : gpu::kInvalidIndex;
     g.specular = m.specularFactor;
     g.dispersion = m.dispersion;
     return g;
@@ -128,8 +128,7 @@ PackedScene packScene(const Scene& scene, const std::vector<PunctualLight>& extr
     for (const Material& m : scene.materials) {
         packed.materials.push_back(packMaterial(m));
         packed.materialSpectra.push_back(packSpectrum(m));
-        const std::optional<GratingParams> grating = parseGratingExtras(m);
-        packed.materialGratings.push_back(grating ? packGrating(*grating) : gpu::GpuGrating{});
+        packed.materialGratings.push_back(m.grating ? packGrating(*m.grating) : gpu::GpuGrating{});
     }
     packed.gratingPlanes = findGratingPlanes(packed.triangles, packed.materialGratings);
     for (const Texture& t : scene.textures) {
@@ -184,14 +183,25 @@ GpuScene::GpuScene(vk::Context& context, const Scene& scene, const std::vector<P
     features_ = specialize ? packed.features : gpu::kSceneFeaturesAll;
 }
 
-std::vector<const vk::Buffer*> GpuScene::bindings() const {
-    return {&triangles_, &shading_, &nodes_,  &materials_, &textures_, &texels_,
-            &spectra_,   &emissive_, &lights_, &gratings_, &uplift_, &gratingPlanes_};
+std::vector<vk::Binding> GpuScene::bindings(std::uint32_t firstBinding) const {
+    using vk::DescriptorKind;
+    const auto at = [&](std::uint32_t offset, const vk::Buffer& buffer,
+                        DescriptorKind kind = DescriptorKind::StorageBuffer) {
+        return vk::Binding{firstBinding + offset, &buffer, kind};
+    };
+    return {at(gpu::kSceneTriangleTexels, triangles_, DescriptorKind::TexelBuffer),
+            at(gpu::kSceneShading, shading_),
+            at(gpu::kSceneNodeTexels, nodes_, DescriptorKind::TexelBuffer),
+            at(gpu::kSceneMaterials, materials_),
+            at(gpu::kSceneTextures, textures_),
+            at(gpu::kSceneTexels, texels_),
+            at(gpu::kSceneMaterialSpectra, spectra_),
+            at(gpu::kSceneEmissive, emissive_),
+            at(gpu::kScenePunctualLights, lights_),
+            at(gpu::kSceneGratings, gratings_),
+            at(gpu::kSceneUpliftTable, uplift_),
+            at(gpu::kSceneGratingPlanes, gratingPlanes_)};
 }
-
-const std::vector<const vk::Buffer*> GpuScene::allBuffers() const {
-    return {&triangles_, &shading_, &nodes_,  &materials_, &textures_, &texels_,
-            &emissive_,  &lights_,  &spectra_, &gratings_, &uplift_, &gratingPlanes_};
-}
+static_assert(gpu::kSceneBindingCount == 12, "GpuScene::bindings lists every scene binding");
 
 }  // namespace huygens

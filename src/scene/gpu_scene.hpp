@@ -9,6 +9,7 @@
 #include "shared/grating_layout.h"
 #include "shared/scene_layout.h"
 #include "vk/buffer.hpp"
+#include "vk/pipeline.hpp"
 
 namespace huygens {
 
@@ -42,13 +43,10 @@ public:
     GpuScene(vk::Context& context, const Scene& scene, const std::vector<PunctualLight>& extraLights = {},
              bool specialize = true);
 
-    // In the order of lib/scene_buffers.glsl (bindings SCENE_BINDING + 0..11).
-    std::vector<const vk::Buffer*> bindings() const;
-    // Which of those are texel buffers (triangles, nodes), for a scene at `firstBinding`.
-    static std::vector<std::uint32_t> texelBindings(std::uint32_t firstBinding) {
-        return {firstBinding + 0, firstBinding + 2};
-    }
-    const std::vector<const vk::Buffer*> allBuffers() const;
+    // The scene's bindings for a pass whose scene bindings start at `firstBinding` (its
+    // k<Pass>SceneBinding): ids firstBinding + kScene* (shared/scene_layout.h), as
+    // lib/scene_buffers.glsl declares them.
+    std::vector<vk::Binding> bindings(std::uint32_t firstBinding) const;
     const vk::Buffer* emissiveBuffer() const { return &emissive_; }  // GpuEmissiveTriangle
     const vk::Buffer* lightBuffer() const { return &lights_; }       // GpuPunctualLight
     const vk::Buffer* spectrumBuffer() const { return &spectra_; }   // GpuMaterialSpectrum

@@ -3,6 +3,7 @@
 // most likely a typo), tolerant outside it (extras belong to every tool).
 #include "scene/grating_extras.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <initializer_list>
 #include <numbers>
@@ -30,15 +31,15 @@ public:
         return it == grating_.end() ? nullptr : &*it;
     }
 
-    // A finite number for which `valid` holds; `range` says which, for the message.
-    template <typename Valid>
-    float number(const char* field, float fallback, Valid valid, const char* range) const {
+    // A finite number; its range is validateGrating's. `range` names it for the message.
+    float number(const char* field, float fallback, const char* range) const {
         const Json* value = find(field);
         if (!value) return fallback;
-        const bool ok = value->is_number() && std::isfinite(value->get<double>()) && valid(value->get<double>());
-        if (!ok) fail(field, "must be a number " + std::string(range) + " (got " + value->dump() + ")");
+        if (!value->is_number() || !std::isfinite(value->get<double>()))
+            fail(field, "must be a number " + std::string(range) + " (got " + value->dump() + ")");
         return static_cast<float>(value->get<double>());
     }
+    const std::string& where() const { return where_; }
 
     void checkKnownFields(std::initializer_list<const char*> known) const {
         for (auto it = grating_.begin(); it != grating_.end(); ++it) {
@@ -77,11 +78,29 @@ std::uint32_t readOrders(const FieldReader& reader) {
 
 }  // namespace
 
-std::optional<GratingParams> parseGratingExtras(std::string_view extrasJson, const std::string& materialName) {
-    if (extrasJson.empty()) return std::nullopt;
-    const Json extras = Json::parse(extrasJson, nullptr, /*allow_exceptions=*/false);
-    if (extras.is_discarded())
-        throw InputError("material \"" + materialName + "\": extras are not valid JSON");
+// One line per rule, shared by the extras reader and scenes built in code.
+static std::string shortNumber(float x) {
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, x).ptr;
+    return std::string(buffer, end);
+}
+
+void validateGrating(const Grating& g, const std::string& where) {
+    auto require = [&](bool ok, const char* field, const char* range, float value) {
+        if (!ok) throw InputError(where + "." + field + " must be a number " + range + " (got " + shortNumber(value) + ")");
+    };
+    require(std::isfinite(g.pitch_um) && g.pitch_um > 0.0f, "pitch_um", "> 0", g.pitch_um);
+    require(g.phase_rad >= 0.0f && g.phase_rad <= kMaxGratingPhase_rad, "phase_rad", "in [0, 10]", g.phase_rad);
+    require(std::isfinite(g.orientation_deg), "orientation_deg", "(degrees)", g.orientation_deg);
+    require(g.duty > 0.0f && g.duty < 1.0f, "duty", "in (0, 1)", g.duty);
+    if (g.orders > gpu::kMaxGratingOrder)
+        throw InputError(where + ".orders must be an integer 0.." + std::to_string(gpu::kMaxGratingOrder) + " (got " +
+                         std::to_string(g.orders) + ")");
+    if (g.profile != GratingProfile::Sinusoidal && g.profile != GratingProfile::Binary)
+        throw InputError(where + ".profile must be sinusoidal or binary");
+}
+
+std::optional<Grating> parseGratingExtras(const Json& extras, const std::string& materialName) {
     if (!extras.is_object()) return std::nullopt;  // extras belong to everyone: not ours
     const auto huygens = extras.find("huygens");
     if (huygens == extras.end()) return std::nullopt;
@@ -94,24 +113,31 @@ std::optional<GratingParams> parseGratingExtras(std::string_view extrasJson, con
     if (!grating->is_object()) reader.fail("", "must be an object (got " + grating->dump() + ")");
     reader.checkKnownFields({"pitch_um", "profile", "phase_rad", "orders", "orientation_deg", "duty"});
 
-    GratingParams params;
+    Grating params;
     if (!reader.find("pitch_um")) reader.fail("pitch_um", "is required (the grating period in micrometres)");
-    params.pitch_um = reader.number("pitch_um", 0.0f, [](double x) { return x > 0.0; }, "> 0");
+    params.pitch_um = reader.number("pitch_um", 0.0f, "> 0");
     params.profile = readProfile(reader);
     // Default phase: the first-order maximum of each profile (J1² peaks at φ0 = 1.841;
     // the binary grating's first order at φ = π).
     const float defaultPhase = params.profile == GratingProfile::Sinusoidal ? 1.841f : std::numbers::pi_v<float>;
-    params.phase_rad = reader.number(
-        "phase_rad", defaultPhase, [](double x) { return x >= 0.0 && x <= kMaxGratingPhase_rad; }, "in [0, 10]");
+    params.phase_rad = reader.number("phase_rad", defaultPhase, "in [0, 10]");
     params.orders = readOrders(reader);
-    params.orientation_deg = reader.number("orientation_deg", 0.0f, [](double) { return true; }, "(degrees)");
+    params.orientation_deg = reader.number("orientation_deg", 0.0f, "(degrees)");
     if (reader.find("duty") && params.profile != GratingProfile::Binary)
         reader.fail("duty", "applies to the binary profile only");
-    params.duty = reader.number("duty", 0.5f, [](double x) { return x > 0.0 && x < 1.0; }, "in (0, 1)");
+    params.duty = reader.number("duty", 0.5f, "in (0, 1)");
+    validateGrating(params, reader.where());
     return params;
 }
 
-gpu::GpuGrating packGrating(const GratingParams& params) {
+std::optional<Grating> parseGratingExtras(std::string_view extrasJson, const std::string& materialName) {
+    if (extrasJson.empty()) return std::nullopt;
+    const Json extras = Json::parse(extrasJson, nullptr, /*allow_exceptions=*/false);
+    if (extras.is_discarded()) throw InputError("material \"" + materialName + "\": extras are not valid JSON");
+    return parseGratingExtras(extras, materialName);
+}
+
+gpu::GpuGrating packGrating(const Grating& params) {
     gpu::GpuGrating g{};
     g.pitch_um = params.pitch_um;
     g.profile = static_cast<std::uint32_t>(params.profile);

@@ -1,44 +1,33 @@
-// A 1D diffraction grating declared in a glTF material's extras:
+// huygens.grating in a glTF material's extras, read into Material::grating:
 //   "extras": {"huygens": {"grating": {"pitch_um": 1.6, "profile": "sinusoidal",
 //              "phase_rad": 1.84, "orders": 3, "orientation_deg": 0}}}
 // Schema and model: docs/physics/coherence_and_gratings.md ("glTF extras schema").
 #pragma once
-#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
+
+#include <nlohmann/json_fwd.hpp>
 
 #include "huygens/scene.hpp"
 #include "shared/grating_layout.h"
 
 namespace huygens {
 
-enum class GratingProfile : std::uint32_t {
-    Sinusoidal = gpu::kGratingProfileSinusoidal,  // phase φ0 sin(2πx/Λ): ηm = Jm²(φ0)
-    Binary = gpu::kGratingProfileBinary,          // phase step φ on a fraction `duty`
-};
+static_assert(static_cast<std::uint32_t>(GratingProfile::Sinusoidal) == gpu::kGratingProfileSinusoidal);
+static_assert(static_cast<std::uint32_t>(GratingProfile::Binary) == gpu::kGratingProfileBinary);
 
-struct GratingParams {
-    float pitch_um = 1.0f;                           // Λ > 0
-    GratingProfile profile = GratingProfile::Sinusoidal;
-    float phase_rad = 1.84f;                         // φ0 or φ, 0..kMaxGratingPhase_rad
-    std::uint32_t orders = 3;                        // M: orders −M..M, ≤ kMaxGratingOrder
-    float orientation_deg = 0.0f;                    // ĝ from the surface tangent, about n
-    float duty = 0.5f;                               // binary only, in (0, 1)
-};
+// The grating of a material's extras; std::nullopt when they hold no huygens.grating.
+// Throws InputError naming the material and the field for a malformed declaration.
+std::optional<Grating> parseGratingExtras(const nlohmann::json& extras, const std::string& materialName);
+// The same from JSON text ("" for none).
+std::optional<Grating> parseGratingExtras(std::string_view extrasJson, const std::string& materialName);
 
-// Largest accepted phase: the GLSL Bessel functions are checked up to this argument.
-inline constexpr float kMaxGratingPhase_rad = 10.0f;
-
-// The grating of a material's extras (JSON text, "" for none); std::nullopt when the
-// extras hold no huygens.grating. Throws InputError naming the material and the field
-// for a malformed declaration.
-std::optional<GratingParams> parseGratingExtras(std::string_view extrasJson, const std::string& materialName);
-inline std::optional<GratingParams> parseGratingExtras(const Material& material) {
-    return parseGratingExtras(material.extrasJson, material.name);
-}
+// Throws InputError "<where>.<field> must be ..." for a value out of range; `where` names
+// the material and how the grating was declared.
+void validateGrating(const Grating& grating, const std::string& where);
 
 // The GPU form (orientation in radians).
-gpu::GpuGrating packGrating(const GratingParams& params);
+gpu::GpuGrating packGrating(const Grating& grating);
 
 }  // namespace huygens

@@ -1,16 +1,25 @@
-// A named metal declared in a glTF material's extras, for conductors whose complex index
-// should come from measured optical constants instead of the base-colour mapping:
+// A named metal in a glTF material's extras, read into Material::metal, for conductors
+// whose complex index should come from measured optical constants instead of the
+// base-colour mapping:
 //   "extras": {"huygens": {"metal": "gold"}}     (gold, silver, copper, aluminium)
 #pragma once
 #include <cstdint>
 #include <optional>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json_fwd.hpp>
 
 #include "huygens/scene.hpp"
 
 namespace huygens {
 
-// The metal id (shared/materials_constants.h), std::nullopt when none is declared.
-// Throws InputError naming the material for an unknown metal or a wrong type.
-std::optional<std::uint32_t> parseMetalExtras(const Material& material);
+// std::nullopt when none is declared. Throws InputError naming the material for an
+// unknown metal or a wrong type.
+std::optional<Metal> parseMetalExtras(const nlohmann::json& extras, const std::string& materialName);
+std::optional<Metal> parseMetalExtras(std::string_view extrasJson, const std::string& materialName);
+
+// The metal's id in the GPU's table (shared/materials_constants.h).
+std::uint32_t gpuMetalId(Metal metal);
 
 }  // namespace huygens

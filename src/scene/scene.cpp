@@ -7,6 +7,7 @@
 #include "huygens/error.hpp"
 #include "huygens/image.hpp"
 #include "huygens/scene.hpp"
+#include "scene/grating_extras.hpp"
 #include "spectrum/spectrum.hpp"
 
 namespace huygens {
@@ -85,6 +86,8 @@ std::vector<AliasSlot> buildAliasTable(const std::vector<double>& weights, doubl
 }  // namespace
 
 void Scene::finalize() {
+    for (const Material& material : materials)
+        if (material.grating) validateGrating(*material.grating, "material \"" + material.name + "\": grating");
     bounds = Bounds{};
     for (const glm::uvec3& t : triangles)
         for (std::uint32_t v : {t.x, t.y, t.z}) bounds.extend(vertices.at(v).position);

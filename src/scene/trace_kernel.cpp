@@ -11,8 +11,15 @@ namespace huygens {
 
 TraceKernel::TraceKernel(vk::Context& context, const GpuScene& scene, std::uint32_t workgroupSize)
     : context_(context), scene_(scene), workgroupSize_(workgroupSize),
-      pipeline_(context, {"bvh_trace", std::uint32_t(2 + scene.bindings().size()), sizeof(gpu::TracePush),
-                                  {{0, workgroupSize}}, GpuScene::texelBindings(2)}) {}
+      pipeline_(context, {"bvh_trace", layout(scene), sizeof(gpu::TracePush),
+                          {{gpu::kTraceWorkgroupSizeConstantId, workgroupSize}}}) {}
+
+// Rays and results are bound per trace; the scene's bindings from kTraceSceneBinding.
+std::vector<vk::Binding> TraceKernel::layout(const GpuScene& scene) {
+    std::vector<vk::Binding> bindings{{gpu::kTraceRaysBinding}, {gpu::kTraceResultsBinding}};
+    for (const vk::Binding& b : scene.bindings(gpu::kTraceSceneBinding)) bindings.push_back(b);
+    return bindings;
+}
 
 TraceKernel::Run TraceKernel::trace(std::span<const gpu::TraceRay> rays, int repeats) {
     const auto count = static_cast<std::uint32_t>(rays.size());
@@ -21,8 +28,9 @@ TraceKernel::Run TraceKernel::trace(std::span<const gpu::TraceRay> rays, int rep
     vk::Buffer rayBuffer(context_, "trace rays", rays.size_bytes());
     vk::Buffer resultBuffer(context_, "trace results", count * sizeof(gpu::TraceResult));
     rayBuffer.upload(rays.data(), rays.size_bytes());
-    std::vector<const vk::Buffer*> bindings = {&rayBuffer, &resultBuffer};
-    for (const vk::Buffer* b : scene_.bindings()) bindings.push_back(b);
+    std::vector<vk::Binding> bindings = layout(scene_);
+    bindings[0].buffer = &rayBuffer;
+    bindings[1].buffer = &resultBuffer;
     pipeline_.bind(bindings);
 
     vk::CommandSequence sequence(context_);

@@ -24,6 +24,7 @@ public:
     Run trace(std::span<const gpu::TraceRay> rays, int repeats = 1);
 
 private:
+    static std::vector<vk::Binding> layout(const GpuScene& scene);
     vk::Context& context_;
     const GpuScene& scene_;
     std::uint32_t workgroupSize_;

@@ -168,8 +168,9 @@ Context::Context(const EngineOptions& options) : printValidation_(options.printV
             throw DeviceError("no Vulkan device found (for the CPU device install mesa-vulkan-drivers)");
         int chosen = options.device;
         if (chosen >= static_cast<int>(devices.size()))
-            throw InputError("--device " + std::to_string(chosen) + ": only " +
-                             std::to_string(devices.size()) + " Vulkan device(s); see `huygens devices`");
+            throw OptionError("EngineOptions", "device",
+                              std::to_string(chosen) + ": only " + std::to_string(devices.size()) +
+                                  " Vulkan device(s); see `huygens devices`");
         if (chosen < 0) {
             int bestRank = 1000;
             for (int i = 0; i < static_cast<int>(devices.size()); ++i) {

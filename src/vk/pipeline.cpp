@@ -9,16 +9,57 @@
 
 namespace huygens::vk {
 
-ComputePipeline::ComputePipeline(Context& context, const PipelineDesc& desc)
-    : context_(&context), name_(desc.shader), bindings_(desc.bindings), isTexel_(desc.bindings, false),
-      pushConstantBytes_(desc.pushConstantBytes) {
-    for (std::uint32_t b : desc.texelBuffers) {
-        if (b >= bindings_) throw std::logic_error(name_ + ": texel buffer binding out of range");
-        isTexel_[b] = true;
+namespace {
+
+VkDescriptorType descriptorType(DescriptorKind kind) {
+    return kind == DescriptorKind::TexelBuffer ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER
+                                               : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+}
+
+// The host's layout against the kernel's: the same ids, each of the same kind, and the
+// same push-constant size. Every mismatch is a programming error, named in full.
+void checkInterface(const std::string& shader, const std::vector<Binding>& host, std::uint32_t pushConstantBytes,
+                    const ShaderInterface& kernel) {
+    std::string problems;
+    auto problem = [&](const std::string& text) { problems += (problems.empty() ? "" : "; ") + text; };
+    for (const DeclaredBinding& d : kernel.bindings) {
+        const std::string what = "binding " + std::to_string(d.binding) + " (" + d.name + ")";
+        if (d.set != 0) {
+            problem(what + " is in set " + std::to_string(d.set) + ", the host binds set 0 only");
+            continue;
+        }
+        const auto it = std::find_if(host.begin(), host.end(), [&](const Binding& b) { return b.id == d.binding; });
+        if (it == host.end())
+            problem(what + " is declared by the kernel but not by the host");
+        else if (it->kind != d.kind)
+            problem(what + " is " + describe(d.kind) + " in the kernel, " + describe(it->kind) + " on the host");
     }
-    const auto texelCount = static_cast<std::uint32_t>(desc.texelBuffers.size());
-    VkDevice device = context.device();
+    for (const Binding& b : host) {
+        const bool declared = std::any_of(kernel.bindings.begin(), kernel.bindings.end(), [&](const DeclaredBinding& d) {
+            return d.set == 0 && d.binding == b.id;
+        });
+        if (!declared) problem("binding " + std::to_string(b.id) + " is laid out by the host but not declared by the kernel");
+    }
+    if (kernel.pushConstantBytes != pushConstantBytes)
+        problem("push constants are " + std::to_string(kernel.pushConstantBytes) + " bytes in the kernel, " +
+                std::to_string(pushConstantBytes) + " on the host");
+    if (!problems.empty()) throw std::logic_error(shader + ": host and kernel interfaces differ: " + problems);
+}
+
+}  // namespace
+
+ComputePipeline::ComputePipeline(Context& context, const PipelineDesc& desc)
+    : context_(&context), name_(desc.shader), layoutBindings_(desc.bindings),
+      pushConstantBytes_(desc.pushConstantBytes) {
+    std::sort(layoutBindings_.begin(), layoutBindings_.end(),
+              [](const Binding& a, const Binding& b) { return a.id < b.id; });
+    for (std::size_t i = 1; i < layoutBindings_.size(); ++i)
+        if (layoutBindings_[i].id == layoutBindings_[i - 1].id)
+            throw std::logic_error(name_ + ": binding " + std::to_string(layoutBindings_[i].id) + " laid out twice");
     const auto code = embeddedSpirv(desc.shader);
+    checkInterface(name_, layoutBindings_, pushConstantBytes_, reflectShader(name_, code));
+
+    VkDevice device = context.device();
     VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
     moduleInfo.codeSize = code.size_bytes();
     moduleInfo.pCode = code.data();
@@ -26,12 +67,16 @@ ComputePipeline::ComputePipeline(Context& context, const PipelineDesc& desc)
     HUYGENS_VK(vkCreateShaderModule(device, &moduleInfo, nullptr, &module));
     module_ = UniqueShaderModule(device, module);
 
-    std::vector<VkDescriptorSetLayoutBinding> layoutBindings(bindings_);
-    for (std::uint32_t i = 0; i < bindings_; ++i)
-        layoutBindings[i] = {i, isTexel_[i] ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                             1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+    const auto bindingCount = static_cast<std::uint32_t>(layoutBindings_.size());
+    std::vector<VkDescriptorSetLayoutBinding> layoutBindings(bindingCount);
+    std::uint32_t texelCount = 0;
+    for (std::uint32_t i = 0; i < bindingCount; ++i) {
+        const Binding& b = layoutBindings_[i];
+        layoutBindings[i] = {b.id, descriptorType(b.kind), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+        if (b.kind == DescriptorKind::TexelBuffer) ++texelCount;
+    }
     VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.bindingCount = bindings_;
+    setInfo.bindingCount = bindingCount;
     setInfo.pBindings = layoutBindings.data();
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
     HUYGENS_VK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout));
@@ -67,9 +112,9 @@ ComputePipeline::ComputePipeline(Context& context, const PipelineDesc& desc)
     HUYGENS_VK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline));
     pipeline_ = UniquePipeline(device, pipeline);
 
-    if (bindings_ > 0) {
+    if (bindingCount > 0) {
         std::vector<VkDescriptorPoolSize> sizes;
-        if (bindings_ > texelCount) sizes.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, bindings_ - texelCount});
+        if (bindingCount > texelCount) sizes.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, bindingCount - texelCount});
         if (texelCount > 0) sizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, texelCount});
         VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
         poolInfo.maxSets = 1;
@@ -84,27 +129,42 @@ ComputePipeline::ComputePipeline(Context& context, const PipelineDesc& desc)
         alloc.pSetLayouts = &setLayout;
         HUYGENS_VK(vkAllocateDescriptorSets(device, &alloc, &set_));
     }
+    const bool complete = std::all_of(desc.bindings.begin(), desc.bindings.end(),
+                                      [](const Binding& b) { return b.buffer != nullptr; });
+    if (complete && !desc.bindings.empty()) bind(desc.bindings);
 }
 
-void ComputePipeline::bind(std::span<const Buffer* const> buffers) {
-    if (buffers.size() != bindings_)
-        throw std::logic_error(name_ + ": " + std::to_string(buffers.size()) + " buffers bound, " +
-                               std::to_string(bindings_) + " expected");
+void ComputePipeline::bind(std::span<const Binding> bindings) {
+    if (bindings.size() != layoutBindings_.size())
+        throw std::logic_error(name_ + ": " + std::to_string(bindings.size()) + " buffers bound, " +
+                               std::to_string(layoutBindings_.size()) + " expected");
     constexpr VkDeviceSize kTexelBytes = 16;  // VK_FORMAT_R32G32B32A32_UINT
     const VkDeviceSize maxRange = context_->limits().maxStorageBufferRange;
     const VkDeviceSize maxTexels = context_->limits().maxTexelBufferElements;
-    std::vector<VkDescriptorBufferInfo> infos(bindings_);
-    std::vector<VkBufferView> viewHandles(bindings_, VK_NULL_HANDLE);
-    std::vector<VkWriteDescriptorSet> writes(bindings_);
+    const std::size_t count = bindings.size();
+    std::vector<VkDescriptorBufferInfo> infos(count);
+    std::vector<VkBufferView> viewHandles(count, VK_NULL_HANDLE);
+    std::vector<VkWriteDescriptorSet> writes(count);
+    std::vector<bool> seen(count, false);
     views_.clear();
-    for (std::uint32_t i = 0; i < bindings_; ++i) {
-        const Buffer* buffer = buffers[i];
-        if (!buffer || !*buffer) throw std::logic_error(name_ + ": binding " + std::to_string(i) + " has no buffer");
+    for (std::size_t i = 0; i < count; ++i) {
+        const Binding& binding = bindings[i];
+        const std::string what = name_ + ": binding " + std::to_string(binding.id);
+        const auto slot = std::find_if(layoutBindings_.begin(), layoutBindings_.end(),
+                                       [&](const Binding& b) { return b.id == binding.id; });
+        if (slot == layoutBindings_.end()) throw std::logic_error(what + " is not in the pipeline's layout");
+        const std::size_t index = std::size_t(slot - layoutBindings_.begin());
+        if (seen[index]) throw std::logic_error(what + " bound twice");
+        seen[index] = true;
+        if (binding.kind != slot->kind)
+            throw std::logic_error(what + " bound as " + describe(binding.kind) + ", laid out as " + describe(slot->kind));
+        const Buffer* buffer = binding.buffer;
+        if (!buffer || !*buffer) throw std::logic_error(what + " has no buffer");
         writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         writes[i].dstSet = set_;
-        writes[i].dstBinding = i;
+        writes[i].dstBinding = binding.id;
         writes[i].descriptorCount = 1;
-        if (isTexel_[i]) {
+        if (binding.kind == DescriptorKind::TexelBuffer) {
             const VkDeviceSize texels = buffer->size() / kTexelBytes;
             if (texels > maxTexels)
                 throw DeviceError("buffer '" + buffer->name() + "' has " + std::to_string(texels) +
@@ -129,7 +189,7 @@ void ComputePipeline::bind(std::span<const Buffer* const> buffers) {
         writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
         writes[i].pBufferInfo = &infos[i];
     }
-    vkUpdateDescriptorSets(context_->device(), bindings_, writes.data(), 0, nullptr);
+    vkUpdateDescriptorSets(context_->device(), static_cast<std::uint32_t>(count), writes.data(), 0, nullptr);
 }
 
 void ComputePipeline::dispatch(VkCommandBuffer commands, std::uint32_t groupsX, std::uint32_t groupsY,

@@ -1,5 +1,7 @@
-// A compute pipeline over embedded SPIR-V: storage-buffer bindings in set 0, push
-// constants, specialization constants (32-bit, by constant_id).
+// A compute pipeline over embedded SPIR-V: buffer bindings in set 0 named by id (the
+// constants of shaders/shared/*_layout.h), push constants, specialization constants
+// (32-bit, by constant_id). At creation the host's layout is checked against what the
+// kernel's SPIR-V declares (vk/shader_interface.hpp).
 #pragma once
 #include <vulkan/vulkan.h>
 
@@ -9,6 +11,7 @@
 #include <vector>
 
 #include "vk/handle.hpp"
+#include "vk/shader_interface.hpp"
 
 namespace huygens::vk {
 
@@ -23,26 +26,35 @@ struct SpecializationConstant {
     std::uint32_t value;
 };
 
+// One binding of set 0: its id, what kind of descriptor, and the buffer behind it (null
+// in a PipelineDesc that is bound later). A texel buffer gets a view of the whole buffer:
+// on lavapipe a texel fetch is one vector gather, a storage-buffer load a per-lane loop.
+struct Binding {
+    std::uint32_t id = 0;
+    const Buffer* buffer = nullptr;
+    DescriptorKind kind = DescriptorKind::StorageBuffer;
+};
+
 struct PipelineDesc {
-    std::string shader;                       // embedded shader name (file stem)
-    std::uint32_t bindings = 0;               // bindings 0..n-1 of set 0 (storage buffers)
+    std::string shader;             // embedded shader name (file stem)
+    std::vector<Binding> bindings;  // every binding the kernel declares, by id
     std::uint32_t pushConstantBytes = 0;
     std::vector<SpecializationConstant> specialization;
-    // Bindings that are uniform texel buffers of RGBA32UI texels (usamplerBuffer) instead:
-    // on lavapipe a texel fetch is one vector gather, a storage-buffer load a per-lane loop.
-    std::vector<std::uint32_t> texelBuffers;
 };
 
 class ComputePipeline {
 public:
     ComputePipeline() = default;
+    // Throws std::logic_error naming the binding when desc and the kernel's SPIR-V differ
+    // in a binding's id or kind, in the number of bindings, or in the push-constant size.
+    // Binds desc's buffers when it names every one.
     ComputePipeline(Context& context, const PipelineDesc& desc);
 
-    // Points binding i at buffers[i] (whole buffer; a texel-buffer binding gets a view of
-    // it). Call again when buffers change.
-    void bind(std::span<const Buffer* const> buffers);
-    void bind(std::initializer_list<const Buffer*> buffers) {
-        bind(std::span<const Buffer* const>(buffers.begin(), buffers.size()));
+    // Points each binding id at its buffer (whole buffer). Every binding of the layout
+    // once, each with the kind it was declared with; call again when buffers change.
+    void bind(std::span<const Binding> bindings);
+    void bind(std::initializer_list<Binding> bindings) {
+        bind(std::span<const Binding>(bindings.begin(), bindings.size()));
     }
     // Binds the pipeline and set, pushes constants, dispatches.
     void dispatch(VkCommandBuffer commands, std::uint32_t groupsX, std::uint32_t groupsY = 1,
@@ -52,8 +64,7 @@ public:
 private:
     Context* context_ = nullptr;
     std::string name_;
-    std::uint32_t bindings_ = 0;
-    std::vector<bool> isTexel_;
+    std::vector<Binding> layoutBindings_;  // ids and kinds, sorted by id
     std::vector<UniqueBufferView> views_;
     std::uint32_t pushConstantBytes_ = 0;
     UniqueShaderModule module_;

@@ -633,7 +633,7 @@ TEST_F(PltTest, GlassGratingTransmitsTheFirstOrderWhereTheGratingEquationPutsIt)
     const Material glass = glassMaterial("glass", 1.5f);
     Material grating = glass;
     grating.name = "glass grating";
-    grating.extrasJson = R"({"huygens": {"grating": {"pitch_um": 1.6, "profile": "sinusoidal", "phase_rad": 1.84, "orders": 3}}})";
+    grating.grating = Grating{1.6f, GratingProfile::Sinusoidal, 1.84f, 3};
     scene.materials = {grating, glass, blackEmitter(50.0f)};
     const float t = 0.02f;
     addQuad(scene, {-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}, {0, 1, 0}, 0);
@@ -693,7 +693,7 @@ Material namedGold(float roughness) {
     gold.baseColorFactor = glm::vec4(1.0f);  // ignored: the named metal wins
     gold.metallicFactor = 1.0f;
     gold.roughnessFactor = roughness;
-    gold.extrasJson = R"({"huygens": {"metal": "gold"}})";
+    gold.metal = Metal::Gold;
     return gold;
 }
 

@@ -1,6 +1,6 @@
-// Scenes made elsewhere (../shared/scenes, and Debian's glTF sample models) render every
-// AOV in PLT mode, and a few frames in each resampling mode, without validation
-// messages, NaNs or lost work.
+// Scenes made elsewhere (found in HUYGENS_SHARED_SCENES_DIR when present, and Debian's
+// glTF sample models) render every AOV in PLT mode, and a few frames in each resampling
+// mode, without validation messages, NaNs or lost work.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// Analytic checks of lib/frames.glsl, lib/coherence.glsl and lib/grating.glsl (PHYSICS.md
-// checks 5 and 7), run on the GLSL through shaders/tests/coherence_probe.comp and compared
+// Analytic checks of lib/frames.glsl, lib/coherence.glsl and lib/grating.glsl
+// (docs/physics.md "Checks" 5 and 7), run on the GLSL through shaders/tests/coherence_probe.comp and compared
 // with independent double-precision evaluations written here.
 #include <gtest/gtest.h>
 
@@ -14,6 +14,7 @@
 
 #include "shared/coherence_probe.h"
 #include "support/gpu_test.hpp"
+#include "support/probe_runner.hpp"
 #include "vk/buffer.hpp"
 #include "vk/pipeline.hpp"
 
@@ -88,21 +89,8 @@ double referenceMu(dvec3 D, double r_m, double lambda_nm, dvec2 v) {
 class CoherenceTest : public testing::GpuTest {
 protected:
     std::vector<CoherenceProbeResult> run(const std::vector<CoherenceProbeRow>& rows) {
-        const VkDeviceSize inBytes = rows.size() * sizeof(CoherenceProbeRow);
-        const VkDeviceSize outBytes = rows.size() * sizeof(CoherenceProbeResult);
-        vk::Buffer input(context(), "coherence probe rows", inBytes, vk::MemoryUse::Upload);
-        vk::Buffer output(context(), "coherence probe results", outBytes, vk::MemoryUse::Readback);
-        input.upload(rows.data(), inBytes);
-        vk::ComputePipeline pipeline(context(), {"coherence_probe", 2, sizeof(gpu::CoherenceProbePush), {}});
-        pipeline.bind({&input, &output});
         const gpu::CoherenceProbePush push{std::uint32_t(rows.size()), 0, 0, 0};
-        vk::submitNow(context(), [&](VkCommandBuffer cmd) {
-            pipeline.dispatch(cmd, std::uint32_t((rows.size() + 63) / 64), 1, 1, &push);
-            vk::computeBarrier(cmd);
-        });
-        std::vector<CoherenceProbeResult> results(rows.size());
-        output.download(results.data(), outBytes);
-        return results;
+        return testing::runProbe<CoherenceProbeResult>(context(), "coherence_probe", rows, push);
     }
     static CoherenceProbeRow row(std::uint32_t function) {
         CoherenceProbeRow r{};

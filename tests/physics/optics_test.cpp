@@ -1,4 +1,4 @@
-// Analytic checks of the polarization and interface optics (PHYSICS.md checks 1–4 and 6)
+// Analytic checks of the polarization and interface optics (docs/physics.md "Checks" 1–4, 6)
 // on the GLSL itself: shaders/tests/optics_probe.comp evaluates the library functions on a
 // table of inputs, and every result is compared with an independent double-precision
 // evaluation written here (std::complex): textbook Fresnel formulas, Jones calculus with
@@ -19,6 +19,7 @@
 #include "shared/materials_constants.h"
 #include "shared/optics_probe.h"
 #include "support/gpu_test.hpp"
+#include "support/probe_runner.hpp"
 #include "vk/buffer.hpp"
 #include "vk/pipeline.hpp"
 
@@ -307,23 +308,8 @@ Vec4 randomPolarized(std::mt19937& rng) {
 class OpticsTest : public testing::GpuTest {
 protected:
     std::vector<gpu::OpticsProbeOutput> run(const std::vector<gpu::OpticsProbeInput>& rows) {
-        const auto count = static_cast<std::uint32_t>(rows.size());
-        const VkDeviceSize inBytes = rows.size() * sizeof(gpu::OpticsProbeInput);
-        const VkDeviceSize outBytes = rows.size() * sizeof(gpu::OpticsProbeOutput);
-        vk::Buffer input(context(), "optics probe rows", inBytes, vk::MemoryUse::Upload);
-        vk::Buffer output(context(), "optics probe results", outBytes, vk::MemoryUse::Readback);
-        input.upload(rows.data(), inBytes);
-        output.fillZero();
-        vk::ComputePipeline pipeline(context(), {"optics_probe", 2, sizeof(gpu::OpticsProbePush), {}});
-        pipeline.bind({&input, &output});
-        const gpu::OpticsProbePush push{count, 0, 0, 0};
-        vk::submitNow(context(), [&](VkCommandBuffer cmd) {
-            pipeline.dispatch(cmd, (count + 63) / 64, 1, 1, &push);
-            vk::computeBarrier(cmd);
-        });
-        std::vector<gpu::OpticsProbeOutput> results(rows.size());
-        output.download(results.data(), outBytes);
-        return results;
+        const gpu::OpticsProbePush push{std::uint32_t(rows.size()), 0, 0, 0};
+        return testing::runProbe<gpu::OpticsProbeOutput>(context(), "optics_probe", rows, push);
     }
 };
 

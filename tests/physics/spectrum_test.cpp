@@ -1,7 +1,7 @@
 // Analytic checks of lib/spectrum.glsl, lib/sampling.glsl and lib/microfacet.glsl
-// (PHYSICS.md "Spectral sampling", "Detector", check 6), run on the GLSL through
+// (docs/physics/spectrum.md; check 6 of docs/physics.md "Checks"), run on the GLSL through
 // shaders/tests/spectrum_probe.comp and compared with independent double-precision
-// evaluations written here (namespace ref), not with src/spectrum. docs/physics/spectrum.md.
+// evaluations written here (namespace ref), not with src/spectrum.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,6 +18,7 @@
 #include "spectrum/uplift_table.hpp"
 #include "support/ggx_reference.hpp"
 #include "support/gpu_test.hpp"
+#include "support/probe_runner.hpp"
 #include "vk/buffer.hpp"
 #include "vk/pipeline.hpp"
 
@@ -231,28 +232,16 @@ protected:
                             std::vector<gpu::GpuEmissiveTriangle> alias = {}) {
         const auto aliasCount = std::uint32_t(alias.size());
         if (alias.empty()) alias.push_back({0, 1.0f, 0, 1.0f});  // a binding needs bytes
-        const VkDeviceSize rowBytes = rows.size() * sizeof(Row);
-        const VkDeviceSize resultBytes = rows.size() * sizeof(Result);
-        vk::Buffer rowBuffer(context(), "spectrum probe rows", rowBytes, vk::MemoryUse::Upload);
-        vk::Buffer resultBuffer(context(), "spectrum probe results", resultBytes, vk::MemoryUse::Readback);
         vk::Buffer aliasBuffer(context(), "spectrum probe alias table", alias.size() * sizeof(alias[0]),
                                vk::MemoryUse::Upload);
-        rowBuffer.upload(rows.data(), rowBytes);
         aliasBuffer.upload(alias.data(), alias.size() * sizeof(alias[0]));
         const std::span<const float> uplift = spectrum::embeddedUpliftTable();
         vk::Buffer upliftBuffer(context(), "spectrum probe uplift table", uplift.size_bytes(), vk::MemoryUse::Upload);
         upliftBuffer.upload(uplift.data(), uplift.size_bytes());
-        vk::ComputePipeline pipeline(context(), {"spectrum_probe", 4, sizeof(gpu::SpectrumProbePush), {}});
-        pipeline.bind({&rowBuffer, &resultBuffer, &aliasBuffer, &upliftBuffer});
         const gpu::SpectrumProbePush push{std::uint32_t(rows.size()), aliasCount, 0, 0};
-        const auto groups = std::uint32_t((rows.size() + 63) / 64);
-        vk::submitNow(context(), [&](VkCommandBuffer cmd) {
-            pipeline.dispatch(cmd, groups, 1, 1, &push);
-            vk::computeBarrier(cmd);
-        });
-        std::vector<Result> results(rows.size());
-        resultBuffer.download(results.data(), resultBytes);
-        return results;
+        return testing::runProbe<Result>(context(), "spectrum_probe", rows, push,
+                                         {{gpu::kProbeAliasTableBinding, &aliasBuffer},
+                                          {gpu::kProbeUpliftTableBinding, &upliftBuffer}});
     }
 
     // Stratified wavelengths: one jittered sample per 340/n nm stratum.

@@ -188,7 +188,8 @@ TEST(BuiltinScenes, WaveScenesCarryTheirOptics) {
 
     const huygens::Material* grating = materialNamed(Scene::builtin("grating"), "grating");
     ASSERT_NE(grating, nullptr);
-    EXPECT_NE(grating->extrasJson.find("pitch_um"), std::string::npos);
+    ASSERT_TRUE(grating->grating.has_value());
+    EXPECT_FLOAT_EQ(grating->grating->pitch_um, 1.6f);
     EXPECT_FLOAT_EQ(grating->metallicFactor, 1.0f);
 }
 

@@ -1,6 +1,6 @@
 // Scene::load on the assimp glTF corpus (broken files must fail with one-line errors),
-// on small files written here, and on the real scenes in ../shared; Scene::finalize,
-// framingCamera and selectCamera on scenes built in code.
+// on small files written here, and on scenes made elsewhere (HUYGENS_SHARED_SCENES_DIR,
+// when present); Scene::finalize, framingCamera and selectCamera on scenes built in code.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -418,7 +418,9 @@ TEST_F(GltfFileTest, EveryMaterialField) {
           {"KHR_materials_specular", {{"specularFactor", 0.5}}},
           {"KHR_materials_transmission", {{"transmissionFactor", 0.9}}},
           {"KHR_materials_dispersion", {{"dispersion", 0.33}}}}},
-        {"extras", {{"tag", "line1\nline2 \"q\""}, {"n", 1.5}, {"list", {1, true, "x"}}}}});
+        {"extras",
+         {{"tag", "line1\nline2 \"q\""}, {"n", 1.5}, {"list", {1, true, "x"}},
+          {"huygens", {{"metal", "silver"}, {"grating", {{"pitch_um", 0.8}, {"orders", 2}}}}}}}});
     const Scene scene = loadBuilt(gltf);
     ASSERT_EQ(scene.materials.size(), 1u);
     const huygens::Material& m = scene.materials[0];
@@ -433,8 +435,11 @@ TEST_F(GltfFileTest, EveryMaterialField) {
     EXPECT_FLOAT_EQ(m.specularFactor, 0.5f);
     EXPECT_FLOAT_EQ(m.transmissionFactor, 0.9f);
     EXPECT_FLOAT_EQ(m.dispersion, 0.33f);
-    EXPECT_EQ(json::parse(m.extrasJson),
-              json({{"tag", "line1\nline2 \"q\""}, {"n", 1.5}, {"list", {1, true, "x"}}}));
+    // Other tools' extras are left alone; ours become typed fields.
+    EXPECT_EQ(m.metal, huygens::Metal::Silver);
+    ASSERT_TRUE(m.grating.has_value());
+    EXPECT_FLOAT_EQ(m.grating->pitch_um, 0.8f);
+    EXPECT_EQ(m.grating->orders, 2u);
     // The one triangle (area 1/2) is emissive.
     ASSERT_EQ(scene.emissiveTriangles.size(), 1u);
     const float luminance = 0.2126f * 4.0f + 0.7152f * 2.0f;
@@ -683,7 +688,7 @@ TEST_F(GltfFileTest, MalformedAccessorsAreErrors) {
     }
 }
 
-// ---- the real scenes in ../shared -----------------------------------------------------
+// ---- scenes made elsewhere (HUYGENS_SHARED_SCENES_DIR, when present) -----------------
 
 TEST(GltfSharedScenes, CornellBoxHasStrongEmitters) {
     SKIP_WITHOUT_SHARED(dir);

@@ -38,13 +38,27 @@ TEST(GratingExtras, FullDeclarationIsParsed) {
     EXPECT_FLOAT_EQ(params->orientation_deg, 90.0f);
 }
 
-TEST(GratingExtras, MaterialOverloadReadsExtrasJson) {
+// A grating built in code is checked by Scene::finalize with the same rules, naming the
+// material and the field.
+TEST(GratingExtras, SceneBuiltInCodeIsCheckedWhenFinalized) {
+    Scene scene;
+    scene.name = "code";
     Material material;
     material.name = "cd";
-    material.extrasJson = gratingExtras(R"("pitch_um": 1.6)");
-    const auto params = parseGratingExtras(material);
-    ASSERT_TRUE(params.has_value());
-    EXPECT_FLOAT_EQ(params->pitch_um, 1.6f);
+    material.grating = Grating{};
+    material.grating->pitch_um = -2.0f;
+    scene.materials.push_back(material);
+    try {
+        scene.finalize();
+        FAIL() << "a negative pitch was accepted";
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(), "material \"cd\": grating.pitch_um must be a number > 0 (got -2)");
+    }
+    scene.materials[0].grating->pitch_um = 1.6f;
+    scene.materials[0].grating->orders = 11;
+    EXPECT_THROW(scene.finalize(), InputError);
+    scene.materials[0].grating->orders = 3;
+    EXPECT_NO_THROW(scene.finalize());
 }
 
 TEST(GratingExtras, DefaultsArePerProfile) {
@@ -125,7 +139,7 @@ TEST(GratingExtras, WrongContainerTypesAreErrors) {
 }
 
 TEST(GratingExtras, PackingConvertsDegreesAndCopiesFields) {
-    GratingParams params;
+    Grating params;
     params.pitch_um = 0.8f;
     params.profile = GratingProfile::Binary;
     params.phase_rad = 2.5f;
@@ -139,7 +153,7 @@ TEST(GratingExtras, PackingConvertsDegreesAndCopiesFields) {
     EXPECT_NEAR(g.orientation_rad, std::numbers::pi_v<float> / 6.0f, 1e-7f);
     EXPECT_FLOAT_EQ(g.phaseAmplitude_rad, 2.5f);
     EXPECT_FLOAT_EQ(g.duty, 0.25f);
-    EXPECT_EQ(packGrating(GratingParams{}).profile, gpu::kGratingProfileSinusoidal);
+    EXPECT_EQ(packGrating(Grating{}).profile, gpu::kGratingProfileSinusoidal);
 }
 
 }  // namespace

@@ -3,35 +3,29 @@
 
 #include "huygens/error.hpp"
 #include "scene/metal_extras.hpp"
-#include "shared/materials_constants.h"
 
 namespace huygens {
 namespace {
 
-Material withExtras(const std::string& json) {
-    Material m;
-    m.name = "plate";
-    m.extrasJson = json;
-    return m;
-}
+std::optional<Metal> metalOf(const std::string& json) { return parseMetalExtras(json, "plate"); }
 
-TEST(MetalExtras, NamesMapToTableIds) {
-    EXPECT_EQ(parseMetalExtras(withExtras(R"({"huygens": {"metal": "gold"}})")), gpu::kMetalGold);
-    EXPECT_EQ(parseMetalExtras(withExtras(R"({"huygens": {"metal": "silver"}})")), gpu::kMetalSilver);
-    EXPECT_EQ(parseMetalExtras(withExtras(R"({"huygens": {"metal": "copper"}})")), gpu::kMetalCopper);
-    EXPECT_EQ(parseMetalExtras(withExtras(R"({"huygens": {"metal": "aluminum"}})")), gpu::kMetalAluminium);
+TEST(MetalExtras, NamesMapToMetals) {
+    EXPECT_EQ(metalOf(R"({"huygens": {"metal": "gold"}})"), Metal::Gold);
+    EXPECT_EQ(metalOf(R"({"huygens": {"metal": "silver"}})"), Metal::Silver);
+    EXPECT_EQ(metalOf(R"({"huygens": {"metal": "copper"}})"), Metal::Copper);
+    EXPECT_EQ(metalOf(R"({"huygens": {"metal": "aluminum"}})"), Metal::Aluminium);
 }
 
 TEST(MetalExtras, AbsentIsNullopt) {
-    EXPECT_FALSE(parseMetalExtras(withExtras("")));
-    EXPECT_FALSE(parseMetalExtras(withExtras(R"({"other": 1})")));
-    EXPECT_FALSE(parseMetalExtras(withExtras(R"({"huygens": {"grating": {"pitch_um": 1}}})")));
+    EXPECT_FALSE(metalOf(""));
+    EXPECT_FALSE(metalOf(R"({"other": 1})"));
+    EXPECT_FALSE(metalOf(R"({"huygens": {"grating": {"pitch_um": 1}}})"));
 }
 
 TEST(MetalExtras, UnknownOrWrongTypeIsAOneLineError) {
     for (const char* json : {R"({"huygens": {"metal": "unobtainium"}})", R"({"huygens": {"metal": 3}})"}) {
         try {
-            parseMetalExtras(withExtras(json));
+            metalOf(json);
             FAIL() << json;
         } catch (const InputError& e) {
             const std::string what = e.what();

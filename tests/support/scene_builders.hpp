@@ -37,15 +37,15 @@ inline Material blackEmitter(float strength = 1.0f) {
     return m;
 }
 
-// A silvered, smooth 1.6 µm sinusoidal phase grating (orders up to ±3) in the material's
-// extras (docs/physics.md "Grating").
+// A silvered, smooth 1.6 µm sinusoidal phase grating (orders up to ±3; in a glTF file,
+// docs/physics/coherence_and_gratings.md "glTF extras schema").
 inline Material silverGrating() {
     Material m;
     m.name = "grating";
     m.baseColorFactor = glm::vec4(0.95f, 0.95f, 0.95f, 1.0f);
     m.metallicFactor = 1.0f;
     m.roughnessFactor = 0.0f;
-    m.extrasJson = R"({"huygens": {"grating": {"pitch_um": 1.6, "profile": "sinusoidal", "phase_rad": 1.84, "orders": 3}}})";
+    m.grating = Grating{1.6f, GratingProfile::Sinusoidal, 1.84f, 3};
     return m;
 }
 

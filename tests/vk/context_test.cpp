@@ -28,7 +28,7 @@ TEST_F(ContextTest, OutOfRangeDeviceIsAClearError) {
         Engine other(options);
         FAIL() << "expected an error";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("--device 99"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("EngineOptions::device 99"), std::string::npos) << e.what();
     }
 }
 

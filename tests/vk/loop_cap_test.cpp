@@ -21,8 +21,8 @@ protected:
     Outcome run(std::uint32_t iterations) {
         vk::Buffer counter(context(), "loop counter", 2 * sizeof(std::uint32_t), vk::MemoryUse::Readback);
         counter.fillZero();
-        vk::ComputePipeline pipeline(context(), {"loop_counter", 1, sizeof(gpu::LoopPush), {}});
-        pipeline.bind({&counter});
+        vk::ComputePipeline pipeline(context(),
+                                     {"loop_counter", {{gpu::kLoopCounterBinding, &counter}}, sizeof(gpu::LoopPush)});
         const gpu::LoopPush push{iterations, 0, 0, 0};
         vk::submitNow(context(), [&](VkCommandBuffer cmd) {
             pipeline.dispatch(cmd, 1, 1, 1, &push);

@@ -1,0 +1,54 @@
+#include "frame/plt_stage.hpp"
+
+#include <algorithm>
+
+namespace huygens::frame {
+
+namespace {
+vk::Buffer pathVertices(const FrameInputs& in) {
+    const std::size_t side = std::size_t(in.options.tileSize);
+    const std::size_t tilePixels = std::min(side * side, in.pixelCount);
+    return vk::Buffer(in.context, "plt path vertices", tilePixels * gpu::kPathSlots * sizeof(gpu::PathVertex));
+}
+vk::Buffer pathCounts(const FrameInputs& in) {
+    const std::size_t side = std::size_t(in.options.tileSize);
+    return vk::Buffer(in.context, "plt path vertex counts",
+                      std::min(side * side, in.pixelCount) * sizeof(std::uint32_t));
+}
+}  // namespace
+
+PltStage::PltStage(const FrameInputs& in, const vk::Buffer& radiance, const vk::Buffer& resampleConstants,
+                   bool resampling)
+    : options_(in.options),
+      vertices_(pathVertices(in)),
+      counts_(pathCounts(in)),
+      sample_(in.context, &in.frame, &in.gbuffer, {&vertices_, &counts_}, &in.stats, in.scene),
+      solve_(in.context, &in.frame, &in.gbuffer, {&vertices_, &counts_}, &in.stats, &radiance, &resampleConstants,
+             in.scene, resampling) {}
+
+void PltStage::record(const passes::RecordContext& rc, gpu::TilePush tile) const {
+    const auto side = std::uint32_t(options_.tileSize);
+    const auto width = std::uint32_t(options_.width), height = std::uint32_t(options_.height);
+    for (std::uint32_t y = 0; y < height; y += side)
+        for (std::uint32_t x = 0; x < width; x += side) {
+            // Tiles reuse the path buffers: the barrier orders them.
+            tile.origin = {x, y};
+            tile.size = {std::min(side, width - x), std::min(side, height - y)};
+            sample_.record(rc, tile);
+            vk::computeBarrier(rc.commands);
+            solve_.record(rc, tile);
+            vk::computeBarrier(rc.commands);
+        }
+}
+
+void PltStage::listBuffers(std::vector<BufferInfo>& list) const {
+    for (const vk::Buffer* b : {&vertices_, &counts_}) list.push_back({b->name(), b->size()});
+}
+
+void PltStage::describe(const RenderOptions& options, ImageMetadata& m) {
+    m.extra["maxDepth"] = std::to_string(options.maxDepth);
+    if (!options.gratingConnections) m.extra["gratingConnections"] = "off";
+    if (options.polarizer) m.extra["polarizer"] = huygens::describe(*options.polarizer);
+}
+
+}  // namespace huygens::frame

@@ -1,0 +1,132 @@
+#include "frame/resampling_pipeline.hpp"
+
+#include <string>
+
+#include "frame/plt_stage.hpp"
+#include "passes/resample_passes.hpp"
+#include "shared/resample_layout.h"
+
+namespace huygens::frame {
+namespace {
+
+class ResamplingPipeline final : public FramePipeline {
+public:
+    explicit ResamplingPipeline(const FrameInputs& in)
+        : options_(in.options),
+          spatial_(in.options.mode == Mode::Spatiotemporal),
+          pixelCount_(in.pixelCount),
+          radiance_(in.context, "plt radiance", in.pixelCount * sizeof(glm::vec4)),
+          constants_(in.context, "resample constants", sizeof(gpu::ResampleConstants), vk::MemoryUse::Upload),
+          plt_(in, radiance_, constants_, /*resampling=*/true) {
+        // Two buffer pairs, current and history, whose roles swap; both layers
+        // (shared/resample_layout.h): direct (one beam) and indirect (K beams).
+        const std::size_t K = std::size_t(options_.resampling.beamsPerPixel);
+        for (int i = 0; i < 2; ++i) {
+            const std::string name = "reservoirs " + std::string(i == 0 ? "A" : "B");
+            headers_[i] = vk::Buffer(in.context, name + " headers",
+                                     gpu::kReservoirLayers * in.pixelCount * sizeof(gpu::ReservoirHeader));
+            beams_[i] = vk::Buffer(in.context, name + " beams", in.pixelCount * (K + 1) * sizeof(gpu::StoredBeam));
+        }
+        const passes::ResampleBindings shared{&in.frame, &in.gbuffer, &constants_, &in.stats};
+        temporal_ = std::make_unique<passes::ResamplePass>(in.context, "temporal", shared, std::vector<vk::Binding>{},
+                                                           gpu::kTemporalSceneBinding, in.scene);
+        if (spatial_)
+            spatialPass_ = std::make_unique<passes::ResamplePass>(
+                in.context, "spatial", shared, std::vector<vk::Binding>{}, gpu::kSpatialSceneBinding, in.scene);
+        final_ = std::make_unique<passes::ResamplePass>(
+            in.context, "final", shared, std::vector<vk::Binding>{{gpu::kFinalRadianceBinding, &radiance_}},
+            gpu::kFinalSceneBinding, in.scene);
+    }
+
+    const vk::Buffer& radiance() const override { return radiance_; }
+    bool transportsLight() const override { return true; }
+
+    // This round's reservoir roles (docs/resampling.md "Buffers"): the solve writes its
+    // candidates into `current`, temporal merges `history` into it in place; spatial
+    // writes into `history`'s buffer, which stays the history. Temporal-only swaps.
+    void beginRound(std::uint32_t sampleIndex) override {
+        const ResamplingOptions& r = options_.resampling;
+        gpu::ResampleConstants c{};
+        const int current = current_, history = 1 - current_;
+        c.currentHeaders = headers_[current].address();
+        c.currentBeams = beams_[current].address();
+        c.historyHeaders = headers_[history].address();
+        c.historyBeams = beams_[history].address();
+        c.spatialHeaders = c.historyHeaders;
+        c.spatialBeams = c.historyBeams;
+        c.beamsPerPixel = std::uint32_t(r.beamsPerPixel);
+        c.bias = r.bias == Bias::Unbiased ? gpu::kBiasUnbiased : gpu::kBiasBiased;
+        c.target = r.target == Target::Response ? gpu::kTargetResponse : gpu::kTargetIncident;
+        c.historyValid = historyValid_ ? 1u : 0u;
+        c.historyCap = r.historyCap;
+        c.maxAge = std::uint32_t(r.maxAge);
+        c.neighbours = std::uint32_t(r.neighbours);
+        c.radius_px = r.radius;
+        c.normalThreshold = r.normalThreshold;
+        c.depthThreshold = r.depthThreshold;
+        c.frameIndex = sampleIndex;
+        c.pixelCount = std::uint32_t(pixelCount_);
+        constants_.upload(&c, sizeof(c));
+    }
+
+    void record(const passes::RecordContext& rc, const gpu::TileDispatch& dispatch, gpu::TilePush tile) override {
+        // Resampling frames keep BSDF sampling alone for grating caustics
+        // (docs/resampling.md "Grating connections").
+        tile.resample = 1;
+        tile.gratingPlanes = 0;
+        plt_.record(rc, tile);
+        for (std::uint32_t layer = 0; layer < gpu::kReservoirLayers; ++layer) {
+            tile.resample = layer;  // temporal and spatial reuse work on one layer at a time
+            temporal_->record(rc, dispatch, tile);
+            if (spatial_) {
+                vk::computeBarrier(rc.commands);
+                spatialPass_->record(rc, dispatch, tile);
+            }
+        }
+        vk::computeBarrier(rc.commands);
+        tile.resample = spatial_ ? gpu::kFinalFromSpatial : gpu::kFinalFromCurrent;
+        final_->record(rc, dispatch, tile);
+        vk::computeBarrier(rc.commands);
+    }
+
+    // After a round: the final reservoirs become the history.
+    void endRound() override {
+        historyValid_ = true;
+        if (!spatial_) current_ = 1 - current_;
+    }
+
+    void listBuffers(std::vector<BufferInfo>& list) const override {
+        for (const vk::Buffer* b : {&radiance_, &constants_}) list.push_back({b->name(), b->size()});
+        plt_.listBuffers(list);
+        for (const vk::Buffer* b : {&headers_[0], &beams_[0], &headers_[1], &beams_[1]})
+            list.push_back({b->name(), b->size()});
+    }
+
+    void describe(ImageMetadata& m, std::uint32_t frameIndex) const override {
+        const ResamplingOptions& r = options_.resampling;
+        m.extra["bias"] = biasName(r.bias);
+        m.extra["target"] = targetName(r.target);
+        m.extra["beamsPerPixel"] = std::to_string(r.beamsPerPixel);
+        m.extra["frame"] = std::to_string(frameIndex);
+        PltStage::describe(options_, m);
+    }
+
+private:
+    const RenderOptions& options_;
+    bool spatial_;
+    std::size_t pixelCount_;
+    vk::Buffer radiance_, constants_;
+    PltStage plt_;
+    vk::Buffer headers_[2], beams_[2];
+    std::unique_ptr<passes::ResamplePass> temporal_, spatialPass_, final_;
+    int current_ = 0;
+    bool historyValid_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<FramePipeline> makeResamplingPipeline(const FrameInputs& in) {
+    return std::make_unique<ResamplingPipeline>(in);
+}
+
+}  // namespace huygens::frame
