@@ -34,8 +34,9 @@ find_library(STB_LIBRARY NAMES stb REQUIRED)
 
 include(HuygensShaders)
 
-# ---- shaders: compiled at build time, embedded in the library --------------------------
-huygens_add_shaders(huygens_shaders
+# ---- shaders: compiled at build time; the passes embedded in the library, the test
+# kernels in huygens_test_kernels (tests and internal benchmarks only) ---------------------
+huygens_add_shaders(huygens_shaders MODE LIBRARY
   SOURCES
     shaders/passes/gbuffer.comp
     shaders/passes/accumulate.comp
@@ -44,6 +45,9 @@ huygens_add_shaders(huygens_shaders
     shaders/passes/temporal.comp
     shaders/passes/spatial.comp
     shaders/passes/final.comp
+  INCLUDE_DIRS shaders)
+huygens_add_shaders(huygens_test_shaders MODE REGISTER
+  SOURCES
     shaders/tests/bvh_trace.comp
     shaders/tests/loop_counter.comp
     shaders/tests/big_buffer.comp
@@ -51,12 +55,14 @@ huygens_add_shaders(huygens_shaders
     shaders/tests/spectrum_probe.comp
     shaders/tests/coherence_probe.comp
   INCLUDE_DIRS shaders)
+set(HUYGENS_SPIRV_FILES ${huygens_shaders_SPIRV_FILES} ${huygens_test_shaders_SPIRV_FILES})
 
 # ---- the spectral colour code, and the uplift table fitted with it at build time -------
 add_library(huygens_spectrum OBJECT src/spectrum/spectrum.cpp src/spectrum/uplift_table.cpp)
 target_include_directories(huygens_spectrum PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 target_link_libraries(huygens_spectrum PRIVATE glm::glm)
-set_target_properties(huygens_spectrum PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(huygens_spectrum PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
+                      VISIBILITY_INLINES_HIDDEN ON)
 target_compile_options(huygens_spectrum PRIVATE -Wall -Wextra)
 
 add_executable(huygens_uplift_table tools/uplift-table/main.cpp $<TARGET_OBJECTS:huygens_spectrum>)
@@ -72,31 +78,49 @@ add_custom_command(
   VERBATIM)
 
 # ---- the library ------------------------------------------------------------------------
+# One set of objects, compiled with hidden visibility: the installed library `huygens`
+# exports only the public API (HUYGENS_API, include/huygens/export.hpp); the static
+# `huygens_internal` gives the tests and the internal tools the same code with its
+# internals reachable (src/ and shaders/ headers).
 file(GLOB_RECURSE HUYGENS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-list(FILTER HUYGENS_SOURCES EXCLUDE REGEX "/src/spectrum/")
-add_library(huygens
-  ${HUYGENS_SOURCES}
-  $<TARGET_OBJECTS:huygens_spectrum>
-  ${HUYGENS_UPLIFT_TABLE_SOURCE}
-  ${HUYGENS_SHADERS_EMBED_SOURCE})
-add_library(huygens::huygens ALIAS huygens)
-add_dependencies(huygens huygens_shaders)
-target_include_directories(huygens
-  PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE
+list(FILTER HUYGENS_SOURCES EXCLUDE REGEX "/src/(spectrum|testing)/")
+set(HUYGENS_PRIVATE_INCLUDES
     ${CMAKE_CURRENT_SOURCE_DIR}/src
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders
-    ${HUYGENS_SHADERS_INCLUDE_DIR}
+    ${huygens_shaders_INCLUDE_DIR}
     /usr/include/stb)
-target_link_libraries(huygens
-  PUBLIC glm::glm
-  PRIVATE Vulkan::Vulkan TinyGLTF::TinyGLTF OpenEXR::OpenEXR opencv_core opencv_imgproc spirv-cross-c-shared
-          ${STB_LIBRARY})
-target_compile_definitions(huygens PRIVATE HUYGENS_VERSION="${PROJECT_VERSION}")
-target_compile_options(huygens PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
+set(HUYGENS_PRIVATE_LIBRARIES Vulkan::Vulkan TinyGLTF::TinyGLTF OpenEXR::OpenEXR opencv_core opencv_imgproc
+    spirv-cross-c-shared ${STB_LIBRARY})
+add_library(huygens_objects OBJECT
+  ${HUYGENS_SOURCES}
+  ${HUYGENS_UPLIFT_TABLE_SOURCE}
+  ${huygens_shaders_EMBED_SOURCE})
+add_dependencies(huygens_objects huygens_shaders)
+target_include_directories(huygens_objects
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${HUYGENS_PRIVATE_INCLUDES})
+target_link_libraries(huygens_objects PUBLIC glm::glm PRIVATE ${HUYGENS_PRIVATE_LIBRARIES})
+target_compile_definitions(huygens_objects PRIVATE HUYGENS_VERSION="${PROJECT_VERSION}")
+target_compile_options(huygens_objects PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
+set_target_properties(huygens_objects PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
+                      VISIBILITY_INLINES_HIDDEN ON)
+
+add_library(huygens $<TARGET_OBJECTS:huygens_objects> $<TARGET_OBJECTS:huygens_spectrum>)
+add_library(huygens::huygens ALIAS huygens)
+target_include_directories(huygens PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(huygens PUBLIC glm::glm PRIVATE ${HUYGENS_PRIVATE_LIBRARIES})
 set_target_properties(huygens PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+
+add_library(huygens_internal STATIC $<TARGET_OBJECTS:huygens_objects> $<TARGET_OBJECTS:huygens_spectrum>)
+target_include_directories(huygens_internal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${HUYGENS_PRIVATE_INCLUDES})
+target_link_libraries(huygens_internal PUBLIC glm::glm ${HUYGENS_PRIVATE_LIBRARIES})
+
+# The test kernels and what drives them, for tests/ and apps/traversal_bench only.
+add_library(huygens_test_kernels OBJECT src/testing/trace_kernel.cpp ${huygens_test_shaders_EMBED_SOURCE})
+add_dependencies(huygens_test_kernels huygens_test_shaders)
+target_link_libraries(huygens_test_kernels PUBLIC huygens_internal)
 
 # ---- install + exported package ---------------------------------------------------------
 include(CMakePackageConfigHelpers)

@@ -11,7 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libcli11-dev
   assimp-testmodels
 )
-# Benchmark-only: Embree 3 is compared against in `huygens bench --traversal`.
+# Benchmark-only: Embree 3 is compared against in huygens-traversal-bench.
 if [ "${HUYGENS_WITH_EMBREE:-1}" = 1 ]; then packages+=(libembree-dev); fi
 
 sudo=""

@@ -1,4 +1,4 @@
-#include "huygens/engine.hpp"
+#include "engine_impl.hpp"
 
 #include <cstdlib>
 #include <string>
@@ -55,10 +55,9 @@ std::vector<DeviceInfo> listDevices() {
     return result;
 }
 
-Engine::Engine(const EngineOptions& options) : context_(std::make_unique<vk::Context>(options)) {}
+Engine::Engine(const EngineOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 Engine::~Engine() = default;
-const DeviceInfo& Engine::device() const { return context_->info(); }
-std::vector<std::string> Engine::validationMessages() const { return context_->validationMessages(); }
-vk::Context& Engine::context() { return *context_; }
+const DeviceInfo& Engine::device() const { return impl_->context.info(); }
+std::vector<std::string> Engine::validationMessages() const { return impl_->context.validationMessages(); }
 
 }  // namespace huygens

@@ -7,6 +7,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "engine_impl.hpp"
 #include "huygens/error.hpp"
 #include "passes/accumulate_pass.hpp"
 #include "passes/gbuffer_pass.hpp"
@@ -152,8 +153,8 @@ PunctualLight defaultKeyLight(const Camera& camera) {
 
 struct Renderer::Impl {
     Impl(Engine& engine, const Scene& scene, const RenderOptions& opts)
-        : context(engine.context()),
-          options((opts.validate(), checkImageFitsDevice(engine.context(), opts), opts)), sceneName(scene.name),
+        : context(contextOf(engine)),
+          options((opts.validate(), checkImageFitsDevice(context, opts), opts)), sceneName(scene.name),
           camera(scene.selectCamera(opts.camera, float(opts.width) / float(opts.height))),
           defaultLights(needsDefaultLight(scene, opts) ? std::vector<PunctualLight>{defaultKeyLight(camera)}
                                                        : std::vector<PunctualLight>{}),

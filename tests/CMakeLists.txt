@@ -9,8 +9,9 @@ set(HUYGENS_TEST_ENV "HUYGENS_VALIDATION=1")
 function(huygens_gtest name label)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${HUYGENS_TEST_INCLUDES})
-  target_link_libraries(${name} PRIVATE huygens::huygens GTest::gtest_main Vulkan::Vulkan
-                        TinyGLTF::TinyGLTF OpenEXR::OpenEXR ${STB_LIBRARY})
+  # The library's objects with their internals (huygens_internal) and the test kernels;
+  # the installed shared library is tested by the CLI tests and the consumer build.
+  target_link_libraries(${name} PRIVATE huygens_test_kernels GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     HUYGENS_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
     HUYGENS_SHARED_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/scenes")
@@ -94,6 +95,13 @@ add_test(NAME scenes.generated_files_are_current
 set_tests_properties(scenes.generated_files_are_current PROPERTIES LABELS unit)
 
 # Install into a temporary prefix and build apps/embed_example against the package.
+# libhuygens.so exports the public API and nothing of the internals.
+if(BUILD_SHARED_LIBS)
+  add_test(NAME install.exports_only_the_public_api
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/exported_symbols.sh $<TARGET_FILE:huygens>)
+  set_tests_properties(install.exports_only_the_public_api PROPERTIES LABELS "install;unit")
+endif()
+
 add_test(NAME install.consumer_builds_against_package
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/apps/embed_example

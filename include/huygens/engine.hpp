@@ -5,14 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "huygens/export.hpp"
+
 namespace huygens {
 
-namespace vk {
-class Context;
-}
-
 enum class DeviceType { Other, IntegratedGpu, DiscreteGpu, VirtualGpu, Cpu };
-const char* deviceTypeName(DeviceType type);
+HUYGENS_API const char* deviceTypeName(DeviceType type);
 
 struct DeviceInfo {
     int index = 0;  // the number --device takes
@@ -29,7 +27,7 @@ struct DeviceInfo {
 // printed to stderr unless quiet), so callers and tests can fail on any of them.
 enum class Validation { Off, On };
 
-struct EngineOptions {
+struct HUYGENS_API EngineOptions {
     int device = -1;  // index from listDevices(); -1: discrete, then integrated, then CPU
     Validation validation = Validation::Off;
     bool printValidationMessages = true;
@@ -39,9 +37,9 @@ struct EngineOptions {
 
 // Every Vulkan device on this machine, in --device order. Throws DeviceError when there
 // is no Vulkan driver at all.
-std::vector<DeviceInfo> listDevices();
+HUYGENS_API std::vector<DeviceInfo> listDevices();
 
-class Engine {
+class HUYGENS_API Engine {
 public:
     explicit Engine(const EngineOptions& options = EngineOptions::fromEnvironment());
     ~Engine();
@@ -52,13 +50,15 @@ public:
     // Validation messages seen so far (empty when validation is off).
     std::vector<std::string> validationMessages() const;
 
-    vk::Context& context();  // for the library's own passes and tests
+    // The library's own state (the Vulkan context): opaque outside the library.
+    struct Impl;
+    Impl& impl() { return *impl_; }
 
 private:
-    std::unique_ptr<vk::Context> context_;
+    std::unique_ptr<Impl> impl_;
 };
 
 // "huygens 0.1.0"
-std::string versionString();
+HUYGENS_API std::string versionString();
 
 }  // namespace huygens

@@ -5,16 +5,18 @@
 #include <string>
 #include <utility>
 
+#include "huygens/export.hpp"
+
 namespace huygens {
 
 // Base of every error the library throws on purpose.
-class Error : public std::runtime_error {
+class HUYGENS_API Error : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
 
 // Bad user input: a missing or malformed scene file, an absurd option value.
-class InputError : public Error {
+class HUYGENS_API InputError : public Error {
 public:
     using Error::Error;
 };
@@ -23,7 +25,7 @@ public:
 // "RenderOptions::samplesPerPixel 0 must be at least 1"; field() ("samplesPerPixel",
 // "resampling.radius") and problem() ("0 must be at least 1") let a front end name the
 // option its own way (the CLI names its flag).
-class OptionError : public InputError {
+class HUYGENS_API OptionError : public InputError {
 public:
     OptionError(const std::string& options, std::string field, std::string problem)
         : InputError(options + "::" + field + " " + problem), field_(std::move(field)), problem_(std::move(problem)) {}
@@ -35,13 +37,13 @@ private:
 };
 
 // The Vulkan device is missing, lacks a feature, runs out of memory, or a call failed.
-class DeviceError : public Error {
+class HUYGENS_API DeviceError : public Error {
 public:
     using Error::Error;
 };
 
 // Writing an output file failed.
-class OutputError : public Error {
+class HUYGENS_API OutputError : public Error {
 public:
     using Error::Error;
 };

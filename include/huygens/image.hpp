@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+#include "huygens/export.hpp"
 
 namespace huygens {
 
@@ -18,7 +19,7 @@ struct ImageLayer {
     std::vector<float> pixels;  // width*height*channelNames.size()
 };
 
-struct Image {
+struct HUYGENS_API Image {
     int width = 0;
     int height = 0;
     std::vector<ImageLayer> layers;  // layers[0] is what a viewer shows first
@@ -45,15 +46,15 @@ struct ExrOptions {
 // Writes all layers to one EXR. The file is written under a temporary name beside the
 // target and renamed into place, so a failure never leaves a half-written EXR.
 // Throws OutputError naming the path and the reason.
-void writeExr(const std::filesystem::path& path, const Image& image,
+HUYGENS_API void writeExr(const std::filesystem::path& path, const Image& image,
               const ImageMetadata& metadata, const ExrOptions& options = {});
 
 // Reads an EXR back (all channels, as float), for tests and tools. Throws InputError.
-Image readExr(const std::filesystem::path& path, ImageMetadata* metadata = nullptr);
+HUYGENS_API Image readExr(const std::filesystem::path& path, ImageMetadata* metadata = nullptr);
 
 // Tone-mapped 8-bit PNG of the first three channels of `layer` (exposure in stops,
 // then a filmic-free simple Reinhard on luminance, then sRGB). Same temp+rename rule.
-void writePngPreview(const std::filesystem::path& path, const Image& image,
+HUYGENS_API void writePngPreview(const std::filesystem::path& path, const Image& image,
                      std::size_t layer = 0, float exposureStops = 0.0f);
 
 }  // namespace huygens

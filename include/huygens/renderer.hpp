@@ -10,6 +10,7 @@
 #include "huygens/engine.hpp"
 #include "huygens/image.hpp"
 #include "huygens/scene.hpp"
+#include "huygens/export.hpp"
 
 namespace huygens {
 
@@ -21,23 +22,23 @@ namespace huygens {
 //                   last frame's (reservoirs; docs/resampling.md).
 //   Spatiotemporal: temporal, then spatial reuse among neighbouring pixels.
 enum class Mode { Preview, Plt, Temporal, Spatiotemporal };
-const char* modeName(Mode mode);
-std::optional<Mode> parseMode(const std::string& name);
-bool resamples(Mode mode);
+HUYGENS_API const char* modeName(Mode mode);
+HUYGENS_API std::optional<Mode> parseMode(const std::string& name);
+HUYGENS_API bool resamples(Mode mode);
 
 // How merged reservoirs are normalized (docs/resampling.md).
 //   Biased:   1/M, the paper's; darkens where neighbours cannot produce a sample.
 //   Unbiased: 1/Z over the sources that can produce it, with visibility rays.
 enum class Bias { Biased, Unbiased };
-const char* biasName(Bias bias);
-std::optional<Bias> parseBias(const std::string& name);
+HUYGENS_API const char* biasName(Bias bias);
+HUYGENS_API std::optional<Bias> parseBias(const std::string& name);
 
 // The resampling target p̂ (docs/resampling.md).
 //   Incident: Σ S0 of the beams arriving at x1 (the paper's).
 //   Response: Σ S0 after x1's diffuse scatter toward the camera.
 enum class Target { Incident, Response };
-const char* targetName(Target target);
-std::optional<Target> parseTarget(const std::string& name);
+HUYGENS_API const char* targetName(Target target);
+HUYGENS_API std::optional<Target> parseTarget(const std::string& name);
 
 struct ResamplingOptions {
     int beamsPerPixel = 4;       // K: beams stored per pixel (1..4)
@@ -57,14 +58,14 @@ struct Polarizer {
     float strength = 1.0f;   // s in [0, 1]
 };
 // "ANGLE deg, strength S": how EXR metadata and reference fingerprints name it.
-std::string describe(const Polarizer& polarizer);
+HUYGENS_API std::string describe(const Polarizer& polarizer);
 
 // Output layers besides the beauty image.
 enum class Aov { Albedo, Normal, Depth, Position, Motion };
-const char* aovName(Aov aov);
-std::optional<Aov> parseAov(const std::string& name);  // "albedo", "normal", ...
+HUYGENS_API const char* aovName(Aov aov);
+HUYGENS_API std::optional<Aov> parseAov(const std::string& name);  // "albedo", "normal", ...
 
-struct RenderOptions {
+struct HUYGENS_API RenderOptions {
     int width = 512;
     int height = 512;
     int samplesPerPixel = 1;  // one dispatch round each
@@ -111,7 +112,7 @@ struct RenderOptions {
 // The light a scene without any gets when RenderOptions::defaultLight is set: white,
 // directional, from over the camera's upper-left shoulder, irradiance 0.8π so that a
 // white Lambertian surface facing it reads about 0.8.
-PunctualLight defaultKeyLight(const Camera& camera);
+HUYGENS_API PunctualLight defaultKeyLight(const Camera& camera);
 
 struct PassTiming {
     std::string pass;
@@ -131,7 +132,7 @@ struct FrameStatistics {
     double wallSeconds = 0.0;
 };
 
-class Renderer {
+class HUYGENS_API Renderer {
 public:
     Renderer(Engine& engine, const Scene& scene, const RenderOptions& options);
     ~Renderer();

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+#include "huygens/export.hpp"
 
 namespace huygens {
 
@@ -132,7 +133,7 @@ struct Bounds {
     glm::vec3 extent() const { return max - min; }
 };
 
-struct Scene {
+struct HUYGENS_API Scene {
     std::string name;  // file name or built-in name
     std::vector<Vertex> vertices;
     std::vector<glm::uvec3> triangles;           // indices into vertices

@@ -11,6 +11,26 @@ namespace huygens::vk {
 
 namespace {
 
+std::vector<std::span<const EmbeddedShader>>& registeredShaders() {
+    static std::vector<std::span<const EmbeddedShader>> tables;
+    return tables;
+}
+
+}  // namespace
+
+void registerEmbeddedShaders(std::span<const EmbeddedShader> shaders) { registeredShaders().push_back(shaders); }
+
+std::span<const std::uint32_t> embeddedSpirv(const std::string& name) {
+    for (const EmbeddedShader& shader : libraryShaders())
+        if (name == shader.name) return shader.words;
+    for (std::span<const EmbeddedShader> table : registeredShaders())
+        for (const EmbeddedShader& shader : table)
+            if (name == shader.name) return shader.words;
+    throw std::logic_error("no embedded shader named " + name);
+}
+
+namespace {
+
 VkDescriptorType descriptorType(DescriptorKind kind) {
     return kind == DescriptorKind::TexelBuffer ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER
                                                : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;

@@ -18,8 +18,20 @@ namespace huygens::vk {
 class Context;
 class Buffer;
 
-// The SPIR-V words of shaders/<...>/<name>.comp, embedded at build time.
+// The SPIR-V words of shaders/<...>/<name>.comp, embedded at build time
+// (cmake/HuygensShaders.cmake): the library's own kernels, then any registered ones.
+// Throws std::logic_error for an unknown name.
 std::span<const std::uint32_t> embeddedSpirv(const std::string& name);
+
+struct EmbeddedShader {
+    const char* name;
+    std::span<const std::uint32_t> words;
+};
+// The library's kernels (generated).
+std::span<const EmbeddedShader> libraryShaders();
+// Kernels compiled outside the library (the test kernels, for tests and internal
+// benchmarks) add themselves when they are linked in.
+void registerEmbeddedShaders(std::span<const EmbeddedShader> shaders);
 
 struct SpecializationConstant {
     std::uint32_t id;  // the shader's constant_id

@@ -7,7 +7,7 @@
 
 #include "huygens/engine.hpp"
 #include "huygens/renderer.hpp"
-#include "vk/context.hpp"
+#include "engine_impl.hpp"
 
 namespace huygens::testing {
 
@@ -35,7 +35,7 @@ protected:
         options.mode = Mode::Plt;
         return options;
     }
-    vk::Context& context() { return engine_->context(); }
+    vk::Context& context() { return contextOf(*engine_); }
 
 private:
     static inline std::unique_ptr<Engine> engine_;

@@ -7,7 +7,7 @@
 
 #include "huygens/scene.hpp"
 #include "scene/gpu_scene.hpp"
-#include "scene/trace_kernel.hpp"
+#include "testing/trace_kernel.hpp"
 #include "shared/test_layout.h"
 #include "support/gpu_test.hpp"
 

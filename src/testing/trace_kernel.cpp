@@ -1,4 +1,4 @@
-#include "scene/trace_kernel.hpp"
+#include "testing/trace_kernel.hpp"
 
 #include <algorithm>
 #include <chrono>

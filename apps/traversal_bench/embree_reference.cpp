@@ -9,7 +9,7 @@
 
 #include "traversal_bench.hpp"
 
-namespace huygens::cli {
+namespace huygens::bench {
 
 double embreeMraysPerSecond(const Scene& scene, const RaySet& set, int threads, std::vector<float>& tOut) {
     RTCDevice device = rtcNewDevice(nullptr);
@@ -63,4 +63,4 @@ double embreeMraysPerSecond(const Scene& scene, const RaySet& set, int threads, 
     return set.rays.size() / bestSeconds * 1e-6;
 }
 
-}  // namespace huygens::cli
+}  // namespace huygens::bench

@@ -1,4 +1,4 @@
-// Shared by `huygens bench --traversal` and its Embree yardstick: the scene and the rays.
+// Shared by huygens-traversal-bench and its Embree yardstick: the rays.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -6,10 +6,7 @@
 #include "huygens/scene.hpp"
 #include "shared/test_layout.h"
 
-namespace huygens::cli {
-
-// ~100k triangles: a displaced terrain under a field of icospheres.
-Scene makeTraversalScene(int targetTriangles);
+namespace huygens::bench {
 
 struct RaySet {
     std::vector<gpu::TraceRay> rays;
@@ -22,4 +19,4 @@ struct RaySet {
 double embreeMraysPerSecond(const Scene& scene, const RaySet& rays, int threads, std::vector<float>& tOut);
 #endif
 
-}  // namespace huygens::cli
+}  // namespace huygens::bench
