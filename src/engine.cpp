@@ -11,11 +11,16 @@ namespace huygens {
 
 const char* deviceTypeName(DeviceType type) {
     switch (type) {
-        case DeviceType::DiscreteGpu: return "discrete GPU";
-        case DeviceType::IntegratedGpu: return "integrated GPU";
-        case DeviceType::VirtualGpu: return "virtual GPU";
-        case DeviceType::Cpu: return "CPU";
-        default: return "other";
+        case DeviceType::DiscreteGpu:
+            return "discrete GPU";
+        case DeviceType::IntegratedGpu:
+            return "integrated GPU";
+        case DeviceType::VirtualGpu:
+            return "virtual GPU";
+        case DeviceType::Cpu:
+            return "CPU";
+        default:
+            return "other";
     }
 }
 
@@ -23,10 +28,12 @@ EngineOptions EngineOptions::fromEnvironment() {
     EngineOptions options;
     if (const char* v = std::getenv("HUYGENS_VALIDATION")) {
         const std::string value = v;
-        if (value == "1" || value == "on" || value == "ON" || value == "true") options.validation = Validation::On;
+        if (value == "1" || value == "on" || value == "ON" || value == "true")
+            options.validation = Validation::On;
         else if (value == "0" || value == "off" || value == "OFF" || value == "false" || value.empty())
             options.validation = Validation::Off;
-        else throw InputError("HUYGENS_VALIDATION='" + value + "': expected 0/off or 1/on");
+        else
+            throw InputError("HUYGENS_VALIDATION='" + value + "': expected 0/off or 1/on");
     }
     if (const char* d = std::getenv("HUYGENS_DEVICE")) {
         try {

@@ -8,10 +8,10 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "engine_impl.hpp"
+#include "frame/frame_pipeline.hpp"
 #include "huygens/error.hpp"
 #include "passes/accumulate_pass.hpp"
 #include "passes/gbuffer_pass.hpp"
-#include "frame/frame_pipeline.hpp"
 #include "scene/gpu_scene.hpp"
 #include "shared/plt_layout.h"
 #include "shared/resample_layout.h"
@@ -24,21 +24,30 @@ namespace huygens {
 
 const char* aovName(Aov aov) {
     switch (aov) {
-        case Aov::Albedo: return "albedo";
-        case Aov::Normal: return "normal";
-        case Aov::Depth: return "depth";
-        case Aov::Position: return "position";
-        case Aov::Motion: return "motion";
+        case Aov::Albedo:
+            return "albedo";
+        case Aov::Normal:
+            return "normal";
+        case Aov::Depth:
+            return "depth";
+        case Aov::Position:
+            return "position";
+        case Aov::Motion:
+            return "motion";
     }
     return "?";
 }
 
 const char* modeName(Mode mode) {
     switch (mode) {
-        case Mode::Preview: return "preview";
-        case Mode::Plt: return "plt";
-        case Mode::Temporal: return "temporal";
-        case Mode::Spatiotemporal: return "spatiotemporal";
+        case Mode::Preview:
+            return "preview";
+        case Mode::Plt:
+            return "plt";
+        case Mode::Temporal:
+            return "temporal";
+        case Mode::Spatiotemporal:
+            return "spatiotemporal";
     }
     return "?";
 }
@@ -86,19 +95,23 @@ void RenderOptions::validate() const {
     if (width > kMaxSide || height > kMaxSide)
         throw InputError("image size " + std::to_string(width) + "x" + std::to_string(height) + " exceeds " +
                          std::to_string(kMaxSide) + " pixels per side");
-    if (samplesPerPixel <= 0) throw optionError("samplesPerPixel", std::to_string(samplesPerPixel) + " must be at least 1");
-    if (samplesPerPixel > (1 << 24)) throw optionError("samplesPerPixel", std::to_string(samplesPerPixel) + " is absurd");
+    if (samplesPerPixel <= 0)
+        throw optionError("samplesPerPixel", std::to_string(samplesPerPixel) + " must be at least 1");
+    if (samplesPerPixel > (1 << 24))
+        throw optionError("samplesPerPixel", std::to_string(samplesPerPixel) + " is absurd");
     if (maxDepth < 0 || maxDepth > int(gpu::kMaxPathVertices))
-        throw optionError("maxDepth", std::to_string(maxDepth) + " must be in 0.." +
-                         std::to_string(gpu::kMaxPathVertices));
+        throw optionError("maxDepth",
+                          std::to_string(maxDepth) + " must be in 0.." + std::to_string(gpu::kMaxPathVertices));
     if (tileSize < int(gpu::kTileSize) || tileSize > 4096 || tileSize % int(gpu::kTileSize) != 0)
         throw optionError("tileSize", std::to_string(tileSize) + " must be a multiple of " +
-                         std::to_string(gpu::kTileSize) + " in " + std::to_string(gpu::kTileSize) + "..4096");
+                                          std::to_string(gpu::kTileSize) + " in " + std::to_string(gpu::kTileSize) +
+                                          "..4096");
     if (polarizer && !(polarizer->strength >= 0.0f && polarizer->strength <= 1.0f))
         throw optionError("polarizer.strength", std::to_string(polarizer->strength) + " must be in [0, 1]");
     if (polarizer && !std::isfinite(polarizer->angle_deg))
         throw optionError("polarizer.angle_deg", "must be a finite number of degrees");
-    if (frames < 1 || frames > (1 << 24)) throw optionError("frames", std::to_string(frames) + " must be in 1..16777216");
+    if (frames < 1 || frames > (1 << 24))
+        throw optionError("frames", std::to_string(frames) + " must be in 1..16777216");
     if (std::uint64_t(firstSample) + std::uint64_t(samplesPerPixel) * std::uint64_t(frames) > 0xffffffffull)
         throw InputError("first sample " + std::to_string(firstSample) + " + " + std::to_string(samplesPerPixel) +
                          " spp x " + std::to_string(frames) + " frames overflows the 32-bit sample index");
@@ -108,11 +121,11 @@ void RenderOptions::validate() const {
                           std::to_string(orbitDegreesPerFrame) + " must be within +-360 degrees per frame");
     const ResamplingOptions& r = resampling;
     if (r.beamsPerPixel < 1 || r.beamsPerPixel > int(gpu::kMaxStoredBeams))
-        throw optionError("resampling.beamsPerPixel", std::to_string(r.beamsPerPixel) + " must be in 1.." +
-                         std::to_string(gpu::kMaxStoredBeams));
+        throw optionError("resampling.beamsPerPixel",
+                          std::to_string(r.beamsPerPixel) + " must be in 1.." + std::to_string(gpu::kMaxStoredBeams));
     if (r.neighbours < 1 || r.neighbours > int(gpu::kMaxSpatialNeighbours))
         throw optionError("resampling.neighbours", std::to_string(r.neighbours) + " must be in 1.." +
-                         std::to_string(gpu::kMaxSpatialNeighbours));
+                                                       std::to_string(gpu::kMaxSpatialNeighbours));
     if (!(r.radius >= 1.0f && r.radius <= 512.0f))
         throw optionError("resampling.radius", std::to_string(r.radius) + " must be in 1..512 pixels");
     if (!(r.historyCap >= 0.0f && r.historyCap <= 1000.0f))
@@ -154,7 +167,8 @@ PunctualLight defaultKeyLight(const Camera& camera) {
 struct Renderer::Impl {
     Impl(Engine& engine, const Scene& scene, const RenderOptions& opts)
         : context(contextOf(engine)),
-          options((opts.validate(), checkImageFitsDevice(context, opts), opts)), sceneName(scene.name),
+          options((opts.validate(), checkImageFitsDevice(context, opts), opts)),
+          sceneName(scene.name),
           camera(scene.selectCamera(opts.camera, float(opts.width) / float(opts.height))),
           defaultLights(needsDefaultLight(scene, opts) ? std::vector<PunctualLight>{defaultKeyLight(camera)}
                                                        : std::vector<PunctualLight>{}),
@@ -168,10 +182,12 @@ struct Renderer::Impl {
           modePipeline(frame::makeFramePipeline({context, options, gpuScene, frame, gbuffer, stats, pixelCount})),
           gbufferPass(context, {&frame, &gpuScene}, {&gbuffer, &albedo, &stats}),
           accumulatePass(context, {&frame, &gbuffer, &albedo, &modePipeline->radiance(), &gpuScene}, &accum),
-          sequence(context), timer(context) {
+          sequence(context),
+          timer(context) {
         if (!defaultLights.empty())
-            warnings.push_back(scene.name + " has no lights (no emissive material, no KHR_lights_punctual): lit by a "
-                                            "default white key light over the camera's shoulder");
+            warnings.push_back(scene.name +
+                               " has no lights (no emissive material, no KHR_lights_punctual): lit by a "
+                               "default white key light over the camera's shoulder");
         else if (modePipeline->transportsLight() && unlit(scene))
             warnings.push_back(scene.name + " has no lights and the default light is off: the image is black");
         randomIndex = opts.firstSample;
@@ -242,7 +258,7 @@ struct Renderer::Impl {
         placeCamera();
         const bool transport = modePipeline->transportsLight();
         const bool jitter = options.jitter == RenderOptions::Jitter::Auto ? rounds > 1 || options.accumulate
-                                                                           : options.jitter == RenderOptions::Jitter::On;
+                                                                          : options.jitter == RenderOptions::Jitter::On;
         for (int round = 0; round < rounds; ++round) {
             // One sample per dispatch round: no sample loop inside an invocation.
             uploadFrameConstants();
@@ -301,10 +317,12 @@ struct Renderer::Impl {
         for (Aov aov : options.aovs) {
             switch (aov) {
                 case Aov::Albedo:
-                    addLayer({"albedo.R", "albedo.G", "albedo.B"}, [](const gpu::AccumTexel& t) { return t.albedoDepth; });
+                    addLayer({"albedo.R", "albedo.G", "albedo.B"},
+                             [](const gpu::AccumTexel& t) { return t.albedoDepth; });
                     break;
                 case Aov::Normal:
-                    addLayer({"normal.X", "normal.Y", "normal.Z"}, [](const gpu::AccumTexel& t) { return t.normalMotionX; });
+                    addLayer({"normal.X", "normal.Y", "normal.Z"},
+                             [](const gpu::AccumTexel& t) { return t.normalMotionX; });
                     break;
                 case Aov::Depth:
                     addLayer({"depth.Z"}, [](const gpu::AccumTexel& t) { return glm::vec4(t.albedoDepth.w); });

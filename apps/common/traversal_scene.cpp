@@ -21,7 +21,9 @@ Scene makeTraversalScene(int targetTriangles) {
     };
     // Terrain: half of the budget.
     const int side = int(std::sqrt(targetTriangles / 4.0));
-    auto height = [](float x, float z) { return 0.3f * std::sin(3.1f * x) * std::cos(2.3f * z) + 0.1f * std::sin(17.0f * x * z); };
+    auto height = [](float x, float z) {
+        return 0.3f * std::sin(3.1f * x) * std::cos(2.3f * z) + 0.1f * std::sin(17.0f * x * z);
+    };
     for (int j = 0; j < side; ++j)
         for (int i = 0; i < side; ++i) {
             const float x0 = -5.0f + 10.0f * i / side, x1 = -5.0f + 10.0f * (i + 1) / side;
@@ -39,7 +41,8 @@ Scene makeTraversalScene(int targetTriangles) {
         const float radius = 3.0f / grid;
         auto point = [&](int u, int v) {
             const float phi = glm::two_pi<float>() * u / 32, theta = glm::pi<float>() * v / 16;
-            return center + radius * glm::vec3(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+            return center + radius * glm::vec3(std::sin(theta) * std::cos(phi), std::cos(theta),
+                                               std::sin(theta) * std::sin(phi));
         };
         for (int v = 0; v < 16; ++v)
             for (int u = 0; u < 32; ++u) {

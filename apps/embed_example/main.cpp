@@ -25,8 +25,8 @@ int main(int argc, char** argv) {
         const huygens::Image image = renderer.image();  // in memory: do what you like with it
         double sum = 0.0;
         for (float v : image.layers[0].pixels) sum += v;
-        std::printf("%s: %dx%d, %zu layers, mean beauty value %.4f\n", scene.name.c_str(), image.width,
-                    image.height, image.layers.size(), sum / image.layers[0].pixels.size());
+        std::printf("%s: %dx%d, %zu layers, mean beauty value %.4f\n", scene.name.c_str(), image.width, image.height,
+                    image.layers.size(), sum / image.layers[0].pixels.size());
         huygens::writeExr(output, image, renderer.metadata());
         return engine.validationMessages().empty() ? 0 : 3;
     } catch (const huygens::Error& e) {

@@ -10,8 +10,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "commands.hpp"
-#include "huygens/huygens.hpp"
 #include "frame_bench.hpp"
+#include "huygens/huygens.hpp"
 #include "traversal_scene.hpp"
 
 namespace huygens::cli {
@@ -37,10 +37,12 @@ void benchTiles(Engine& engine, const BenchArgs& args) {
     Scene scene = bench::makeTraversalScene(args.triangles);
     Camera horizon;
     horizon.name = "horizon";
-    horizon.worldFromCamera = glm::inverse(glm::lookAt(glm::vec3(0.0f, 0.6f, 6.0f), glm::vec3(0.0f, 0.6f, 0.0f), glm::vec3(0, 1, 0)));
+    horizon.worldFromCamera =
+        glm::inverse(glm::lookAt(glm::vec3(0.0f, 0.6f, 6.0f), glm::vec3(0.0f, 0.6f, 0.0f), glm::vec3(0, 1, 0)));
     horizon.yfov = 0.9f;
     scene.cameras.push_back(horizon);
-    std::printf("tile mapping: %zu triangles, %dx%d, 8 spp, upper half sky\n", scene.triangles.size(), args.width, args.height);
+    std::printf("tile mapping: %zu triangles, %dx%d, 8 spp, upper half sky\n", scene.triangles.size(), args.width,
+                args.height);
     double ms[2] = {0.0, 0.0};
     for (int repeat = 0; repeat < args.repeats; ++repeat) {
         for (int interleave = 0; interleave < 2; ++interleave) {
@@ -52,7 +54,8 @@ void benchTiles(Engine& engine, const BenchArgs& args) {
             Renderer renderer(engine, scene, options);
             renderer.renderFrame();
             for (const PassTiming& t : renderer.statistics().passes)
-                if (t.pass == "gbuffer") ms[interleave] = repeat == 0 ? t.milliseconds : std::min(ms[interleave], t.milliseconds);
+                if (t.pass == "gbuffer")
+                    ms[interleave] = repeat == 0 ? t.milliseconds : std::min(ms[interleave], t.milliseconds);
         }
     }
     std::printf("gbuffer pass, scan order   %8.2f ms\n", ms[0]);
@@ -64,8 +67,9 @@ int runBench(const BenchArgs& args) {
     const bool pairs = args.specialization || args.gratingConnections;
     const bool frames = !pairs && (args.frame || !args.scene.empty());
     if (!args.tiles && !frames && !pairs) {
-        std::fprintf(stderr, "huygens: error: choose a benchmark: a scene (frame passes), --frame, --specialization, "
-                             "--grating-connections or --tiles (BVH traversal: huygens-traversal-bench)\n");
+        std::fprintf(stderr,
+                     "huygens: error: choose a benchmark: a scene (frame passes), --frame, --specialization, "
+                     "--grating-connections or --tiles (BVH traversal: huygens-traversal-bench)\n");
         return 1;
     }
     Engine engine(args.device.engineOptions());
@@ -81,8 +85,9 @@ int runBench(const BenchArgs& args) {
 Command addBenchCommand(CLI::App& app) {
     auto args = std::make_shared<BenchArgs>();
     CLI::App* cmd = app.add_subcommand("bench", "Benchmarks (GPU timestamps); see docs/performance.md");
-    cmd->add_option("scene", args->scene, "Frame benchmark of this scene (file or builtin:NAME): per-pass times of plt "
-                                          "1 and 2 spp and spatiotemporal 1 spp, buffer bytes, ratios");
+    cmd->add_option("scene", args->scene,
+                    "Frame benchmark of this scene (file or builtin:NAME): per-pass times of plt "
+                    "1 and 2 spp and spatiotemporal 1 spp, buffer bytes, ratios");
     cmd->add_flag("--frame", args->frame, "Frame benchmark of the default scene");
     cmd->add_flag("--specialization", args->specialization,
                   "plt frame of the scene (default: the default scene) with pipelines specialized for its features "
@@ -90,10 +95,18 @@ Command addBenchCommand(CLI::App& app) {
     cmd->add_flag("--grating-connections", args->gratingConnections,
                   "plt frame of the scene (default: the default scene) with and without the grating connections");
     cmd->add_flag("--tiles", args->tiles, "G-buffer time with scan-order vs interleaved workgroup tiles");
-    cmd->add_option("--width", args->width, "Image width (frame) / primary ray grid width")->check(CLI::Range(1, 8192))->capture_default_str();
-    cmd->add_option("--height", args->height, "Image height (frame) / primary ray grid height")->check(CLI::Range(1, 8192))->capture_default_str();
-    cmd->add_option("--triangles", args->triangles, "Scene size")->check(CLI::Range(1000, 10000000))->capture_default_str();
-    cmd->add_option("--repeats", args->repeats, "Timed repeats (best is reported)")->check(CLI::Range(1, 100))->capture_default_str();
+    cmd->add_option("--width", args->width, "Image width (frame) / primary ray grid width")
+        ->check(CLI::Range(1, 8192))
+        ->capture_default_str();
+    cmd->add_option("--height", args->height, "Image height (frame) / primary ray grid height")
+        ->check(CLI::Range(1, 8192))
+        ->capture_default_str();
+    cmd->add_option("--triangles", args->triangles, "Scene size")
+        ->check(CLI::Range(1000, 10000000))
+        ->capture_default_str();
+    cmd->add_option("--repeats", args->repeats, "Timed repeats (best is reported)")
+        ->check(CLI::Range(1, 100))
+        ->capture_default_str();
     args->device.add(*cmd);
     return [cmd, args]() -> int { return cmd->parsed() ? runBench(*args) : 0; };
 }

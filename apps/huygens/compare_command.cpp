@@ -41,13 +41,14 @@ int runCompare(const CompareArgs& args) {
     }
     if (args.json) {
         std::printf("{\"psnr\": %s, \"ssim\": %s, \"rmae\": %s, \"mean_ratio\": %s}\n", jsonNumber(scores.psnr).c_str(),
-                    jsonNumber(scores.ssim).c_str(), jsonNumber(scores.rmae).c_str(), jsonNumber(scores.meanRatio).c_str());
+                    jsonNumber(scores.ssim).c_str(), jsonNumber(scores.rmae).c_str(),
+                    jsonNumber(scores.meanRatio).c_str());
         return 0;
     }
     std::printf("%s vs %s (%dx%d, PSNR/SSIM on RGB / %.6g clamped to [0, 1])\n", args.image.c_str(),
                 args.reference.c_str(), image.width, image.height, scale);
-    std::printf("  PSNR  %.3f dB\n  SSIM  %.6f\n  RMAE  %.6g\n  mean ratio  %.6g\n", scores.psnr, scores.ssim, scores.rmae,
-                scores.meanRatio);
+    std::printf("  PSNR  %.3f dB\n  SSIM  %.6f\n  RMAE  %.6g\n  mean ratio  %.6g\n", scores.psnr, scores.ssim,
+                scores.rmae, scores.meanRatio);
     return 0;
 }
 

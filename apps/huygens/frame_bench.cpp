@@ -50,7 +50,7 @@ std::map<std::string, double> timeFrame(Engine& engine, const Scene& scene, cons
 }
 
 Scene benchScene(const FrameBenchArgs& args) {
-    return args.scene.empty()                    ? Scene::builtin(Scene::defaultBuiltin())
+    return args.scene.empty()                     ? Scene::builtin(Scene::defaultBuiltin())
            : args.scene.rfind("builtin:", 0) == 0 ? Scene::builtin(args.scene.substr(8))
                                                   : Scene::load(args.scene);
 }
@@ -88,7 +88,8 @@ void benchFrames(Engine& engine, const FrameBenchArgs& args) {
     const Scene scene = benchScene(args);
     std::printf("frame benchmark: %s, %dx%d, device %s (GPU timestamps, ms)\n", scene.name.c_str(), args.width,
                 args.height, engine.device().name.c_str());
-    const Run runs[] = {{"plt 1 spp", Mode::Plt, 1}, {"plt 2 spp", Mode::Plt, 2}, {"spatiotemporal 1 spp", Mode::Spatiotemporal, 1}};
+    const Run runs[] = {
+        {"plt 1 spp", Mode::Plt, 1}, {"plt 2 spp", Mode::Plt, 2}, {"spatiotemporal 1 spp", Mode::Spatiotemporal, 1}};
     const char* groups[] = {"gbuffer", "sample+solve", "temporal", "spatial", "final", "accumulate", "frame"};
     std::printf("%-22s", "run");
     for (const char* g : groups) std::printf(" %12s", g);
@@ -117,7 +118,8 @@ void benchFrames(Engine& engine, const FrameBenchArgs& args) {
     std::printf("  spatiotemporal 1 spp / plt 1 spp   %6.2fx\n", frame[2] / frame[0]);
     std::printf("  spatiotemporal 1 spp / plt 2 spp   %6.2fx\n", frame[2] / frame[1]);
     std::printf("  bytes per stored beam (both reservoir buffers, K + 1 = %d)  %6.1f B (one buffer: %.1f B)\n",
-                defaults.resampling.beamsPerPixel + 1, double(reservoirBytes) / beams, double(reservoirBytes) / beams / 2.0);
+                defaults.resampling.beamsPerPixel + 1, double(reservoirBytes) / beams,
+                double(reservoirBytes) / beams / 2.0);
 }
 
 }  // namespace huygens::cli

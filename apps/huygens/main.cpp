@@ -6,8 +6,8 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
-#include "render_args.hpp"
 #include "huygens/error.hpp"
+#include "render_args.hpp"
 
 int main(int argc, char** argv) {
     using namespace huygens;

@@ -11,7 +11,10 @@ constexpr double kLogIntervalSeconds = 30.0;
 }
 
 ProgressBar::ProgressBar(std::string label, bool enabled)
-    : label_(std::move(label)), enabled_(enabled), terminal_(isatty(STDERR_FILENO) != 0), start_(Clock::now()),
+    : label_(std::move(label)),
+      enabled_(enabled),
+      terminal_(isatty(STDERR_FILENO) != 0),
+      start_(Clock::now()),
       lastLine_(start_) {}
 
 ProgressBar::~ProgressBar() { finish(); }

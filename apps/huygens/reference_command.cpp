@@ -124,10 +124,13 @@ Accumulation resumeFrom(const fs::path& source, const std::map<std::string, std:
 }
 
 void checkReferenceOptions(const ReferenceArgs& a) {
-    if (a.checkpointEvery < 1) throw InputError("--checkpoint-every " + std::to_string(a.checkpointEvery) + " must be at least 1");
-    if (a.pauseAfter < 0) throw InputError("--pause-after " + std::to_string(a.pauseAfter) + " must be at least 1 (0: run to --spp)");
+    if (a.checkpointEvery < 1)
+        throw InputError("--checkpoint-every " + std::to_string(a.checkpointEvery) + " must be at least 1");
+    if (a.pauseAfter < 0)
+        throw InputError("--pause-after " + std::to_string(a.pauseAfter) + " must be at least 1 (0: run to --spp)");
     if (a.render.output.size() > 12 && a.render.output.rfind(".partial.exr") == a.render.output.size() - 12)
-        throw InputError("output '" + a.render.output + "' is a checkpoint name; choose one not ending in .partial.exr");
+        throw InputError("output '" + a.render.output +
+                         "' is a checkpoint name; choose one not ending in .partial.exr");
 }
 
 int runReference(ReferenceArgs& a) {
@@ -152,12 +155,15 @@ int runReference(ReferenceArgs& a) {
                              "' exists");
         acc = resumeFrom(source, keys, target);
         if (acc.samples == target && source == output) {
-            if (!args.quiet) std::fprintf(stderr, "huygens: %s already holds %d spp; nothing to do\n", output.c_str(), target);
+            if (!args.quiet)
+                std::fprintf(stderr, "huygens: %s already holds %d spp; nothing to do\n", output.c_str(), target);
             return 0;
         }
-        if (!args.quiet) std::fprintf(stderr, "huygens: resuming %s at %d/%d spp\n", source.c_str(), acc.samples, target);
+        if (!args.quiet)
+            std::fprintf(stderr, "huygens: resuming %s at %d/%d spp\n", source.c_str(), acc.samples, target);
     } else if (fs::exists(checkpoint)) {
-        throw InputError("'" + checkpoint.string() + "' holds an interrupted reference: pass --resume to continue it, "
+        throw InputError("'" + checkpoint.string() +
+                         "' holds an interrupted reference: pass --resume to continue it, "
                          "or delete it to start over");
     }
     const int stopAt = a.pauseAfter > 0 ? std::min(target, acc.samples + a.pauseAfter) : target;
@@ -200,10 +206,12 @@ int runReference(ReferenceArgs& a) {
         std::signal(SIGINT, previousInt);
         std::signal(SIGTERM, previousTerm);
         if (fs::exists(checkpoint))
-            std::fprintf(stderr, "huygens: interrupted; %d/%d spp are in %s: run the same command with --resume to go on\n",
+            std::fprintf(stderr,
+                         "huygens: interrupted; %d/%d spp are in %s: run the same command with --resume to go on\n",
                          acc.samples, target, checkpoint.c_str());
         else
-            std::fprintf(stderr, "huygens: interrupted before the first checkpoint (--checkpoint-every %d); nothing saved\n",
+            std::fprintf(stderr,
+                         "huygens: interrupted before the first checkpoint (--checkpoint-every %d); nothing saved\n",
                          a.checkpointEvery);
         return 128 + int(interruptSignal);
     }
@@ -241,7 +249,8 @@ Command addReferenceCommand(CLI::App& app) {
     args.render.height = 128;
     args.render.samplesPerPixel = 4096;
     CLI::App* cmd = app.add_subcommand(
-        "reference", "Accumulate a PLT reference image (many samples, progress and ETA, resumable) for the quality suite");
+        "reference",
+        "Accumulate a PLT reference image (many samples, progress and ETA, resumable) for the quality suite");
     addRenderOptions(cmd, args, true);
     cmd->add_option("--checkpoint-every", a->checkpointEvery,
                     "Write the mean so far to OUTPUT.partial.exr after every this many samples")

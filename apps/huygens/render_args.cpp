@@ -10,10 +10,14 @@ namespace {
 
 void parseResamplingChoices(RenderArgs& args) {
     using Jitter = RenderOptions::Jitter;
-    if (args.jitter == "auto") args.render.jitter = Jitter::Auto;
-    else if (args.jitter == "on") args.render.jitter = Jitter::On;
-    else if (args.jitter == "off") args.render.jitter = Jitter::Off;
-    else throw InputError("unknown --jitter '" + args.jitter + "'; known: auto, on, off");
+    if (args.jitter == "auto")
+        args.render.jitter = Jitter::Auto;
+    else if (args.jitter == "on")
+        args.render.jitter = Jitter::On;
+    else if (args.jitter == "off")
+        args.render.jitter = Jitter::Off;
+    else
+        throw InputError("unknown --jitter '" + args.jitter + "'; known: auto, on, off");
     const auto bias = parseBias(args.bias);
     if (!bias) throw InputError("unknown --bias '" + args.bias + "'; known: biased, unbiased");
     args.render.resampling.bias = *bias;
@@ -32,13 +36,16 @@ void addResamplingOptions(CLI::App* cmd, RenderArgs& args) {
     cmd->add_option("--orbit", args.render.orbitDegreesPerFrame,
                     "Camera motion: turn about the vertical axis through the scene centre, degrees per frame");
     cmd->add_option("--orbit-start", args.render.orbitStartDegrees, "Camera motion: the first frame's turn in degrees");
-    cmd->add_option("--beams-per-pixel", r.beamsPerPixel, "Resampling: beams stored per pixel (K)")->capture_default_str();
+    cmd->add_option("--beams-per-pixel", r.beamsPerPixel, "Resampling: beams stored per pixel (K)")
+        ->capture_default_str();
     cmd->add_option("--bias", args.bias, "Resampling normalization: biased (1/M, the paper's) or unbiased (1/Z)")
         ->capture_default_str();
-    cmd->add_option("--target", args.target, "Resampling target: incident (sum of S0 at x1) or response (after x1's scatter)");
+    cmd->add_option("--target", args.target,
+                    "Resampling target: incident (sum of S0 at x1) or response (after x1's scatter)");
     cmd->add_option("--neighbours", r.neighbours, "Spatial reuse: neighbours per pixel")->capture_default_str();
     cmd->add_option("--radius", r.radius, "Spatial reuse: radius in pixels")->capture_default_str();
-    cmd->add_option("--history-cap", r.historyCap, "Temporal reuse: history M cap, x the current M")->capture_default_str();
+    cmd->add_option("--history-cap", r.historyCap, "Temporal reuse: history M cap, x the current M")
+        ->capture_default_str();
     cmd->add_option("--max-age", r.maxAge, "Temporal reuse: frames a sample may be reused")->capture_default_str();
 }
 

@@ -37,7 +37,8 @@ std::optional<std::string> framePattern(const std::string& output) {
     if (output.find('%') == std::string::npos) return std::nullopt;
     static const std::regex pattern(R"(^[^%]*%0?[0-9]*d[^%]*$)");
     if (!std::regex_match(output, pattern))
-        throw InputError("output '" + output + "': a frame pattern needs exactly one %d-style field, like frame_%04d.exr");
+        throw InputError("output '" + output +
+                         "': a frame pattern needs exactly one %d-style field, like frame_%04d.exr");
     return output;
 }
 
@@ -85,7 +86,8 @@ int runRender(RenderArgs& args) {
 
 Command addRenderCommand(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();
-    CLI::App* cmd = app.add_subcommand("render", "Render a glTF scene (default: the built-in wave-optics scene) to EXR");
+    CLI::App* cmd =
+        app.add_subcommand("render", "Render a glTF scene (default: the built-in wave-optics scene) to EXR");
     addRenderOptions(cmd, *args, false);
     return [cmd, args]() -> int { return cmd->parsed() ? runRender(*args) : 0; };
 }

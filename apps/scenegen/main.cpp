@@ -20,8 +20,7 @@ int main(int argc, char** argv) {
         std::error_code ec;
         std::filesystem::create_directories(outputDirectory, ec);
         if (!std::filesystem::is_directory(outputDirectory)) {
-            std::cerr << "huygens-scenegen: " << outputDirectory.string()
-                      << ": cannot create directory"
+            std::cerr << "huygens-scenegen: " << outputDirectory.string() << ": cannot create directory"
                       << (ec ? ": " + ec.message() : std::string()) << "\n";
             return 1;
         }

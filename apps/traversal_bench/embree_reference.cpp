@@ -56,7 +56,8 @@ double embreeMraysPerSecond(const Scene& scene, const RaySet& set, int threads, 
         std::vector<std::thread> pool;
         for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
         for (auto& t : pool) t.join();
-        bestSeconds = std::min(bestSeconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        bestSeconds =
+            std::min(bestSeconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
     rtcReleaseScene(rtcScene);
     rtcReleaseDevice(device);

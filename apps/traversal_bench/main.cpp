@@ -34,7 +34,8 @@ struct Args {
 
 RaySet primaryRays(const Scene& scene, int width, int height) {
     const Camera camera = scene.framingCamera(float(width) / float(height));
-    const glm::mat4 look = glm::inverse(glm::lookAt(glm::vec3(0.0f, 4.0f, 7.5f), glm::vec3(0.0f, 0.0f, 0.0f), glm::vec3(0, 1, 0)));
+    const glm::mat4 look =
+        glm::inverse(glm::lookAt(glm::vec3(0.0f, 4.0f, 7.5f), glm::vec3(0.0f, 0.0f, 0.0f), glm::vec3(0, 1, 0)));
     const float tanY = std::tan(0.5f * camera.yfov), tanX = tanY * width / height;
     RaySet set{{}, "primary"};
     for (int y = 0; y < height; ++y)
@@ -111,7 +112,8 @@ int run(const Args& args) {
         for (std::size_t i = 0; i < embreeT.size(); ++i) {
             const bool gpuHit = result->hits[i].triangle != gpu::kInvalidIndex;
             const bool embreeHit = std::isfinite(embreeT[i]);
-            if (gpuHit != embreeHit || (gpuHit && std::abs(result->hits[i].t - embreeT[i]) > 1e-3f * embreeT[i])) ++disagree;
+            if (gpuHit != embreeHit || (gpuHit && std::abs(result->hits[i].t - embreeT[i]) > 1e-3f * embreeT[i]))
+                ++disagree;
         }
         std::printf(" %14.2f %8.2f   (%d threads; %zu rays disagree)", embree, result->mraysPerSecond / embree, threads,
                     disagree);
@@ -137,9 +139,15 @@ int main(int argc, char** argv) {
     CLI::App app{"huygens-traversal-bench: BVH traversal throughput (GPU timestamps) vs Embree 3",
                  "huygens-traversal-bench"};
     app.add_option("--width", args.width, "Primary ray grid width")->check(CLI::Range(1, 8192))->capture_default_str();
-    app.add_option("--height", args.height, "Primary ray grid height")->check(CLI::Range(1, 8192))->capture_default_str();
-    app.add_option("--triangles", args.triangles, "Scene size")->check(CLI::Range(1000, 10000000))->capture_default_str();
-    app.add_option("--repeats", args.repeats, "Timed repeats (best is reported)")->check(CLI::Range(1, 100))->capture_default_str();
+    app.add_option("--height", args.height, "Primary ray grid height")
+        ->check(CLI::Range(1, 8192))
+        ->capture_default_str();
+    app.add_option("--triangles", args.triangles, "Scene size")
+        ->check(CLI::Range(1000, 10000000))
+        ->capture_default_str();
+    app.add_option("--repeats", args.repeats, "Timed repeats (best is reported)")
+        ->check(CLI::Range(1, 100))
+        ->capture_default_str();
     app.add_option("--threads", args.threads, "Embree threads (default: all cores)")->check(CLI::NonNegativeNumber);
     app.add_option("--device", args.device, "Vulkan device index from `huygens devices` (default: best)")
         ->check(CLI::NonNegativeNumber);

@@ -16,11 +16,11 @@ struct DeviceInfo {
     int index = 0;  // the number --device takes
     std::string name;
     DeviceType type = DeviceType::Other;
-    std::string apiVersion;     // "1.3.230"
-    std::string driver;         // driver name and info
+    std::string apiVersion;  // "1.3.230"
+    std::string driver;      // driver name and info
     std::uint64_t maxStorageBufferRange = 0;
     std::uint64_t deviceMemoryBytes = 0;  // largest device-local heap
-    std::string unsupported;    // "" when usable, else the first missing feature
+    std::string unsupported;              // "" when usable, else the first missing feature
 };
 
 // When validation is on, every message of VK_LAYER_KHRONOS_validation is kept (and

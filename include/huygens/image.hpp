@@ -29,7 +29,7 @@ struct HUYGENS_API Image {
 
 // Header attributes written into the EXR (pbrt-v4 style names where pbrt has one).
 struct ImageMetadata {
-    std::string software;   // "huygens 0.1.0"
+    std::string software;  // "huygens 0.1.0"
     std::string scene;
     std::uint32_t seed = 0;
     int samplesPerPixel = 0;
@@ -46,15 +46,15 @@ struct ExrOptions {
 // Writes all layers to one EXR. The file is written under a temporary name beside the
 // target and renamed into place, so a failure never leaves a half-written EXR.
 // Throws OutputError naming the path and the reason.
-HUYGENS_API void writeExr(const std::filesystem::path& path, const Image& image,
-              const ImageMetadata& metadata, const ExrOptions& options = {});
+HUYGENS_API void writeExr(const std::filesystem::path& path, const Image& image, const ImageMetadata& metadata,
+                          const ExrOptions& options = {});
 
 // Reads an EXR back (all channels, as float), for tests and tools. Throws InputError.
 HUYGENS_API Image readExr(const std::filesystem::path& path, ImageMetadata* metadata = nullptr);
 
 // Tone-mapped 8-bit PNG of the first three channels of `layer` (exposure in stops,
 // then a filmic-free simple Reinhard on luminance, then sRGB). Same temp+rename rule.
-HUYGENS_API void writePngPreview(const std::filesystem::path& path, const Image& image,
-                     std::size_t layer = 0, float exposureStops = 0.0f);
+HUYGENS_API void writePngPreview(const std::filesystem::path& path, const Image& image, std::size_t layer = 0,
+                                 float exposureStops = 0.0f);
 
 }  // namespace huygens

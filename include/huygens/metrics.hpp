@@ -2,8 +2,8 @@
 // All use the first layer's R, G, B channels, linear as rendered. Both images must have
 // the same size and only finite values; otherwise they throw InputError.
 #pragma once
-#include "huygens/image.hpp"
 #include "huygens/export.hpp"
+#include "huygens/image.hpp"
 
 namespace huygens::metrics {
 

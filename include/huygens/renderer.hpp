@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "huygens/engine.hpp"
+#include "huygens/export.hpp"
 #include "huygens/image.hpp"
 #include "huygens/scene.hpp"
-#include "huygens/export.hpp"
 
 namespace huygens {
 
@@ -41,15 +41,15 @@ HUYGENS_API const char* targetName(Target target);
 HUYGENS_API std::optional<Target> parseTarget(const std::string& name);
 
 struct ResamplingOptions {
-    int beamsPerPixel = 4;       // K: beams stored per pixel (1..4)
+    int beamsPerPixel = 4;  // K: beams stored per pixel (1..4)
     Bias bias = Bias::Unbiased;
     Target target = Target::Response;  // measured better (docs/resampling.md)
-    float historyCap = 20.0f;    // history M at most this x the current M
-    int maxAge = 30;             // frames a sample may be reused
-    int neighbours = 4;          // spatial: k (1..6)
-    float radius = 30.0f;        // spatial: disc radius in pixels
-    float normalThreshold = 0.8f;  // reuse where n·n' >= this
-    float depthThreshold = 0.1f;   // ... and |Δdepth| <= this x depth
+    float historyCap = 20.0f;          // history M at most this x the current M
+    int maxAge = 30;                   // frames a sample may be reused
+    int neighbours = 4;                // spatial: k (1..6)
+    float radius = 30.0f;              // spatial: disc radius in pixels
+    float normalThreshold = 0.8f;      // reuse where n·n' >= this
+    float depthThreshold = 0.1f;       // ... and |Δdepth| <= this x depth
 };
 
 // A linear polarizer in front of the detector: M = (1 - s) I + s Mpol(angle).
@@ -78,17 +78,17 @@ struct HUYGENS_API RenderOptions {
     std::vector<Aov> aovs;              // extra layers in the image
     bool interleaveTiles = true;        // spread workgroups over lavapipe's threads
     Mode mode = Mode::Plt;
-    int maxDepth = 5;                   // PLT: scattering vertices after the visible point
-    int tileSize = 128;                 // PLT: sample/solve work on tiles of this many pixels square
-    std::optional<Polarizer> polarizer; // PLT: none = an ideal unpolarized detector
+    int maxDepth = 5;                    // PLT: scattering vertices after the visible point
+    int tileSize = 128;                  // PLT: sample/solve work on tiles of this many pixels square
+    std::optional<Polarizer> polarizer;  // PLT: none = an ideal unpolarized detector
     // PLT (plt frames only): at x1 and x2, also connect to the area lights through each grating plane's
     // orders (docs/physics.md "Grating connections"): the wall-lit caustics of a grating
     // converge as 1/sqrt(spp) instead of waiting for a BSDF sample to hit a small light.
     // false: BSDF sampling alone finds them (the same mean, for comparisons).
     bool gratingConnections = true;
-    ResamplingOptions resampling;       // temporal and spatiotemporal modes
-    int frames = 1;                     // frames the caller will render (jitter, metadata)
-    bool accumulate = false;            // average every frame into the image (else: the last)
+    ResamplingOptions resampling;  // temporal and spatiotemporal modes
+    int frames = 1;                // frames the caller will render (jitter, metadata)
+    bool accumulate = false;       // average every frame into the image (else: the last)
     // Camera rays through random points of the pixel: Auto jitters when rounds are
     // averaged (spp > 1 or accumulate), else rays go through pixel centres.
     enum class Jitter { Auto, On, Off } jitter = Jitter::Auto;

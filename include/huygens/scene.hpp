@@ -30,8 +30,8 @@ struct TextureRef {
 
 struct ThinFilm {  // KHR_materials_iridescence
     float factor = 0.0f;
-    TextureRef texture;           // factor multiplier, red channel
-    float ior = 1.3f;             // film IOR (iridescenceIor / iridescenceIOR)
+    TextureRef texture;  // factor multiplier, red channel
+    float ior = 1.3f;    // film IOR (iridescenceIor / iridescenceIOR)
     float thicknessMin_nm = 100.0f;
     float thicknessMax_nm = 400.0f;
     TextureRef thicknessTexture;  // green channel lerps min..max
@@ -64,15 +64,15 @@ struct Material {
     float metallicFactor = 1.0f;      // glTF defaults
     float roughnessFactor = 1.0f;
     TextureRef metallicRoughnessTexture;
-    TextureRef normalTexture;         // tangent space, linear (docs/physics.md "Normal maps")
-    float normalScale = 1.0f;         // normalTexture.scale: scales the map's x and y
+    TextureRef normalTexture;  // tangent space, linear (docs/physics.md "Normal maps")
+    float normalScale = 1.0f;  // normalTexture.scale: scales the map's x and y
     glm::vec3 emissiveFactor{0.0f};
     float emissiveStrength = 1.0f;  // KHR_materials_emissive_strength
     TextureRef emissiveTexture;
-    float ior = 1.5f;                // KHR_materials_ior
-    float specularFactor = 1.0f;     // KHR_materials_specular: 0 makes a dielectric Lambertian
-    float transmissionFactor = 0.0f; // KHR_materials_transmission
-    float dispersion = 0.0f;         // KHR_materials_dispersion: 20 / Abbe number (0: none)
+    float ior = 1.5f;                 // KHR_materials_ior
+    float specularFactor = 1.0f;      // KHR_materials_specular: 0 makes a dielectric Lambertian
+    float transmissionFactor = 0.0f;  // KHR_materials_transmission
+    float dispersion = 0.0f;          // KHR_materials_dispersion: 20 / Abbe number (0: none)
     TextureRef transmissionTexture;
     ThinFilm thinFilm;
     bool doubleSided = false;
@@ -111,7 +111,7 @@ struct Camera {
     float yfov = 0.8f;                // radians
     float aspectRatio = 0.0f;         // 0: take the image's
     float znear = 0.01f;
-    float zfar = 0.0f;                // 0: infinite
+    float zfar = 0.0f;  // 0: infinite
 };
 
 // An emissive triangle, and the table that picks one with probability ∝ its power.
@@ -127,7 +127,10 @@ struct AliasSlot {
 struct Bounds {
     glm::vec3 min{std::numeric_limits<float>::max()};
     glm::vec3 max{-std::numeric_limits<float>::max()};
-    void extend(const glm::vec3& p) { min = glm::min(min, p); max = glm::max(max, p); }
+    void extend(const glm::vec3& p) {
+        min = glm::min(min, p);
+        max = glm::max(max, p);
+    }
     bool empty() const { return min.x > max.x; }
     glm::vec3 center() const { return 0.5f * (min + max); }
     glm::vec3 extent() const { return max - min; }
@@ -136,9 +139,9 @@ struct Bounds {
 struct HUYGENS_API Scene {
     std::string name;  // file name or built-in name
     std::vector<Vertex> vertices;
-    std::vector<glm::uvec3> triangles;           // indices into vertices
-    std::vector<std::uint32_t> triangleMaterial; // index into materials, per triangle
-    std::vector<Material> materials;             // never empty: [0] may be the default
+    std::vector<glm::uvec3> triangles;            // indices into vertices
+    std::vector<std::uint32_t> triangleMaterial;  // index into materials, per triangle
+    std::vector<Material> materials;              // never empty: [0] may be the default
     std::vector<Texture> textures;
     std::vector<PunctualLight> lights;
     std::vector<Camera> cameras;

@@ -23,8 +23,7 @@ inline std::string oneLine(std::string text) {
     return text;
 }
 
-[[noreturn]] inline void throwOutputError(const std::filesystem::path& path,
-                                          const std::string& reason) {
+[[noreturn]] inline void throwOutputError(const std::filesystem::path& path, const std::string& reason) {
     throw OutputError(oneLine(path.string() + ": " + reason));
 }
 
@@ -43,13 +42,10 @@ inline void checkOutputDirectory(const std::filesystem::path& path) {
     const fs::path directory = parentDirectoryOf(path);
     std::error_code ec;
     const fs::file_status status = fs::status(directory, ec);
-    if (!fs::exists(status))
-        throwOutputError(path, "directory '" + directory.string() + "' does not exist");
-    if (!fs::is_directory(status))
-        throwOutputError(path, "'" + directory.string() + "' is not a directory");
+    if (!fs::exists(status)) throwOutputError(path, "directory '" + directory.string() + "' does not exist");
+    if (!fs::is_directory(status)) throwOutputError(path, "'" + directory.string() + "' is not a directory");
     if (::access(directory.c_str(), W_OK | X_OK) != 0)
-        throwOutputError(path, "permission denied: cannot create files in directory '" +
-                                   directory.string() + "'");
+        throwOutputError(path, "permission denied: cannot create files in directory '" + directory.string() + "'");
 }
 
 // "<dir>/<name>.tmp-<pid>-<n>": unique per process and call, in the target's directory

@@ -37,9 +37,8 @@ constexpr const char* kWorldToCamera = "worldToCamera";
 constexpr const char* kWorldToNDC = "worldToNDC";
 
 bool isOwnAttribute(const std::string& name) {
-    static const std::set<std::string> own{kSoftware,       kScene,         kSeed,
-                                           kSamplesPerPixel, kRenderTime,   kWorldToCamera,
-                                           kWorldToNDC};
+    static const std::set<std::string> own{kSoftware,   kScene,         kSeed,      kSamplesPerPixel,
+                                           kRenderTime, kWorldToCamera, kWorldToNDC};
     return own.count(name) != 0;
 }
 
@@ -65,11 +64,10 @@ glm::mat4 fromImath(const Imath::M44f& m) {
 }
 
 // Rejects images OpenEXR would write wrongly or not at all, before any file exists.
-void validateForOutput(const std::filesystem::path& path, const Image& image,
-                       const ImageMetadata& metadata) {
+void validateForOutput(const std::filesystem::path& path, const Image& image, const ImageMetadata& metadata) {
     if (image.width <= 0 || image.height <= 0)
-        detail::throwOutputError(path, "image size " + std::to_string(image.width) + "x" +
-                                           std::to_string(image.height) + " is empty");
+        detail::throwOutputError(
+            path, "image size " + std::to_string(image.width) + "x" + std::to_string(image.height) + " is empty");
     if (image.layers.empty()) detail::throwOutputError(path, "image has no layers");
     const std::size_t pixelCount = std::size_t(image.width) * std::size_t(image.height);
     std::set<std::string> seen;
@@ -79,23 +77,19 @@ void validateForOutput(const std::filesystem::path& path, const Image& image,
         if (layer.channelNames.empty()) detail::throwOutputError(path, which + " has no channels");
         for (const std::string& name : layer.channelNames) {
             if (name.empty()) detail::throwOutputError(path, which + " has an empty channel name");
-            if (!seen.insert(name).second)
-                detail::throwOutputError(path, "channel name '" + name + "' appears twice");
+            if (!seen.insert(name).second) detail::throwOutputError(path, "channel name '" + name + "' appears twice");
         }
         const std::size_t expected = pixelCount * layer.channelNames.size();
         if (layer.pixels.size() != expected)
             detail::throwOutputError(
-                path, which + " ('" + layer.channelNames.front() + "') has " +
-                          std::to_string(layer.pixels.size()) + " floats, expected " +
-                          std::to_string(expected) + " (" + std::to_string(image.width) +
-                          "x" + std::to_string(image.height) + "x" +
-                          std::to_string(layer.channelNames.size()) + ")");
+                path, which + " ('" + layer.channelNames.front() + "') has " + std::to_string(layer.pixels.size()) +
+                          " floats, expected " + std::to_string(expected) + " (" + std::to_string(image.width) + "x" +
+                          std::to_string(image.height) + "x" + std::to_string(layer.channelNames.size()) + ")");
     }
     for (const auto& [key, value] : metadata.extra) {
         if (key.empty()) detail::throwOutputError(path, "metadata attribute with empty name");
         if (isOwnAttribute(key))
-            detail::throwOutputError(path, "extra metadata '" + key +
-                                               "' would overwrite a built-in attribute");
+            detail::throwOutputError(path, "extra metadata '" + key + "' would overwrite a built-in attribute");
     }
 }
 
@@ -105,16 +99,14 @@ void addMetadata(Imf::Header& header, const ImageMetadata& metadata) {
     // EXR has no unsigned attribute; the seed's bits are kept in an int.
     header.insert(kSeed, Imf::IntAttribute(static_cast<int>(metadata.seed)));
     header.insert(kSamplesPerPixel, Imf::IntAttribute(metadata.samplesPerPixel));
-    header.insert(kRenderTime,
-                  Imf::FloatAttribute(static_cast<float>(metadata.renderTimeSeconds)));
+    header.insert(kRenderTime, Imf::FloatAttribute(static_cast<float>(metadata.renderTimeSeconds)));
     header.insert(kWorldToCamera, Imf::M44fAttribute(toImath(metadata.worldToCamera)));
     header.insert(kWorldToNDC, Imf::M44fAttribute(toImath(metadata.worldToNDC)));
-    for (const auto& [key, value] : metadata.extra)
-        header.insert(key, Imf::StringAttribute(value));
+    for (const auto& [key, value] : metadata.extra) header.insert(key, Imf::StringAttribute(value));
 }
 
-void writeExrFile(const std::filesystem::path& file, const Image& image,
-                  const ImageMetadata& metadata, const ExrOptions& options) {
+void writeExrFile(const std::filesystem::path& file, const Image& image, const ImageMetadata& metadata,
+                  const ExrOptions& options) {
     const Imf::PixelType pixelType = options.halfFloat ? Imf::HALF : Imf::FLOAT;
     Imf::Header header(image.width, image.height);
     header.compression() = Imf::ZIP_COMPRESSION;
@@ -125,8 +117,7 @@ void writeExrFile(const std::filesystem::path& file, const Image& image,
     std::vector<std::vector<half>> halfLayers;
     if (options.halfFloat) {
         halfLayers.reserve(image.layers.size());
-        for (const ImageLayer& layer : image.layers)
-            halfLayers.emplace_back(layer.pixels.begin(), layer.pixels.end());
+        for (const ImageLayer& layer : image.layers) halfLayers.emplace_back(layer.pixels.begin(), layer.pixels.end());
     }
 
     Imf::FrameBuffer frameBuffer;
@@ -138,14 +129,12 @@ void writeExrFile(const std::filesystem::path& file, const Image& image,
         const std::size_t xStride = componentSize * channelCount;
         const std::size_t yStride = xStride * std::size_t(image.width);
         // OpenEXR only reads from the slices of an output file; Slice wants non-const.
-        const char* base = options.halfFloat
-                               ? reinterpret_cast<const char*>(halfLayers[l].data())
-                               : reinterpret_cast<const char*>(layer.pixels.data());
+        const char* base = options.halfFloat ? reinterpret_cast<const char*>(halfLayers[l].data())
+                                             : reinterpret_cast<const char*>(layer.pixels.data());
         for (std::size_t c = 0; c < channelCount; ++c) {
             header.channels().insert(layer.channelNames[c], Imf::Channel(pixelType));
             frameBuffer.insert(layer.channelNames[c],
-                               Imf::Slice::Make(pixelType, base + c * componentSize,
-                                                dataWindow, xStride, yStride));
+                               Imf::Slice::Make(pixelType, base + c * componentSize, dataWindow, xStride, yStride));
         }
     }
 
@@ -174,16 +163,12 @@ std::string layerSuffix(const std::string& channel) {
 
 void readMetadata(const Imf::Header& header, ImageMetadata& metadata) {
     metadata = ImageMetadata{};
-    if (auto* a = header.findTypedAttribute<Imf::StringAttribute>(kSoftware))
-        metadata.software = a->value();
-    if (auto* a = header.findTypedAttribute<Imf::StringAttribute>(kScene))
-        metadata.scene = a->value();
+    if (auto* a = header.findTypedAttribute<Imf::StringAttribute>(kSoftware)) metadata.software = a->value();
+    if (auto* a = header.findTypedAttribute<Imf::StringAttribute>(kScene)) metadata.scene = a->value();
     if (auto* a = header.findTypedAttribute<Imf::IntAttribute>(kSeed))
         metadata.seed = static_cast<std::uint32_t>(a->value());
-    if (auto* a = header.findTypedAttribute<Imf::IntAttribute>(kSamplesPerPixel))
-        metadata.samplesPerPixel = a->value();
-    if (auto* a = header.findTypedAttribute<Imf::FloatAttribute>(kRenderTime))
-        metadata.renderTimeSeconds = a->value();
+    if (auto* a = header.findTypedAttribute<Imf::IntAttribute>(kSamplesPerPixel)) metadata.samplesPerPixel = a->value();
+    if (auto* a = header.findTypedAttribute<Imf::FloatAttribute>(kRenderTime)) metadata.renderTimeSeconds = a->value();
     if (auto* a = header.findTypedAttribute<Imf::M44fAttribute>(kWorldToCamera))
         metadata.worldToCamera = fromImath(a->value());
     if (auto* a = header.findTypedAttribute<Imf::M44fAttribute>(kWorldToNDC))
@@ -227,18 +212,16 @@ Image readExrFile(const std::filesystem::path& path, ImageMetadata* metadata) {
     for (std::size_t l = 0; l < layerOrder.size(); ++l) {
         ImageLayer& layer = image.layers[l];
         layer.channelNames = channelsOfLayer[layerOrder[l]];
-        std::sort(layer.channelNames.begin(), layer.channelNames.end(),
-                  [](const std::string& a, const std::string& b) {
-                      return channelOrderKey(layerSuffix(a)) < channelOrderKey(layerSuffix(b));
-                  });
+        std::sort(layer.channelNames.begin(), layer.channelNames.end(), [](const std::string& a, const std::string& b) {
+            return channelOrderKey(layerSuffix(a)) < channelOrderKey(layerSuffix(b));
+        });
         const std::size_t channelCount = layer.channelNames.size();
         layer.pixels.assign(pixelCount * channelCount, 0.0f);
         const std::size_t xStride = sizeof(float) * channelCount;
         const std::size_t yStride = xStride * std::size_t(image.width);
         for (std::size_t c = 0; c < channelCount; ++c)
             frameBuffer.insert(layer.channelNames[c],
-                               Imf::Slice::Make(Imf::FLOAT, layer.pixels.data() + c, dataWindow,
-                                                xStride, yStride));
+                               Imf::Slice::Make(Imf::FLOAT, layer.pixels.data() + c, dataWindow, xStride, yStride));
     }
     input.setFrameBuffer(frameBuffer);
     input.readPixels(dataWindow.min.y, dataWindow.max.y);
@@ -249,18 +232,16 @@ Image readExrFile(const std::filesystem::path& path, ImageMetadata* metadata) {
 
 }  // namespace
 
-void writeExr(const std::filesystem::path& path, const Image& image,
-              const ImageMetadata& metadata, const ExrOptions& options) {
+void writeExr(const std::filesystem::path& path, const Image& image, const ImageMetadata& metadata,
+              const ExrOptions& options) {
     validateForOutput(path, image, metadata);
-    detail::writeAtomically(path, [&](const std::filesystem::path& temporary) {
-        writeExrFile(temporary, image, metadata, options);
-    });
+    detail::writeAtomically(
+        path, [&](const std::filesystem::path& temporary) { writeExrFile(temporary, image, metadata, options); });
 }
 
 Image readExr(const std::filesystem::path& path, ImageMetadata* metadata) {
     std::error_code ec;
-    if (!std::filesystem::exists(path, ec))
-        throw InputError(detail::oneLine(path.string() + ": file does not exist"));
+    if (!std::filesystem::exists(path, ec)) throw InputError(detail::oneLine(path.string() + ": file does not exist"));
     try {
         return readExrFile(path, metadata);
     } catch (const std::exception& e) {

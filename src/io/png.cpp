@@ -33,23 +33,20 @@ std::uint8_t toByte(double encoded) {
 
 }  // namespace
 
-void writePngPreview(const std::filesystem::path& path, const Image& image, std::size_t layer,
-                     float exposureStops) {
+void writePngPreview(const std::filesystem::path& path, const Image& image, std::size_t layer, float exposureStops) {
     if (image.width <= 0 || image.height <= 0)
-        detail::throwOutputError(path, "image size " + std::to_string(image.width) + "x" +
-                                           std::to_string(image.height) + " is empty");
+        detail::throwOutputError(
+            path, "image size " + std::to_string(image.width) + "x" + std::to_string(image.height) + " is empty");
     if (layer >= image.layers.size())
         detail::throwOutputError(path, "layer " + std::to_string(layer) + " does not exist (" +
                                            std::to_string(image.layers.size()) + " layers)");
     const ImageLayer& source = image.layers[layer];
     const std::size_t channelCount = source.channelNames.size();
     const std::size_t pixelCount = std::size_t(image.width) * std::size_t(image.height);
-    if (channelCount == 0)
-        detail::throwOutputError(path, "layer " + std::to_string(layer) + " has no channels");
+    if (channelCount == 0) detail::throwOutputError(path, "layer " + std::to_string(layer) + " has no channels");
     if (source.pixels.size() != pixelCount * channelCount)
         detail::throwOutputError(path, "layer " + std::to_string(layer) + " has " +
-                                           std::to_string(source.pixels.size()) +
-                                           " floats, expected " +
+                                           std::to_string(source.pixels.size()) + " floats, expected " +
                                            std::to_string(pixelCount * channelCount));
 
     // Fewer than three channels (depth, a mask): shown as grey from the first one.
@@ -71,8 +68,7 @@ void writePngPreview(const std::filesystem::path& path, const Image& image, std:
     }
 
     detail::writeAtomically(path, [&](const std::filesystem::path& temporary) {
-        if (!stbi_write_png(temporary.c_str(), image.width, image.height, 3, rgb.data(),
-                            image.width * 3))
+        if (!stbi_write_png(temporary.c_str(), image.width, image.height, 3, rgb.data(), image.width * 3))
             throw std::runtime_error("cannot write PNG (stb_image_write failed)");
     });
 }

@@ -23,9 +23,7 @@ constexpr double kSsimSigma = 1.5;
 constexpr double kSsimC1 = 0.01 * 0.01;  // (K1 L)^2 with L = 1
 constexpr double kSsimC2 = 0.03 * 0.03;  // (K2 L)^2
 
-std::string sizeText(const Image& image) {
-    return std::to_string(image.width) + "x" + std::to_string(image.height);
-}
+std::string sizeText(const Image& image) { return std::to_string(image.width) + "x" + std::to_string(image.height); }
 
 // Index of channel "R" (or "<layer>.R") in the layer, -1 if absent.
 int channelIndex(const ImageLayer& layer, const std::string& suffix) {
@@ -40,14 +38,14 @@ int channelIndex(const ImageLayer& layer, const std::string& suffix) {
 // The first layer's R, G, B as CV_64FC3, after checking shape and finiteness.
 cv::Mat rgbOf(const Image& image, const std::string& which) {
     if (image.width <= 0 || image.height <= 0 || image.layers.empty())
-        throw InputError(which + " is empty (" + sizeText(image) + ", " +
-                         std::to_string(image.layers.size()) + " layers)");
+        throw InputError(which + " is empty (" + sizeText(image) + ", " + std::to_string(image.layers.size()) +
+                         " layers)");
     const ImageLayer& layer = image.layers.front();
     const std::size_t stride = layer.channelNames.size();
     const std::size_t expected = std::size_t(image.width) * std::size_t(image.height) * stride;
     if (layer.pixels.size() != expected)
-        throw InputError(which + " first layer has " + std::to_string(layer.pixels.size()) +
-                         " floats, expected " + std::to_string(expected));
+        throw InputError(which + " first layer has " + std::to_string(layer.pixels.size()) + " floats, expected " +
+                         std::to_string(expected));
     const char* names[3] = {"R", "G", "B"};
     int index[3];
     for (int c = 0; c < 3; ++c)
@@ -61,9 +59,8 @@ cv::Mat rgbOf(const Image& image, const std::string& which) {
             for (int c = 0; c < 3; ++c) {
                 const float v = pixel[index[c]];
                 if (!std::isfinite(v))
-                    throw InputError(which + " has " + (std::isnan(v) ? "NaN" : "Inf") +
-                                     " at pixel (" + std::to_string(x) + ", " + std::to_string(y) +
-                                     ") channel " + names[c]);
+                    throw InputError(which + " has " + (std::isnan(v) ? "NaN" : "Inf") + " at pixel (" +
+                                     std::to_string(x) + ", " + std::to_string(y) + ") channel " + names[c]);
                 rgb.at<cv::Vec3d>(y, x)[c] = v;
             }
         }
@@ -113,8 +110,7 @@ double psnrOf(const cv::Mat& a, const cv::Mat& b) {
 
 cv::Mat blur(const cv::Mat& m) {
     cv::Mat out;
-    cv::GaussianBlur(m, out, cv::Size(kSsimWindow, kSsimWindow), kSsimSigma, kSsimSigma,
-                     cv::BORDER_REFLECT_101);
+    cv::GaussianBlur(m, out, cv::Size(kSsimWindow, kSsimWindow), kSsimSigma, kSsimSigma, cv::BORDER_REFLECT_101);
     return out;
 }
 

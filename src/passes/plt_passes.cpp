@@ -11,7 +11,8 @@ static_assert(gpu::kMaxRaysPerInvocation * 2 * gpu::kTraversalBudget + 8192 < 65
               "PLT loop budget exceeds lavapipe's per-invocation loop cap");
 
 std::uint32_t tileWorkgroups(const gpu::TilePush& tile) {
-    return ((tile.size.x + gpu::kTileSize - 1) / gpu::kTileSize) * ((tile.size.y + gpu::kTileSize - 1) / gpu::kTileSize);
+    return ((tile.size.x + gpu::kTileSize - 1) / gpu::kTileSize) *
+           ((tile.size.y + gpu::kTileSize - 1) / gpu::kTileSize);
 }
 
 SamplePass::SamplePass(vk::Context& context, const vk::Buffer* frame, const vk::Buffer* gbuffer,
@@ -28,9 +29,9 @@ void SamplePass::record(const RecordContext& rc, const gpu::TilePush& tile) cons
     timed(rc, "sample", [&] { pipeline_.dispatch(rc.commands, tileWorkgroups(tile), 1, 1, &tile); });
 }
 
-SolvePass::SolvePass(vk::Context& context, const vk::Buffer* frame, const vk::Buffer* gbuffer,
-                     const PathBuffers& paths, const vk::Buffer* stats, const vk::Buffer* radiance,
-                     const vk::Buffer* resampleConstants, const GpuScene& scene, bool resamples)
+SolvePass::SolvePass(vk::Context& context, const vk::Buffer* frame, const vk::Buffer* gbuffer, const PathBuffers& paths,
+                     const vk::Buffer* stats, const vk::Buffer* radiance, const vk::Buffer* resampleConstants,
+                     const GpuScene& scene, bool resamples)
     : pipeline_(scenePipeline(context, "solve", sizeof(gpu::TilePush),
                               {{gpu::kSolveFrameBinding, frame},
                                {gpu::kSolveGBufferBinding, gbuffer},
@@ -39,7 +40,8 @@ SolvePass::SolvePass(vk::Context& context, const vk::Buffer* frame, const vk::Bu
                                {gpu::kSolveStatsBinding, stats},
                                {gpu::kSolveRadianceBinding, radiance},
                                {gpu::kSolveResampleBinding, resampleConstants}},
-                              gpu::kSolveSceneBinding, scene, {{gpu::kSolveResamplingConstantId, resamples ? 1u : 0u}})) {}
+                              gpu::kSolveSceneBinding, scene,
+                              {{gpu::kSolveResamplingConstantId, resamples ? 1u : 0u}})) {}
 
 void SolvePass::record(const RecordContext& rc, const gpu::TilePush& tile) const {
     timed(rc, "solve", [&] { pipeline_.dispatch(rc.commands, tileWorkgroups(tile), 1, 1, &tile); });

@@ -11,7 +11,7 @@
 namespace huygens::passes {
 
 struct ResampleBindings {
-    const vk::Buffer* frame;      // FrameConstants
+    const vk::Buffer* frame;  // FrameConstants
     const vk::Buffer* gbuffer;
     const vk::Buffer* constants;  // ResampleConstants
     const vk::Buffer* stats;

@@ -31,11 +31,10 @@ tinygltf::Model cornellBox(bool withBlocks) {
     const CornellMaterials materials = addCornellMaterials(model);
     // Radiance 15 over about 4.5 % of the ceiling lights the box about as brightly as
     // the original measurement setup.
-    const int light = addEmissiveMaterial(model, "light", {0.78, 0.78, 0.78},
-                                          {1.0, 1.0, 1.0}, 15.0);
+    const int light = addEmissiveMaterial(model, "light", {0.78, 0.78, 0.78}, {1.0, 1.0, 1.0}, 15.0);
     std::vector<int> nodes = addCornellWalls(model, materials);
-    auto addWall = [&](const std::string& name, const std::array<glm::vec3, 4>& corners,
-                       const glm::vec3& inward, int material) {
+    auto addWall = [&](const std::string& name, const std::array<glm::vec3, 4>& corners, const glm::vec3& inward,
+                       int material) {
         MeshData quad;
         quad.addQuad(corners, inward);
         nodes.push_back(addMeshNode(model, name, addMesh(model, name, quad, material)));
@@ -45,8 +44,7 @@ tinygltf::Model cornellBox(bool withBlocks) {
     // The light: 0.24 x 0.19 (the original's 130 x 105 mm in a 556 mm box), a little
     // below the ceiling so that the two never coincide, emitting downwards.
     constexpr float lx = 0.12f, lz = 0.095f, ly = 0.995f;
-    addWall("light", {{{-lx, ly, -lz}, {lx, ly, -lz}, {lx, ly, lz}, {-lx, ly, lz}}}, {0, -1, 0},
-            light);
+    addWall("light", {{{-lx, ly, -lz}, {lx, ly, -lz}, {lx, ly, lz}, {-lx, ly, lz}}}, {0, -1, 0}, light);
 
     if (withBlocks) {
         // The short block front right, the tall one back left, each turned ~17 degrees.
@@ -83,15 +81,15 @@ const std::array<BuiltinEntry, 8> kBuiltins{{
 
 std::string knownNames() {
     std::string list;
-    for (const BuiltinEntry& entry : kBuiltins)
-        list += (list.empty() ? "" : ", ") + std::string(entry.name);
+    for (const BuiltinEntry& entry : kBuiltins) list += (list.empty() ? "" : ", ") + std::string(entry.name);
     return list;
 }
 
 }  // namespace
 
 CornellMaterials detail::addCornellMaterials(tinygltf::Model& model) {
-    return {addDiffuseMaterial(model, "white", {0.73, 0.73, 0.73}), addDiffuseMaterial(model, "red", {0.63, 0.065, 0.05}),
+    return {addDiffuseMaterial(model, "white", {0.73, 0.73, 0.73}),
+            addDiffuseMaterial(model, "red", {0.63, 0.065, 0.05}),
             addDiffuseMaterial(model, "green", {0.14, 0.45, 0.091})};
 }
 
@@ -123,9 +121,7 @@ tinygltf::Model detail::builtinModel(const std::string& name) {
     throw InputError("unknown built-in scene '" + name + "'; known: " + knownNames());
 }
 
-Scene Scene::builtin(const std::string& name) {
-    return detail::sceneFromModel(detail::builtinModel(name), name);
-}
+Scene Scene::builtin(const std::string& name) { return detail::sceneFromModel(detail::builtinModel(name), name); }
 
 std::vector<std::string> Scene::builtinNames() {
     std::vector<std::string> names;

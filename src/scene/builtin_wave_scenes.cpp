@@ -50,8 +50,8 @@ MeshData plateMesh(float halfX, float halfZ) {
 }
 
 // A square emitter of side `side`, centred at `center`, facing `normal`.
-int addPanelLight(tinygltf::Model& model, const std::string& name, const glm::vec3& center,
-                  const glm::vec3& normal, float side, int material) {
+int addPanelLight(tinygltf::Model& model, const std::string& name, const glm::vec3& center, const glm::vec3& normal,
+                  float side, int material) {
     const glm::vec3 n = glm::normalize(normal);
     const glm::vec3 helper = std::abs(n.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
     const glm::vec3 u = 0.5f * side * glm::normalize(glm::cross(helper, n));
@@ -115,8 +115,8 @@ tinygltf::Model brewsterPlate() {
     const int light = addEmissiveMaterial(model, "light", {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}, 20.0);
 
     std::vector<int> nodes;
-    nodes.push_back(addMeshNode(model, "ground", addMesh(model, "ground", plateMesh(3.0f, 3.0f), ground),
-                                {0.0, -0.01, 0.0}));
+    nodes.push_back(
+        addMeshNode(model, "ground", addMesh(model, "ground", plateMesh(3.0f, 3.0f), ground), {0.0, -0.01, 0.0}));
     nodes.push_back(addMeshNode(model, "glass", addMesh(model, "glass", plateMesh(0.3f, 0.3f), glass)));
     const glm::dvec3 lightCenter = center + distance * toLight;
     nodes.push_back(addPanelLight(model, "light", glm::vec3(lightCenter), glm::vec3(-toLight), 0.25f, light));
@@ -131,10 +131,11 @@ tinygltf::Model showcase() {
     tinygltf::Model model;
     std::vector<int> nodes = cornellShell(model, 0.08f);
     const int film = addThinFilmMaterial(model, "soap-film");
-    nodes.push_back(addMeshNode(model, "sphere", addMesh(model, "sphere", sphereMesh(0.18f, 48), film),
-                                {-0.2, 0.18, -0.1}));
+    nodes.push_back(
+        addMeshNode(model, "sphere", addMesh(model, "sphere", sphereMesh(0.18f, 48), film), {-0.2, 0.18, -0.1}));
     const int grating = addGratingMaterial(model, "grating");
-    nodes.push_back(addMeshNode(model, "grating-plate", addMesh(model, "grating-plate", plateMesh(0.16f, 0.16f), grating),
+    nodes.push_back(addMeshNode(model, "grating-plate",
+                                addMesh(model, "grating-plate", plateMesh(0.16f, 0.16f), grating),
                                 {0.22, 0.002, 0.12}));
     finishScene(model, "wave-optics", nodes);
     return model;

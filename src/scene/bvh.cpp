@@ -198,11 +198,13 @@ Bvh buildBvh(std::span<const BvhTriangle> triangles, const BvhBuildOptions& opti
     if (triangles.empty()) throw std::invalid_argument("BVH of no triangles");
     if (options.bins < 2) throw std::invalid_argument("BVH needs at least 2 bins");
     if (triangles.size() >= (std::size_t(1) << gpu::kBvhIndexBits))
-        throw std::invalid_argument("scene has " + std::to_string(triangles.size()) + " triangles; the BVH holds at most " +
+        throw std::invalid_argument("scene has " + std::to_string(triangles.size()) +
+                                    " triangles; the BVH holds at most " +
                                     std::to_string((1u << gpu::kBvhIndexBits) - 1));
     Bvh bvh = Builder(triangles, options).build();
     // Median splits guarantee small leaves long before the depth cap for any size we allow.
-    if (bvh.largestLeaf > gpu::kBvhMaxLeafCount) throw std::logic_error("BVH leaf larger than the traversal can encode");
+    if (bvh.largestLeaf > gpu::kBvhMaxLeafCount)
+        throw std::logic_error("BVH leaf larger than the traversal can encode");
     return bvh;
 }
 

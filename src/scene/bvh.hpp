@@ -16,16 +16,16 @@ struct BvhTriangle {
 };
 
 struct Bvh {
-    std::vector<gpu::GpuBvhNode> nodes;         // nodes[0] is the root
-    std::vector<std::uint32_t> triangleOrder;   // GPU slot i holds input triangle triangleOrder[i]
-    std::uint32_t depth = 0;                    // levels of internal nodes
+    std::vector<gpu::GpuBvhNode> nodes;        // nodes[0] is the root
+    std::vector<std::uint32_t> triangleOrder;  // GPU slot i holds input triangle triangleOrder[i]
+    std::uint32_t depth = 0;                   // levels of internal nodes
     std::uint32_t largestLeaf = 0;
 };
 
 struct BvhBuildOptions {
     std::uint32_t bins = 16;
     std::uint32_t maxLeafSize = gpu::kBvhMaxLeafSize;
-    float traversalCost = 4.0f;     // relative to one triangle test
+    float traversalCost = 4.0f;  // relative to one triangle test
 };
 
 // Throws std::invalid_argument for an empty triangle list.

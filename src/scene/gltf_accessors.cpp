@@ -10,61 +10,84 @@ namespace {
 
 std::size_t componentSize(int componentType) {
     switch (componentType) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0;  // INT and DOUBLE are not glTF 2.0 accessor types
+        case TINYGLTF_COMPONENT_TYPE_BYTE:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            return 1;
+        case TINYGLTF_COMPONENT_TYPE_SHORT:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+            return 2;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+        case TINYGLTF_COMPONENT_TYPE_FLOAT:
+            return 4;
+        default:
+            return 0;  // INT and DOUBLE are not glTF 2.0 accessor types
     }
 }
 
 std::size_t componentCount(int type) {
     switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return 1;
-    case TINYGLTF_TYPE_VEC2: return 2;
-    case TINYGLTF_TYPE_VEC3: return 3;
-    case TINYGLTF_TYPE_VEC4: return 4;
-    case TINYGLTF_TYPE_MAT2: return 4;
-    case TINYGLTF_TYPE_MAT3: return 9;
-    case TINYGLTF_TYPE_MAT4: return 16;
-    default: return 0;
+        case TINYGLTF_TYPE_SCALAR:
+            return 1;
+        case TINYGLTF_TYPE_VEC2:
+            return 2;
+        case TINYGLTF_TYPE_VEC3:
+            return 3;
+        case TINYGLTF_TYPE_VEC4:
+            return 4;
+        case TINYGLTF_TYPE_MAT2:
+            return 4;
+        case TINYGLTF_TYPE_MAT3:
+            return 9;
+        case TINYGLTF_TYPE_MAT4:
+            return 16;
+        default:
+            return 0;
     }
 }
 
 std::string typeName(int type) {
     switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return "SCALAR";
-    case TINYGLTF_TYPE_VEC2: return "VEC2";
-    case TINYGLTF_TYPE_VEC3: return "VEC3";
-    case TINYGLTF_TYPE_VEC4: return "VEC4";
-    case TINYGLTF_TYPE_MAT2: return "MAT2";
-    case TINYGLTF_TYPE_MAT3: return "MAT3";
-    case TINYGLTF_TYPE_MAT4: return "MAT4";
-    default: return "type " + std::to_string(type);
+        case TINYGLTF_TYPE_SCALAR:
+            return "SCALAR";
+        case TINYGLTF_TYPE_VEC2:
+            return "VEC2";
+        case TINYGLTF_TYPE_VEC3:
+            return "VEC3";
+        case TINYGLTF_TYPE_VEC4:
+            return "VEC4";
+        case TINYGLTF_TYPE_MAT2:
+            return "MAT2";
+        case TINYGLTF_TYPE_MAT3:
+            return "MAT3";
+        case TINYGLTF_TYPE_MAT4:
+            return "MAT4";
+        default:
+            return "type " + std::to_string(type);
     }
 }
 
 std::string componentTypeName(int componentType) {
     switch (componentType) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE: return "byte";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return "unsigned byte";
-    case TINYGLTF_COMPONENT_TYPE_SHORT: return "short";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return "unsigned short";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return "unsigned int";
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return "float";
-    default: return "componentType " + std::to_string(componentType);
+        case TINYGLTF_COMPONENT_TYPE_BYTE:
+            return "byte";
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            return "unsigned byte";
+        case TINYGLTF_COMPONENT_TYPE_SHORT:
+            return "short";
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+            return "unsigned short";
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+            return "unsigned int";
+        case TINYGLTF_COMPONENT_TYPE_FLOAT:
+            return "float";
+        default:
+            return "componentType " + std::to_string(componentType);
     }
 }
 
 // a + b and a * b without wrapping around; false when the result does not fit.
-bool add(std::size_t a, std::size_t b, std::size_t& sum) {
-    return !__builtin_add_overflow(a, b, &sum);
-}
-bool multiply(std::size_t a, std::size_t b, std::size_t& product) {
-    return !__builtin_mul_overflow(a, b, &product);
-}
+bool add(std::size_t a, std::size_t b, std::size_t& sum) { return !__builtin_add_overflow(a, b, &sum); }
+bool multiply(std::size_t a, std::size_t b, std::size_t& product) { return !__builtin_mul_overflow(a, b, &product); }
 
 template <typename T>
 T load(const unsigned char* bytes) {  // glTF data is little-endian and may be unaligned
@@ -74,47 +97,40 @@ T load(const unsigned char* bytes) {  // glTF data is little-endian and may be u
 }
 
 void requireType(const AccessorData& data, int type, const std::string& what) {
-    if (data.type != type)
-        fail(what, "accessor must be " + typeName(type) + ", not " + typeName(data.type));
+    if (data.type != type) fail(what, "accessor must be " + typeName(type) + ", not " + typeName(data.type));
 }
 
 }  // namespace
 
-AccessorData accessorData(const tinygltf::Model& model, int accessorIndex,
-                          const std::string& what) {
+AccessorData accessorData(const tinygltf::Model& model, int accessorIndex, const std::string& what) {
     if (accessorIndex < 0 || std::size_t(accessorIndex) >= model.accessors.size())
         fail(what, "accessor " + std::to_string(accessorIndex) + " does not exist");
     const tinygltf::Accessor& accessor = model.accessors[std::size_t(accessorIndex)];
     const std::string name = "accessor " + std::to_string(accessorIndex);
     if (accessor.sparse.isSparse) fail(what, name + " is sparse, which is not supported");
-    if (accessor.bufferView < 0)
-        fail(what, name + " has no bufferView (all-zero accessors are not supported)");
+    if (accessor.bufferView < 0) fail(what, name + " has no bufferView (all-zero accessors are not supported)");
     if (std::size_t(accessor.bufferView) >= model.bufferViews.size())
-        fail(what, name + " refers to bufferView " + std::to_string(accessor.bufferView) +
-                       ", which does not exist");
+        fail(what, name + " refers to bufferView " + std::to_string(accessor.bufferView) + ", which does not exist");
     const tinygltf::BufferView& view = model.bufferViews[std::size_t(accessor.bufferView)];
     const std::string viewName = "bufferView " + std::to_string(accessor.bufferView);
     if (view.buffer < 0 || std::size_t(view.buffer) >= model.buffers.size())
-        fail(what, viewName + " refers to buffer " + std::to_string(view.buffer) +
-                       ", which does not exist");
+        fail(what, viewName + " refers to buffer " + std::to_string(view.buffer) + ", which does not exist");
     const tinygltf::Buffer& buffer = model.buffers[std::size_t(view.buffer)];
 
     std::size_t viewEnd = 0;
     if (!add(view.byteOffset, view.byteLength, viewEnd) || viewEnd > buffer.data.size())
         fail(what, viewName + " (bytes " + std::to_string(view.byteOffset) + ".." +
-                       std::to_string(view.byteOffset + view.byteLength) +
-                       ") lies outside buffer " + std::to_string(view.buffer) + " (" +
-                       std::to_string(buffer.data.size()) + " bytes)");
+                       std::to_string(view.byteOffset + view.byteLength) + ") lies outside buffer " +
+                       std::to_string(view.buffer) + " (" + std::to_string(buffer.data.size()) + " bytes)");
 
-    const std::size_t elementSize =
-        componentSize(accessor.componentType) * componentCount(accessor.type);
+    const std::size_t elementSize = componentSize(accessor.componentType) * componentCount(accessor.type);
     if (elementSize == 0)
-        fail(what, name + " has invalid type " + typeName(accessor.type) + " / " +
-                       componentTypeName(accessor.componentType));
+        fail(what,
+             name + " has invalid type " + typeName(accessor.type) + " / " + componentTypeName(accessor.componentType));
     const std::size_t stride = view.byteStride != 0 ? view.byteStride : elementSize;
     if (stride < elementSize)
-        fail(what, viewName + " byteStride " + std::to_string(stride) +
-                       " is smaller than the element size " + std::to_string(elementSize));
+        fail(what, viewName + " byteStride " + std::to_string(stride) + " is smaller than the element size " +
+                       std::to_string(elementSize));
 
     AccessorData data;
     data.count = accessor.count;
@@ -126,19 +142,16 @@ AccessorData accessorData(const tinygltf::Model& model, int accessorIndex,
 
     // The last element must end inside the bufferView.
     std::size_t lastStart = 0, end = 0;
-    if (!multiply(accessor.count - 1, stride, lastStart) ||
-        !add(lastStart, accessor.byteOffset, lastStart) ||
+    if (!multiply(accessor.count - 1, stride, lastStart) || !add(lastStart, accessor.byteOffset, lastStart) ||
         !add(lastStart, elementSize, end) || end > view.byteLength)
         fail(what, name + " (" + std::to_string(accessor.count) + " elements from byte " +
-                       std::to_string(accessor.byteOffset) + ", stride " +
-                       std::to_string(stride) + ") does not fit in " + viewName + " (" +
-                       std::to_string(view.byteLength) + " bytes)");
+                       std::to_string(accessor.byteOffset) + ", stride " + std::to_string(stride) +
+                       ") does not fit in " + viewName + " (" + std::to_string(view.byteLength) + " bytes)");
     data.first = buffer.data.data() + view.byteOffset + accessor.byteOffset;
     return data;
 }
 
-std::vector<glm::vec3> readVec3Floats(const tinygltf::Model& model, int accessorIndex,
-                                      const std::string& what) {
+std::vector<glm::vec3> readVec3Floats(const tinygltf::Model& model, int accessorIndex, const std::string& what) {
     const AccessorData data = accessorData(model, accessorIndex, what);
     requireType(data, TINYGLTF_TYPE_VEC3, what);
     if (data.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
@@ -146,65 +159,57 @@ std::vector<glm::vec3> readVec3Floats(const tinygltf::Model& model, int accessor
     std::vector<glm::vec3> values(data.count);
     for (std::size_t i = 0; i < data.count; ++i) {
         const unsigned char* element = data.first + i * data.stride;
-        values[i] = {load<float>(element), load<float>(element + 4),
-                     load<float>(element + 8)};
+        values[i] = {load<float>(element), load<float>(element + 4), load<float>(element + 8)};
     }
     return values;
 }
 
-std::vector<glm::vec2> readTexcoords(const tinygltf::Model& model, int accessorIndex,
-                                     const std::string& what) {
+std::vector<glm::vec2> readTexcoords(const tinygltf::Model& model, int accessorIndex, const std::string& what) {
     const AccessorData data = accessorData(model, accessorIndex, what);
     requireType(data, TINYGLTF_TYPE_VEC2, what);
     std::vector<glm::vec2> values(data.count);
     switch (data.componentType) {
-    case TINYGLTF_COMPONENT_TYPE_FLOAT:
-        for (std::size_t i = 0; i < data.count; ++i) {
-            const unsigned char* element = data.first + i * data.stride;
-            values[i] = {load<float>(element), load<float>(element + 4)};
-        }
-        return values;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-        // Integer texture coordinates are only meaningful normalized (without
-        // KHR_mesh_quantization, which we do not support).
-        if (!data.normalized)
-            fail(what, "accessor of " + componentTypeName(data.componentType) +
-                           " must be normalized");
-        const bool isByte = data.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-        for (std::size_t i = 0; i < data.count; ++i) {
-            const unsigned char* element = data.first + i * data.stride;
-            if (isByte) {
-                values[i] = glm::vec2(element[0], element[1]) / 255.0f;
-            } else {
-                values[i] = glm::vec2(load<std::uint16_t>(element),
-                                      load<std::uint16_t>(element + 2)) / 65535.0f;
+        case TINYGLTF_COMPONENT_TYPE_FLOAT:
+            for (std::size_t i = 0; i < data.count; ++i) {
+                const unsigned char* element = data.first + i * data.stride;
+                values[i] = {load<float>(element), load<float>(element + 4)};
             }
+            return values;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+            // Integer texture coordinates are only meaningful normalized (without
+            // KHR_mesh_quantization, which we do not support).
+            if (!data.normalized)
+                fail(what, "accessor of " + componentTypeName(data.componentType) + " must be normalized");
+            const bool isByte = data.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+            for (std::size_t i = 0; i < data.count; ++i) {
+                const unsigned char* element = data.first + i * data.stride;
+                if (isByte) {
+                    values[i] = glm::vec2(element[0], element[1]) / 255.0f;
+                } else {
+                    values[i] = glm::vec2(load<std::uint16_t>(element), load<std::uint16_t>(element + 2)) / 65535.0f;
+                }
+            }
+            return values;
         }
-        return values;
-    }
-    default:
-        fail(what, "accessor must be float or normalized unsigned byte/short, not " +
-                       componentTypeName(data.componentType));
+        default:
+            fail(what, "accessor must be float or normalized unsigned byte/short, not " +
+                           componentTypeName(data.componentType));
     }
 }
 
-std::vector<std::uint32_t> readIndices(const tinygltf::Model& model, int accessorIndex,
-                                       const std::string& what) {
+std::vector<std::uint32_t> readIndices(const tinygltf::Model& model, int accessorIndex, const std::string& what) {
     const AccessorData data = accessorData(model, accessorIndex, what);
     requireType(data, TINYGLTF_TYPE_SCALAR, what);
     const std::size_t size = componentSize(data.componentType);
     if (data.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
         data.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
         data.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
-        fail(what, "accessor must be unsigned byte, short or int, not " +
-                       componentTypeName(data.componentType));
+        fail(what, "accessor must be unsigned byte, short or int, not " + componentTypeName(data.componentType));
     std::vector<std::uint32_t> values(data.count);
     for (std::size_t i = 0; i < data.count; ++i) {
         const unsigned char* element = data.first + i * data.stride;
-        values[i] = size == 1   ? element[0]
-                    : size == 2 ? load<std::uint16_t>(element)
-                                : load<std::uint32_t>(element);
+        values[i] = size == 1 ? element[0] : size == 2 ? load<std::uint16_t>(element) : load<std::uint32_t>(element);
     }
     return values;
 }

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include <glm/glm.hpp>
 #include <tiny_gltf.h>
+#include <glm/glm.hpp>
 
 namespace huygens::detail {
 
@@ -23,17 +23,13 @@ struct AccessorData {
     bool normalized = false;
 };
 
-AccessorData accessorData(const tinygltf::Model& model, int accessorIndex,
-                          const std::string& what);
+AccessorData accessorData(const tinygltf::Model& model, int accessorIndex, const std::string& what);
 
 // VEC3 float (POSITION, NORMAL). Values are returned as stored, finite or not.
-std::vector<glm::vec3> readVec3Floats(const tinygltf::Model& model, int accessorIndex,
-                                      const std::string& what);
+std::vector<glm::vec3> readVec3Floats(const tinygltf::Model& model, int accessorIndex, const std::string& what);
 // VEC2 float, or normalized unsigned byte / short (TEXCOORD_n).
-std::vector<glm::vec2> readTexcoords(const tinygltf::Model& model, int accessorIndex,
-                                     const std::string& what);
+std::vector<glm::vec2> readTexcoords(const tinygltf::Model& model, int accessorIndex, const std::string& what);
 // SCALAR unsigned byte / short / int.
-std::vector<std::uint32_t> readIndices(const tinygltf::Model& model, int accessorIndex,
-                                       const std::string& what);
+std::vector<std::uint32_t> readIndices(const tinygltf::Model& model, int accessorIndex, const std::string& what);
 
 }  // namespace huygens::detail

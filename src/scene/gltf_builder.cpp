@@ -18,19 +18,16 @@ constexpr const char* kEmissiveStrengthExtension = "KHR_materials_emissive_stren
 }  // namespace
 
 void MeshData::addQuad(const std::array<glm::vec3, 4>& corners, const glm::vec3& normal) {
-        const auto first = static_cast<std::uint32_t>(positions.size());
-        for (const glm::vec3& corner : corners) {
-            positions.push_back(corner);
-            normals.push_back(glm::normalize(normal));
-        }
-        const glm::vec3 geometric =
-            glm::cross(corners[1] - corners[0], corners[2] - corners[0]);
-        if (glm::dot(geometric, normal) >= 0.0f)
-            indices.insert(indices.end(),
-                           {first, first + 1, first + 2, first, first + 2, first + 3});
-        else
-            indices.insert(indices.end(),
-                           {first, first + 2, first + 1, first, first + 3, first + 2});
+    const auto first = static_cast<std::uint32_t>(positions.size());
+    for (const glm::vec3& corner : corners) {
+        positions.push_back(corner);
+        normals.push_back(glm::normalize(normal));
+    }
+    const glm::vec3 geometric = glm::cross(corners[1] - corners[0], corners[2] - corners[0]);
+    if (glm::dot(geometric, normal) >= 0.0f)
+        indices.insert(indices.end(), {first, first + 1, first + 2, first, first + 2, first + 3});
+    else
+        indices.insert(indices.end(), {first, first + 2, first + 1, first, first + 3, first + 2});
 }
 
 MeshData blockMesh(float width, float height, float depth) {
@@ -63,11 +60,10 @@ int addBufferView(tinygltf::Model& model, const void* data, std::size_t byteCoun
     return static_cast<int>(model.bufferViews.size() - 1);
 }
 
-int addVec3Accessor(tinygltf::Model& model, const std::vector<glm::vec3>& values,
-                    bool withBounds) {
+int addVec3Accessor(tinygltf::Model& model, const std::vector<glm::vec3>& values, bool withBounds) {
     tinygltf::Accessor accessor;
-    accessor.bufferView = addBufferView(model, values.data(), values.size() * sizeof(glm::vec3),
-                                        TINYGLTF_TARGET_ARRAY_BUFFER);
+    accessor.bufferView =
+        addBufferView(model, values.data(), values.size() * sizeof(glm::vec3), TINYGLTF_TARGET_ARRAY_BUFFER);
     accessor.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
     accessor.type = TINYGLTF_TYPE_VEC3;
     accessor.count = values.size();
@@ -83,9 +79,8 @@ int addVec3Accessor(tinygltf::Model& model, const std::vector<glm::vec3>& values
 
 int addIndexAccessor(tinygltf::Model& model, const std::vector<std::uint32_t>& indices) {
     tinygltf::Accessor accessor;
-    accessor.bufferView =
-        addBufferView(model, indices.data(), indices.size() * sizeof(std::uint32_t),
-                      TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    accessor.bufferView = addBufferView(model, indices.data(), indices.size() * sizeof(std::uint32_t),
+                                        TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
     accessor.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
     accessor.type = TINYGLTF_TYPE_SCALAR;
     accessor.count = indices.size();
@@ -95,8 +90,7 @@ int addIndexAccessor(tinygltf::Model& model, const std::vector<std::uint32_t>& i
 
 }  // namespace
 
-int addMesh(tinygltf::Model& model, const std::string& name, const MeshData& data,
-            int material) {
+int addMesh(tinygltf::Model& model, const std::string& name, const MeshData& data, int material) {
     tinygltf::Primitive primitive;
     primitive.attributes["POSITION"] = addVec3Accessor(model, data.positions, true);
     primitive.attributes["NORMAL"] = addVec3Accessor(model, data.normals, false);
@@ -110,8 +104,7 @@ int addMesh(tinygltf::Model& model, const std::string& name, const MeshData& dat
     return static_cast<int>(model.meshes.size() - 1);
 }
 
-int addDielectricMaterial(tinygltf::Model& model, const std::string& name, const glm::dvec3& albedo,
-                          double roughness) {
+int addDielectricMaterial(tinygltf::Model& model, const std::string& name, const glm::dvec3& albedo, double roughness) {
     tinygltf::Material material;
     material.name = name;
     material.pbrMetallicRoughness.baseColorFactor = {albedo.r, albedo.g, albedo.b, 1.0};
@@ -146,21 +139,19 @@ void setMaterialExtension(tinygltf::Model& model, int material, const std::strin
         model.extensionsUsed.push_back(name);
 }
 
-int addMeshNode(tinygltf::Model& model, const std::string& name, int mesh,
-                const glm::dvec3& translation, double yawRadians) {
+int addMeshNode(tinygltf::Model& model, const std::string& name, int mesh, const glm::dvec3& translation,
+                double yawRadians) {
     tinygltf::Node node;
     node.name = name;
     node.mesh = mesh;
-    if (translation != glm::dvec3(0.0))
-        node.translation = {translation.x, translation.y, translation.z};
+    if (translation != glm::dvec3(0.0)) node.translation = {translation.x, translation.y, translation.z};
     if (yawRadians != 0.0)  // quaternion (x, y, z, w) about +Y
         node.rotation = {0.0, std::sin(0.5 * yawRadians), 0.0, std::cos(0.5 * yawRadians)};
     model.nodes.push_back(node);
     return static_cast<int>(model.nodes.size() - 1);
 }
 
-int addCameraNode(tinygltf::Model& model, const std::string& name, const glm::dvec3& position,
-                  double yfov) {
+int addCameraNode(tinygltf::Model& model, const std::string& name, const glm::dvec3& position, double yfov) {
     tinygltf::Camera camera;
     camera.name = name;
     camera.type = "perspective";
@@ -176,9 +167,8 @@ int addCameraNode(tinygltf::Model& model, const std::string& name, const glm::dv
     return static_cast<int>(model.nodes.size() - 1);
 }
 
-
-int addMeshNodeRotated(tinygltf::Model& model, const std::string& name, int mesh,
-                       const glm::dvec3& translation, const glm::dvec4& rotationXyzw) {
+int addMeshNodeRotated(tinygltf::Model& model, const std::string& name, int mesh, const glm::dvec3& translation,
+                       const glm::dvec4& rotationXyzw) {
     const int index = addMeshNode(model, name, mesh, translation);
     model.nodes[std::size_t(index)].rotation = {rotationXyzw.x, rotationXyzw.y, rotationXyzw.z, rotationXyzw.w};
     return index;

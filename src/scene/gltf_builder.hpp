@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include <glm/glm.hpp>
 #include <tiny_gltf.h>
+#include <glm/glm.hpp>
 
 namespace huygens::detail {
 
@@ -31,8 +31,7 @@ MeshData sphereMesh(float radius, int rings);
 
 int addMesh(tinygltf::Model& model, const std::string& name, const MeshData& data, int material);
 // A dielectric (metallic 0) of the given roughness: a specular coat over a diffuse base.
-int addDielectricMaterial(tinygltf::Model& model, const std::string& name, const glm::dvec3& albedo,
-                          double roughness);
+int addDielectricMaterial(tinygltf::Model& model, const std::string& name, const glm::dvec3& albedo, double roughness);
 // A Lambertian surface: a rough dielectric whose specular layer is switched off
 // (KHR_materials_specular specularFactor 0), as the Cornell box's walls are.
 int addDiffuseMaterial(tinygltf::Model& model, const std::string& name, const glm::dvec3& albedo);
@@ -40,13 +39,12 @@ int addDiffuseMaterial(tinygltf::Model& model, const std::string& name, const gl
 int addEmissiveMaterial(tinygltf::Model& model, const std::string& name, const glm::dvec3& albedo,
                         const glm::dvec3& emissiveFactor, double strength);
 // Sets extension `name` on a material to `value` and lists it in extensionsUsed.
-void setMaterialExtension(tinygltf::Model& model, int material, const std::string& name,
-                          tinygltf::Value::Object value);
+void setMaterialExtension(tinygltf::Model& model, int material, const std::string& name, tinygltf::Value::Object value);
 // A node placing a mesh, optionally turned about the vertical axis (or by a quaternion).
 int addMeshNode(tinygltf::Model& model, const std::string& name, int mesh,
                 const glm::dvec3& translation = glm::dvec3(0.0), double yawRadians = 0.0);
-int addMeshNodeRotated(tinygltf::Model& model, const std::string& name, int mesh,
-                       const glm::dvec3& translation, const glm::dvec4& rotationXyzw);
+int addMeshNodeRotated(tinygltf::Model& model, const std::string& name, int mesh, const glm::dvec3& translation,
+                       const glm::dvec4& rotationXyzw);
 // A perspective camera at `position` looking down -Z (the glTF camera's own axis), or
 // looking at `target` with +Y up.
 int addCameraNode(tinygltf::Model& model, const std::string& name, const glm::dvec3& position, double yfov);

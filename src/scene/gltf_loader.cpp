@@ -26,21 +26,16 @@ namespace detail {
 namespace {
 
 std::string label(const char* kind, const std::string& name, std::size_t index) {
-    return name.empty() ? std::string(kind) + " " + std::to_string(index)
-                        : std::string(kind) + " '" + name + "'";
+    return name.empty() ? std::string(kind) + " " + std::to_string(index) : std::string(kind) + " '" + name + "'";
 }
 
-bool finite(const glm::dvec3& v) {
-    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
+bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 // The node's local matrix: `matrix` if given, else translation * rotation * scale.
 glm::dmat4 localTransform(const tinygltf::Node& node, const std::string& what) {
-    auto requireFinite = [&](const std::vector<double>& values, std::size_t size,
-                             const char* property) {
+    auto requireFinite = [&](const std::vector<double>& values, std::size_t size, const char* property) {
         if (values.size() != size)
-            fail(what, std::string(property) + " must have " + std::to_string(size) +
-                           " numbers");
+            fail(what, std::string(property) + " must have " + std::to_string(size) + " numbers");
         for (double v : values)
             if (!std::isfinite(v)) fail(what, std::string(property) + " is not finite");
     };
@@ -69,9 +64,8 @@ glm::dmat4 localTransform(const tinygltf::Node& node, const std::string& what) {
 
 bool isSupportedExtension(const std::string& name) {
     static const char* const supported[] = {
-        "KHR_lights_punctual",       "KHR_materials_dispersion", "KHR_materials_emissive_strength",
-        "KHR_materials_ior",         "KHR_materials_iridescence", "KHR_materials_specular",
-        "KHR_materials_transmission"};
+        "KHR_lights_punctual",       "KHR_materials_dispersion", "KHR_materials_emissive_strength", "KHR_materials_ior",
+        "KHR_materials_iridescence", "KHR_materials_specular",   "KHR_materials_transmission"};
     for (const char* known : supported)
         if (name == known) return true;
     return false;
@@ -94,10 +88,8 @@ public:
         for (int root : rootNodes()) addNodeTree(root);
         // Zero-area triangles are common (sphere poles), so one line for the scene.
         if (tally_.zeroAreaTriangles > 0)
-            scene_.warnings.push_back(std::to_string(tally_.zeroAreaTriangles) +
-                                      " zero-area triangles skipped (in " +
-                                      std::to_string(tally_.primitivesWithZeroArea) +
-                                      " primitives)");
+            scene_.warnings.push_back(std::to_string(tally_.zeroAreaTriangles) + " zero-area triangles skipped (in " +
+                                      std::to_string(tally_.primitivesWithZeroArea) + " primitives)");
     }
 
 private:
@@ -106,8 +98,7 @@ private:
         if (!scenes.empty() || model_.defaultScene >= 0) {
             const int index = model_.defaultScene >= 0 ? model_.defaultScene : 0;
             if (std::size_t(index) >= scenes.size())
-                throw InputError("scene " + std::to_string(index) +
-                                 " does not exist (the file has " +
+                throw InputError("scene " + std::to_string(index) + " does not exist (the file has " +
                                  std::to_string(scenes.size()) + " scenes)");
             return scenes[std::size_t(index)].nodes;
         }
@@ -115,8 +106,7 @@ private:
         std::vector<char> isChild(model_.nodes.size(), 0);
         for (const auto& node : model_.nodes)
             for (int child : node.children)
-                if (child >= 0 && std::size_t(child) < isChild.size())
-                    isChild[std::size_t(child)] = 1;
+                if (child >= 0 && std::size_t(child) < isChild.size()) isChild[std::size_t(child)] = 1;
         std::vector<int> roots;
         for (std::size_t i = 0; i < isChild.size(); ++i)
             if (!isChild[i]) roots.push_back(int(i));
@@ -147,8 +137,7 @@ private:
             }
             const tinygltf::Node& node = model_.nodes[index];
             const std::string what = label("node", node.name, index);
-            if (onPath[index])
-                throw InputError(what + " is its own ancestor (recursive node graph)");
+            if (onPath[index]) throw InputError(what + " is its own ancestor (recursive node graph)");
             onPath[index] = 1;
             const glm::dmat4 world = step.parentWorld * localTransform(node, what);
             addNodeContent(node, what, world);
@@ -158,13 +147,11 @@ private:
         }
     }
 
-    void addNodeContent(const tinygltf::Node& node, const std::string& what,
-                        const glm::dmat4& world) {
+    void addNodeContent(const tinygltf::Node& node, const std::string& what, const glm::dmat4& world) {
         if (node.mesh >= 0) {
             if (std::size_t(node.mesh) >= model_.meshes.size())
                 fail(what, "mesh " + std::to_string(node.mesh) + " does not exist");
-            if (node.skin >= 0)
-                scene_.warnings.push_back(what + ": skin ignored, the mesh is used unposed");
+            if (node.skin >= 0) scene_.warnings.push_back(what + ": skin ignored, the mesh is used unposed");
             addMesh(std::size_t(node.mesh), world);
         }
         if (node.camera >= 0) addCamera(node, what, world);
@@ -177,8 +164,7 @@ private:
         const std::string meshName = label("mesh", mesh.name, meshIndex);
         for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
             const std::string what = meshName + " primitive " + std::to_string(p);
-            if (!mesh.primitives[p].targets.empty())
-                scene_.warnings.push_back(what + ": morph targets ignored");
+            if (!mesh.primitives[p].targets.empty()) scene_.warnings.push_back(what + ": morph targets ignored");
             addPrimitive(mesh.primitives[p], what, world);
         }
     }
@@ -186,8 +172,7 @@ private:
     std::uint32_t materialOf(const tinygltf::Primitive& primitive, const std::string& what) {
         if (primitive.material >= 0) {
             if (std::size_t(primitive.material) >= model_.materials.size())
-                fail(what, "material " + std::to_string(primitive.material) +
-                               " does not exist");
+                fail(what, "material " + std::to_string(primitive.material) + " does not exist");
             return std::uint32_t(primitive.material);
         }
         if (!defaultMaterial_) {
@@ -197,35 +182,29 @@ private:
         return *defaultMaterial_;
     }
 
-    void addPrimitive(const tinygltf::Primitive& primitive, const std::string& what,
-                      const glm::dmat4& world) {
+    void addPrimitive(const tinygltf::Primitive& primitive, const std::string& what, const glm::dmat4& world) {
         const int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
         if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
             mode != TINYGLTF_MODE_TRIANGLE_FAN) {
-            scene_.warnings.push_back(what + ": mode " + std::to_string(mode) +
-                                      " not supported, skipped");
+            scene_.warnings.push_back(what + ": mode " + std::to_string(mode) + " not supported, skipped");
             return;
         }
-        appendPrimitive(model_, primitive, mode, what, world, materialOf(primitive, what),
-                        scene_, tally_);
+        appendPrimitive(model_, primitive, mode, what, world, materialOf(primitive, what), scene_, tally_);
     }
 
-    void addCamera(const tinygltf::Node& node, const std::string& what,
-                   const glm::dmat4& world) {
+    void addCamera(const tinygltf::Node& node, const std::string& what, const glm::dmat4& world) {
         if (std::size_t(node.camera) >= model_.cameras.size())
             fail(what, "camera " + std::to_string(node.camera) + " does not exist");
         const tinygltf::Camera& source = model_.cameras[std::size_t(node.camera)];
         const std::string cameraName = label("camera", source.name, std::size_t(node.camera));
         if (source.type != "perspective") {
-            scene_.warnings.push_back(cameraName + ": " +
-                                      (source.type.empty() ? "untyped" : source.type) +
+            scene_.warnings.push_back(cameraName + ": " + (source.type.empty() ? "untyped" : source.type) +
                                       " cameras are not supported, skipped");
             return;
         }
         const tinygltf::PerspectiveCamera& perspective = source.perspective;
-        if (!(perspective.yfov > 0.0 && perspective.yfov < std::numbers::pi) ||
-            !(perspective.znear >= 0.0) || !(perspective.aspectRatio >= 0.0) ||
-            !(perspective.zfar >= 0.0) || !std::isfinite(perspective.zfar)) {
+        if (!(perspective.yfov > 0.0 && perspective.yfov < std::numbers::pi) || !(perspective.znear >= 0.0) ||
+            !(perspective.aspectRatio >= 0.0) || !(perspective.zfar >= 0.0) || !std::isfinite(perspective.zfar)) {
             scene_.warnings.push_back(cameraName + ": invalid perspective parameters, skipped");
             return;
         }
@@ -240,10 +219,9 @@ private:
             return;
         }
         Camera camera;
-        camera.name = source.name.empty() ? "camera " + std::to_string(scene_.cameras.size())
-                                          : source.name;
-        camera.worldFromCamera = glm::mat4(glm::dmat4(glm::dvec4(x, 0.0), glm::dvec4(y, 0.0),
-                                                      glm::dvec4(z, 0.0), world[3]));
+        camera.name = source.name.empty() ? "camera " + std::to_string(scene_.cameras.size()) : source.name;
+        camera.worldFromCamera =
+            glm::mat4(glm::dmat4(glm::dvec4(x, 0.0), glm::dvec4(y, 0.0), glm::dvec4(z, 0.0), world[3]));
         camera.yfov = float(perspective.yfov);
         camera.aspectRatio = float(perspective.aspectRatio);
         if (perspective.znear > 0.0) camera.znear = float(perspective.znear);
@@ -251,11 +229,9 @@ private:
         scene_.cameras.push_back(camera);
     }
 
-    void addLight(const tinygltf::Value& extension, const std::string& what,
-                  const glm::dmat4& world) {
+    void addLight(const tinygltf::Value& extension, const std::string& what, const glm::dmat4& world) {
         const std::string where = what + " KHR_lights_punctual";
-        if (!extension.IsObject() || !extension.Get("light").IsInt())
-            fail(where, "light must be an integer");
+        if (!extension.IsObject() || !extension.Get("light").IsInt()) fail(where, "light must be an integer");
         const int index = extension.Get("light").GetNumberAsInt();
         if (index < 0 || std::size_t(index) >= model_.lights.size())
             fail(where, "light " + std::to_string(index) + " does not exist");
@@ -264,12 +240,14 @@ private:
 
         PunctualLight light;
         light.name = source.name.empty() ? "light " + std::to_string(index) : source.name;
-        if (source.type == "point") light.type = LightType::Point;
-        else if (source.type == "spot") light.type = LightType::Spot;
-        else if (source.type == "directional") light.type = LightType::Directional;
+        if (source.type == "point")
+            light.type = LightType::Point;
+        else if (source.type == "spot")
+            light.type = LightType::Spot;
+        else if (source.type == "directional")
+            light.type = LightType::Directional;
         else {
-            scene_.warnings.push_back(lightName + ": type '" + source.type +
-                                      "' not supported, skipped");
+            scene_.warnings.push_back(lightName + ": type '" + source.type + "' not supported, skipped");
             return;
         }
         if (!source.color.empty()) {
@@ -280,9 +258,8 @@ private:
         light.range = float(source.range);
         light.innerConeAngle = float(source.spot.innerConeAngle);
         light.outerConeAngle = float(source.spot.outerConeAngle);
-        if (!finite(glm::dvec3(light.color)) || !std::isfinite(light.intensity) ||
-            !std::isfinite(light.range) || light.range < 0.0f ||
-            !std::isfinite(light.innerConeAngle) || !std::isfinite(light.outerConeAngle))
+        if (!finite(glm::dvec3(light.color)) || !std::isfinite(light.intensity) || !std::isfinite(light.range) ||
+            light.range < 0.0f || !std::isfinite(light.innerConeAngle) || !std::isfinite(light.outerConeAngle))
             fail(lightName, "has non-finite or negative parameters");
 
         // The light sits at the node's origin and shines down the node's local -Z.
@@ -302,8 +279,7 @@ private:
         requireSupportedExtensions(model_.extensionsRequired);
         for (const std::string& extension : model_.extensionsUsed)
             if (!isSupportedExtension(extension))
-                scene_.warnings.push_back("extension " + extension +
-                                          " is not supported, ignored");
+                scene_.warnings.push_back("extension " + extension + " is not supported, ignored");
     }
 
     const tinygltf::Model& model_;
@@ -317,18 +293,14 @@ private:
 // Image callback for tinygltf: keep the encoded bytes (as_is) instead of decoding every
 // image; sceneFromModel decodes only the ones materials use. Never fails the load: an
 // unreadable image becomes a warning when a material uses it.
-bool keepEncodedImage(tinygltf::Image* image, const int imageIndex, std::string*,
-                      std::string* warn, int, int, const unsigned char* bytes, int size,
-                      void* userData) {
+bool keepEncodedImage(tinygltf::Image* image, const int imageIndex, std::string*, std::string* warn, int, int,
+                      const unsigned char* bytes, int size, void* userData) {
     const auto* model = static_cast<const tinygltf::Model*>(userData);
     if (image->bufferView >= 0) {  // tinygltf does not check the view against its buffer
         const auto& view = model->bufferViews[std::size_t(image->bufferView)];
         const auto& buffer = model->buffers[std::size_t(view.buffer)];
-        if (view.byteOffset > buffer.data.size() ||
-            view.byteLength > buffer.data.size() - view.byteOffset) {
-            if (warn)
-                *warn += "image " + std::to_string(imageIndex) +
-                         ": its bufferView lies outside the buffer\n";
+        if (view.byteOffset > buffer.data.size() || view.byteLength > buffer.data.size() - view.byteOffset) {
+            if (warn) *warn += "image " + std::to_string(imageIndex) + ": its bufferView lies outside the buffer\n";
             return true;
         }
     }
@@ -338,8 +310,8 @@ bool keepEncodedImage(tinygltf::Image* image, const int imageIndex, std::string*
 }
 
 std::uint32_t littleEndian32(const std::vector<unsigned char>& bytes, std::size_t at) {
-    return std::uint32_t(bytes[at]) | std::uint32_t(bytes[at + 1]) << 8 |
-           std::uint32_t(bytes[at + 2]) << 16 | std::uint32_t(bytes[at + 3]) << 24;
+    return std::uint32_t(bytes[at]) | std::uint32_t(bytes[at + 1]) << 8 | std::uint32_t(bytes[at + 2]) << 16 |
+           std::uint32_t(bytes[at + 3]) << 24;
 }
 
 // The JSON chunk of a GLB container; "" in `problem` when the header is sound.
@@ -355,8 +327,8 @@ std::string glbJson(const std::vector<unsigned char>& bytes, std::string& proble
     if (version != 2)
         problem = "GLB version " + std::to_string(version) + " is not supported";
     else if (length > bytes.size())
-        problem = "invalid GLB: header says " + std::to_string(length) +
-                  " bytes but the file has " + std::to_string(bytes.size());
+        problem = "invalid GLB: header says " + std::to_string(length) + " bytes but the file has " +
+                  std::to_string(bytes.size());
     else if (chunkType != 0x4E4F534Au)  // "JSON"
         problem = "invalid GLB: the first chunk is not JSON";
     else if (std::size_t(chunkLength) > std::size_t(length) - 20)
@@ -371,8 +343,7 @@ std::vector<std::string> splitLines(const std::string& text) {
     while (start < text.size()) {
         std::size_t end = text.find('\n', start);
         if (end == std::string::npos) end = text.size();
-        if (std::string line = oneLine(text.substr(start, end - start)); !line.empty())
-            lines.push_back(line);
+        if (std::string line = oneLine(text.substr(start, end - start)); !line.empty()) lines.push_back(line);
         start = end + 1;
     }
     return lines;
@@ -410,8 +381,7 @@ Scene Scene::load(const std::filesystem::path& path) {
 
     std::ifstream in(path, std::ios::binary);
     if (!in) fail(std::string("cannot open: ") + std::strerror(errno));
-    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
-                                     std::istreambuf_iterator<char>());
+    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (in.bad()) fail("read error");
     if (bytes.empty()) fail("file is empty");
     if (bytes.size() > std::numeric_limits<unsigned int>::max()) fail("file is too large");
@@ -430,17 +400,14 @@ Scene Scene::load(const std::filesystem::path& path) {
     }
     nlohmann::json document;
     try {
-        document = binary ? nlohmann::json::parse(jsonText)
-                          : nlohmann::json::parse(bytes.begin(), bytes.end());
+        document = binary ? nlohmann::json::parse(jsonText) : nlohmann::json::parse(bytes.begin(), bytes.end());
     } catch (const nlohmann::json::exception& e) {
         std::string message = e.what();  // drop nlohmann's "[json.exception.…] " prefix
-        if (auto close = message.find("] "); message.rfind("[json.", 0) == 0 &&
-                                              close != std::string::npos)
+        if (auto close = message.find("] "); message.rfind("[json.", 0) == 0 && close != std::string::npos)
             message = message.substr(close + 2);
         fail("invalid JSON: " + message);
     }
-    if (std::string problem = detail::checkGltfSchema(document); !problem.empty())
-        fail("invalid glTF: " + problem);
+    if (std::string problem = detail::checkGltfSchema(document); !problem.empty()) fail("invalid glTF: " + problem);
     // Before tinygltf, which fails on e.g. Draco data with a less helpful message.
     if (auto required = document.find("extensionsRequired"); required != document.end()) {
         try {
@@ -456,10 +423,8 @@ Scene Scene::load(const std::filesystem::path& path) {
     std::string err, warn;
     const std::string baseDir = path.parent_path().string();
     const bool loaded =
-        binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
-                                             unsigned(bytes.size()), baseDir)
-               : loader.LoadASCIIFromString(&model, &err, &warn,
-                                            reinterpret_cast<const char*>(bytes.data()),
+        binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), baseDir)
+               : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
                                             unsigned(bytes.size()), baseDir);
     // tinygltf also reports some errors while returning success; treat them as errors.
     if (!loaded || !detail::oneLine(err).empty())

@@ -15,8 +15,7 @@ namespace huygens::detail {
 namespace {
 
 std::string materialLabel(const tinygltf::Material& material, std::size_t index) {
-    return material.name.empty() ? "material " + std::to_string(index)
-                                 : "material '" + material.name + "'";
+    return material.name.empty() ? "material " + std::to_string(index) : "material '" + material.name + "'";
 }
 
 float finiteNumber(double value, const std::string& what) {
@@ -26,16 +25,15 @@ float finiteNumber(double value, const std::string& what) {
 
 // ---- reading extension objects (tinygltf keeps them as generic Values) ----------------
 
-const tinygltf::Value* findExtension(const tinygltf::ExtensionMap& extensions,
-                                     const std::string& name, const std::string& what) {
+const tinygltf::Value* findExtension(const tinygltf::ExtensionMap& extensions, const std::string& name,
+                                     const std::string& what) {
     auto it = extensions.find(name);
     if (it == extensions.end()) return nullptr;
     if (!it->second.IsObject()) throw InputError(what + " " + name + " must be an object");
     return &it->second;
 }
 
-float numberOr(const tinygltf::Value& object, const std::string& key, float fallback,
-               const std::string& what) {
+float numberOr(const tinygltf::Value& object, const std::string& key, float fallback, const std::string& what) {
     if (!object.Has(key)) return fallback;
     const tinygltf::Value& value = object.Get(key);
     if (!value.IsNumber()) throw InputError(what + "." + key + " must be a number");
@@ -44,8 +42,7 @@ float numberOr(const tinygltf::Value& object, const std::string& key, float fall
 
 // ---- images ---------------------------------------------------------------------------
 
-std::uint8_t channelToByte(const std::vector<unsigned char>& pixels, std::size_t sample,
-                           int bits) {
+std::uint8_t channelToByte(const std::vector<unsigned char>& pixels, std::size_t sample, int bits) {
     if (bits == 8) return pixels[sample];
     if (bits == 16) {
         std::uint16_t value;
@@ -64,8 +61,7 @@ std::string toRgba8(const tinygltf::Image& image, Texture& texture) {
     const int bits = image.bits;
     if (image.width <= 0 || image.height <= 0) return "has no size";
     if (channels < 1 || channels > 4) return "has " + std::to_string(channels) + " channels";
-    if (bits != 8 && bits != 16 && bits != 32)
-        return "has " + std::to_string(bits) + " bits per channel";
+    if (bits != 8 && bits != 16 && bits != 32) return "has " + std::to_string(bits) + " bits per channel";
     const std::size_t texels = std::size_t(image.width) * std::size_t(image.height);
     if (image.image.size() != texels * std::size_t(channels) * std::size_t(bits / 8))
         return "pixel data does not match its size";
@@ -80,8 +76,7 @@ std::string toRgba8(const tinygltf::Image& image, Texture& texture) {
             rgba[0] = rgba[1] = rgba[2] = channelToByte(image.image, first, bits);
             if (channels == 2) rgba[3] = channelToByte(image.image, first + 1, bits);
         } else {
-            for (int c = 0; c < channels; ++c)
-                rgba[c] = channelToByte(image.image, first + std::size_t(c), bits);
+            for (int c = 0; c < channels; ++c) rgba[c] = channelToByte(image.image, first + std::size_t(c), bits);
         }
         std::memcpy(texture.rgba8.data() + 4 * t, rgba, 4);
     }
@@ -108,11 +103,10 @@ public:
             return ref;
         }
         if (std::size_t(source) >= model_.images.size())
-            fail(what, "texture " + std::to_string(textureIndex) + " refers to image " +
-                           std::to_string(source) + ", which does not exist");
+            fail(what, "texture " + std::to_string(textureIndex) + " refers to image " + std::to_string(source) +
+                           ", which does not exist");
         auto known = sceneIndexOfImage_.find(source);
-        if (known == sceneIndexOfImage_.end())
-            known = sceneIndexOfImage_.emplace(source, decode(source)).first;
+        if (known == sceneIndexOfImage_.end()) known = sceneIndexOfImage_.emplace(source, decode(source)).first;
         ref.index = known->second;
         return ref;
     }
@@ -121,8 +115,7 @@ public:
     void warnAboutOtherTexCoords() {
         if (otherTexCoords_ == 0) return;
         std::string warning = firstOtherTexCoord_ + "; only TEXCOORD_0 is loaded";
-        if (otherTexCoords_ > 1)
-            warning += " (" + std::to_string(otherTexCoords_ - 1) + " more such textures)";
+        if (otherTexCoords_ > 1) warning += " (" + std::to_string(otherTexCoords_ - 1) + " more such textures)";
         scene_.warnings.push_back(warning);
     }
 
@@ -130,7 +123,8 @@ private:
     int decode(int imageIndex) {
         const tinygltf::Image& image = model_.images[std::size_t(imageIndex)];
         std::string label = "image " + std::to_string(imageIndex);
-        if (!image.name.empty()) label += " '" + image.name + "'";
+        if (!image.name.empty())
+            label += " '" + image.name + "'";
         else if (!image.uri.empty() && image.uri.rfind("data:", 0) != 0)
             label += " '" + image.uri + "'";
 
@@ -142,11 +136,9 @@ private:
         const tinygltf::Image* pixels = &image;
         if (image.as_is) {
             std::string err, warn;
-            if (!tinygltf::LoadImageData(&decoded, imageIndex, &err, &warn, 0, 0,
-                                         image.image.data(), int(image.image.size()),
-                                         nullptr)) {
-                scene_.warnings.push_back(label + " could not be decoded (" + oneLine(err) +
-                                          "), texture ignored");
+            if (!tinygltf::LoadImageData(&decoded, imageIndex, &err, &warn, 0, 0, image.image.data(),
+                                         int(image.image.size()), nullptr)) {
+                scene_.warnings.push_back(label + " could not be decoded (" + oneLine(err) + "), texture ignored");
                 return -1;
             }
             pixels = &decoded;
@@ -172,15 +164,14 @@ private:
 };
 
 // A textureInfo object inside an extension: {"index": n, "texCoord": m}.
-TextureRef extensionTexture(TextureTable& textures, const tinygltf::Value& extension,
-                            const std::string& key, const std::string& what) {
+TextureRef extensionTexture(TextureTable& textures, const tinygltf::Value& extension, const std::string& key,
+                            const std::string& what) {
     if (!extension.Has(key)) return {};
     const tinygltf::Value& info = extension.Get(key);
     const std::string where = what + "." + key;
     if (!info.IsObject()) throw InputError(where + " must be an object");
     const tinygltf::Value& index = info.Get("index");
-    if (!index.IsInt() || index.GetNumberAsInt() < 0)
-        throw InputError(where + ".index must be a non-negative integer");
+    if (!index.IsInt() || index.GetNumberAsInt() < 0) throw InputError(where + ".index must be a non-negative integer");
     int texCoord = 0;
     if (info.Has("texCoord")) {
         const tinygltf::Value& value = info.Get("texCoord");
@@ -191,42 +182,36 @@ TextureRef extensionTexture(TextureTable& textures, const tinygltf::Value& exten
     return textures.reference(index.GetNumberAsInt(), texCoord, where);
 }
 
-TextureRef coreTexture(TextureTable& textures, int index, int texCoord,
-                       const std::string& what) {
+TextureRef coreTexture(TextureTable& textures, int index, int texCoord, const std::string& what) {
     if (index < 0) return {};  // absent
     return textures.reference(index, texCoord, what);
 }
 
-Material convertMaterial(const tinygltf::Material& source, const std::string& what,
-                         TextureTable& textures) {
+Material convertMaterial(const tinygltf::Material& source, const std::string& what, TextureTable& textures) {
     Material material;
     material.name = source.name;
     const tinygltf::PbrMetallicRoughness& pbr = source.pbrMetallicRoughness;
     if (pbr.baseColorFactor.size() != 4) fail(what, "baseColorFactor must have 4 numbers");
     for (int c = 0; c < 4; ++c)
-        material.baseColorFactor[c] = finiteNumber(pbr.baseColorFactor[std::size_t(c)],
-                                                   what + " baseColorFactor");
-    material.baseColorTexture = coreTexture(textures, pbr.baseColorTexture.index,
-                                            pbr.baseColorTexture.texCoord,
-                                            what + " baseColorTexture");
+        material.baseColorFactor[c] = finiteNumber(pbr.baseColorFactor[std::size_t(c)], what + " baseColorFactor");
+    material.baseColorTexture =
+        coreTexture(textures, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, what + " baseColorTexture");
     material.metallicFactor = finiteNumber(pbr.metallicFactor, what + " metallicFactor");
     material.roughnessFactor = finiteNumber(pbr.roughnessFactor, what + " roughnessFactor");
     material.metallicRoughnessTexture =
-        coreTexture(textures, pbr.metallicRoughnessTexture.index,
-                    pbr.metallicRoughnessTexture.texCoord, what + " metallicRoughnessTexture");
-    material.normalTexture = coreTexture(textures, source.normalTexture.index,
-                                         source.normalTexture.texCoord, what + " normalTexture");
+        coreTexture(textures, pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+                    what + " metallicRoughnessTexture");
+    material.normalTexture =
+        coreTexture(textures, source.normalTexture.index, source.normalTexture.texCoord, what + " normalTexture");
     material.normalScale = finiteNumber(source.normalTexture.scale, what + " normalTexture.scale");
 
     if (!source.emissiveFactor.empty()) {
         if (source.emissiveFactor.size() != 3) fail(what, "emissiveFactor must have 3 numbers");
         for (int c = 0; c < 3; ++c)
-            material.emissiveFactor[c] = finiteNumber(source.emissiveFactor[std::size_t(c)],
-                                                      what + " emissiveFactor");
+            material.emissiveFactor[c] = finiteNumber(source.emissiveFactor[std::size_t(c)], what + " emissiveFactor");
     }
-    material.emissiveTexture = coreTexture(textures, source.emissiveTexture.index,
-                                           source.emissiveTexture.texCoord,
-                                           what + " emissiveTexture");
+    material.emissiveTexture =
+        coreTexture(textures, source.emissiveTexture.index, source.emissiveTexture.texCoord, what + " emissiveTexture");
     material.doubleSided = source.doubleSided;
     const nlohmann::json extras = toJson(source.extras);
     material.grating = parseGratingExtras(extras, material.name);
@@ -234,8 +219,8 @@ Material convertMaterial(const tinygltf::Material& source, const std::string& wh
 
     const tinygltf::ExtensionMap& extensions = source.extensions;
     if (auto* strength = findExtension(extensions, "KHR_materials_emissive_strength", what)) {
-        material.emissiveStrength = numberOr(*strength, "emissiveStrength", 1.0f,
-                                             what + " KHR_materials_emissive_strength");
+        material.emissiveStrength =
+            numberOr(*strength, "emissiveStrength", 1.0f, what + " KHR_materials_emissive_strength");
     }
     if (auto* ior = findExtension(extensions, "KHR_materials_ior", what)) {
         material.ior = numberOr(*ior, "ior", 1.5f, what + " KHR_materials_ior");
@@ -251,8 +236,7 @@ Material convertMaterial(const tinygltf::Material& source, const std::string& wh
     if (auto* transmission = findExtension(extensions, "KHR_materials_transmission", what)) {
         const std::string where = what + " KHR_materials_transmission";
         material.transmissionFactor = numberOr(*transmission, "transmissionFactor", 0.0f, where);
-        material.transmissionTexture =
-            extensionTexture(textures, *transmission, "transmissionTexture", where);
+        material.transmissionTexture = extensionTexture(textures, *transmission, "transmissionTexture", where);
     }
     if (auto* dispersion = findExtension(extensions, "KHR_materials_dispersion", what)) {
         // Cauchy's n(λ) = A + B/λ² through n_d = ior at 587.6 nm, with the Abbe number
@@ -267,12 +251,10 @@ Material convertMaterial(const tinygltf::Material& source, const std::string& wh
         thinFilm.factor = numberOr(*film, "iridescenceFactor", 0.0f, where);
         thinFilm.texture = extensionTexture(textures, *film, "iridescenceTexture", where);
         // The specification spells it iridescenceIor; some exporters wrote iridescenceIOR.
-        thinFilm.ior = numberOr(*film, "iridescenceIor",
-                                numberOr(*film, "iridescenceIOR", 1.3f, where), where);
+        thinFilm.ior = numberOr(*film, "iridescenceIor", numberOr(*film, "iridescenceIOR", 1.3f, where), where);
         thinFilm.thicknessMin_nm = numberOr(*film, "iridescenceThicknessMinimum", 100.0f, where);
         thinFilm.thicknessMax_nm = numberOr(*film, "iridescenceThicknessMaximum", 400.0f, where);
-        thinFilm.thicknessTexture =
-            extensionTexture(textures, *film, "iridescenceThicknessTexture", where);
+        thinFilm.thicknessTexture = extensionTexture(textures, *film, "iridescenceThicknessTexture", where);
     }
     return material;
 }
@@ -281,10 +263,14 @@ Material convertMaterial(const tinygltf::Material& source, const std::string& wh
 
 nlohmann::json toJson(const tinygltf::Value& value) {
     switch (value.Type()) {
-        case tinygltf::BOOL_TYPE: return value.Get<bool>();
-        case tinygltf::INT_TYPE: return value.Get<int>();
-        case tinygltf::REAL_TYPE: return value.Get<double>();
-        case tinygltf::STRING_TYPE: return value.Get<std::string>();
+        case tinygltf::BOOL_TYPE:
+            return value.Get<bool>();
+        case tinygltf::INT_TYPE:
+            return value.Get<int>();
+        case tinygltf::REAL_TYPE:
+            return value.Get<double>();
+        case tinygltf::STRING_TYPE:
+            return value.Get<std::string>();
         case tinygltf::ARRAY_TYPE: {
             nlohmann::json array = nlohmann::json::array();
             for (const tinygltf::Value& element : value.Get<tinygltf::Value::Array>()) array.push_back(toJson(element));
@@ -295,7 +281,8 @@ nlohmann::json toJson(const tinygltf::Value& value) {
             for (const auto& [key, member] : value.Get<tinygltf::Value::Object>()) object[key] = toJson(member);
             return object;
         }
-        default: return nullptr;  // null, and binary (which JSON parsing never yields)
+        default:
+            return nullptr;  // null, and binary (which JSON parsing never yields)
     }
 }
 

@@ -3,8 +3,8 @@
 #pragma once
 #include <string>
 
-#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
+#include <nlohmann/json.hpp>
 
 #include "huygens/scene.hpp"
 

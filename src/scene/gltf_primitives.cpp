@@ -6,15 +6,13 @@
 #include <vector>
 
 #include "huygens/error.hpp"
-#include "scene/gltf_error.hpp"
 #include "scene/gltf_accessors.hpp"
+#include "scene/gltf_error.hpp"
 
 namespace huygens::detail {
 namespace {
 
-bool finite(const glm::dvec3& v) {
-    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
+bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 int attribute(const tinygltf::Primitive& primitive, const char* name) {
     auto it = primitive.attributes.find(name);
@@ -35,24 +33,22 @@ std::vector<glm::uvec3> assembleTriangles(const std::vector<std::uint32_t>& indi
     std::vector<glm::uvec3> triangles;
     const std::size_t n = indices.size();
     if (mode == TINYGLTF_MODE_TRIANGLES) {
-        if (n % 3 != 0)
-            fail(what, "has " + std::to_string(n) + " vertices/indices, not a multiple of 3");
-        for (std::size_t i = 0; i < n; i += 3)
-            triangles.emplace_back(indices[i], indices[i + 1], indices[i + 2]);
+        if (n % 3 != 0) fail(what, "has " + std::to_string(n) + " vertices/indices, not a multiple of 3");
+        for (std::size_t i = 0; i < n; i += 3) triangles.emplace_back(indices[i], indices[i + 1], indices[i + 2]);
     } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
         for (std::size_t i = 0; i + 2 < n; ++i) {  // odd triangles are reversed
-            if (i % 2 == 0) triangles.emplace_back(indices[i], indices[i + 1], indices[i + 2]);
-            else triangles.emplace_back(indices[i], indices[i + 2], indices[i + 1]);
+            if (i % 2 == 0)
+                triangles.emplace_back(indices[i], indices[i + 1], indices[i + 2]);
+            else
+                triangles.emplace_back(indices[i], indices[i + 2], indices[i + 1]);
         }
     } else {  // TINYGLTF_MODE_TRIANGLE_FAN
-        for (std::size_t i = 0; i + 2 < n; ++i)
-            triangles.emplace_back(indices[i + 1], indices[i + 2], indices[0]);
+        for (std::size_t i = 0; i + 2 < n; ++i) triangles.emplace_back(indices[i + 1], indices[i + 2], indices[0]);
     }
     return triangles;
 }
 
-LocalPrimitive readPrimitive(const tinygltf::Model& model,
-                             const tinygltf::Primitive& primitive, int mode,
+LocalPrimitive readPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive, int mode,
                              const std::string& what) {
     LocalPrimitive local;
     const int positionAccessor = attribute(primitive, "POSITION");
@@ -66,14 +62,14 @@ LocalPrimitive readPrimitive(const tinygltf::Model& model,
     if (int accessor = attribute(primitive, "NORMAL"); accessor >= 0) {
         local.normals = readVec3Floats(model, accessor, what + " NORMAL");
         if (local.normals.size() != vertexCount)
-            fail(what, "NORMAL has " + std::to_string(local.normals.size()) +
-                           " elements but POSITION has " + std::to_string(vertexCount));
+            fail(what, "NORMAL has " + std::to_string(local.normals.size()) + " elements but POSITION has " +
+                           std::to_string(vertexCount));
     }
     if (int accessor = attribute(primitive, "TEXCOORD_0"); accessor >= 0) {
         local.uvs = readTexcoords(model, accessor, what + " TEXCOORD_0");
         if (local.uvs.size() != vertexCount)
-            fail(what, "TEXCOORD_0 has " + std::to_string(local.uvs.size()) +
-                           " elements but POSITION has " + std::to_string(vertexCount));
+            fail(what, "TEXCOORD_0 has " + std::to_string(local.uvs.size()) + " elements but POSITION has " +
+                           std::to_string(vertexCount));
     }
 
     std::vector<std::uint32_t> indices;
@@ -81,9 +77,8 @@ LocalPrimitive readPrimitive(const tinygltf::Model& model,
         indices = readIndices(model, primitive.indices, what + " indices");
         for (std::size_t i = 0; i < indices.size(); ++i)
             if (indices[i] >= vertexCount)
-                fail(what, "index out of range (indices[" + std::to_string(i) + "] = " +
-                               std::to_string(indices[i]) + ", " +
-                               std::to_string(vertexCount) + " vertices)");
+                fail(what, "index out of range (indices[" + std::to_string(i) + "] = " + std::to_string(indices[i]) +
+                               ", " + std::to_string(vertexCount) + " vertices)");
     } else {
         indices.resize(vertexCount);
         for (std::size_t i = 0; i < vertexCount; ++i) indices[i] = std::uint32_t(i);
@@ -94,9 +89,9 @@ LocalPrimitive readPrimitive(const tinygltf::Model& model,
 
 }  // namespace
 
-void appendPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
-                     int mode, const std::string& what, const glm::dmat4& world,
-                     std::uint32_t material, Scene& scene, PrimitiveTally& tally) {
+void appendPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive, int mode,
+                     const std::string& what, const glm::dmat4& world, std::uint32_t material, Scene& scene,
+                     PrimitiveTally& tally) {
     LocalPrimitive local = readPrimitive(model, primitive, mode, what);
     const std::size_t vertexCount = local.positions.size();
     const std::size_t base = scene.vertices.size();
@@ -110,8 +105,7 @@ void appendPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& pr
     for (std::size_t i = 0; i < vertexCount; ++i) {
         const glm::dvec3 p(world * glm::dvec4(glm::dvec3(local.positions[i]), 1.0));
         if (!finite(p))
-            fail(what + " POSITION",
-                 "vertex " + std::to_string(i) + " is not finite after the node transform");
+            fail(what + " POSITION", "vertex " + std::to_string(i) + " is not finite after the node transform");
         positions[i] = glm::vec3(p);
     }
 
@@ -149,8 +143,8 @@ void appendPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& pr
             length = glm::length(normal);
         }
         // A vertex of dropped triangles only has no normal; it is never shaded.
-        vertex.normal = (length > 0.0 && std::isfinite(length)) ? glm::vec3(normal / length)
-                                                                : glm::vec3(0.0f, 0.0f, 1.0f);
+        vertex.normal =
+            (length > 0.0 && std::isfinite(length)) ? glm::vec3(normal / length) : glm::vec3(0.0f, 0.0f, 1.0f);
         if (!local.uvs.empty()) {
             vertex.uv = local.uvs[i];
             if (!std::isfinite(vertex.uv.x) || !std::isfinite(vertex.uv.y)) {
@@ -164,8 +158,7 @@ void appendPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& pr
         scene.warnings.push_back(what + ": " + std::to_string(replacedNormals) +
                                  " invalid normals replaced by generated ones");
     if (badUvs > 0)
-        scene.warnings.push_back(what + ": " + std::to_string(badUvs) +
-                                 " non-finite texture coordinates set to 0");
+        scene.warnings.push_back(what + ": " + std::to_string(badUvs) + " non-finite texture coordinates set to 0");
 
     for (const glm::uvec3& t : triangles) {
         scene.triangles.push_back(t + glm::uvec3(std::uint32_t(base)));

@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <string>
 
-#include <glm/glm.hpp>
 #include <tiny_gltf.h>
+#include <glm/glm.hpp>
 
 #include "huygens/scene.hpp"
 
@@ -24,8 +24,8 @@ struct PrimitiveTally {
 // Appends the primitive (mode triangles, strip or fan) to scene.vertices / triangles /
 // triangleMaterial with material index `material`. Throws InputError starting with
 // `what` ("mesh 'Box' primitive 0") on malformed data.
-void appendPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
-                     int mode, const std::string& what, const glm::dmat4& world,
-                     std::uint32_t material, Scene& scene, PrimitiveTally& tally);
+void appendPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive, int mode,
+                     const std::string& what, const glm::dmat4& world, std::uint32_t material, Scene& scene,
+                     PrimitiveTally& tally);
 
 }  // namespace huygens::detail

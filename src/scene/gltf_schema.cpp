@@ -12,8 +12,8 @@ namespace {
 using nlohmann::json;
 
 enum class Kind {
-    Index,        // non-negative integer that fits tinygltf's int
-    Integer,      // enum values such as componentType or mode
+    Index,    // non-negative integer that fits tinygltf's int
+    Integer,  // enum values such as componentType or mode
     Number,
     Bool,
     String,
@@ -22,7 +22,7 @@ enum class Kind {
     IndexArray,
     NumberArray,
     StringArray,
-    IndexMap,     // {"POSITION": 3, ...}
+    IndexMap,  // {"POSITION": 3, ...}
 };
 
 struct Property {
@@ -72,9 +72,7 @@ const std::map<std::string_view, Schema>& gltfSchemas() {
           {"scale", Kind::NumberArray},
           {"translation", Kind::NumberArray},
           {"weights", Kind::NumberArray}}},
-        {"mesh",
-         {{"primitives", Kind::ObjectArray, "primitive", kRequired},
-          {"weights", Kind::NumberArray}}},
+        {"mesh", {{"primitives", Kind::ObjectArray, "primitive", kRequired}, {"weights", Kind::NumberArray}}},
         {"primitive",
          {{"attributes", Kind::IndexMap, {}, kRequired},
           {"indices", Kind::Index},
@@ -100,8 +98,7 @@ const std::map<std::string_view, Schema>& gltfSchemas() {
          {{"bufferView", Kind::Index, {}, kRequired},
           {"byteOffset", Kind::Index},
           {"componentType", Kind::Integer, {}, kRequired}}},
-        {"sparseValues",
-         {{"bufferView", Kind::Index, {}, kRequired}, {"byteOffset", Kind::Index}}},
+        {"sparseValues", {{"bufferView", Kind::Index, {}, kRequired}, {"byteOffset", Kind::Index}}},
         {"bufferView",
          {{"buffer", Kind::Index, {}, kRequired},
           {"byteOffset", Kind::Index},
@@ -130,8 +127,7 @@ const std::map<std::string_view, Schema>& gltfSchemas() {
           {"scale", Kind::Number},
           {"strength", Kind::Number}}},
         {"texture", {{"sampler", Kind::Index}, {"source", Kind::Index}}},
-        {"image",
-         {{"uri", Kind::String}, {"mimeType", Kind::String}, {"bufferView", Kind::Index}}},
+        {"image", {{"uri", Kind::String}, {"mimeType", Kind::String}, {"bufferView", Kind::Index}}},
         {"sampler",
          {{"magFilter", Kind::Integer},
           {"minFilter", Kind::Integer},
@@ -147,10 +143,7 @@ const std::map<std::string_view, Schema>& gltfSchemas() {
           {"zfar", Kind::Number},
           {"znear", Kind::Number}}},
         {"orthographic",
-         {{"xmag", Kind::Number},
-          {"ymag", Kind::Number},
-          {"zfar", Kind::Number},
-          {"znear", Kind::Number}}},
+         {{"xmag", Kind::Number}, {"ymag", Kind::Number}, {"zfar", Kind::Number}, {"znear", Kind::Number}}},
         {"skin",
          {{"inverseBindMatrices", Kind::Index},
           {"skeleton", Kind::Index},
@@ -158,9 +151,7 @@ const std::map<std::string_view, Schema>& gltfSchemas() {
         {"animation",
          {{"channels", Kind::ObjectArray, "channel", kRequired},
           {"samplers", Kind::ObjectArray, "animationSampler", kRequired}}},
-        {"channel",
-         {{"sampler", Kind::Index, {}, kRequired},
-          {"target", Kind::Object, "channelTarget", kRequired}}},
+        {"channel", {{"sampler", Kind::Index, {}, kRequired}, {"target", Kind::Object, "channelTarget", kRequired}}},
         {"channelTarget", {{"node", Kind::Index}, {"path", Kind::String, {}, kRequired}}},
         {"animationSampler",
          {{"input", Kind::Index, {}, kRequired},
@@ -177,24 +168,18 @@ bool isIntegral(const json& value, double lowest) {
            number <= double(std::numeric_limits<int>::max());
 }
 bool isIndex(const json& value) { return isIntegral(value, 0.0); }
-bool isInteger(const json& value) {
-    return isIntegral(value, double(std::numeric_limits<int>::min()));
-}
+bool isInteger(const json& value) { return isIntegral(value, double(std::numeric_limits<int>::min())); }
 
 std::string member(const std::string& path, std::string_view key) {
     return path.empty() ? std::string(key) : path + "." + std::string(key);
 }
-std::string element(const std::string& path, std::size_t i) {
-    return path + "[" + std::to_string(i) + "]";
-}
+std::string element(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
-std::string checkObject(const json& object, std::string_view schemaName,
-                        const std::string& path);
+std::string checkObject(const json& object, std::string_view schemaName, const std::string& path);
 
 // Arrays whose elements all satisfy `ok`.
 template <typename Predicate>
-std::string checkArray(const json& value, const std::string& path, Predicate ok,
-                       const char* elementNoun) {
+std::string checkArray(const json& value, const std::string& path, Predicate ok, const char* elementNoun) {
     if (!value.is_array()) return path + " must be an array";
     for (std::size_t i = 0; i < value.size(); ++i) {
         if (!ok(value[i])) return element(path, i) + " must be " + elementNoun;
@@ -204,42 +189,41 @@ std::string checkArray(const json& value, const std::string& path, Predicate ok,
 
 std::string checkValue(const json& value, const Property& property, const std::string& path) {
     switch (property.kind) {
-    case Kind::Index:
-        return isIndex(value) ? "" : path + " must be a non-negative integer";
-    case Kind::Integer:
-        return isInteger(value) ? "" : path + " must be an integer";
-    case Kind::Number:
-        return value.is_number() ? "" : path + " must be a number";
-    case Kind::Bool:
-        return value.is_boolean() ? "" : path + " must be true or false";
-    case Kind::String:
-        return value.is_string() ? "" : path + " must be a string";
-    case Kind::Object:
-        if (!value.is_object()) return path + " must be an object";
-        return checkObject(value, property.schema, path);
-    case Kind::ObjectArray:
-        if (!value.is_array()) return path + " must be an array";
-        for (std::size_t i = 0; i < value.size(); ++i) {
-            if (!value[i].is_object()) return element(path, i) + " must be an object";
-            if (auto problem = checkObject(value[i], property.schema, element(path, i));
-                !problem.empty())
-                return problem;
-        }
-        return {};
-    case Kind::IndexArray:
-        return checkArray(value, path, isIndex, "a non-negative integer");
-    case Kind::NumberArray:
-        return checkArray(value, path, [](const json& v) { return v.is_number(); },
-                          "a number");
-    case Kind::StringArray:
-        return checkArray(value, path, [](const json& v) { return v.is_string(); },
-                          "a string");
-    case Kind::IndexMap:
-        if (!value.is_object()) return path + " must be an object";
-        for (const auto& [key, index] : value.items()) {
-            if (!isIndex(index)) return member(path, key) + " must be a non-negative integer";
-        }
-        return {};
+        case Kind::Index:
+            return isIndex(value) ? "" : path + " must be a non-negative integer";
+        case Kind::Integer:
+            return isInteger(value) ? "" : path + " must be an integer";
+        case Kind::Number:
+            return value.is_number() ? "" : path + " must be a number";
+        case Kind::Bool:
+            return value.is_boolean() ? "" : path + " must be true or false";
+        case Kind::String:
+            return value.is_string() ? "" : path + " must be a string";
+        case Kind::Object:
+            if (!value.is_object()) return path + " must be an object";
+            return checkObject(value, property.schema, path);
+        case Kind::ObjectArray:
+            if (!value.is_array()) return path + " must be an array";
+            for (std::size_t i = 0; i < value.size(); ++i) {
+                if (!value[i].is_object()) return element(path, i) + " must be an object";
+                if (auto problem = checkObject(value[i], property.schema, element(path, i)); !problem.empty())
+                    return problem;
+            }
+            return {};
+        case Kind::IndexArray:
+            return checkArray(value, path, isIndex, "a non-negative integer");
+        case Kind::NumberArray:
+            return checkArray(
+                value, path, [](const json& v) { return v.is_number(); }, "a number");
+        case Kind::StringArray:
+            return checkArray(
+                value, path, [](const json& v) { return v.is_string(); }, "a string");
+        case Kind::IndexMap:
+            if (!value.is_object()) return path + " must be an object";
+            for (const auto& [key, index] : value.items()) {
+                if (!isIndex(index)) return member(path, key) + " must be a non-negative integer";
+            }
+            return {};
     }
     return {};
 }
@@ -258,8 +242,7 @@ std::string checkCommon(const json& object, const std::string& path) {
     return {};
 }
 
-std::string checkObject(const json& object, std::string_view schemaName,
-                        const std::string& path) {
+std::string checkObject(const json& object, std::string_view schemaName, const std::string& path) {
     if (auto problem = checkCommon(object, path); !problem.empty()) return problem;
     if (schemaName == "morphTarget") {
         return checkValue(object, {"", Kind::IndexMap}, path);

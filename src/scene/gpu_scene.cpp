@@ -80,8 +80,10 @@ vk::Buffer uploadArray(vk::Context& context, const char* name, const std::vector
     // Never zero-sized: an empty list still binds a one-element buffer the shader ignores.
     const std::size_t bytes = std::max<std::size_t>(values.size() * sizeof(T), sizeof(T));
     vk::Buffer buffer(context, name, bytes, vk::MemoryUse::Device);
-    if (!values.empty()) buffer.upload(values.data(), values.size() * sizeof(T));
-    else buffer.fillZero();
+    if (!values.empty())
+        buffer.upload(values.data(), values.size() * sizeof(T));
+    else
+        buffer.fillZero();
     return buffer;
 }
 
@@ -122,8 +124,8 @@ PackedScene packScene(const Scene& scene, const std::vector<PunctualLight>& extr
         g.material = materialIndex;
         g.sourceIndex = source;
         g.flags = material.doubleSided ? gpu::kTriangleDoubleSided : 0u;
-        packed.shading[slot] = {glm::vec4(a.normal, a.uv.x), glm::vec4(b.normal, b.uv.x),
-                                glm::vec4(c.normal, c.uv.x), glm::vec4(a.uv.y, b.uv.y, c.uv.y, 0.0f)};
+        packed.shading[slot] = {glm::vec4(a.normal, a.uv.x), glm::vec4(b.normal, b.uv.x), glm::vec4(c.normal, c.uv.x),
+                                glm::vec4(a.uv.y, b.uv.y, c.uv.y, 0.0f)};
     }
     for (const Material& m : scene.materials) {
         packed.materials.push_back(packMaterial(m));
@@ -132,8 +134,8 @@ PackedScene packScene(const Scene& scene, const std::vector<PunctualLight>& extr
     }
     packed.gratingPlanes = findGratingPlanes(packed.triangles, packed.materialGratings);
     for (const Texture& t : scene.textures) {
-        packed.textures.push_back({static_cast<std::uint32_t>(packed.texels.size()), static_cast<std::uint32_t>(t.width),
-                                   static_cast<std::uint32_t>(t.height), 0u});
+        packed.textures.push_back({static_cast<std::uint32_t>(packed.texels.size()),
+                                   static_cast<std::uint32_t>(t.width), static_cast<std::uint32_t>(t.height), 0u});
         for (std::size_t i = 0; i < t.rgba8.size(); i += 4)
             packed.texels.push_back(std::uint32_t(t.rgba8[i]) | std::uint32_t(t.rgba8[i + 1]) << 8 |
                                     std::uint32_t(t.rgba8[i + 2]) << 16 | std::uint32_t(t.rgba8[i + 3]) << 24);
@@ -170,8 +172,9 @@ GpuScene::GpuScene(vk::Context& context, const Scene& scene, const std::vector<P
     // Texture colours are uplifted per texel through the table; without textures nothing
     // reads it and a one-element buffer stands in.
     const std::span<const float> table = spectrum::embeddedUpliftTable();
-    uplift_ = uploadArray(context, "uplift table",
-                          scene.textures.empty() ? std::vector<float>{} : std::vector<float>(table.begin(), table.end()));
+    uplift_ =
+        uploadArray(context, "uplift table",
+                    scene.textures.empty() ? std::vector<float>{} : std::vector<float>(table.begin(), table.end()));
     triangleCount_ = static_cast<std::uint32_t>(packed.triangles.size());
     nodeCount_ = static_cast<std::uint32_t>(packed.nodes.size());
     materialCount_ = static_cast<std::uint32_t>(packed.materials.size());

@@ -24,7 +24,7 @@ struct PackedScene {
     std::vector<gpu::GpuBvhNode> nodes;
     std::vector<gpu::GpuMaterial> materials;
     std::vector<gpu::GpuMaterialSpectrum> materialSpectra;
-    std::vector<gpu::GpuGrating> materialGratings;  // profile none where there is no grating
+    std::vector<gpu::GpuGrating> materialGratings;    // profile none where there is no grating
     std::vector<gpu::GpuGratingPlane> gratingPlanes;  // scene/grating_planes.hpp
     std::vector<gpu::GpuTexture> textures;
     std::vector<std::uint32_t> texels;

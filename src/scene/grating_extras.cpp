@@ -45,7 +45,9 @@ public:
         for (auto it = grating_.begin(); it != grating_.end(); ++it) {
             bool isKnown = false;
             for (const char* name : known) isKnown = isKnown || it.key() == name;
-            if (!isKnown) fail(it.key(), "is not a grating field (known: pitch_um, profile, phase_rad, orders, orientation_deg, duty)");
+            if (!isKnown)
+                fail(it.key(),
+                     "is not a grating field (known: pitch_um, profile, phase_rad, orders, orientation_deg, duty)");
         }
     }
 
@@ -87,7 +89,8 @@ static std::string shortNumber(float x) {
 
 void validateGrating(const Grating& g, const std::string& where) {
     auto require = [&](bool ok, const char* field, const char* range, float value) {
-        if (!ok) throw InputError(where + "." + field + " must be a number " + range + " (got " + shortNumber(value) + ")");
+        if (!ok)
+            throw InputError(where + "." + field + " must be a number " + range + " (got " + shortNumber(value) + ")");
     };
     require(std::isfinite(g.pitch_um) && g.pitch_um > 0.0f, "pitch_um", "> 0", g.pitch_um);
     require(g.phase_rad >= 0.0f && g.phase_rad <= kMaxGratingPhase_rad, "phase_rad", "in [0, 10]", g.phase_rad);
@@ -105,8 +108,8 @@ std::optional<Grating> parseGratingExtras(const Json& extras, const std::string&
     const auto huygens = extras.find("huygens");
     if (huygens == extras.end()) return std::nullopt;
     if (!huygens->is_object())
-        throw InputError("material \"" + materialName + "\": extras huygens must be an object (got " +
-                         huygens->dump() + ")");
+        throw InputError("material \"" + materialName + "\": extras huygens must be an object (got " + huygens->dump() +
+                         ")");
     const auto grating = huygens->find("grating");
     if (grating == huygens->end()) return std::nullopt;
     FieldReader reader(*grating, materialName);

@@ -31,10 +31,14 @@ std::optional<Metal> parseMetalExtras(std::string_view extrasJson, const std::st
 
 std::uint32_t gpuMetalId(Metal metal) {
     switch (metal) {
-        case Metal::Gold: return gpu::kMetalGold;
-        case Metal::Silver: return gpu::kMetalSilver;
-        case Metal::Copper: return gpu::kMetalCopper;
-        case Metal::Aluminium: return gpu::kMetalAluminium;
+        case Metal::Gold:
+            return gpu::kMetalGold;
+        case Metal::Silver:
+            return gpu::kMetalSilver;
+        case Metal::Copper:
+            return gpu::kMetalCopper;
+        case Metal::Aluminium:
+            return gpu::kMetalAluminium;
     }
     throw std::logic_error("unknown Metal");
 }

@@ -100,13 +100,12 @@ void Scene::finalize() {
     for (std::size_t i = 0; i < triangles.size(); ++i) {
         const std::uint32_t m = triangleMaterial.at(i);
         if (m >= materials.size())
-            throw Error(name + ": triangle " + std::to_string(i) + " uses material " +
-                        std::to_string(m) + ", which does not exist");
+            throw Error(name + ": triangle " + std::to_string(i) + " uses material " + std::to_string(m) +
+                        ", which does not exist");
         const Material& material = materials[m];
         if (!material.isEmissive()) continue;
         const glm::uvec3 t = triangles[i];
-        const glm::dvec3 a(vertices[t.x].position), b(vertices[t.y].position),
-            c(vertices[t.z].position);
+        const glm::dvec3 a(vertices[t.x].position), b(vertices[t.y].position), c(vertices[t.z].position);
         const double area = 0.5 * glm::length(glm::cross(b - a, c - a));
         double power = double(luminance(material.emission())) * area * std::numbers::pi;
         const TextureRef& texture = material.emissiveTexture;
@@ -153,14 +152,12 @@ Camera Scene::selectCamera(const std::optional<std::string>& which, float aspect
     for (const Camera& camera : cameras)
         if (camera.name == *which) return camera;
     const bool isNumber = !which->empty() && which->size() <= 9 &&
-                          std::all_of(which->begin(), which->end(),
-                                      [](char c) { return c >= '0' && c <= '9'; });
+                          std::all_of(which->begin(), which->end(), [](char c) { return c >= '0' && c <= '9'; });
     if (isNumber) {
         const std::size_t index = std::stoul(*which);
         if (index < cameras.size()) return cameras[index];
     }
-    if (cameras.empty())
-        throw InputError("unknown camera '" + *which + "'; the scene has no cameras");
+    if (cameras.empty()) throw InputError("unknown camera '" + *which + "'; the scene has no cameras");
     std::string available;
     for (const Camera& camera : cameras) {
         if (!available.empty()) available += ", ";
@@ -171,8 +168,7 @@ Camera Scene::selectCamera(const std::optional<std::string>& which, float aspect
 
 const ImageLayer* Image::find(const std::string& firstChannel) const {
     for (const ImageLayer& layer : layers)
-        if (!layer.channelNames.empty() && layer.channelNames.front() == firstChannel)
-            return &layer;
+        if (!layer.channelNames.empty() && layer.channelNames.front() == firstChannel) return &layer;
     return nullptr;
 }
 

@@ -16,10 +16,9 @@ double piecewiseGaussian(double lambda_nm, double mu_nm, double sigmaLeft_nm, do
 
 // CIE D65 relative spectral power, 380–720 nm every 10 nm (CIE 15:2004, table T.1).
 constexpr std::array<double, 35> kD65 = {
-    49.9755, 54.6482, 82.7549, 91.4860, 93.4318, 86.6823, 104.865, 117.008, 117.812,
-    114.861, 115.923, 108.811, 109.354, 107.802, 104.790, 107.689, 104.405, 104.046,
-    100.000, 96.3342, 95.7880, 88.6856, 90.0062, 89.5991, 87.6987, 83.2886, 83.6992,
-    80.0268, 80.2146, 82.2778, 78.2842, 69.7213, 71.6091, 74.3490, 61.6040};
+    49.9755, 54.6482, 82.7549, 91.4860, 93.4318, 86.6823, 104.865, 117.008, 117.812, 114.861, 115.923, 108.811,
+    109.354, 107.802, 104.790, 107.689, 104.405, 104.046, 100.000, 96.3342, 95.7880, 88.6856, 90.0062, 89.5991,
+    87.6987, 83.2886, 83.6992, 80.0268, 80.2146, 82.2778, 78.2842, 69.7213, 71.6091, 74.3490, 61.6040};
 constexpr double kD65Step_nm = 10.0;
 
 // Composite Simpson over the range with `intervals` (even) steps; f returns a dvec3.
@@ -43,8 +42,7 @@ glm::dvec3 chromaticityToXyz(double x, double y) { return {x / y, 1.0, (1.0 - x 
 ColourConstants deriveColourConstants() {
     ColourConstants c;
     c.luminanceNorm_nm = simpson([](double l) { return glm::dvec3(cieXyzFit(l).y); }, kFineIntervals).x;
-    const glm::dvec3 d65Xyz = simpson([](double l) { return cieXyzFit(l) * illuminantD65Relative(l); },
-                                      kFineIntervals);
+    const glm::dvec3 d65Xyz = simpson([](double l) { return cieXyzFit(l) * illuminantD65Relative(l); }, kFineIntervals);
     c.d65Scale = c.luminanceNorm_nm / d65Xyz.y;
     c.whiteXyz = d65Xyz / d65Xyz.y;
     // RGB → XYZ: columns are the primaries' XYZ, scaled so that RGB (1,1,1) is the white
@@ -71,8 +69,7 @@ const UpliftQuadrature& upliftQuadrature() {
         const double h = kLambdaRange_nm / UpliftQuadrature::kIntervals;
         for (int k = 0; k <= UpliftQuadrature::kIntervals; ++k) {
             const double lambda_nm = kLambdaMin_nm + k * h;
-            const double simpsonWeight =
-                (k == 0 || k == UpliftQuadrature::kIntervals) ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0);
+            const double simpsonWeight = (k == 0 || k == UpliftQuadrature::kIntervals) ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0);
             out.t[k] = (lambda_nm - kLambdaMin_nm) / kLambdaRange_nm;
             out.weight[k] = (h / 3.0) * simpsonWeight * illuminantD65(lambda_nm) * wavelengthToRgbWeight(lambda_nm);
         }

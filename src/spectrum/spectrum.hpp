@@ -26,11 +26,11 @@ double illuminantD65(double lambda_nm);
 
 // Constants of the measurement, derived from first principles (primaries, white, CMFs).
 struct ColourConstants {
-    glm::dmat3 xyzToRgb{1.0};      // linear Rec.709 from XYZ (white Y = 1 → RGB (1,1,1))
+    glm::dmat3 xyzToRgb{1.0};  // linear Rec.709 from XYZ (white Y = 1 → RGB (1,1,1))
     glm::dmat3 rgbToXyz{1.0};
-    glm::dvec3 whiteXyz{0.0};      // D65 through the fit over the range, Y = 1
-    double luminanceNorm_nm = 0;   // ∫ ȳ dλ over the range: Y of E(λ) = 1
-    double d65Scale = 0;           // illuminantD65 = d65Scale · illuminantD65Relative
+    glm::dvec3 whiteXyz{0.0};     // D65 through the fit over the range, Y = 1
+    double luminanceNorm_nm = 0;  // ∫ ȳ dλ over the range: Y of E(λ) = 1
+    double d65Scale = 0;          // illuminantD65 = d65Scale · illuminantD65Relative
 };
 const ColourConstants& colourConstants();
 

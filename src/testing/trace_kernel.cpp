@@ -10,9 +10,13 @@
 namespace huygens {
 
 TraceKernel::TraceKernel(vk::Context& context, const GpuScene& scene, std::uint32_t workgroupSize)
-    : context_(context), scene_(scene), workgroupSize_(workgroupSize),
-      pipeline_(context, {"bvh_trace", layout(scene), sizeof(gpu::TracePush),
-                          {{gpu::kTraceWorkgroupSizeConstantId, workgroupSize}}}) {}
+    : context_(context),
+      scene_(scene),
+      workgroupSize_(workgroupSize),
+      pipeline_(
+          context,
+          {"bvh_trace", layout(scene), sizeof(gpu::TracePush), {{gpu::kTraceWorkgroupSizeConstantId, workgroupSize}}}) {
+}
 
 // Rays and results are bound per trace; the scene's bindings from kTraceSceneBinding.
 std::vector<vk::Binding> TraceKernel::layout(const GpuScene& scene) {
@@ -47,7 +51,8 @@ TraceKernel::Run TraceKernel::trace(std::span<const gpu::TraceRay> rays, int rep
         vk::computeBarrier(commands);
         const auto start = std::chrono::steady_clock::now();
         sequence.submitAndWait();
-        const double wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        const double wallMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         timer.collect();
         run.bestMilliseconds =
             std::min(run.bestMilliseconds, timer.enabled() ? timer.totals().front().milliseconds : wallMs);

@@ -8,8 +8,7 @@
 
 namespace huygens::vk {
 
-Buffer::Buffer(Context& context, std::string name, VkDeviceSize bytes, MemoryUse use,
-               VkBufferUsageFlags extraUsage)
+Buffer::Buffer(Context& context, std::string name, VkDeviceSize bytes, MemoryUse use, VkBufferUsageFlags extraUsage)
     : context_(&context), name_(std::move(name)), bytes_(bytes) {
     // Buffers above maxStorageBufferRange are legal; they just cannot be bound whole as
     // one descriptor, so shaders reach them through the device address instead.
@@ -29,7 +28,9 @@ Buffer::Buffer(Context& context, std::string name, VkDeviceSize bytes, MemoryUse
     vkGetBufferMemoryRequirements(device, buffer_, &requirements);
     VkMemoryPropertyFlags required = 0, preferred = 0;
     switch (use) {
-        case MemoryUse::Device: preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT; break;
+        case MemoryUse::Device:
+            preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+            break;
         case MemoryUse::Upload:
             required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
             preferred = VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
@@ -50,8 +51,8 @@ Buffer::Buffer(Context& context, std::string name, VkDeviceSize bytes, MemoryUse
     VkDeviceMemory memory = VK_NULL_HANDLE;
     const VkResult result = vkAllocateMemory(device, &alloc, nullptr, &memory);
     if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
-        throw DeviceError("not enough device memory for buffer '" + name_ + "' (" +
-                          std::to_string(bytes >> 20) + " MiB); lower the resolution or tile size");
+        throw DeviceError("not enough device memory for buffer '" + name_ + "' (" + std::to_string(bytes >> 20) +
+                          " MiB); lower the resolution or tile size");
     HUYGENS_VK(result);
     memory_ = UniqueMemory(device, memory);
     HUYGENS_VK(vkBindBufferMemory(device, buffer_, memory_, 0));

@@ -40,7 +40,9 @@ public:
     void upload(const void* data, VkDeviceSize bytes, VkDeviceSize offset = 0);
     void download(void* data, VkDeviceSize bytes, VkDeviceSize offset = 0) const;
     template <typename T>
-    void upload(std::span<const T> values) { upload(values.data(), values.size_bytes()); }
+    void upload(std::span<const T> values) {
+        upload(values.data(), values.size_bytes());
+    }
     void fillZero();
 
 private:

@@ -8,7 +8,9 @@ namespace huygens::vk {
 
 const char* resultName(VkResult result) {
     switch (result) {
-#define HUYGENS_RESULT_CASE(r) case r: return #r;
+#define HUYGENS_RESULT_CASE(r) \
+    case r:                    \
+        return #r;
         HUYGENS_RESULT_CASE(VK_SUCCESS)
         HUYGENS_RESULT_CASE(VK_NOT_READY)
         HUYGENS_RESULT_CASE(VK_TIMEOUT)
@@ -28,7 +30,8 @@ const char* resultName(VkResult result) {
         HUYGENS_RESULT_CASE(VK_ERROR_OUT_OF_POOL_MEMORY)
         HUYGENS_RESULT_CASE(VK_ERROR_INVALID_SHADER_NV)
 #undef HUYGENS_RESULT_CASE
-        default: return "VK_ERROR_UNKNOWN";
+        default:
+            return "VK_ERROR_UNKNOWN";
     }
 }
 

@@ -17,9 +17,7 @@ CommandSequence::CommandSequence(Context& context) : context_(context) {
     fence_ = UniqueFence(context.device(), fence);
 }
 
-CommandSequence::~CommandSequence() {
-    vkFreeCommandBuffers(context_.device(), context_.commandPool(), 1, &commands_);
-}
+CommandSequence::~CommandSequence() { vkFreeCommandBuffers(context_.device(), context_.commandPool(), 1, &commands_); }
 
 VkCommandBuffer CommandSequence::begin() {
     HUYGENS_VK(vkResetCommandBuffer(commands_, 0));

@@ -55,10 +55,10 @@ void checkInterface(const std::string& shader, const std::vector<Binding>& host,
             problem(what + " is " + describe(d.kind) + " in the kernel, " + describe(it->kind) + " on the host");
     }
     for (const Binding& b : host) {
-        const bool declared = std::any_of(kernel.bindings.begin(), kernel.bindings.end(), [&](const DeclaredBinding& d) {
-            return d.set == 0 && d.binding == b.id;
-        });
-        if (!declared) problem("binding " + std::to_string(b.id) + " is laid out by the host but not declared by the kernel");
+        const bool declared = std::any_of(kernel.bindings.begin(), kernel.bindings.end(),
+                                          [&](const DeclaredBinding& d) { return d.set == 0 && d.binding == b.id; });
+        if (!declared)
+            problem("binding " + std::to_string(b.id) + " is laid out by the host but not declared by the kernel");
     }
     if (kernel.pushConstantBytes != pushConstantBytes)
         problem("push constants are " + std::to_string(kernel.pushConstantBytes) + " bytes in the kernel, " +
@@ -69,7 +69,9 @@ void checkInterface(const std::string& shader, const std::vector<Binding>& host,
 }  // namespace
 
 ComputePipeline::ComputePipeline(Context& context, const PipelineDesc& desc)
-    : context_(&context), name_(desc.shader), layoutBindings_(desc.bindings),
+    : context_(&context),
+      name_(desc.shader),
+      layoutBindings_(desc.bindings),
       pushConstantBytes_(desc.pushConstantBytes) {
     std::sort(layoutBindings_.begin(), layoutBindings_.end(),
               [](const Binding& a, const Binding& b) { return a.id < b.id; });
@@ -149,8 +151,8 @@ ComputePipeline::ComputePipeline(Context& context, const PipelineDesc& desc)
         alloc.pSetLayouts = &setLayout;
         HUYGENS_VK(vkAllocateDescriptorSets(device, &alloc, &set_));
     }
-    const bool complete = std::all_of(desc.bindings.begin(), desc.bindings.end(),
-                                      [](const Binding& b) { return b.buffer != nullptr; });
+    const bool complete =
+        std::all_of(desc.bindings.begin(), desc.bindings.end(), [](const Binding& b) { return b.buffer != nullptr; });
     if (complete && !desc.bindings.empty()) bind(desc.bindings);
 }
 
@@ -177,7 +179,8 @@ void ComputePipeline::bind(std::span<const Binding> bindings) {
         if (seen[index]) throw std::logic_error(what + " bound twice");
         seen[index] = true;
         if (binding.kind != slot->kind)
-            throw std::logic_error(what + " bound as " + describe(binding.kind) + ", laid out as " + describe(slot->kind));
+            throw std::logic_error(what + " bound as " + describe(binding.kind) + ", laid out as " +
+                                   describe(slot->kind));
         const Buffer* buffer = binding.buffer;
         if (!buffer || !*buffer) throw std::logic_error(what + " has no buffer");
         writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
@@ -230,12 +233,12 @@ void ComputePipeline::dispatch(VkCommandBuffer commands, std::uint32_t groupsX, 
 void computeBarrier(VkCommandBuffer commands) {
     VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
     barrier.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
-    barrier.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT |
-                            VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_HOST_READ_BIT;
-    vkCmdPipelineBarrier(commands, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT |
-                             VK_PIPELINE_STAGE_HOST_BIT,
-                         0, 1, &barrier, 0, nullptr, 0, nullptr);
+    barrier.dstAccessMask =
+        VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_HOST_READ_BIT;
+    vkCmdPipelineBarrier(
+        commands, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+        VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_HOST_BIT, 0, 1,
+        &barrier, 0, nullptr, 0, nullptr);
 }
 
 }  // namespace huygens::vk

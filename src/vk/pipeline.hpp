@@ -69,8 +69,8 @@ public:
         bind(std::span<const Binding>(bindings.begin(), bindings.size()));
     }
     // Binds the pipeline and set, pushes constants, dispatches.
-    void dispatch(VkCommandBuffer commands, std::uint32_t groupsX, std::uint32_t groupsY = 1,
-                  std::uint32_t groupsZ = 1, const void* pushConstants = nullptr) const;
+    void dispatch(VkCommandBuffer commands, std::uint32_t groupsX, std::uint32_t groupsY = 1, std::uint32_t groupsZ = 1,
+                  const void* pushConstants = nullptr) const;
     const std::string& name() const { return name_; }
 
 private:

@@ -77,8 +77,10 @@ TEST(Cli, DefaultSceneRendersToAValidExr) {
 
 TEST(Cli, AovsHalfFloatAndPreview) {
     const fs::path out = scratch("aovs.exr"), png = scratch("aovs.png");
-    const Result r = run("render --width 32 --height 24 --spp 2 --seed 7 --half --aov albedo,normal --aov depth "
-                         "--aov position --validation --quiet -o " + out.string() + " --preview " + png.string());
+    const Result r =
+        run("render --width 32 --height 24 --spp 2 --seed 7 --half --aov albedo,normal --aov depth "
+            "--aov position --validation --quiet -o " +
+            out.string() + " --preview " + png.string());
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_TRUE(r.output.empty()) << "--quiet prints nothing: " << r.output;
     const huygens::Image image = huygens::readExr(out);

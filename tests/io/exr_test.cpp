@@ -13,8 +13,8 @@
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfMatrixAttribute.h>
-#include <glm/gtc/matrix_transform.hpp>
 #include <stb_image.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "huygens/error.hpp"
 #include "huygens/image.hpp"
@@ -32,8 +32,7 @@ protected:
     void SetUp() override {
         static int counter = 0;
         directory = fs::temp_directory_path() /
-                    ("huygens-io-test-" + std::to_string(::getpid()) + "-" +
-                     std::to_string(counter++));
+                    ("huygens-io-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
         fs::remove_all(directory);
         fs::create_directories(directory);
     }
@@ -41,8 +40,7 @@ protected:
 
     std::vector<std::string> filesInDirectory() const {
         std::vector<std::string> names;
-        for (const auto& entry : fs::directory_iterator(directory))
-            names.push_back(entry.path().filename().string());
+        for (const auto& entry : fs::directory_iterator(directory)) names.push_back(entry.path().filename().string());
         std::sort(names.begin(), names.end());
         return names;
     }
@@ -148,12 +146,10 @@ TEST_F(OutputDirectory, ChannelsAreGroupedIntoLayersByPrefix) {
     EXPECT_EQ(back.layers[0].channelNames, (std::vector<std::string>{"R", "G", "B", "A"}));
     const ImageLayer* albedo = back.find("albedo.R");
     ASSERT_NE(albedo, nullptr);
-    EXPECT_EQ(albedo->channelNames,
-              (std::vector<std::string>{"albedo.R", "albedo.G", "albedo.B"}));
+    EXPECT_EQ(albedo->channelNames, (std::vector<std::string>{"albedo.R", "albedo.G", "albedo.B"}));
     const ImageLayer* normal = back.find("normal.X");
     ASSERT_NE(normal, nullptr);
-    EXPECT_EQ(normal->channelNames,
-              (std::vector<std::string>{"normal.X", "normal.Y", "normal.Z"}));
+    EXPECT_EQ(normal->channelNames, (std::vector<std::string>{"normal.X", "normal.Y", "normal.Z"}));
     const ImageLayer* depth = back.find("depth.Z");
     ASSERT_NE(depth, nullptr);
     EXPECT_EQ(depth->channelNames, std::vector<std::string>{"depth.Z"});
@@ -168,10 +164,8 @@ TEST_F(OutputDirectory, MetadataRoundTrip) {
     metadata.seed = 0xDEADBEEFu;  // above INT_MAX: stored in an int, must come back
     metadata.samplesPerPixel = 256;
     metadata.renderTimeSeconds = 12.5;
-    metadata.worldToCamera =
-        glm::lookAt(glm::vec3(1, 2, 3), glm::vec3(0, 0.5f, 0), glm::vec3(0, 1, 0));
-    metadata.worldToNDC =
-        glm::perspective(0.69f, 1.5f, 0.01f, 100.0f) * metadata.worldToCamera;
+    metadata.worldToCamera = glm::lookAt(glm::vec3(1, 2, 3), glm::vec3(0, 0.5f, 0), glm::vec3(0, 1, 0));
+    metadata.worldToNDC = glm::perspective(0.69f, 1.5f, 0.01f, 100.0f) * metadata.worldToCamera;
     metadata.extra = {{"camera", "front"}, {"huygens.mode", "beams"}};
 
     const fs::path path = directory / "meta.exr";
@@ -194,8 +188,7 @@ TEST_F(OutputDirectory, MetadataRoundTrip) {
 
 TEST_F(OutputDirectory, MatricesAreStoredInImathRowVectorConvention) {
     ImageMetadata metadata;
-    metadata.worldToCamera =
-        glm::lookAt(glm::vec3(1, 2, 3), glm::vec3(0, 0.5f, 0), glm::vec3(0, 1, 0));
+    metadata.worldToCamera = glm::lookAt(glm::vec3(1, 2, 3), glm::vec3(0, 0.5f, 0), glm::vec3(0, 1, 0));
     const fs::path path = directory / "matrix.exr";
     huygens::writeExr(path, makeImage(), metadata);
 
@@ -219,8 +212,7 @@ TEST_F(OutputDirectory, MatricesAreStoredInImathRowVectorConvention) {
 
 TEST_F(OutputDirectory, MissingDirectoryGivesOneLineErrorAndNoFile) {
     const fs::path path = directory / "no-such-dir" / "out.exr";
-    const std::string message = errorMessage<huygens::OutputError>(
-        [&] { huygens::writeExr(path, makeImage(), {}); });
+    const std::string message = errorMessage<huygens::OutputError>([&] { huygens::writeExr(path, makeImage(), {}); });
     expectOneLineMentioning(message, path.string());
     expectOneLineMentioning(message, "does not exist");
     EXPECT_FALSE(fs::exists(directory / "no-such-dir"));
@@ -231,8 +223,7 @@ TEST_F(OutputDirectory, WrongLayerSizeLeavesNoFileAndKeepsTheOldOne) {
     const fs::path path = directory / "out.exr";
     Image bad = makeImage();
     bad.layers[2].pixels.pop_back();
-    const std::string message =
-        errorMessage<huygens::OutputError>([&] { huygens::writeExr(path, bad, {}); });
+    const std::string message = errorMessage<huygens::OutputError>([&] { huygens::writeExr(path, bad, {}); });
     expectOneLineMentioning(message, path.string());
     expectOneLineMentioning(message, "albedo.R");
     EXPECT_TRUE(filesInDirectory().empty());
@@ -249,8 +240,7 @@ TEST_F(OutputDirectory, FailureAfterWritingRemovesTheTemporaryFile) {
     // A directory in the way makes the final rename fail after the data was written.
     const fs::path path = directory / "taken.exr";
     fs::create_directories(path / "inside");
-    const std::string message = errorMessage<huygens::OutputError>(
-        [&] { huygens::writeExr(path, makeImage(), {}); });
+    const std::string message = errorMessage<huygens::OutputError>([&] { huygens::writeExr(path, makeImage(), {}); });
     expectOneLineMentioning(message, path.string());
     EXPECT_EQ(filesInDirectory(), std::vector<std::string>{"taken.exr"});
     EXPECT_TRUE(fs::is_directory(path));
@@ -270,14 +260,12 @@ TEST_F(OutputDirectory, InvalidImagesAreRejected) {
     const fs::path path = directory / "bad.exr";
     Image empty = makeImage();
     empty.width = 0;
-    expectOneLineMentioning(errorMessage<huygens::OutputError>(
-                                [&] { huygens::writeExr(path, empty, {}); }),
+    expectOneLineMentioning(errorMessage<huygens::OutputError>([&] { huygens::writeExr(path, empty, {}); }),
                             path.string());
 
     Image duplicate = makeImage();
     duplicate.layers[3].channelNames = {"albedo.G"};
-    expectOneLineMentioning(errorMessage<huygens::OutputError>(
-                                [&] { huygens::writeExr(path, duplicate, {}); }),
+    expectOneLineMentioning(errorMessage<huygens::OutputError>([&] { huygens::writeExr(path, duplicate, {}); }),
                             "albedo.G");
 
     Image unnamed = makeImage();
@@ -296,15 +284,11 @@ TEST_F(OutputDirectory, InvalidImagesAreRejected) {
 
 TEST_F(OutputDirectory, ReadErrorsAreOneLineInputErrors) {
     const fs::path missing = directory / "missing.exr";
-    expectOneLineMentioning(
-        errorMessage<huygens::InputError>([&] { huygens::readExr(missing); }),
-        missing.string());
+    expectOneLineMentioning(errorMessage<huygens::InputError>([&] { huygens::readExr(missing); }), missing.string());
 
     const fs::path garbage = directory / "garbage.exr";
     std::ofstream(garbage) << "this is not\nan EXR file\n";
-    expectOneLineMentioning(
-        errorMessage<huygens::InputError>([&] { huygens::readExr(garbage); }),
-        garbage.string());
+    expectOneLineMentioning(errorMessage<huygens::InputError>([&] { huygens::readExr(garbage); }), garbage.string());
 }
 
 // ---- PNG preview ---------------------------------------------------------------------
@@ -325,15 +309,13 @@ DecodedPng decodePng(const fs::path& path) {
     return png;
 }
 
-Image uniformImage(int width, int height, std::vector<float> value,
-                   std::vector<std::string> names) {
+Image uniformImage(int width, int height, std::vector<float> value, std::vector<std::string> names) {
     Image image;
     image.width = width;
     image.height = height;
     ImageLayer layer;
     layer.channelNames = std::move(names);
-    for (int i = 0; i < width * height; ++i)
-        layer.pixels.insert(layer.pixels.end(), value.begin(), value.end());
+    for (int i = 0; i < width * height; ++i) layer.pixels.insert(layer.pixels.end(), value.begin(), value.end());
     image.layers.push_back(layer);
     return image;
 }
@@ -342,8 +324,7 @@ Image uniformImage(int width, int height, std::vector<float> value,
 
 TEST_F(OutputDirectory, PngPreviewDecodesWithExpectedSizeAndTone) {
     const fs::path path = directory / "preview.png";
-    huygens::writePngPreview(path, uniformImage(6, 4, {0.18f, 0.18f, 0.18f, 1.0f},
-                                                {"R", "G", "B", "A"}));
+    huygens::writePngPreview(path, uniformImage(6, 4, {0.18f, 0.18f, 0.18f, 1.0f}, {"R", "G", "B", "A"}));
     EXPECT_EQ(filesInDirectory(), std::vector<std::string>{"preview.png"});
     const DecodedPng png = decodePng(path);
     ASSERT_FALSE(png.rgb.empty()) << stbi_failure_reason();
@@ -355,8 +336,7 @@ TEST_F(OutputDirectory, PngPreviewDecodesWithExpectedSizeAndTone) {
     for (unsigned char v : png.rgb) EXPECT_NEAR(int(v), 109, 1);
 
     // One stop up: 0.36 / 1.36 = 0.26471 -> sRGB 0.55139 -> 140.6 -> 141.
-    huygens::writePngPreview(path, uniformImage(2, 2, {0.18f, 0.18f, 0.18f}, {"R", "G", "B"}),
-                             0, 1.0f);
+    huygens::writePngPreview(path, uniformImage(2, 2, {0.18f, 0.18f, 0.18f}, {"R", "G", "B"}), 0, 1.0f);
     for (unsigned char v : decodePng(path).rgb) EXPECT_NEAR(int(v), 141, 1);
 }
 
@@ -390,12 +370,10 @@ TEST_F(OutputDirectory, PngPreviewOfSingleChannelIsGrey) {
 
 TEST_F(OutputDirectory, PngPreviewErrors) {
     const fs::path missing = directory / "nowhere" / "p.png";
-    expectOneLineMentioning(errorMessage<huygens::OutputError>(
-                                [&] { huygens::writePngPreview(missing, makeImage()); }),
+    expectOneLineMentioning(errorMessage<huygens::OutputError>([&] { huygens::writePngPreview(missing, makeImage()); }),
                             "does not exist");
     const fs::path path = directory / "p.png";
-    expectOneLineMentioning(errorMessage<huygens::OutputError>(
-                                [&] { huygens::writePngPreview(path, makeImage(), 9); }),
+    expectOneLineMentioning(errorMessage<huygens::OutputError>([&] { huygens::writePngPreview(path, makeImage(), 9); }),
                             path.string());
     Image bad = makeImage();
     bad.layers[0].pixels.resize(3);

@@ -51,8 +51,10 @@ void addQuadZ(Scene& scene, float height, glm::vec2 y, glm::vec3 normal, std::ui
     const auto first = static_cast<std::uint32_t>(scene.vertices.size());
     const glm::vec2 corners[] = {{-1.0f, y.x}, {1.0f, y.x}, {1.0f, y.y}, {-1.0f, y.y}};
     for (glm::vec2 c : corners) scene.vertices.push_back({{c.x, c.y, height}, normal, {(c.x + 1.0f) / 2.0f, c.y}});
-    if (normal.z > 0.0f) scene.triangles.insert(scene.triangles.end(), {{first, first + 1, first + 2}, {first, first + 2, first + 3}});
-    else scene.triangles.insert(scene.triangles.end(), {{first, first + 2, first + 1}, {first, first + 3, first + 2}});
+    if (normal.z > 0.0f)
+        scene.triangles.insert(scene.triangles.end(), {{first, first + 1, first + 2}, {first, first + 2, first + 3}});
+    else
+        scene.triangles.insert(scene.triangles.end(), {{first, first + 2, first + 1}, {first, first + 3, first + 2}});
     scene.triangleMaterial.insert(scene.triangleMaterial.end(), {material, material});
 }
 

@@ -16,8 +16,8 @@
 #include "shared/materials_constants.h"
 #include "shared/spectral_constants.h"
 #include "spectrum/spectrum.hpp"
-#include "support/gpu_test.hpp"
 #include "support/ggx_reference.hpp"
+#include "support/gpu_test.hpp"
 #include "support/image_metrics.hpp"
 #include "support/scene_builders.hpp"
 
@@ -61,7 +61,8 @@ Scene whiteFurnace(const Material& sphere = diffuseMaterial(glm::vec3(1.0f))) {
         }
     Camera camera;
     camera.name = "inside";
-    camera.worldFromCamera = glm::inverse(glm::lookAt(glm::vec3(0.0f, 0.0f, 1.8f), glm::vec3(0.0f), glm::vec3(0, 1, 0)));
+    camera.worldFromCamera =
+        glm::inverse(glm::lookAt(glm::vec3(0.0f, 0.0f, 1.8f), glm::vec3(0.0f), glm::vec3(0, 1, 0)));
     camera.yfov = 1.0f;
     scene.cameras.push_back(camera);
     scene.finalize();
@@ -262,7 +263,8 @@ double airyReflectance(double lambda_nm, double cos0, double n1, double n2, doub
     auto rp = [](double na, double ca, double nb, double cb) { return (nb * ca - na * cb) / (nb * ca + na * cb); };
     const C phase = std::exp(C(0.0, 4.0 * M_PI * n1 * d_nm * cos1 / lambda_nm));
     auto airy = [&](double r01, double r12) { return std::norm((r01 + r12 * phase) / (1.0 + r01 * r12 * phase)); };
-    return 0.5 * (airy(rs(1.0, cos0, n1, cos1), rs(n1, cos1, n2, cos2)) + airy(rp(1.0, cos0, n1, cos1), rp(n1, cos1, n2, cos2)));
+    return 0.5 * (airy(rs(1.0, cos0, n1, cos1), rs(n1, cos1, n2, cos2)) +
+                  airy(rp(1.0, cos0, n1, cos1), rp(n1, cos1, n2, cos2)));
 }
 
 // Incoherent sum of the film's partial waves, unpolarized: R01 + T01² R12 / (1 − R01 R12)
@@ -277,7 +279,8 @@ double incoherentFilmReflectance(double cos0, double n1, double n2) {
         const double R01 = r01 * r01, R12 = r12 * r12, T01 = 1.0 - R01;
         return R01 + T01 * T01 * R12 / (1.0 - R01 * R12);
     };
-    return 0.5 * (sum(rs(1.0, cos0, n1, cos1), rs(n1, cos1, n2, cos2)) + sum(rp(1.0, cos0, n1, cos1), rp(n1, cos1, n2, cos2)));
+    return 0.5 * (sum(rs(1.0, cos0, n1, cos1), rs(n1, cos1, n2, cos2)) +
+                  sum(rp(1.0, cos0, n1, cos1), rp(n1, cos1, n2, cos2)));
 }
 
 // A small plate of `plate` seen at 45° in the mirror image of a square white light of
@@ -328,7 +331,8 @@ glm::dvec3 reflectedWhite(Reflectance reflectance) {
     const int steps = 3400;
     for (int k = 0; k < steps; ++k) {
         const double lambda = 380.0 + 340.0 * (k + 0.5) / steps;
-        rgb += spectrum::illuminantD65(lambda) * reflectance(lambda) * spectrum::wavelengthToRgbWeight(lambda) * (340.0 / steps);
+        rgb += spectrum::illuminantD65(lambda) * reflectance(lambda) * spectrum::wavelengthToRgbWeight(lambda) *
+               (340.0 / steps);
     }
     return rgb;
 }
@@ -397,7 +401,6 @@ TEST_F(PltTest, ThinFilmColoursFadeUnderALargeSource) {
 
 namespace huygens {
 namespace {
-
 
 class PltConvergenceTest : public PltTest {
 protected:
@@ -602,7 +605,8 @@ TEST_F(PltTest, PrismBendsTheCauchyBandOntoTheLight) {
                 const glm::dvec3 exit = hitPlane(entry, d, rightMid, rightNormal);
                 if (!refractThrough(d, -rightNormal, n, 1.0, ts2, tp2)) continue;
                 const glm::dvec3 onLight = hitPlane(exit, d, lightCenter, designOut) - lightCenter;
-                if (std::abs(glm::dot(onLight, lightU)) > kLightHalf || std::abs(glm::dot(onLight, lightV)) > kLightHalf)
+                if (std::abs(glm::dot(onLight, lightU)) > kLightHalf ||
+                    std::abs(glm::dot(onLight, lightV)) > kLightHalf)
                     continue;
                 expected += 0.5 * (ts1 * ts2 + tp1 * tp2) * weight;
             }
@@ -617,7 +621,8 @@ TEST_F(PltTest, PrismBendsTheCauchyBandOntoTheLight) {
 // as a direction in RGB.
 glm::dvec3 bandColour(double centre_nm, double width_nm) {
     glm::dvec3 sum(0.0);
-    for (int k = 0; k < 64; ++k) sum += spectrum::wavelengthToRgbWeight(centre_nm - 0.5 * width_nm + width_nm * (k + 0.5) / 64);
+    for (int k = 0; k < 64; ++k)
+        sum += spectrum::wavelengthToRgbWeight(centre_nm - 0.5 * width_nm + width_nm * (k + 0.5) / 64);
     return glm::normalize(sum);
 }
 
@@ -679,10 +684,12 @@ double conductorReflectance(double cos0, std::complex<double> n) {
 std::complex<double> goldIndex(double lambda) {
     const std::uint32_t first = gpu::kMetalTableFirst[gpu::kMetalGold];
     const std::uint32_t last = first + gpu::kMetalTableRows[gpu::kMetalGold] - 1;
-    const double l = std::clamp(lambda, double(gpu::kMetalTableLambda_nm[first]), double(gpu::kMetalTableLambda_nm[last]));
+    const double l =
+        std::clamp(lambda, double(gpu::kMetalTableLambda_nm[first]), double(gpu::kMetalTableLambda_nm[last]));
     std::uint32_t i = first;
     while (i + 1 < last && l > gpu::kMetalTableLambda_nm[i + 1]) ++i;
-    const double w = (l - gpu::kMetalTableLambda_nm[i]) / (gpu::kMetalTableLambda_nm[i + 1] - gpu::kMetalTableLambda_nm[i]);
+    const double w =
+        (l - gpu::kMetalTableLambda_nm[i]) / (gpu::kMetalTableLambda_nm[i + 1] - gpu::kMetalTableLambda_nm[i]);
     return {(1 - w) * gpu::kMetalTableN[i] + w * gpu::kMetalTableN[i + 1],
             (1 - w) * gpu::kMetalTableK[i] + w * gpu::kMetalTableK[i + 1]};
 }
@@ -702,7 +709,8 @@ Material namedGold(float roughness) {
 TEST_F(PltTest, NamedGoldMirrorHasTheTabulatedColour) {
     const glm::dvec3 rendered = meanRgb(render(mirrorPlate(namedGold(0.0f), 0.1f, 10.0f), 8, 32, 1));
     const double c45 = std::sqrt(0.5);
-    const glm::dvec3 expected = reflectedWhite([&](double lambda) { return conductorReflectance(c45, goldIndex(lambda)); });
+    const glm::dvec3 expected =
+        reflectedWhite([&](double lambda) { return conductorReflectance(c45, goldIndex(lambda)); });
     expectColour(rendered, expected, 0.03, "gold");
     EXPECT_GT(expected.r, 1.5 * expected.b) << "gold is yellow";
 }
@@ -722,7 +730,8 @@ TEST_F(PltTest, MetallicRoughnessTextureScalesTheFactors) {
     scene.finalize();
     const glm::dvec3 rendered = meanRgb(render(scene, 8, 32, 1));
     const double c45 = std::sqrt(0.5);
-    const glm::dvec3 expected = reflectedWhite([&](double lambda) { return conductorReflectance(c45, goldIndex(lambda)); });
+    const glm::dvec3 expected =
+        reflectedWhite([&](double lambda) { return conductorReflectance(c45, goldIndex(lambda)); });
     expectColour(rendered, expected, 0.03, "gold, roughness 1 x texel 0");
 }
 
@@ -746,16 +755,18 @@ glm::dvec3 microfacetReflection(float lightSide, float lightDistance, double alp
     const double dA = double(lightSide) * lightSide / (kGrid * kGrid);
     for (int i = 0; i < kGrid; ++i)
         for (int j = 0; j < kGrid; ++j) {
-            const glm::dvec3 point = double(lightDistance) * toLight + (double(lightSide) * ((i + 0.5) / kGrid - 0.5)) * u +
+            const glm::dvec3 point = double(lightDistance) * toLight +
+                                     (double(lightSide) * ((i + 0.5) / kGrid - 0.5)) * u +
                                      (double(lightSide) * ((j + 0.5) / kGrid - 0.5)) * v;
             const double r = glm::length(point);
             const glm::dvec3 wi = point / r, h = glm::normalize(wi + toCamera);
             const double cosE = glm::dot(-wi, -toLight);
             const glm::dvec3 hl{0.0, glm::length(h - glm::dot(h, n) * n), glm::dot(h, n)};
             const glm::dvec3 wol{0.0, c45, c45}, wil{glm::length(wi - glm::dot(wi, n) * n), 0.0, glm::dot(wi, n)};
-            facets.push_back({glm::dot(wi, h), testing::ggxD(hl, alpha) * testing::ggxG2(wol, wil, alpha) * cosE * dA /
-                                                   (4.0 * c45 * r * r),
-                              wil.z + c45});
+            facets.push_back(
+                {glm::dot(wi, h),
+                 testing::ggxD(hl, alpha) * testing::ggxG2(wol, wil, alpha) * cosE * dA / (4.0 * c45 * r * r),
+                 wil.z + c45});
         }
     return reflectedWhite([&](double lambda) {
         double sum = 0.0;
@@ -774,11 +785,13 @@ glm::dvec3 microfacetReflection(float lightSide, float lightDistance, double alp
 TEST_F(PltTest, RoughGoldPlateMatchesTheMicrofacetIntegral) {
     const float lightSide = 0.4f, lightDistance = 1.0f;
     const glm::dvec3 rendered = meanRgb(render(mirrorPlate(namedGold(0.5f), lightSide, lightDistance), 16, 32, 2));
-    const glm::dvec3 expected = microfacetReflection(lightSide, lightDistance, 0.25, 1.0, [](double cosH, double lambda) {
-        return conductorReflectance(cosH, goldIndex(lambda));
-    });
-    RecordProperty("rendered_rgb", std::to_string(rendered.r) + " " + std::to_string(rendered.g) + " " + std::to_string(rendered.b));
-    RecordProperty("analytic_rgb", std::to_string(expected.r) + " " + std::to_string(expected.g) + " " + std::to_string(expected.b));
+    const glm::dvec3 expected =
+        microfacetReflection(lightSide, lightDistance, 0.25, 1.0,
+                             [](double cosH, double lambda) { return conductorReflectance(cosH, goldIndex(lambda)); });
+    RecordProperty("rendered_rgb",
+                   std::to_string(rendered.r) + " " + std::to_string(rendered.g) + " " + std::to_string(rendered.b));
+    RecordProperty("analytic_rgb",
+                   std::to_string(expected.r) + " " + std::to_string(expected.g) + " " + std::to_string(expected.b));
     expectColour(rendered, expected, 0.03, "rough gold");
     EXPECT_GT(expected.r, 1.3 * expected.b) << "rough gold is still yellow";
 }
@@ -804,7 +817,8 @@ TEST_F(PltTest, PointLightIlluminatesByInverseSquareInItsColour) {
         light.position = {0.0f, 1.0f, 0.0f};
         scene.lights.push_back(light);
         Camera camera;
-        camera.worldFromCamera = glm::inverse(glm::lookAt(glm::vec3(0.0f, 0.5f, 0.0f), glm::vec3(0.0f), glm::vec3(0, 0, 1)));
+        camera.worldFromCamera =
+            glm::inverse(glm::lookAt(glm::vec3(0.0f, 0.5f, 0.0f), glm::vec3(0.0f), glm::vec3(0, 0, 1)));
         camera.yfov = 0.01f;
         scene.cameras.push_back(camera);
         scene.finalize();
@@ -908,7 +922,9 @@ protected:
         std::vector<Facet> facets;
         constexpr int kGrid = 64;
         const double dA = double(kLightSide) * kLightSide / (kGrid * kGrid);
-        auto local = [](double cosine) { return glm::dvec3(std::sqrt(std::max(0.0, 1.0 - cosine * cosine)), 0.0, cosine); };
+        auto local = [](double cosine) {
+            return glm::dvec3(std::sqrt(std::max(0.0, 1.0 - cosine * cosine)), 0.0, cosine);
+        };
         for (int i = 0; i < kGrid; ++i)
             for (int j = 0; j < kGrid; ++j) {
                 const glm::dvec3 point{kLightOffset + kLightSide * ((i + 0.5) / kGrid - 0.5), -double(kDepth),
@@ -922,7 +938,8 @@ protected:
                 glm::dvec3 travel = -wi;  // from the light, through the microfacet facing it (−h)
                 double ts = 0.0, tp = 0.0;
                 if (!refractThrough(travel, -h, nf, nv, ts, tp)) continue;
-                const double g2 = 1.0 / (1.0 + testing::ggxLambda(local(1.0), kAlpha) + testing::ggxLambda(local(-wi.y), kAlpha));
+                const double g2 =
+                    1.0 / (1.0 + testing::ggxLambda(local(1.0), kAlpha) + testing::ggxLambda(local(-wi.y), kAlpha));
                 const double denominator = nv * oh + nf * ih;
                 const double btdfCos = nv * nv * 0.5 * (ts + tp) * testing::ggxD(local(h.y), kAlpha) * g2 *
                                        std::abs(ih) * oh / (denominator * denominator);
@@ -945,10 +962,13 @@ TEST_F(RoughGlassTransmissionTest, MatchesTheMicrofacetIntegral) {
         const glm::dvec3 rendered = meanRgb(render(scene(viewerInGlass), 16, 64, 1));
         const glm::dvec3 analytic = expected(viewerInGlass);
         const std::string side = viewerInGlass ? "from_glass" : "from_air";
-        RecordProperty("rendered_" + side, std::to_string(rendered.r) + " " + std::to_string(rendered.g) + " " + std::to_string(rendered.b));
-        RecordProperty("analytic_" + side, std::to_string(analytic.r) + " " + std::to_string(analytic.g) + " " + std::to_string(analytic.b));
+        RecordProperty("rendered_" + side, std::to_string(rendered.r) + " " + std::to_string(rendered.g) + " " +
+                                               std::to_string(rendered.b));
+        RecordProperty("analytic_" + side, std::to_string(analytic.r) + " " + std::to_string(analytic.g) + " " +
+                                               std::to_string(analytic.b));
         ASSERT_GT(analytic.g, 0.01) << "the light is outside the lobe: the test checks nothing";
-        expectColour(rendered, analytic, 0.03, viewerInGlass ? "rough glass, seen from the glass" : "rough glass, seen from the air");
+        expectColour(rendered, analytic, 0.03,
+                     viewerInGlass ? "rough glass, seen from the glass" : "rough glass, seen from the air");
     }
 }
 
@@ -995,10 +1015,12 @@ TEST_F(PltTest, PartialTransmissionMixesGlassWithItsBase) {
         // ≈ R, whose Bernoulli noise at 16k paths (5% of it) would be as large as the tolerance.
         for (int k = 0; k < 3; ++k) {
             rendered[k] = meanRgb(render(mirrorPlate(plate(shares[k]), 0.6f, 1.0f), 32, 256));
-            RecordProperty(name + std::to_string(k), std::to_string(rendered[k].r) + " " + std::to_string(rendered[k].g) +
-                                                         " " + std::to_string(rendered[k].b));
+            RecordProperty(name + std::to_string(k), std::to_string(rendered[k].r) + " " +
+                                                         std::to_string(rendered[k].g) + " " +
+                                                         std::to_string(rendered[k].b));
         }
-        ASSERT_GT(rendered[0].r - rendered[2].r, 0.3 * rendered[0].r) << "the base must be a large part: the test checks nothing";
+        ASSERT_GT(rendered[0].r - rendered[2].r, 0.3 * rendered[0].r)
+            << "the base must be a large part: the test checks nothing";
         expectColour(rendered[1], 0.5 * (rendered[0] + rendered[2]), 0.02,
                      roughness > 0.0f ? "rough, transmission 0.5 against the mean of 0 and 1"
                                       : "transmission 0.5 against the mean of 0 and 1");

@@ -16,7 +16,8 @@ class RealScenesTest : public testing::GpuTest, public ::testing::WithParamInter
 
 std::filesystem::path resolve(const std::string& spec) {
     const std::string shared = "shared:";
-    if (spec.rfind(shared, 0) == 0) return std::filesystem::path(HUYGENS_SHARED_SCENES_DIR) / spec.substr(shared.size());
+    if (spec.rfind(shared, 0) == 0)
+        return std::filesystem::path(HUYGENS_SHARED_SCENES_DIR) / spec.substr(shared.size());
     return spec;
 }
 

@@ -21,10 +21,10 @@
 namespace huygens {
 namespace {
 
-using gpu::CoherenceProbeResult;
-using gpu::CoherenceProbeRow;
 using glm::dvec2;
 using glm::dvec3;
+using gpu::CoherenceProbeResult;
+using gpu::CoherenceProbeRow;
 
 constexpr double kPi = std::numbers::pi;
 constexpr int kMaxOrder = int(gpu::kMaxGratingOrder);
@@ -38,9 +38,7 @@ constexpr int kSlots = int(gpu::kGratingOrderSlots);
 }
 
 glm::vec4 v4(dvec3 v, double w = 0.0) { return glm::vec4(glm::vec3(v), float(w)); }
-dvec3 out3(const CoherenceProbeResult& r, int at = 0) {
-    return dvec3(r.value[at], r.value[at + 1], r.value[at + 2]);
-}
+dvec3 out3(const CoherenceProbeResult& r, int at = 0) { return dvec3(r.value[at], r.value[at + 1], r.value[at + 2]); }
 
 // Rodrigues: v turned by angle about the unit axis (right-handed).
 dvec3 rotateAbout(dvec3 v, dvec3 axis, double angle) {
@@ -103,8 +101,12 @@ protected:
 
 TEST_F(CoherenceTest, BeamFrameIsRightHandedOrthonormal) {
     std::mt19937 rng(1);
-    std::vector<dvec3> directions = {{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {0, -1, 0},
-                                     glm::normalize(dvec3(1e-4, 0, -1)), glm::normalize(dvec3(0, 1e-4, 1))};
+    std::vector<dvec3> directions = {{0, 0, 1},
+                                     {0, 0, -1},
+                                     {1, 0, 0},
+                                     {0, -1, 0},
+                                     glm::normalize(dvec3(1e-4, 0, -1)),
+                                     glm::normalize(dvec3(0, 1e-4, 1))};
     for (int i = 0; i < 200; ++i) directions.push_back(randomUnit(rng));
     std::vector<CoherenceProbeRow> rows;
     for (dvec3 d : directions) {
@@ -134,8 +136,8 @@ TEST_F(CoherenceTest, RotationAngleIsRightHandedAboutPropagation) {
         {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}, kPi / 2},
         {{0, 0, -1}, {1, 0, 0}, {0, 1, 0}, -kPi / 2},
         {{0, 0, 1}, {1, 0, 0}, {-1, 1e-7, 0}, kPi},
-        {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, kPi / 2},     // y → z about x
-        {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}, kPi / 2},     // z → x about y
+        {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, kPi / 2},  // y → z about x
+        {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}, kPi / 2},  // z → x about y
         {{0, 0, 1}, {1, 0, 0}, {1, -1, 0}, -kPi / 4},
         {{0, 0, 1}, {1, 0, 0.5}, {0, 2, -3}, kPi / 2},  // inputs made transverse first
     };
@@ -214,8 +216,7 @@ TEST_F(CoherenceTest, InterfaceFramesUseSAndKeepTheTangentAtNormalIncidence) {
     for (std::size_t i = 0; i < cases.size(); ++i) {
         const Case& c = cases[i];
         dvec3 s = glm::cross(c.wi, c.n);
-        s = glm::length(s) > 1e-6 ? glm::normalize(s)
-                                  : glm::normalize(c.tangent - glm::dot(c.tangent, c.wi) * c.wi);
+        s = glm::length(s) > 1e-6 ? glm::normalize(s) : glm::normalize(c.tangent - glm::dot(c.tangent, c.wi) * c.wi);
         const dvec3 gotS = out3(results[i]), gotOut = out3(results[i], 3);
         for (int k = 0; k < 3; ++k) {
             EXPECT_TRUE(close(gotS[k], s[k], 1e-4, 2e-6)) << i;
@@ -504,8 +505,12 @@ TEST_F(CoherenceTest, CoherenceAreaScalesLikeLambdaRSquaredOverA) {
         double area_m2, r_m, lambda_nm;
     };
     const Case base{1e-4, 1.0, 500.0};
-    const Case cases[] = {base, {base.area_m2, 2 * base.r_m, base.lambda_nm}, {2 * base.area_m2, base.r_m, base.lambda_nm},
-                          {base.area_m2, base.r_m, 2 * base.lambda_nm / 1.5}, {1.0, 0.5, 550.0}, {0.01, 3.0, 400.0},
+    const Case cases[] = {base,
+                          {base.area_m2, 2 * base.r_m, base.lambda_nm},
+                          {2 * base.area_m2, base.r_m, base.lambda_nm},
+                          {base.area_m2, base.r_m, 2 * base.lambda_nm / 1.5},
+                          {1.0, 0.5, 550.0},
+                          {0.01, 3.0, 400.0},
                           {1e-4, 0.0, 500.0}};
     std::vector<CoherenceProbeRow> rows;
     for (const Case& c : cases) {
@@ -526,10 +531,10 @@ TEST_F(CoherenceTest, CoherenceAreaScalesLikeLambdaRSquaredOverA) {
         EXPECT_TRUE(close(results[i].value[0], kPi * lr * lr / cases[i].area_m2, 1e-5, 0.0)) << i;
     }
     const double a0 = results[0].value[0];
-    EXPECT_TRUE(close(results[1].value[0] / a0, 4.0, 1e-5));           // r ×2 → ×4
-    EXPECT_TRUE(close(results[2].value[0] / a0, 0.5, 1e-5));           // A ×2 → ×½
-    EXPECT_TRUE(close(results[3].value[0] / a0, 16.0 / 9.0, 1e-5));    // λ ×4/3 → ×16/9
-    EXPECT_EQ(results[6].value[0], 0.0f);                              // on the source
+    EXPECT_TRUE(close(results[1].value[0] / a0, 4.0, 1e-5));         // r ×2 → ×4
+    EXPECT_TRUE(close(results[2].value[0] / a0, 0.5, 1e-5));         // A ×2 → ×½
+    EXPECT_TRUE(close(results[3].value[0] / a0, 16.0 / 9.0, 1e-5));  // λ ×4/3 → ×16/9
+    EXPECT_EQ(results[6].value[0], 0.0f);                            // on the source
     const double lr = 600e-9 * 2.0;
     EXPECT_TRUE(close(results[7].value[0], kPi * lr * lr / std::sqrt(D.x * D.z - D.y * D.y), 1e-5, 0.0));
     // Inside that area μ ≥ e^{−1/2}: on the boundary of the isotropic ellipse μ = e^{−1/2}.
@@ -574,8 +579,12 @@ TEST_F(CoherenceTest, ThinFilmCoherenceIsMuAtTheLateralShear) {
     std::vector<Case> cases;
     std::vector<CoherenceProbeRow> rows;
     for (int i = 0; i < 400; ++i) {
-        Case k{{randomSpd(rng) * std::exp(logArea(rng)) * 100.0, distance(rng)}, lambda(rng), cosine(rng),
-               i % 4 == 0 ? 1.33 : 1.0, n1(rng), thickness(rng)};
+        Case k{{randomSpd(rng) * std::exp(logArea(rng)) * 100.0, distance(rng)},
+               lambda(rng),
+               cosine(rng),
+               i % 4 == 0 ? 1.33 : 1.0,
+               n1(rng),
+               thickness(rng)};
         cases.push_back(k);
         auto r = row(gpu::kProbeThinFilmCoherence);
         r.coherence = packed(k.c);
@@ -613,8 +622,8 @@ TEST_F(CoherenceTest, ThinFilmIridescenceFadesUnderALargeCloseSource) {
         double area_m2, r_m, lambda_nm, d_nm, want;
     };
     const Case cases[] = {
-        {1e-4, 1.0, 550.0, 400.0, 0.9999869}, {1.0, 0.5, 550.0, 400.0, 0.5931286},
-        {1.0, 0.5, 400.0, 400.0, 0.3724856},  {1.0, 0.5, 700.0, 400.0, 0.7243595},
+        {1e-4, 1.0, 550.0, 400.0, 0.9999869},  {1.0, 0.5, 550.0, 400.0, 0.5931286},
+        {1.0, 0.5, 400.0, 400.0, 0.3724856},   {1.0, 0.5, 700.0, 400.0, 0.7243595},
         {1e-4, 1.0, 550.0, 1500.0, 0.9998164}, {1.0, 0.5, 550.0, 1500.0, 6.455140e-4},
     };
     std::vector<CoherenceProbeRow> rows;
@@ -722,7 +731,8 @@ TEST_F(CoherenceTest, ProfileEfficienciesMatchFourierCoefficients) {
         EXPECT_LE(sum, 1.0 + 1e-5) << i;  // a passive grating creates no energy
         // Lossless: Σ over all m is 1. The sinusoidal tail beyond |m| = 10 is < 1e-6 for
         // φ0 ≤ 4.5; for larger φ0 and for the binary profile the tail is measured below.
-        if (g.profile == gpu::kGratingProfileSinusoidal && g.phaseAmplitude_rad <= 4.5f) EXPECT_NEAR(sum, 1.0, 1e-5) << i;
+        if (g.profile == gpu::kGratingProfileSinusoidal && g.phaseAmplitude_rad <= 4.5f)
+            EXPECT_NEAR(sum, 1.0, 1e-5) << i;
         if (g.profile == gpu::kGratingProfileNone) EXPECT_EQ(sum, 1.0);
     }
 }
@@ -783,8 +793,8 @@ TEST_F(CoherenceTest, GratingVectorTurnsTheTangentAboutTheNormal) {
     EXPECT_TRUE(close(results[0].value[1], 1.0, 1e-6));
 }
 
-CoherenceProbeRow directionRow(dvec3 wi, dvec3 n, dvec3 g, int m, double lambda_nm, double pitch_um,
-                               double nIn = 1.0, double nOut = 1.0, bool transmit = false) {
+CoherenceProbeRow directionRow(dvec3 wi, dvec3 n, dvec3 g, int m, double lambda_nm, double pitch_um, double nIn = 1.0,
+                               double nOut = 1.0, bool transmit = false) {
     CoherenceProbeRow r{};
     r.function = gpu::kProbeOrderDirection;
     r.order = m;
@@ -855,7 +865,8 @@ TEST_F(CoherenceTest, ConicalOrdersConserveTheTangentialWaveVector) {
         if (glm::dot(wi, n) > -0.02) wi = glm::normalize(wi - (glm::dot(wi, n) + 0.3) * n);
         const dvec3 g = rotateAbout(someTangent(n), n, angle(rng));
         cases.push_back({wi, n, g, order(rng), lambda(rng), pitch(rng)});
-        rows.push_back(directionRow(wi, i % 2 ? n : -n, g, cases.back().m, cases.back().lambda_nm, cases.back().pitch_um));
+        rows.push_back(
+            directionRow(wi, i % 2 ? n : -n, g, cases.back().m, cases.back().lambda_nm, cases.back().pitch_um));
     }
     const auto results = run(rows);
     int present = 0;
@@ -936,7 +947,8 @@ TEST_F(CoherenceTest, AngularDispersionIsMOverPitchCosThetaM) {
                         continue;  // stay away from grazing orders
                     cases.push_back(c);
                     const dvec3 wi = s0 * g - std::cos(c.thetaI) * n;
-                    for (double offset : {-2 * h, -h, h, 2 * h}) rows.push_back(directionRow(wi, n, g, m, lambda + offset, pitch));
+                    for (double offset : {-2 * h, -h, h, 2 * h})
+                        rows.push_back(directionRow(wi, n, g, m, lambda + offset, pitch));
                 }
     const auto results = run(rows);
     ASSERT_GT(cases.size(), 80u);
@@ -971,8 +983,7 @@ std::vector<double> referenceWeights(const gpu::GpuGrating& g, dvec3 wi, dvec3 n
         double eta = m == 0 ? 1.0 : 0.0;
         if (g.profile == gpu::kGratingProfileSinusoidal)
             eta = std::pow(std::cyl_bessel_j(double(std::abs(m)), double(g.phaseAmplitude_rad)), 2);
-        if (g.profile == gpu::kGratingProfileBinary)
-            eta = binaryFourierPower(m, g.phaseAmplitude_rad, g.duty);
+        if (g.profile == gpu::kGratingProfileBinary) eta = binaryFourierPower(m, g.phaseAmplitude_rad, g.duty);
         weight[m + kMaxOrder] = eta;
         total += eta;
     }
@@ -1013,13 +1024,17 @@ TEST_F(CoherenceTest, ReflectionWeightsRenormaliseOverPropagatingOrdersAndSumToO
     const dvec3 n(0, 0, 1);
     for (int i = 0; i < 600; ++i) {
         const std::uint32_t profile = i % 5 == 4 ? gpu::kGratingProfileNone
-                                      : i % 2      ? gpu::kGratingProfileBinary
-                                                   : gpu::kGratingProfileSinusoidal;
+                                      : i % 2    ? gpu::kGratingProfileBinary
+                                                 : gpu::kGratingProfileSinusoidal;
         // Binary with φ = π, duty ½ and λ > 2Λ: η0 = 0 and every other order evanescent.
         const bool dark = i % 50 == 1;
         Case c{grating(profile, dark ? kPi : phase(rng), dark ? 0.5 : 0.1 + 0.8 * unit(rng), dark ? 0.3 : pitch(rng),
                        std::uint32_t(maxOrder(rng))),
-               {}, n, rotateAbout(dvec3(1, 0, 0), n, angle(rng)), dark ? 700.0 : lambda(rng), i % 3 ? 1.0 : 1.33,
+               {},
+               n,
+               rotateAbout(dvec3(1, 0, 0), n, angle(rng)),
+               dark ? 700.0 : lambda(rng),
+               i % 3 ? 1.0 : 1.33,
                i % 4 == 0 ? 1.0 : unit(rng)};
         c.wi = randomUnit(rng);
         if (dark) c.wi = -n;
@@ -1062,7 +1077,8 @@ TEST_F(CoherenceTest, OrderSamplingFrequenciesMatchWeights) {
     std::mt19937 rng(14);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     std::vector<CoherenceProbeRow> rows;
-    for (int i = 0; i < kSamples; ++i) rows.push_back(weightsRow(gpu::kProbeSampleOrder, g, wi, n, gHat, 550.0, 1.0, w, unit(rng)));
+    for (int i = 0; i < kSamples; ++i)
+        rows.push_back(weightsRow(gpu::kProbeSampleOrder, g, wi, n, gHat, 550.0, 1.0, w, unit(rng)));
     // Stratified u: the inverse CDF must put exactly N·w_m (± 1) samples in each order.
     for (int i = 0; i < kSamples; ++i)
         rows.push_back(weightsRow(gpu::kProbeSampleOrder, g, wi, n, gHat, 550.0, 1.0, w, (i + 0.5) / kSamples));
@@ -1107,7 +1123,7 @@ TEST_F(CoherenceTest, CoherenceWeightIsMuAcrossOnePeriod) {
         dvec3 wi = randomUnit(rng);
         if (glm::dot(wi, n) > -0.05) wi = glm::normalize(wi - (glm::dot(wi, n) + 0.4) * n);
         Case k{{randomSpd(rng) * 10.0, std::exp(logR(rng))}, lambda(rng), pitch(rng),
-               rotateAbout(someTangent(n), n, angle(rng)), wi, rotateAbout(someTangent(wi), wi, angle(rng))};
+               rotateAbout(someTangent(n), n, angle(rng)),   wi,          rotateAbout(someTangent(wi), wi, angle(rng))};
         cases.push_back(k);
         auto r = row(gpu::kProbeCoherenceWeight);
         r.coherence = packed(k.c);
@@ -1152,7 +1168,8 @@ TEST_F(CoherenceTest, CoherentBeamDiffractsAndIncoherentBeamStaysSpecular) {
     std::vector<CoherenceProbeRow> weightRows;
     for (int i = 0; i < 3; ++i) {
         EXPECT_TRUE(close(wResults[i].value[0], wantW[i], 1e-4, 1e-7)) << i;
-        weightRows.push_back(weightsRow(gpu::kProbeReflectionWeights, g, wi, n, gHat, 550.0, 1.0, wResults[i].value[0]));
+        weightRows.push_back(
+            weightsRow(gpu::kProbeReflectionWeights, g, wi, n, gHat, 550.0, 1.0, wResults[i].value[0]));
     }
     const auto weights = run(weightRows);
     // Coherent: the profile's J²m(1.84) (orders ±1: 0.3386) renormalised over the

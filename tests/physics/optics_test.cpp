@@ -179,8 +179,8 @@ struct FilmWaves {
     std::vector<cd> transmitted;
 };
 
-FilmWaves filmPartialWaves(bool sPol, double cos0, double n0, double n1, cd n2, double thickness_nm,
-                           double lambda_nm, int count) {
+FilmWaves filmPartialWaves(bool sPol, double cos0, double n0, double n1, cd n2, double thickness_nm, double lambda_nm,
+                           int count) {
     const double tangential = n0 * std::sqrt(std::max(0.0, 1.0 - cos0 * cos0));
     const double cos1 = normalIndex(n1, tangential).real() / n1;  // propagating film
     const Amplitudes top = fresnel(cos0, n0, n1);
@@ -384,7 +384,8 @@ TEST_F(OpticsTest, StokesConventionsS1AlongTangentS3RightHanded) {
     for (std::size_t i = 0; i < jones.size(); ++i) {
         const auto [ex, ey] = jones[i];
         const Vec4 expected = ref::stokes(ex, ey);
-        for (int k = 0; k < 4; ++k) tol.near(vec4Of(out[i].stokes)[k], expected[k], "random Jones S" + std::to_string(k));
+        for (int k = 0; k < 4; ++k)
+            tol.near(vec4Of(out[i].stokes)[k], expected[k], "random Jones S" + std::to_string(k));
         // Handedness from the real field E(t) = Re(E e^{−iωt}) in (x, y, k): +S3 means E turns
         // negatively about k (clockwise for an observer facing the beam: right-handed,
         // Born & Wolf), so (E(0) × E(dt)) · k < 0.
@@ -510,8 +511,8 @@ TEST_F(OpticsTest, MalusLawForIdealAndPartialPolarizers) {
 }
 
 TEST_F(OpticsTest, DegreeOfPolarizationAndDepolarize) {
-    const std::vector<Vec4> inputs = {{1, 0, 0, 0}, {2, 2, 0, 0}, {1, 0.3, -0.4, 0}, {3, 0, 0, -3},
-                                      {0, 0, 0, 0}, {4, 1, 1, 1}};
+    const std::vector<Vec4> inputs = {{1, 0, 0, 0},  {2, 2, 0, 0}, {1, 0.3, -0.4, 0},
+                                      {3, 0, 0, -3}, {0, 0, 0, 0}, {4, 1, 1, 1}};
     std::vector<gpu::OpticsProbeInput> rows;
     for (const auto& s : inputs) {
         auto row = probeRow(gpu::kProbeStokesUtilities);
@@ -542,10 +543,9 @@ std::vector<InterfaceCase> interfaceCases() {
     std::vector<InterfaceCase> cases;
     const std::vector<double> angles_deg = {0, 5, 15, 30, 41, 42, 45, 56.31, 60, 70, 80, 85, 89};
     const std::vector<std::pair<double, cd>> media = {
-        {1.0, 1.5},          {1.0, 1.33},          {1.0, 2.4},          {1.5, 1.0},
-        {1.33, 1.0},         {2.4, 1.5},           {1.0, {1.5, 0.01}},  {1.0, {0.2, 3.5}},
-        {1.0, {0.05, 4.0}},  {1.0, {1.4, 1.9}},    {1.0, {1.0, 6.5}},   {1.5, {0.3, 3.0}},
-        {1.0, {2.9, 3.0}},   {1.33, {0.13, 4.1}},  {1.0, {1.0, 63.0}},
+        {1.0, 1.5},        {1.0, 1.33},        {1.0, 2.4},        {1.5, 1.0},          {1.33, 1.0},
+        {2.4, 1.5},        {1.0, {1.5, 0.01}}, {1.0, {0.2, 3.5}}, {1.0, {0.05, 4.0}},  {1.0, {1.4, 1.9}},
+        {1.0, {1.0, 6.5}}, {1.5, {0.3, 3.0}},  {1.0, {2.9, 3.0}}, {1.33, {0.13, 4.1}}, {1.0, {1.0, 63.0}},
     };
     for (const auto& [n0, n2] : media)
         for (double a : angles_deg) cases.push_back({std::cos(a * kPi / 180.0), n0, n2});
@@ -567,7 +567,8 @@ TEST_F(OpticsTest, FresnelMatchesTextbookFormulasIncludingTirAndConductors) {
     std::vector<Vec4> inputs;
     for (const auto& c : cases) {
         inputs.push_back(randomPolarized(rng));  // shared by the reflection and transmission rows
-        for (std::uint32_t f : {gpu::kProbeFresnelAmplitudes, gpu::kProbeFresnelReflection, gpu::kProbeFresnelTransmission}) {
+        for (std::uint32_t f :
+             {gpu::kProbeFresnelAmplitudes, gpu::kProbeFresnelReflection, gpu::kProbeFresnelTransmission}) {
             auto row = interfaceRow(f, c);
             row.stokesIn = toVec4(inputs.back());
             rows.push_back(row);
@@ -614,9 +615,9 @@ TEST_F(OpticsTest, FresnelAmplitudesSatisfyMaxwellBoundaryConditions) {
         double theta_deg, n1;
         cd n2;
     };
-    const std::vector<Geometry> geometries = {{20, 1.0, 1.5}, {56.31, 1.0, 1.5}, {70, 1.0, 1.5}, {30, 1.5, 1.0},
-                                              {60, 1.5, 1.0}, {45, 1.0, {0.2, 3.5}}, {75, 1.33, {1.4, 1.9}},
-                                              {10, 1.0, {0.05, 4.0}}};
+    const std::vector<Geometry> geometries = {{20, 1.0, 1.5},         {56.31, 1.0, 1.5},     {70, 1.0, 1.5},
+                                              {30, 1.5, 1.0},         {60, 1.5, 1.0},        {45, 1.0, {0.2, 3.5}},
+                                              {75, 1.33, {1.4, 1.9}}, {10, 1.0, {0.05, 4.0}}};
     std::vector<gpu::OpticsProbeInput> rows;
     const glm::vec3 normal(0.0f, 0.0f, 1.0f);
     for (const auto& g : geometries) {
@@ -796,7 +797,7 @@ TEST_F(OpticsTest, MetalTableInterpolatesLinearlyInWavelength) {
         const std::uint32_t first = gpu::kMetalTableFirst[m];
         for (std::uint32_t r = 0; r < gpu::kMetalTableRows[m]; ++r) {
             queries.push_back({m, gpu::kMetalTableLambda_nm[first + r]});  // nodes
-            if (r + 1 < gpu::kMetalTableRows[m])                            // and between them
+            if (r + 1 < gpu::kMetalTableRows[m])                           // and between them
                 for (double w : {0.25, 0.5, 0.9})
                     queries.push_back({m, (1 - w) * gpu::kMetalTableLambda_nm[first + r] +
                                               w * gpu::kMetalTableLambda_nm[first + r + 1]});
@@ -816,8 +817,10 @@ TEST_F(OpticsTest, MetalTableInterpolatesLinearlyInWavelength) {
     for (std::size_t i = 0; i < queries.size(); ++i) {
         const auto [m, l] = queries[i];
         const double lf = double(float(l));
-        tol.near(out[i].a0.x, tableInterpolate(m, lf, false), "n of metal " + std::to_string(m) + " at " + std::to_string(l));
-        tol.near(out[i].a0.y, tableInterpolate(m, lf, true), "κ of metal " + std::to_string(m) + " at " + std::to_string(l));
+        tol.near(out[i].a0.x, tableInterpolate(m, lf, false),
+                 "n of metal " + std::to_string(m) + " at " + std::to_string(l));
+        tol.near(out[i].a0.y, tableInterpolate(m, lf, true),
+                 "κ of metal " + std::to_string(m) + " at " + std::to_string(l));
     }
     // The table is sorted and in the visible range.
     for (std::uint32_t m = 0; m < gpu::kMetalCount; ++m) {
@@ -844,7 +847,8 @@ TEST_F(OpticsTest, MetalReflectanceSpectraHaveTheirColours) {
         }
     auto indices = run(rows);
     rows.clear();
-    for (const auto& o : indices) rows.push_back(interfaceRow(gpu::kProbeFresnelAmplitudes, {1.0, 1.0, complexOf(o.a0.x, o.a0.y)}));
+    for (const auto& o : indices)
+        rows.push_back(interfaceRow(gpu::kProbeFresnelAmplitudes, {1.0, 1.0, complexOf(o.a0.x, o.a0.y)}));
     const auto out = run(rows);
     auto R = [&](std::uint32_t m, double l) {
         const auto it = std::find(lambdas.begin(), lambdas.end(), l);
@@ -873,9 +877,9 @@ double baseColorReference(const glm::vec3& c, double l) {
 }
 
 TEST_F(OpticsTest, BaseColourMappingReproducesNormalIncidenceReflectance) {
-    const std::vector<glm::vec3> colours = {{1.0f, 0.766f, 0.336f},  {0.955f, 0.638f, 0.538f}, {0.972f, 0.960f, 0.915f},
-                                            {0.913f, 0.922f, 0.924f}, {0.04f, 0.04f, 0.04f},    {0.0f, 0.5f, 0.999f},
-                                            {0.2f, 0.7f, 0.1f}};
+    const std::vector<glm::vec3> colours = {
+        {1.0f, 0.766f, 0.336f}, {0.955f, 0.638f, 0.538f}, {0.972f, 0.960f, 0.915f}, {0.913f, 0.922f, 0.924f},
+        {0.04f, 0.04f, 0.04f},  {0.0f, 0.5f, 0.999f},     {0.2f, 0.7f, 0.1f}};
     std::vector<gpu::OpticsProbeInput> rows;
     std::vector<std::pair<glm::vec3, double>> queries;
     for (const auto& c : colours)
@@ -935,9 +939,9 @@ gpu::OpticsProbeInput filmRow(std::uint32_t function, const FilmCase& c, double 
 
 // The float values the GPU sees, for the double reference.
 FilmCase asFloats(const FilmCase& c) {
-    return {double(float(c.cos0)), double(float(c.n0)), double(float(c.n1)),
-            complexOf(float(c.n2.real()), float(c.n2.imag())), double(float(c.thickness_nm)),
-            double(float(c.lambda_nm))};
+    return {double(float(c.cos0)),         double(float(c.n0)),
+            double(float(c.n1)),           complexOf(float(c.n2.real()), float(c.n2.imag())),
+            double(float(c.thickness_nm)), double(float(c.lambda_nm))};
 }
 
 std::string describe(const FilmCase& c) {

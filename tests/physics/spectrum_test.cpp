@@ -228,8 +228,7 @@ protected:
         return Row{function, 0, 0, 0, a, b};
     }
 
-    std::vector<Result> run(const std::vector<Row>& rows,
-                            std::vector<gpu::GpuEmissiveTriangle> alias = {}) {
+    std::vector<Result> run(const std::vector<Row>& rows, std::vector<gpu::GpuEmissiveTriangle> alias = {}) {
         const auto aliasCount = std::uint32_t(alias.size());
         if (alias.empty()) alias.push_back({0, 1.0f, 0, 1.0f});  // a binding needs bytes
         vk::Buffer aliasBuffer(context(), "spectrum probe alias table", alias.size() * sizeof(alias[0]),
@@ -239,9 +238,9 @@ protected:
         vk::Buffer upliftBuffer(context(), "spectrum probe uplift table", uplift.size_bytes(), vk::MemoryUse::Upload);
         upliftBuffer.upload(uplift.data(), uplift.size_bytes());
         const gpu::SpectrumProbePush push{std::uint32_t(rows.size()), aliasCount, 0, 0};
-        return testing::runProbe<Result>(context(), "spectrum_probe", rows, push,
-                                         {{gpu::kProbeAliasTableBinding, &aliasBuffer},
-                                          {gpu::kProbeUpliftTableBinding, &upliftBuffer}});
+        return testing::runProbe<Result>(
+            context(), "spectrum_probe", rows, push,
+            {{gpu::kProbeAliasTableBinding, &aliasBuffer}, {gpu::kProbeUpliftTableBinding, &upliftBuffer}});
     }
 
     // Stratified wavelengths: one jittered sample per 340/n nm stratum.
@@ -404,12 +403,11 @@ TEST_F(SpectrumTest, CmfFitIsTheCie1931ObserverWithinTheFitAccuracy) {
         float lambda_nm;
         dvec3 xyz;
     };
-    const Tabulated table[] = {{430, {0.2839, 0.0116, 1.3856}}, {450, {0.3362, 0.0380, 1.7721}},
-                               {460, {0.2908, 0.0600, 1.6692}}, {490, {0.03201, 0.20802, 0.46518}},
-                               {500, {0.0049, 0.3230, 0.2720}}, {520, {0.06327, 0.7100, 0.07825}},
-                               {550, {0.43345, 0.99495, 0.00875}}, {580, {0.9163, 0.8700, 0.00165}},
-                               {600, {1.0622, 0.6310, 0.0008}},  {610, {1.0026, 0.5030, 0.00034}},
-                               {640, {0.4479, 0.1750, 0.00002}}, {650, {0.2835, 0.1070, 0.00002}}};
+    const Tabulated table[] = {
+        {430, {0.2839, 0.0116, 1.3856}},    {450, {0.3362, 0.0380, 1.7721}},  {460, {0.2908, 0.0600, 1.6692}},
+        {490, {0.03201, 0.20802, 0.46518}}, {500, {0.0049, 0.3230, 0.2720}},  {520, {0.06327, 0.7100, 0.07825}},
+        {550, {0.43345, 0.99495, 0.00875}}, {580, {0.9163, 0.8700, 0.00165}}, {600, {1.0622, 0.6310, 0.0008}},
+        {610, {1.0026, 0.5030, 0.00034}},   {640, {0.4479, 0.1750, 0.00002}}, {650, {0.2835, 0.1070, 0.00002}}};
     std::vector<Row> rows;
     for (const Tabulated& t : table) rows.push_back(row(gpu::kProbeCieXyz, glm::vec4(t.lambda_nm, 0, 0, 0)));
     const std::vector<Result> results = run(rows);
@@ -508,12 +506,22 @@ struct UpliftCase {
     dvec3 rgb;
 };
 const UpliftCase kUpliftCases[] = {
-    {"black", {0, 0, 0}},          {"grey 0.18", {0.18, 0.18, 0.18}}, {"grey 0.5", {0.5, 0.5, 0.5}},
-    {"white", {1, 1, 1}},          {"red 0.8", {0.8, 0, 0}},          {"green 0.8", {0, 0.8, 0}},
-    {"blue 0.8", {0, 0, 0.8}},     {"cornell white", {0.73, 0.73, 0.73}},
-    {"cornell red", {0.63, 0.065, 0.05}}, {"cornell green", {0.14, 0.45, 0.091}},
-    {"yellow", {0.9, 0.8, 0.05}},  {"cyan", {0.05, 0.7, 0.8}},        {"magenta", {0.7, 0.05, 0.6}},
-    {"red 1", {1, 0, 0}},          {"green 1", {0, 1, 0}},            {"blue 1", {0, 0, 1}},
+    {"black", {0, 0, 0}},
+    {"grey 0.18", {0.18, 0.18, 0.18}},
+    {"grey 0.5", {0.5, 0.5, 0.5}},
+    {"white", {1, 1, 1}},
+    {"red 0.8", {0.8, 0, 0}},
+    {"green 0.8", {0, 0.8, 0}},
+    {"blue 0.8", {0, 0, 0.8}},
+    {"cornell white", {0.73, 0.73, 0.73}},
+    {"cornell red", {0.63, 0.065, 0.05}},
+    {"cornell green", {0.14, 0.45, 0.091}},
+    {"yellow", {0.9, 0.8, 0.05}},
+    {"cyan", {0.05, 0.7, 0.8}},
+    {"magenta", {0.7, 0.05, 0.6}},
+    {"red 1", {1, 0, 0}},
+    {"green 1", {0, 1, 0}},
+    {"blue 1", {0, 0, 1}},
 };
 
 // Tolerance of the round trip, absolute in linear RGB (reflectances are ≤ 1). The fit
@@ -624,8 +632,8 @@ TEST_F(SpectrumTest, EmissionUpliftRoundTripsBrightColours) {
             rgb += double(results[k / 4].r0[k % 4]) * dvec3(weights[k]) * ref::kRange_nm / double(kSamples);
         const double peak = std::max({colour.r, colour.g, colour.b, 1.0});
         for (int ch = 0; ch < 3; ++ch)
-            EXPECT_NEAR(rgb[ch], colour[ch], kRoundTripTolerance * peak) << colour.r << ", " << colour.g << ", "
-                                                                          << colour.b << " channel " << ch;
+            EXPECT_NEAR(rgb[ch], colour[ch], kRoundTripTolerance * peak)
+                << colour.r << ", " << colour.g << ", " << colour.b << " channel " << ch;
     }
 }
 
@@ -685,7 +693,8 @@ TEST_F(SpectrumTest, DirectionSamplesFollowTheirPdfs) {
         const std::vector<Result> results = run(rows);
         if (function == gpu::kProbeCosineHemisphere) {
             // P(z0 < z < z1) = z1² − z0² for p = cos θ / π.
-            expectDirectionsFollow(results, 16, 0.0, [](double z0, double z1) { return z1 * z1 - z0 * z0; }, "cosine");
+            expectDirectionsFollow(
+                results, 16, 0.0, [](double z0, double z1) { return z1 * z1 - z0 * z0; }, "cosine");
             double meanCos = 0;
             for (const Result& r : results) {
                 // The Lambertian white furnace: f cos / pdf with f = 1/π is 1 per sample.
@@ -695,17 +704,25 @@ TEST_F(SpectrumTest, DirectionSamplesFollowTheirPdfs) {
             // E[cos θ] = 2/3, standard deviation of the mean √(1/2 − 4/9)/√n.
             EXPECT_NEAR(meanCos, 2.0 / 3.0, 5 * std::sqrt(1.0 / 18.0 / kSamples));
         } else if (function == gpu::kProbeUniformSphere) {
-            expectDirectionsFollow(results, 16, -1.0, [](double z0, double z1) { return (z1 - z0) / 2; }, "sphere");
+            expectDirectionsFollow(
+                results, 16, -1.0, [](double z0, double z1) { return (z1 - z0) / 2; }, "sphere");
         } else {
-            expectDirectionsFollow(results, 16, 0.0, [](double z0, double z1) { return z1 - z0; }, "hemisphere");
+            expectDirectionsFollow(
+                results, 16, 0.0, [](double z0, double z1) { return z1 - z0; }, "hemisphere");
         }
     }
 }
 
 TEST_F(SpectrumTest, OrthonormalBasisIsRightHandedAndOrthonormal) {
-    std::vector<glm::vec3> normals = {{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0},
-                                      glm::normalize(glm::vec3(1e-4f, 0, -1)), glm::normalize(glm::vec3(0, 1e-4f, 1)),
-                                      glm::normalize(glm::vec3(1, 1, 1e-6f)), glm::normalize(glm::vec3(1, 1, -1e-6f))};
+    std::vector<glm::vec3> normals = {{0, 0, 1},
+                                      {0, 0, -1},
+                                      {1, 0, 0},
+                                      {0, 1, 0},
+                                      {-1, 0, 0},
+                                      glm::normalize(glm::vec3(1e-4f, 0, -1)),
+                                      glm::normalize(glm::vec3(0, 1e-4f, 1)),
+                                      glm::normalize(glm::vec3(1, 1, 1e-6f)),
+                                      glm::normalize(glm::vec3(1, 1, -1e-6f))};
     std::normal_distribution<float> gauss(0.0f, 1.0f);
     for (int i = 0; i < 2000; ++i) normals.push_back(glm::normalize(glm::vec3(gauss(rng_), gauss(rng_), gauss(rng_))));
     std::vector<Row> rows;
@@ -719,8 +736,8 @@ TEST_F(SpectrumTest, OrthonormalBasisIsRightHandedAndOrthonormal) {
         EXPECT_NEAR(glm::dot(t, b), 0.0, 1e-5);
         EXPECT_NEAR(glm::dot(t, n), 0.0, 1e-5);
         EXPECT_NEAR(glm::dot(b, n), 0.0, 1e-5);
-        EXPECT_NEAR(glm::length(glm::cross(t, b) - n), 0.0, 2e-5) << "not right-handed for n " << n.x << " " << n.y
-                                                                 << " " << n.z;
+        EXPECT_NEAR(glm::length(glm::cross(t, b) - n), 0.0, 2e-5)
+            << "not right-handed for n " << n.x << " " << n.y << " " << n.z;
         EXPECT_NEAR(glm::length(xyz(results[r].r2) - dvec3(0.3, -0.5, 0.8)), 0.0, 1e-5) << "local/world round trip";
     }
 }
@@ -912,8 +929,8 @@ TEST_F(SpectrumTest, GgxVisibleNormalSamplesFollowTheirPdfAndNeverGainEnergy) {
         const dvec3 wo = dvec3(glm::vec3(direction(config.thetaO, 0.4)));
         std::vector<Row> rows;
         for (int i = 0; i < kSamples; ++i)
-            rows.push_back(row(gpu::kProbeGgxSample, directionAlpha(wo, config.alpha),
-                               glm::vec4(uniform(), uniform(), 0, 0)));
+            rows.push_back(
+                row(gpu::kProbeGgxSample, directionAlpha(wo, config.alpha), glm::vec4(uniform(), uniform(), 0, 0)));
         const std::vector<Result> results = run(rows);
         std::vector<double> observed(kMuBins * kPhiBins, 0.0), expected(kMuBins * kPhiBins, 0.0);
         double meanWeight = 0;
@@ -921,16 +938,16 @@ TEST_F(SpectrumTest, GgxVisibleNormalSamplesFollowTheirPdfAndNeverGainEnergy) {
             const dvec3 h = xyz(r.r0), wi = xyz(r.r1);
             EXPECT_GE(h.z, -1e-6);
             EXPECT_GE(glm::dot(wo, h), -1e-5) << "a back-facing microfacet was sampled";
-            const double dv = ref::ggxG1(wo, config.alpha) * std::max(0.0, glm::dot(wo, h)) *
-                              ref::ggxD(h, config.alpha) / wo.z;
+            const double dv =
+                ref::ggxG1(wo, config.alpha) * std::max(0.0, glm::dot(wo, h)) * ref::ggxD(h, config.alpha) / wo.z;
             expectNear(r.r0.w, dv, 5e-4, 1e-5, "D_wo(h)");
             // pdf(wi) = D_wo(h) / (4 |wo·h|) = G1(wo) D(h) / (4 cos θo)
             expectNear(r.r1.w, ref::ggxReflectionPdf(wo, wi, config.alpha), 5e-4, 1e-5, "pdf(wi)");
             const double weight = r.r2.x;
             EXPECT_LE(weight, 1.0 + 1e-6) << "energy gain";
             EXPECT_GE(weight, 0.0);
-            expectNear(weight, wi.z > 0 ? ref::ggxG2(wo, wi, config.alpha) / ref::ggxG1(wo, config.alpha) : 0.0,
-                       5e-4, 1e-5, "G2/G1");
+            expectNear(weight, wi.z > 0 ? ref::ggxG2(wo, wi, config.alpha) / ref::ggxG1(wo, config.alpha) : 0.0, 5e-4,
+                       1e-5, "G2/G1");
             meanWeight += weight / kSamples;
             const double phi = std::atan2(wi.y, wi.x) + kPi;
             const int mi = std::clamp(int((wi.z + 1) / 2 * kMuBins), 0, kMuBins - 1);
@@ -955,8 +972,7 @@ TEST_F(SpectrumTest, GgxVisibleNormalSamplesFollowTheirPdfAndNeverGainEnergy) {
         EXPECT_NEAR(mass, 1.0, 3e-3) << "reference pdf mass";
         const ChiSquare c = chiSquare(observed, expected);
         EXPECT_LT(c.statistic, chiSquareBound(c.dof))
-            << "α " << config.alpha << " θo " << config.thetaO << ": χ² " << c.statistic << " with " << c.dof
-            << " dof";
+            << "α " << config.alpha << " θo " << config.thetaO << ": χ² " << c.statistic << " with " << c.dof << " dof";
         // GGX white furnace: the mean weight is the directional albedo ∫ f cos dωi.
         const double albedo = ref::ggxAlbedo(wo, config.alpha);
         EXPECT_NEAR(meanWeight, albedo, 0.01 * albedo) << "α " << config.alpha << " θo " << config.thetaO;
@@ -972,10 +988,10 @@ TEST_F(SpectrumTest, CoherentFractionMatchesFormulaAndLimits) {
         rows.push_back(row(gpu::kProbeCoherentFraction,
                            glm::vec4(2 * uniform() - 1, 2 * uniform() - 1, 200 * uniform(), 380 + 340 * uniform())));
     const std::size_t limits = rows.size();
-    rows.push_back(row(gpu::kProbeCoherentFraction, glm::vec4(1, 1, 0, 500)));      // σ = 0
+    rows.push_back(row(gpu::kProbeCoherentFraction, glm::vec4(1, 1, 0, 500)));         // σ = 0
     rows.push_back(row(gpu::kProbeCoherentFraction, glm::vec4(0.7f, -0.2f, 0, 380)));  // σ = 0
-    rows.push_back(row(gpu::kProbeCoherentFraction, glm::vec4(1, 1, 1e5f, 720)));   // σ ≫ λ
-    rows.push_back(row(gpu::kProbeCoherentFraction, glm::vec4(0, 0, 1e3f, 500)));   // grazing both ways
+    rows.push_back(row(gpu::kProbeCoherentFraction, glm::vec4(1, 1, 1e5f, 720)));      // σ ≫ λ
+    rows.push_back(row(gpu::kProbeCoherentFraction, glm::vec4(0, 0, 1e3f, 500)));      // grazing both ways
     const std::size_t sweep = rows.size();
     for (double l = 380; l <= 720; l += 5)
         rows.push_back(row(gpu::kProbeCoherentFraction, glm::vec4(0.9f, 0.6f, 30, float(l))));

@@ -15,7 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-
 class ReferenceTest : public testing::GpuTest, public ::testing::WithParamInterface<const char*> {
 protected:
     RenderOptions options(int spp, std::uint32_t seed, const ImageMetadata& like) {
@@ -73,8 +72,9 @@ TEST_P(ReferenceTest, NoiseIsSmallAndPltConverges) {
     EXPECT_NEAR(e16 / e4, 0.5, 0.15) << e4 << " -> " << e16;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, ReferenceTest, ::testing::Values("brewster", "cornell-box", "thin-film-sphere",
-                                                                   "thin-film-sphere-large-light", "wave-optics", "grating"));
+INSTANTIATE_TEST_SUITE_P(Scenes, ReferenceTest,
+                         ::testing::Values("brewster", "cornell-box", "thin-film-sphere",
+                                           "thin-film-sphere-large-light", "wave-optics", "grating"));
 
 }  // namespace
 }  // namespace huygens

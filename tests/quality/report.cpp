@@ -87,10 +87,11 @@ void plotConvergence(const fs::path& file, const std::string& scene,
         cv::putText(plot, text, {kMargin, 24 + 20 * row}, cv::FONT_HERSHEY_SIMPLEX, 0.45, colour, 1);
     };
     series([](const metrics::Scores& s) { return s.rmae; }, cv::Scalar(200, 60, 20), "RMAE", 0);
-    series([](const metrics::Scores& s) { return std::max(1.0 - s.ssim, 1e-9); }, cv::Scalar(20, 120, 20), "1 - SSIM", 1);
+    series([](const metrics::Scores& s) { return std::max(1.0 - s.ssim, 1e-9); }, cv::Scalar(20, 120, 20), "1 - SSIM",
+           1);
     cv::rectangle(plot, {kMargin, kMargin}, {kW - kMargin, kH - kMargin}, cv::Scalar(0, 0, 0), 1);
-    cv::putText(plot, scene + ": plt, log error over log spp (1, 2, 4, 8)", {kMargin, kH - 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5,
-                cv::Scalar(0, 0, 0), 1);
+    cv::putText(plot, scene + ": plt, log error over log spp (1, 2, 4, 8)", {kMargin, kH - 20},
+                cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1);
     cv::imwrite(file.string(), plot);
 }
 

@@ -88,8 +88,8 @@ TEST_P(PapersFindings, ResampledBeatsPltAtEqualSamples) {
     const metrics::Scores plt1 = report.scores("plt 1 spp"), plt2 = report.scores("plt 2 spp");
     const metrics::Scores temporal = report.scores("temporal"), st = report.scores("spatiotemporal");
     for (const auto& [name, s] : report.rows())
-        RecordProperty(name + " psnr/ssim/rmae", std::to_string(s.psnr) + " " + std::to_string(s.ssim) + " " +
-                                                     std::to_string(s.rmae));
+        RecordProperty(name + " psnr/ssim/rmae",
+                       std::to_string(s.psnr) + " " + std::to_string(s.ssim) + " " + std::to_string(s.rmae));
     // The paper's findings.
     EXPECT_GT(temporal.psnr, plt1.psnr);
     EXPECT_GT(temporal.ssim, plt1.ssim);
@@ -135,8 +135,8 @@ TEST_F(ResamplingQualityTest, UnbiasedModeKeepsConverging) {
     RecordProperty("unbiased mean ratio 256", std::to_string(atLast.meanRatio));
     RecordProperty("biased mean ratio 64", std::to_string(biased.meanRatio));
     quality::appendLine(quality::reportDir() / "unbiasedness.md",
-                        "| " + scene + " | " + std::to_string(atFirst.rmae) + " | " + std::to_string(atLast.rmae) + " | " +
-                            std::to_string(atLast.meanRatio) + " | " + std::to_string(biased.meanRatio) + " |");
+                        "| " + scene + " | " + std::to_string(atFirst.rmae) + " | " + std::to_string(atLast.rmae) +
+                            " | " + std::to_string(atLast.meanRatio) + " | " + std::to_string(biased.meanRatio) + " |");
     EXPECT_LE(atLast.rmae, 0.6 * atFirst.rmae) << "the unbiased mode stopped converging";
     EXPECT_NEAR(atLast.meanRatio, 1.0, 0.02) << "the unbiased mode is off on average";
     // Biased 1/M darkens where neighbours cannot produce a sample: measurably, and not by much.

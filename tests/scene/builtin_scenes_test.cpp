@@ -34,8 +34,7 @@ bool onBoundary(const Scene& scene, const glm::uvec3& t) {
     for (int axis = 0; axis < 3; ++axis)
         for (float plane : {scene.bounds.min[axis], scene.bounds.max[axis]}) {
             bool all = true;
-            for (int k = 0; k < 3; ++k)
-                all = all && std::abs(scene.vertices[t[k]].position[axis] - plane) < 1e-4f;
+            for (int k = 0; k < 3; ++k) all = all && std::abs(scene.vertices[t[k]].position[axis] - plane) < 1e-4f;
             if (all) return true;
         }
     return false;
@@ -117,8 +116,7 @@ TEST(BuiltinScenes, CornellWallsFaceInwardsAndLightFacesDown) {
         }
         // Triangles on the box's boundary (walls, floor, ceiling) see its middle.
         if (onBoundary(scene, t)) {
-            EXPECT_GT(glm::dot(normal, inside - scene.vertices[t.x].position), 0.0f)
-                << "triangle " << i;
+            EXPECT_GT(glm::dot(normal, inside - scene.vertices[t.x].position), 0.0f) << "triangle " << i;
             ++boundaryCount;
         }
     }
@@ -146,17 +144,16 @@ TEST(BuiltinScenes, UnknownNameIsOneLineInputErrorListingKnownOnes) {
 
 TEST(BuiltinScenes, ModelsDeclareExtensionsAndSurviveAGltfRoundTrip) {
     const std::filesystem::path directory =
-        std::filesystem::temp_directory_path() /
-        ("huygens-scenegen-test-" + std::to_string(::getpid()));
+        std::filesystem::temp_directory_path() / ("huygens-scenegen-test-" + std::to_string(::getpid()));
     std::filesystem::create_directories(directory);
     for (const std::string& name : Scene::builtinNames()) {
         SCOPED_TRACE(name);
         const tinygltf::Model model = huygens::detail::builtinModel(name);
         EXPECT_EQ(model.asset.version, "2.0");
         EXPECT_EQ(model.asset.generator, "huygens scenegen");
-        EXPECT_NE(std::find(model.extensionsUsed.begin(), model.extensionsUsed.end(),
-                            "KHR_materials_emissive_strength"),
-                  model.extensionsUsed.end());
+        EXPECT_NE(
+            std::find(model.extensionsUsed.begin(), model.extensionsUsed.end(), "KHR_materials_emissive_strength"),
+            model.extensionsUsed.end());
 
         tinygltf::TinyGLTF gltf;
         const std::string path = (directory / (name + ".gltf")).string();
@@ -198,7 +195,8 @@ TEST(BuiltinScenes, BrewsterCameraSeesTheLightsMirrorImageAtBrewstersAngle) {
     ASSERT_EQ(scene.cameras.size(), 1u);
     const glm::vec3 eye = glm::vec3(scene.cameras[0].worldFromCamera[3]);
     const glm::vec3 forward = -glm::normalize(glm::vec3(scene.cameras[0].worldFromCamera[2]));
-    EXPECT_NEAR(glm::length(glm::cross(forward, -glm::normalize(eye))), 0.0f, 1e-4f) << "camera looks at the plate centre";
+    EXPECT_NEAR(glm::length(glm::cross(forward, -glm::normalize(eye))), 0.0f, 1e-4f)
+        << "camera looks at the plate centre";
     const float incidence = std::acos(glm::normalize(eye).y);
     EXPECT_NEAR(incidence, std::atan(1.5f), 1e-4f);
     // The light's centre is the mirror image of the camera in the plate.

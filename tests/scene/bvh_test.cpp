@@ -15,13 +15,14 @@ std::vector<BvhTriangle> randomTriangles(int count, unsigned seed) {
     std::vector<BvhTriangle> tris(count);
     for (auto& t : tris) {
         const glm::vec3 c{u(rng), u(rng), u(rng)};
-        t = {c + glm::vec3(d(rng), d(rng), d(rng)), c + glm::vec3(d(rng), d(rng), d(rng)), c + glm::vec3(d(rng), d(rng), d(rng))};
+        t = {c + glm::vec3(d(rng), d(rng), d(rng)), c + glm::vec3(d(rng), d(rng), d(rng)),
+             c + glm::vec3(d(rng), d(rng), d(rng))};
     }
     return tris;
 }
 
-void checkSubtree(const Bvh& bvh, const std::vector<BvhTriangle>& tris, std::uint32_t node,
-                  std::vector<int>& seen, std::uint32_t depth) {
+void checkSubtree(const Bvh& bvh, const std::vector<BvhTriangle>& tris, std::uint32_t node, std::vector<int>& seen,
+                  std::uint32_t depth) {
     ASSERT_LT(depth, gpu::kBvhMaxDepth);
     const gpu::GpuBvhNode& n = bvh.nodes[node];
     for (int c = 0; c < 2; ++c) {

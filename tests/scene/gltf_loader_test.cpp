@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "huygens/error.hpp"
 #include "huygens/image.hpp"
@@ -33,8 +33,7 @@ namespace {
 const fs::path kCorpus = "/usr/share/assimp/models/glTF2";
 
 std::optional<fs::path> sharedScenes() {
-    if (const char* fromEnvironment = std::getenv("HUYGENS_SHARED_SCENES"))
-        return fs::path(fromEnvironment);
+    if (const char* fromEnvironment = std::getenv("HUYGENS_SHARED_SCENES")) return fs::path(fromEnvironment);
 #ifdef HUYGENS_SHARED_SCENES_DIR
     return fs::path(HUYGENS_SHARED_SCENES_DIR);
 #else
@@ -42,12 +41,11 @@ std::optional<fs::path> sharedScenes() {
 #endif
 }
 
-#define SKIP_WITHOUT_CORPUS()                                                        \
-    if (!fs::is_directory(kCorpus))                                                  \
-        GTEST_SKIP() << kCorpus << " not present (Debian package assimp-testmodels)"
+#define SKIP_WITHOUT_CORPUS() \
+    if (!fs::is_directory(kCorpus)) GTEST_SKIP() << kCorpus << " not present (Debian package assimp-testmodels)"
 
-#define SKIP_WITHOUT_SHARED(dir)                                            \
-    const auto dir = sharedScenes();                                        \
+#define SKIP_WITHOUT_SHARED(dir)     \
+    const auto dir = sharedScenes(); \
     if (!dir || !fs::is_directory(*dir)) GTEST_SKIP() << "../shared not present"
 
 // Loading `path` must throw an InputError whose message is one line that names the
@@ -60,8 +58,7 @@ void expectLoadFails(const fs::path& path, const std::string& expected) {
         const std::string message = error.what();
         EXPECT_EQ(message.find('\n'), std::string::npos) << message;
         EXPECT_NE(message.find(path.filename().string()), std::string::npos) << message;
-        EXPECT_NE(message.find(expected), std::string::npos)
-            << "expected '" << expected << "' in: " << message;
+        EXPECT_NE(message.find(expected), std::string::npos) << "expected '" << expected << "' in: " << message;
     } catch (const std::exception& other) {
         ADD_FAILURE() << path << " threw a non-InputError: " << other.what();
     }
@@ -83,8 +80,7 @@ glm::vec3 geometricNormal(const Scene& scene, std::size_t triangle) {
 // ---- small glTF files with an embedded (data URI) buffer ------------------------------
 
 std::string base64(const std::vector<unsigned char>& bytes) {
-    static const char alphabet[] =
-        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    static const char alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     std::string out;
     for (std::size_t i = 0; i < bytes.size(); i += 3) {
         const std::uint32_t n = std::uint32_t(bytes[i]) << 16 |
@@ -103,8 +99,7 @@ public:
     json doc = {{"asset", {{"version", "2.0"}}}};
 
     template <typename T>
-    int addAccessor(const std::vector<T>& values, int componentType, std::size_t count,
-                    const char* type) {
+    int addAccessor(const std::vector<T>& values, int componentType, std::size_t count, const char* type) {
         while (buffer_.size() % 4) buffer_.push_back(0);
         const std::size_t offset = buffer_.size();
         const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
@@ -117,9 +112,7 @@ public:
                                     {"type", type}});
         return int(doc["accessors"].size() - 1);
     }
-    int addPositions(const std::vector<float>& xyz) {
-        return addAccessor(xyz, 5126, xyz.size() / 3, "VEC3");
-    }
+    int addPositions(const std::vector<float>& xyz) { return addAccessor(xyz, 5126, xyz.size() / 3, "VEC3"); }
     // A mesh of one primitive; returns the mesh index.
     int addMesh(const json& primitive, const std::string& name = "") {
         json mesh = {{"primitives", json::array({primitive})}};
@@ -141,8 +134,7 @@ public:
             doc["scene"] = 0;
         }
         doc["buffers"] = json::array(
-            {{{"byteLength", buffer_.size()},
-              {"uri", "data:application/octet-stream;base64," + base64(buffer_)}}});
+            {{{"byteLength", buffer_.size()}, {"uri", "data:application/octet-stream;base64," + base64(buffer_)}}});
         std::ofstream(path) << doc.dump(2);
     }
 
@@ -169,8 +161,7 @@ protected:
         static std::atomic<int> counter{0};
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
         dir_ = fs::temp_directory_path() /
-               ("huygens-gltf-" + std::to_string(::getpid()) + "-" +
-                std::to_string(counter++) + "-" + info->name());
+               ("huygens-gltf-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" + info->name());
         fs::create_directories(dir_);
     }
     void TearDown() override {
@@ -209,8 +200,7 @@ TEST(GltfCorpus, BrokenFilesFailWithOneLineNamingTheFile) {
         {"TestNoRootNode/SceneWithoutNodes.gltf", "no triangle geometry"},
         {"BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", "not finite"},
         {"draco/2CylinderEngine.gltf", "requires extension KHR_draco_mesh_compression"},
-        {"BoxTextured-glTF-techniqueWebGL/BoxTextured.gltf",
-         "requires extension KHR_technique_webgl"},
+        {"BoxTextured-glTF-techniqueWebGL/BoxTextured.gltf", "requires extension KHR_technique_webgl"},
     };
     for (const auto& [file, expected] : mustFail) {
         SCOPED_TRACE(file);
@@ -224,14 +214,12 @@ TEST(GltfCorpus, PrimitiveModes) {
     // Points and lines only: nothing to render.
     for (const char* file : {"00", "01", "02", "03", "07", "08", "09", "10"}) {
         SCOPED_TRACE(file);
-        expectLoadFails(dir / ("Mesh_PrimitiveMode_" + std::string(file) + ".gltf"),
-                        "no triangle geometry");
+        expectLoadFails(dir / ("Mesh_PrimitiveMode_" + std::string(file) + ".gltf"), "no triangle geometry");
     }
     // Triangles, strips and fans, indexed or not: the same front-facing unit square.
     for (const char* file : {"04", "05", "06", "11", "12", "13", "14", "15"}) {
         SCOPED_TRACE(file);
-        const Scene scene =
-            Scene::load(dir / ("Mesh_PrimitiveMode_" + std::string(file) + ".gltf"));
+        const Scene scene = Scene::load(dir / ("Mesh_PrimitiveMode_" + std::string(file) + ".gltf"));
         ASSERT_EQ(scene.triangles.size(), 2u);
         for (std::size_t t = 0; t < 2; ++t) EXPECT_GT(geometricNormal(scene, t).z, 0.99f);
         EXPECT_NEAR(scene.bounds.extent().x, 1.0f, 1e-6f);
@@ -242,8 +230,7 @@ TEST(GltfCorpus, PrimitiveModes) {
 TEST(GltfCorpus, BoxTexturedInAllThreeContainers) {
     SKIP_WITHOUT_CORPUS();
     std::vector<Scene> scenes;
-    for (const char* file : {"BoxTextured-glTF/BoxTextured.gltf",
-                             "BoxTextured-glTF-Binary/BoxTextured.glb",
+    for (const char* file : {"BoxTextured-glTF/BoxTextured.gltf", "BoxTextured-glTF-Binary/BoxTextured.glb",
                              "BoxTextured-glTF-Embedded/BoxTextured.gltf"}) {
         SCOPED_TRACE(file);
         scenes.push_back(Scene::load(kCorpus / file));
@@ -285,8 +272,7 @@ TEST(GltfCorpus, OtherGoodFilesLoad) {
         {"BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf", 12,
          "KHR_materials_pbrSpecularGlossiness is not supported"},
         {"ClearCoat-glTF/ClearCoatTest.gltf", 1000, "KHR_materials_clearcoat"},
-        {"glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf", 12,
-         "morph targets ignored"},
+        {"glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf", 12, "morph targets ignored"},
         {"issue_3269/texcoord_crash.gltf", 10, nullptr},
         {"simple_skin/simple_skin.gltf", 8, "skin ignored"},
         {"textureTransform/TextureTransformTest.gltf", 24, "KHR_texture_transform"},
@@ -342,10 +328,8 @@ TEST_F(GltfFileTest, MissingDirectoryBadJsonEmptyAndFakeGlb) {
     std::ofstream(file("noasset.gltf")) << "{\"scenes\": []}";
     expectLoadFails(file("noasset.gltf"), "asset is required");
     // A GLB header that promises more bytes than the file has.
-    const unsigned char header[20] = {'g', 'l', 'T', 'F', 2, 0, 0, 0, 0xe8, 3, 0, 0,
-                                      0,   0,   0,   0,   'J', 'S', 'O', 'N'};
-    std::ofstream(file("short.glb"), std::ios::binary)
-        .write(reinterpret_cast<const char*>(header), sizeof header);
+    const unsigned char header[20] = {'g', 'l', 'T', 'F', 2, 0, 0, 0, 0xe8, 3, 0, 0, 0, 0, 0, 0, 'J', 'S', 'O', 'N'};
+    std::ofstream(file("short.glb"), std::ios::binary).write(reinterpret_cast<const char*>(header), sizeof header);
     expectLoadFails(file("short.glb"), "invalid GLB");
     if (::geteuid() != 0) {  // root reads anything
         std::ofstream(file("locked.gltf")) << "{}";
@@ -357,14 +341,13 @@ TEST_F(GltfFileTest, MissingDirectoryBadJsonEmptyAndFakeGlb) {
 // ---- materials, lights, cameras and geometry from small written files ----------------
 
 TEST_F(GltfFileTest, IridescenceBothIorSpellingsAndDefaults) {
-    GltfBuilder gltf = triangleWithMaterial(json{
-        {"name", "Film"},
-        {"extensions",
-         {{"KHR_materials_iridescence",
-           {{"iridescenceFactor", 0.8},
-            {"iridescenceIor", 1.7},
-            {"iridescenceThicknessMinimum", 50},
-            {"iridescenceThicknessMaximum", 500}}}}}});
+    GltfBuilder gltf = triangleWithMaterial(json{{"name", "Film"},
+                                                 {"extensions",
+                                                  {{"KHR_materials_iridescence",
+                                                    {{"iridescenceFactor", 0.8},
+                                                     {"iridescenceIor", 1.7},
+                                                     {"iridescenceThicknessMinimum", 50},
+                                                     {"iridescenceThicknessMaximum", 500}}}}}});
     Scene scene = loadBuilt(gltf, "ior.gltf");
     ASSERT_EQ(scene.materials.size(), 1u);
     const huygens::ThinFilm& film = scene.materials[0].thinFilm;
@@ -374,53 +357,52 @@ TEST_F(GltfFileTest, IridescenceBothIorSpellingsAndDefaults) {
     EXPECT_FLOAT_EQ(film.thicknessMax_nm, 500.0f);
     EXPECT_FALSE(film.texture.valid());
 
-    GltfBuilder upper = triangleWithMaterial(json{
-        {"extensions", {{"KHR_materials_iridescence",
-                         {{"iridescenceFactor", 1.0}, {"iridescenceIOR", 1.9}}}}}});
+    GltfBuilder upper = triangleWithMaterial(
+        json{{"extensions", {{"KHR_materials_iridescence", {{"iridescenceFactor", 1.0}, {"iridescenceIOR", 1.9}}}}}});
     scene = loadBuilt(upper, "IOR.gltf");
     EXPECT_FLOAT_EQ(scene.materials[0].thinFilm.ior, 1.9f);
     EXPECT_FLOAT_EQ(scene.materials[0].thinFilm.thicknessMin_nm, 100.0f);
     EXPECT_FLOAT_EQ(scene.materials[0].thinFilm.thicknessMax_nm, 400.0f);
 
-    GltfBuilder defaults =
-        triangleWithMaterial(json{{"extensions", {{"KHR_materials_iridescence", json::object()}}}});
+    GltfBuilder defaults = triangleWithMaterial(json{{"extensions", {{"KHR_materials_iridescence", json::object()}}}});
     scene = loadBuilt(defaults, "defaults.gltf");
     EXPECT_FLOAT_EQ(scene.materials[0].thinFilm.factor, 0.0f);
     EXPECT_FLOAT_EQ(scene.materials[0].thinFilm.ior, 1.3f);
 
-    GltfBuilder wrong = triangleWithMaterial(
-        json{{"extensions", {{"KHR_materials_iridescence", {{"iridescenceIor", "high"}}}}}});
+    GltfBuilder wrong =
+        triangleWithMaterial(json{{"extensions", {{"KHR_materials_iridescence", {{"iridescenceIor", "high"}}}}}});
     wrong.write(file("wrong.gltf"));
     expectLoadFails(file("wrong.gltf"), "iridescenceIor must be a number");
 
-    GltfBuilder outOfRange = triangleWithMaterial(
-        json{{"extensions", {{"KHR_materials_specular", {{"specularFactor", 1.5}}}}}});
+    GltfBuilder outOfRange =
+        triangleWithMaterial(json{{"extensions", {{"KHR_materials_specular", {{"specularFactor", 1.5}}}}}});
     outOfRange.write(file("specular.gltf"));
     expectLoadFails(file("specular.gltf"), "specularFactor must be in [0, 1]");
 
-    GltfBuilder negative = triangleWithMaterial(
-        json{{"extensions", {{"KHR_materials_dispersion", {{"dispersion", -0.5}}}}}});
+    GltfBuilder negative =
+        triangleWithMaterial(json{{"extensions", {{"KHR_materials_dispersion", {{"dispersion", -0.5}}}}}});
     negative.write(file("dispersion.gltf"));
     expectLoadFails(file("dispersion.gltf"), "dispersion must be >= 0");
 }
 
 TEST_F(GltfFileTest, EveryMaterialField) {
-    GltfBuilder gltf = triangleWithMaterial(json{
-        {"name", "Glass"},
-        {"doubleSided", true},
-        {"emissiveFactor", {0.5, 0.25, 0}},
-        {"pbrMetallicRoughness",
-         {{"baseColorFactor", {0.1, 0.2, 0.3, 0.4}}, {"metallicFactor", 0.25},
-          {"roughnessFactor", 0.75}}},
-        {"extensions",
-         {{"KHR_materials_emissive_strength", {{"emissiveStrength", 8}}},
-          {"KHR_materials_ior", {{"ior", 1.33}}},
-          {"KHR_materials_specular", {{"specularFactor", 0.5}}},
-          {"KHR_materials_transmission", {{"transmissionFactor", 0.9}}},
-          {"KHR_materials_dispersion", {{"dispersion", 0.33}}}}},
-        {"extras",
-         {{"tag", "line1\nline2 \"q\""}, {"n", 1.5}, {"list", {1, true, "x"}},
-          {"huygens", {{"metal", "silver"}, {"grating", {{"pitch_um", 0.8}, {"orders", 2}}}}}}}});
+    GltfBuilder gltf = triangleWithMaterial(
+        json{{"name", "Glass"},
+             {"doubleSided", true},
+             {"emissiveFactor", {0.5, 0.25, 0}},
+             {"pbrMetallicRoughness",
+              {{"baseColorFactor", {0.1, 0.2, 0.3, 0.4}}, {"metallicFactor", 0.25}, {"roughnessFactor", 0.75}}},
+             {"extensions",
+              {{"KHR_materials_emissive_strength", {{"emissiveStrength", 8}}},
+               {"KHR_materials_ior", {{"ior", 1.33}}},
+               {"KHR_materials_specular", {{"specularFactor", 0.5}}},
+               {"KHR_materials_transmission", {{"transmissionFactor", 0.9}}},
+               {"KHR_materials_dispersion", {{"dispersion", 0.33}}}}},
+             {"extras",
+              {{"tag", "line1\nline2 \"q\""},
+               {"n", 1.5},
+               {"list", {1, true, "x"}},
+               {"huygens", {{"metal", "silver"}, {"grating", {{"pitch_um", 0.8}, {"orders", 2}}}}}}}});
     const Scene scene = loadBuilt(gltf);
     ASSERT_EQ(scene.materials.size(), 1u);
     const huygens::Material& m = scene.materials[0];
@@ -462,13 +444,12 @@ TEST_F(GltfFileTest, DefaultMaterialAndGeneratedNormals) {
 TEST_F(GltfFileTest, MirroringNodeKeepsNormalsAndWindingAgreeing) {
     GltfBuilder gltf;
     const int positions = gltf.addPositions({0, 0, 0, 1, 0, 0, 0, 1, 0});
-    const int normals =
-        gltf.addAccessor(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1}, 5126, 3, "VEC3");
+    const int normals = gltf.addAccessor(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1}, 5126, 3, "VEC3");
     const int mesh = gltf.addMesh({{"attributes", {{"POSITION", positions}, {"NORMAL", normals}}}});
     gltf.addNode({{"mesh", mesh}, {"scale", {1, 1, -1}}, {"translation", {0, 0, 2}}});
     const Scene scene = loadBuilt(gltf);
     ASSERT_EQ(scene.triangles.size(), 1u);
-    EXPECT_NEAR(scene.vertices[0].normal.z, -1.0f, 1e-6f);  // inverse transpose of the scale
+    EXPECT_NEAR(scene.vertices[0].normal.z, -1.0f, 1e-6f);   // inverse transpose of the scale
     EXPECT_NEAR(geometricNormal(scene, 0).z, -1.0f, 1e-6f);  // winding flipped to match
     EXPECT_NEAR(scene.vertices[0].position.z, 2.0f, 1e-6f);
 }
@@ -478,8 +459,8 @@ TEST_F(GltfFileTest, UnsupportedModeIsAWarning) {
     const int positions = gltf.addPositions({0, 0, 0, 1, 0, 0, 0, 1, 0});
     gltf.doc["meshes"].push_back(
         {{"name", "M"},
-         {"primitives", {{{"attributes", {{"POSITION", positions}}}},
-                         {{"attributes", {{"POSITION", positions}}}, {"mode", 0}}}}});
+         {"primitives",
+          {{{"attributes", {{"POSITION", positions}}}}, {{"attributes", {{"POSITION", positions}}}, {"mode", 0}}}}});
     gltf.addNode({{"mesh", 0}});
     const Scene scene = loadBuilt(gltf);
     EXPECT_EQ(scene.triangles.size(), 1u);
@@ -513,7 +494,10 @@ TEST_F(GltfFileTest, PunctualLightsFromNodes) {
     GltfBuilder gltf = triangleWithMaterial(std::nullopt);
     gltf.doc["extensionsUsed"] = {"KHR_lights_punctual"};
     gltf.doc["extensions"]["KHR_lights_punctual"]["lights"] = {
-        {{"type", "spot"}, {"name", "Spot"}, {"color", {1, 0.5, 0.25}}, {"intensity", 20},
+        {{"type", "spot"},
+         {"name", "Spot"},
+         {"color", {1, 0.5, 0.25}},
+         {"intensity", 20},
          {"spot", {{"innerConeAngle", 0.1}, {"outerConeAngle", 0.5}}}},
         {{"type", "directional"}, {"intensity", 3}}};
     const double s = std::sqrt(0.5);  // 90 degrees about +X: local -Z becomes world +Y
@@ -539,8 +523,8 @@ TEST_F(GltfFileTest, PunctualLightsFromNodes) {
 
 TEST_F(GltfFileTest, ScaledCameraIsOrthonormalized) {
     GltfBuilder gltf = triangleWithMaterial(std::nullopt);
-    gltf.doc["cameras"] = {{{"type", "perspective"}, {"name", "Main"},
-                            {"perspective", {{"yfov", 0.5}, {"znear", 0.1}}}}};
+    gltf.doc["cameras"] = {
+        {{"type", "perspective"}, {"name", "Main"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.1}}}}};
     gltf.addNode({{"camera", 0}, {"scale", {2, 3, 4}}, {"translation", {0, 0, 10}}});
     const Scene scene = loadBuilt(gltf);
     ASSERT_EQ(scene.cameras.size(), 1u);
@@ -560,13 +544,13 @@ TEST_F(GltfFileTest, ExtensionTexturesDecodedOnceEachAsRgba8) {
     const std::string grey16Png =
         "iVBORw0KGgoAAAANSUhEUgAAAAIAAAABEAAAAACB2fwVAAAADUlEQVR4nGMQMll9FgADDAG/brnG"
         "XQAAAABJRU5ErkJggg==";
-    GltfBuilder gltf = triangleWithMaterial(json{
-        {"extensions",
-         {{"KHR_materials_iridescence",
-           {{"iridescenceFactor", 1},
-            {"iridescenceTexture", {{"index", 0}}},
-            {"iridescenceThicknessTexture", {{"index", 1}}}}},
-          {"KHR_materials_transmission", {{"transmissionTexture", {{"index", 2}}}}}}}});
+    GltfBuilder gltf =
+        triangleWithMaterial(json{{"extensions",
+                                   {{"KHR_materials_iridescence",
+                                     {{"iridescenceFactor", 1},
+                                      {"iridescenceTexture", {{"index", 0}}},
+                                      {"iridescenceThicknessTexture", {{"index", 1}}}}},
+                                    {"KHR_materials_transmission", {{"transmissionTexture", {{"index", 2}}}}}}}});
     gltf.doc["textures"] = {{{"source", 0}}, {{"source", 1}}, {{"source", 0}}};
     gltf.doc["images"] = {{{"name", "colour"}, {"uri", "data:image/png;base64," + rgba8Png}},
                           {{"name", "thickness"}, {"uri", "data:image/png;base64," + grey16Png}},
@@ -578,8 +562,7 @@ TEST_F(GltfFileTest, ExtensionTexturesDecodedOnceEachAsRgba8) {
     EXPECT_EQ(m.transmissionTexture.index, 0);
     EXPECT_EQ(m.thinFilm.thicknessTexture.index, 1);
     EXPECT_EQ(scene.textures[0].name, "colour");
-    EXPECT_EQ(scene.textures[0].rgba8,
-              (std::vector<std::uint8_t>{255, 0, 0, 255, 0, 128, 255, 64}));
+    EXPECT_EQ(scene.textures[0].rgba8, (std::vector<std::uint8_t>{255, 0, 0, 255, 0, 128, 255, 64}));
     EXPECT_EQ(scene.textures[1].width, 2);
     EXPECT_EQ(scene.textures[1].height, 1);
     EXPECT_EQ(scene.textures[1].rgba8,  // high byte, grey expanded, opaque
@@ -607,10 +590,10 @@ TEST_F(GltfFileTest, EmissiveTextureWithItsFactorAndStrength) {
     const std::string rgba8Png =
         "iVBORw0KGgoAAAANSUhEUgAAAAIAAAABCAYAAAD0In+KAAAAEUlEQVR4nGP4z8Dwn6HhvwMAELoDvkeW"
         "IKAAAAAASUVORK5CYII=";
-    GltfBuilder gltf = triangleWithMaterial(
-        json{{"emissiveFactor", {1.0, 0.5, 0.25}},
-             {"emissiveTexture", {{"index", 0}}},
-             {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 4.0}}}}}});
+    GltfBuilder gltf =
+        triangleWithMaterial(json{{"emissiveFactor", {1.0, 0.5, 0.25}},
+                                  {"emissiveTexture", {{"index", 0}}},
+                                  {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 4.0}}}}}});
     gltf.doc["extensionsUsed"] = {"KHR_materials_emissive_strength"};
     gltf.doc["textures"] = {{{"source", 0}}};
     gltf.doc["images"] = {{{"name", "glow"}, {"uri", "data:image/png;base64," + rgba8Png}}};
@@ -626,7 +609,8 @@ TEST_F(GltfFileTest, TransmissionTextureIsLoaded) {
         "IKAAAAAASUVORK5CYII=";
     GltfBuilder gltf = triangleWithMaterial(json{
         {"name", "Frosted"},
-        {"extensions", {{"KHR_materials_transmission", {{"transmissionFactor", 1.0}, {"transmissionTexture", {{"index", 0}}}}}}}});
+        {"extensions",
+         {{"KHR_materials_transmission", {{"transmissionFactor", 1.0}, {"transmissionTexture", {{"index", 0}}}}}}}});
     gltf.doc["extensionsUsed"] = {"KHR_materials_transmission"};
     gltf.doc["textures"] = {{{"source", 0}}};
     gltf.doc["images"] = {{{"name", "mask"}, {"uri", "data:image/png;base64," + rgba8Png}}};
@@ -637,8 +621,7 @@ TEST_F(GltfFileTest, TransmissionTextureIsLoaded) {
 
 TEST_F(GltfFileTest, MissingImageIsAWarningNotAFailure) {
     GltfBuilder gltf = triangleWithMaterial(
-        json{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}},
-             {"emissiveTexture", {{"index", 1}}}});
+        json{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}, {"emissiveTexture", {{"index", 1}}}});
     gltf.doc["textures"] = {{{"source", 0}}, {{"source", 2}}};
     gltf.doc["images"] = {{{"uri", "nowhere.png"}},
                           {{"uri", "unused.png"}},
@@ -657,8 +640,7 @@ TEST_F(GltfFileTest, MalformedAccessorsAreErrors) {
         const int positions = gltf.addAccessor(std::vector<std::uint16_t>(9, 1), 5123, 3, "VEC3");
         gltf.addNode({{"mesh", gltf.addMesh({{"attributes", {{"POSITION", positions}}}}, "Q")}});
         gltf.write(file("ushort.gltf"));
-        expectLoadFails(file("ushort.gltf"),
-                        "mesh 'Q' primitive 0 POSITION: accessor must be float");
+        expectLoadFails(file("ushort.gltf"), "mesh 'Q' primitive 0 POSITION: accessor must be float");
     }
     {  // more elements than the bufferView holds
         GltfBuilder gltf;
@@ -672,9 +654,7 @@ TEST_F(GltfFileTest, MalformedAccessorsAreErrors) {
         GltfBuilder gltf;
         const int positions = gltf.addPositions({0, 0, 0, 1, 0, 0, 0, 1, 0});
         gltf.doc["accessors"][positions]["sparse"] = {
-            {"count", 1},
-            {"indices", {{"bufferView", 0}, {"componentType", 5125}}},
-            {"values", {{"bufferView", 0}}}};
+            {"count", 1}, {"indices", {{"bufferView", 0}, {"componentType", 5125}}}, {"values", {{"bufferView", 0}}}};
         gltf.addNode({{"mesh", gltf.addMesh({{"attributes", {{"POSITION", positions}}}})}});
         gltf.write(file("sparse.gltf"));
         expectLoadFails(file("sparse.gltf"), "sparse");
@@ -708,8 +688,7 @@ TEST(GltfSharedScenes, CornellBoxHasStrongEmitters) {
 
 TEST(GltfSharedScenes, IridescenceMetallicSpheres) {
     SKIP_WITHOUT_SHARED(dir);
-    const Scene scene =
-        Scene::load(*dir / "IridescenceMetallicSpheres/glTF/IridescenceMetallicSpheres.gltf");
+    const Scene scene = Scene::load(*dir / "IridescenceMetallicSpheres/glTF/IridescenceMetallicSpheres.gltf");
     ASSERT_EQ(scene.materials.size(), 344u);
     // The file spells the key iridescenceIor; material 1 has 1.17 and a 100 nm maximum.
     const huygens::ThinFilm& film = scene.materials[1].thinFilm;
@@ -743,8 +722,7 @@ Scene emissiveScene(const std::vector<glm::vec3>& emissions, std::size_t triangl
     for (std::size_t i = 0; i < triangles; ++i) {
         const float size = float(i + 1);
         const auto base = std::uint32_t(scene.vertices.size());
-        for (glm::vec3 p : {glm::vec3(0, 0, float(i)), glm::vec3(size, 0, float(i)),
-                            glm::vec3(0, size, float(i))})
+        for (glm::vec3 p : {glm::vec3(0, 0, float(i)), glm::vec3(size, 0, float(i)), glm::vec3(0, size, float(i))})
             scene.vertices.push_back({p, {0, 0, 1}, {0, 0}});
         scene.triangles.push_back({base, base + 1, base + 2});
         scene.triangleMaterial.push_back(std::uint32_t(i % emissions.size()));
@@ -756,8 +734,7 @@ Scene emissiveScene(const std::vector<glm::vec3>& emissions, std::size_t triangl
 }  // namespace
 
 TEST(SceneFinalize, AliasTableReproducesPowerProportions) {
-    const Scene scene = emissiveScene(
-        {{1, 1, 1}, {0, 0, 0}, {0.5f, 0.1f, 3}, {10, 0, 0}, {0, 0.01f, 0}}, 23);
+    const Scene scene = emissiveScene({{1, 1, 1}, {0, 0, 0}, {0.5f, 0.1f, 3}, {10, 0, 0}, {0, 0.01f, 0}}, 23);
     // Material 1 is black: its triangles are not emitters.
     std::size_t expectedEmitters = 0;
     for (std::size_t i = 0; i < 23; ++i) expectedEmitters += (i % 5 != 1);

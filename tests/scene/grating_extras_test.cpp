@@ -11,9 +11,7 @@
 namespace huygens {
 namespace {
 
-std::string gratingExtras(const std::string& fields) {
-    return R"({"huygens": {"grating": {)" + fields + "}}}";
-}
+std::string gratingExtras(const std::string& fields) { return R"({"huygens": {"grating": {)" + fields + "}}}"; }
 
 // The error message for extras that must be rejected ("" if they were accepted).
 std::string errorOf(const std::string& extras) {
@@ -26,10 +24,10 @@ std::string errorOf(const std::string& extras) {
 }
 
 TEST(GratingExtras, FullDeclarationIsParsed) {
-    const auto params = parseGratingExtras(
-        gratingExtras(R"("pitch_um": 1.6, "profile": "sinusoidal", "phase_rad": 1.84, "orders": 3,
+    const auto params =
+        parseGratingExtras(gratingExtras(R"("pitch_um": 1.6, "profile": "sinusoidal", "phase_rad": 1.84, "orders": 3,
                          "orientation_deg": 90)"),
-        "plate");
+                           "plate");
     ASSERT_TRUE(params.has_value());
     EXPECT_FLOAT_EQ(params->pitch_um, 1.6f);
     EXPECT_EQ(params->profile, GratingProfile::Sinusoidal);
@@ -107,7 +105,8 @@ TEST(GratingExtras, MalformedFieldsAreOneLineErrorsNamingMaterialAndField) {
         {R"("pitch_um": 0)", "huygens.grating.pitch_um must be a number > 0 (got 0)"},
         {R"("pitch_um": -1.5)", "huygens.grating.pitch_um must be a number > 0 (got -1.5)"},
         {R"("pitch_um": "1.6")", "huygens.grating.pitch_um must be a number > 0 (got \"1.6\")"},
-        {R"("pitch_um": 1, "profile": "blazed")", "huygens.grating.profile must be \"sinusoidal\" or \"binary\" (got \"blazed\")"},
+        {R"("pitch_um": 1, "profile": "blazed")",
+         "huygens.grating.profile must be \"sinusoidal\" or \"binary\" (got \"blazed\")"},
         {R"("pitch_um": 1, "profile": 2)", "huygens.grating.profile must be a string (got 2)"},
         {R"("pitch_um": 1, "orders": 11)", "huygens.grating.orders must be an integer 0..10 (got 11)"},
         {R"("pitch_um": 1, "orders": -1)", "huygens.grating.orders must be an integer 0..10 (got -1)"},
@@ -115,7 +114,8 @@ TEST(GratingExtras, MalformedFieldsAreOneLineErrorsNamingMaterialAndField) {
         {R"("pitch_um": 1, "orders": "3")", "huygens.grating.orders must be an integer 0..10 (got \"3\")"},
         {R"("pitch_um": 1, "phase_rad": -0.1)", "huygens.grating.phase_rad must be a number in [0, 10] (got -0.1)"},
         {R"("pitch_um": 1, "phase_rad": 12)", "huygens.grating.phase_rad must be a number in [0, 10] (got 12)"},
-        {R"("pitch_um": 1, "orientation_deg": true)", "huygens.grating.orientation_deg must be a number (degrees) (got true)"},
+        {R"("pitch_um": 1, "orientation_deg": true)",
+         "huygens.grating.orientation_deg must be a number (degrees) (got true)"},
         {R"("pitch_um": 1, "profile": "binary", "duty": 1)", "huygens.grating.duty must be a number in (0, 1) (got 1)"},
         {R"("pitch_um": 1, "profile": "binary", "duty": 0)", "huygens.grating.duty must be a number in (0, 1) (got 0)"},
         {R"("pitch_um": 1, "duty": 0.5)", "huygens.grating.duty applies to the binary profile only"},

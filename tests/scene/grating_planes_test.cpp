@@ -36,12 +36,12 @@ TEST(GratingPlanes, AQuadsTwoTrianglesAreOnePlane) {
 
 TEST(GratingPlanes, OrientationOffsetAndMaterialSeparatePlanes) {
     const std::vector<gpu::GpuTriangle> triangles = {
-        triangle({0, 0, 0}, {1, 0, 0}, {1, 0, 1}, 1),  // y = 0, facing -y
-        triangle({0, 0, 0}, {1, 0, 1}, {1, 0, 0}, 1),  // the same plane facing +y
+        triangle({0, 0, 0}, {1, 0, 0}, {1, 0, 1}, 1),              // y = 0, facing -y
+        triangle({0, 0, 0}, {1, 0, 1}, {1, 0, 0}, 1),              // the same plane facing +y
         triangle({0, 0.01f, 0}, {1, 0.01f, 0}, {1, 0.01f, 1}, 1),  // 1 cm above
-        triangle({2, 0, 0}, {3, 0, 0}, {3, 0, 1}, 2),  // coplanar, another grating
-        triangle({2, 0, 0}, {3, 0, 0}, {3, 0, 1}, 0),  // no grating: not a plane
-        triangle({0, 0, 0}, {1, 0, 0}, {2, 0, 0}, 1),  // degenerate: never hit
+        triangle({2, 0, 0}, {3, 0, 0}, {3, 0, 1}, 2),              // coplanar, another grating
+        triangle({2, 0, 0}, {3, 0, 0}, {3, 0, 1}, 0),              // no grating: not a plane
+        triangle({0, 0, 0}, {1, 0, 0}, {2, 0, 0}, 1),              // degenerate: never hit
     };
     EXPECT_EQ(findGratingPlanes(triangles, materials()).size(), 4u);
 }

@@ -59,8 +59,8 @@ TEST(SceneFeatures, MetalIsAConductorAndATextureCanMakeItADielectric) {
     PackedScene textured = withMaterial(metal);
     textured.textures.push_back({0, 1, 1, 0});
     textured.texels.push_back(0xffffffffu);
-    EXPECT_EQ(sceneFeatures(textured), kSceneFeatureConductor | kSceneFeatureCoated | kSceneFeatureGlossy |
-                                           kSceneFeatureTextures);
+    EXPECT_EQ(sceneFeatures(textured),
+              kSceneFeatureConductor | kSceneFeatureCoated | kSceneFeatureGlossy | kSceneFeatureTextures);
 }
 
 TEST(SceneFeatures, GlassTransmitsAndIsGlossyWhenRough) {

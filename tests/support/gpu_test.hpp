@@ -5,9 +5,9 @@
 
 #include <memory>
 
+#include "engine_impl.hpp"
 #include "huygens/engine.hpp"
 #include "huygens/renderer.hpp"
-#include "engine_impl.hpp"
 
 namespace huygens::testing {
 

@@ -14,8 +14,10 @@ inline void addQuad(Scene& scene, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::ve
     const auto base = static_cast<std::uint32_t>(scene.vertices.size());
     for (glm::vec3 p : {a, b, c, d}) scene.vertices.push_back({p, normal, {}});
     const bool ccw = glm::dot(glm::cross(b - a, c - a), normal) > 0.0f;
-    if (ccw) scene.triangles.insert(scene.triangles.end(), {{base, base + 1, base + 2}, {base, base + 2, base + 3}});
-    else scene.triangles.insert(scene.triangles.end(), {{base, base + 2, base + 1}, {base, base + 3, base + 2}});
+    if (ccw)
+        scene.triangles.insert(scene.triangles.end(), {{base, base + 1, base + 2}, {base, base + 2, base + 3}});
+    else
+        scene.triangles.insert(scene.triangles.end(), {{base, base + 2, base + 1}, {base, base + 3, base + 2}});
     scene.triangleMaterial.insert(scene.triangleMaterial.end(), {material, material});
 }
 

@@ -20,12 +20,12 @@ TEST_F(BigBufferTest, DeviceAddressReachesPastTheBindingLimit) {
     ASSERT_GT(big.size(), limit);
     vk::Buffer mismatches(context(), "mismatches", sizeof(std::uint32_t));
     mismatches.fillZero();
-    vk::ComputePipeline pipeline(context(),
-                                 {"big_buffer", {{gpu::kBigBufferMismatchesBinding, &mismatches}}, sizeof(gpu::BigBufferPush)});
+    vk::ComputePipeline pipeline(
+        context(), {"big_buffer", {{gpu::kBigBufferMismatchesBinding, &mismatches}}, sizeof(gpu::BigBufferPush)});
 
     const auto words = static_cast<std::uint32_t>(bytes / 4);
-    const std::uint32_t groups = (words / gpu::kBigBufferWordsPerInvocation + gpu::kBigBufferWorkgroupSize - 1) /
-                                  gpu::kBigBufferWorkgroupSize;
+    const std::uint32_t groups =
+        (words / gpu::kBigBufferWordsPerInvocation + gpu::kBigBufferWorkgroupSize - 1) / gpu::kBigBufferWorkgroupSize;
     const std::uint32_t pattern = 0x5a5a1234u;
     for (std::uint32_t mode : {0u, 1u}) {
         const gpu::BigBufferPush push{big.address(), words, mode, pattern, 0};
@@ -49,7 +49,8 @@ TEST_F(BigBufferTest, DeviceAddressReachesPastTheBindingLimit) {
 TEST_F(BigBufferTest, BindingAboveTheLimitIsRefused) {
     const VkDeviceSize limit = context().limits().maxStorageBufferRange;
     vk::Buffer big(context(), "too big to bind", limit + 4096);
-    vk::ComputePipeline pipeline(context(), {"big_buffer", {{gpu::kBigBufferMismatchesBinding}}, sizeof(gpu::BigBufferPush)});
+    vk::ComputePipeline pipeline(context(),
+                                 {"big_buffer", {{gpu::kBigBufferMismatchesBinding}}, sizeof(gpu::BigBufferPush)});
     EXPECT_THROW(pipeline.bind({{gpu::kBigBufferMismatchesBinding, &big}}), std::logic_error);
 }
 

@@ -7,9 +7,9 @@
 
 #include "huygens/scene.hpp"
 #include "scene/gpu_scene.hpp"
-#include "testing/trace_kernel.hpp"
 #include "shared/test_layout.h"
 #include "support/gpu_test.hpp"
+#include "testing/trace_kernel.hpp"
 
 namespace huygens {
 namespace {
@@ -53,7 +53,8 @@ Scene randomTriangleScene(int count, std::mt19937& rng) {
         const float s = size(rng);
         const auto base = static_cast<std::uint32_t>(scene.vertices.size());
         for (int k = 0; k < 3; ++k)
-            scene.vertices.push_back({center + s * glm::vec3(position(rng), position(rng), position(rng)), {0, 0, 1}, {}});
+            scene.vertices.push_back(
+                {center + s * glm::vec3(position(rng), position(rng), position(rng)), {0, 0, 1}, {}});
         scene.triangles.push_back({base, base + 1, base + 2});
         scene.triangleMaterial.push_back(0);
     }
@@ -78,7 +79,7 @@ TEST_F(BvhTraversalTest, MatchesBruteForceOnRandomRays) {
                                  : glm::vec3(unit(rng), unit(rng), unit(rng));
         glm::vec3 target{0.5f * unit(rng), 0.5f * unit(rng), 0.5f * unit(rng)};
         glm::vec3 direction = i % 2 ? target - origin : glm::vec3(unit(rng), unit(rng), unit(rng));
-        const float tMax = i % 5 == 0 ? 0.5f : 1e30f;  // some bounded segments too
+        const float tMax = i % 5 == 0 ? 0.5f : 1e30f;                                    // some bounded segments too
         rays[i] = {origin, tMax, glm::normalize(direction), std::uint32_t(i % 7 == 0)};  // every 7th: any-hit
     }
     // Two workgroup sizes through the specialization constant: same answers.
@@ -98,7 +99,10 @@ TEST_F(BvhTraversalTest, MatchesBruteForceOnRandomRays) {
         const bool cpuHit = cpu.triangle != gpu::kInvalidIndex;
         const bool gpuHit = gpuResult.triangle != gpu::kInvalidIndex;
         // A hit within float rounding of an edge may go either way in float vs double.
-        if (cpuHit && cpu.edgeDistance < 1e-5) { ++edgeAmbiguous; continue; }
+        if (cpuHit && cpu.edgeDistance < 1e-5) {
+            ++edgeAmbiguous;
+            continue;
+        }
         ++compared;
         ASSERT_EQ(gpuHit, cpuHit) << "ray " << i << (rays[i].anyHit ? " (any hit)" : " (closest)");
         if (!cpuHit || rays[i].anyHit) continue;
@@ -121,7 +125,8 @@ TEST_F(BvhTraversalTest, SingleTriangleSceneHasLeafRoot) {
     scene.finalize();
     const GpuScene gpuScene(context(), scene);
     EXPECT_EQ(gpuScene.nodeCount(), 1u);
-    std::vector<gpu::TraceRay> rays = {{{0.2f, 0.2f, 1.0f}, 1e30f, {0, 0, -1}, 0u}, {{2.0f, 2.0f, 1.0f}, 1e30f, {0, 0, -1}, 0u}};
+    std::vector<gpu::TraceRay> rays = {{{0.2f, 0.2f, 1.0f}, 1e30f, {0, 0, -1}, 0u},
+                                       {{2.0f, 2.0f, 1.0f}, 1e30f, {0, 0, -1}, 0u}};
     const std::vector<gpu::TraceResult> results = TraceKernel(context(), gpuScene).trace(rays).results;
     EXPECT_EQ(results[0].triangle, 0u);
     EXPECT_NEAR(results[0].t, 1.0f, 1e-6f);

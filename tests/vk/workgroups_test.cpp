@@ -24,7 +24,8 @@ TEST(Workgroups, ContiguousBlocksSpanTheImage) {
     const gpu::TileDispatch d = vk::tileDispatch(1920, 1080);
     const std::uint32_t tilesY = d.tileCount / d.tilesX;
     std::set<std::uint32_t> rows;
-    for (std::uint64_t w = 0; w < d.tileCount / 4; ++w) rows.insert(std::uint32_t(w * d.tileStride % d.tileCount) / d.tilesX);
+    for (std::uint64_t w = 0; w < d.tileCount / 4; ++w)
+        rows.insert(std::uint32_t(w * d.tileStride % d.tileCount) / d.tilesX);
     EXPECT_EQ(rows.size(), tilesY);
     const gpu::TileDispatch scan = vk::tileDispatch(1920, 1080, false);
     EXPECT_EQ(scan.tileStride, 1u);
