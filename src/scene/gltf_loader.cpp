@@ -370,6 +370,9 @@ Scene sceneFromModel(const tinygltf::Model& model, const std::string& name) {
 
 }  // namespace detail
 
+// Largest scene file read (the GLB container's lengths are 32-bit).
+constexpr std::uintmax_t kMaxSceneFileBytes = std::uintmax_t(std::numeric_limits<std::uint32_t>::max());
+
 Scene Scene::load(const std::filesystem::path& path) {
     const std::string where = path.string();
     auto fail = [&where](const std::string& problem) { detail::failLoad(where, problem); };
@@ -378,13 +381,20 @@ Scene Scene::load(const std::filesystem::path& path) {
     const auto status = std::filesystem::status(path, error);
     if (!std::filesystem::exists(status)) fail("file not found");
     if (std::filesystem::is_directory(status)) fail("is a directory, not a glTF file");
+    // A device or FIFO (/dev/zero, a pipe) could be read forever: scene files are files.
+    if (!std::filesystem::is_regular_file(status)) fail("is not a regular file (a device, FIFO or socket)");
+    const std::uintmax_t size = std::filesystem::file_size(path, error);
+    if (error) fail("cannot read its size: " + error.message());
+    if (size > kMaxSceneFileBytes)
+        fail("is " + std::to_string(size >> 20) + " MiB; scene files may have at most " +
+             std::to_string(kMaxSceneFileBytes >> 20) + " MiB");
 
     std::ifstream in(path, std::ios::binary);
     if (!in) fail(std::string("cannot open: ") + std::strerror(errno));
     std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (in.bad()) fail("read error");
     if (bytes.empty()) fail("file is empty");
-    if (bytes.size() > std::numeric_limits<unsigned int>::max()) fail("file is too large");
+    if (bytes.size() > kMaxSceneFileBytes) fail("file grew past " + std::to_string(kMaxSceneFileBytes >> 20) + " MiB while read");
 
     // The magic bytes decide; a .glb without them is not a GLB.
     const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
@@ -398,6 +408,11 @@ Scene Scene::load(const std::filesystem::path& path) {
         jsonText = detail::glbJson(bytes, problem);
         if (!problem.empty()) fail(problem);
     }
+    const std::string_view text = binary ? std::string_view(jsonText)
+                                         : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    if (const std::size_t depth = detail::jsonNestingDepth(text); depth > detail::kMaxJsonNesting)
+        fail("JSON nests " + std::to_string(depth) + " levels deep; at most " + std::to_string(detail::kMaxJsonNesting) +
+             " are accepted");
     nlohmann::json document;
     try {
         document = binary ? nlohmann::json::parse(jsonText) : nlohmann::json::parse(bytes.begin(), bytes.end());

@@ -1,5 +1,7 @@
 #include "scene/gltf_schema.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 #include <map>
@@ -265,6 +267,25 @@ std::string checkObject(const json& object, std::string_view schemaName, const s
 std::string checkGltfSchema(const nlohmann::json& document) {
     if (!document.is_object()) return "the glTF JSON must be an object";
     return checkObject(document, "glTF", "");
+}
+
+std::size_t jsonNestingDepth(std::string_view text) {
+    std::size_t depth = 0, deepest = 0;
+    bool inString = false, escaped = false;
+    for (const char c : text) {
+        if (inString) {
+            if (escaped) escaped = false;
+            else if (c == '\\') escaped = true;
+            else if (c == '"') inString = false;
+        } else if (c == '"') {
+            inString = true;
+        } else if (c == '[' || c == '{') {
+            deepest = std::max(deepest, ++depth);
+        } else if ((c == ']' || c == '}') && depth > 0) {
+            --depth;
+        }
+    }
+    return deepest;
 }
 
 }  // namespace huygens::detail

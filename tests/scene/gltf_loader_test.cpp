@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include <sys/stat.h>
 #include <unistd.h>
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
@@ -22,6 +23,7 @@
 #include "huygens/error.hpp"
 #include "huygens/image.hpp"
 #include "huygens/scene.hpp"
+#include "scene/gltf_schema.hpp"
 
 namespace fs = std::filesystem;
 using huygens::InputError;
@@ -336,6 +338,32 @@ TEST_F(GltfFileTest, MissingDirectoryBadJsonEmptyAndFakeGlb) {
         fs::permissions(file("locked.gltf"), fs::perms::none);
         expectLoadFails(file("locked.gltf"), "cannot open");
     }
+}
+
+// Hostile files: a device or FIFO would be read forever, deep nesting would overflow a
+// recursive parser's stack; both are refused before anything is parsed.
+TEST_F(GltfFileTest, DevicesFifosAndDeepNestingAreRefused) {
+    if (fs::exists("/dev/zero")) expectLoadFails("/dev/zero", "is not a regular file");
+    ASSERT_EQ(::mkfifo(file("pipe.gltf").c_str(), 0600), 0);
+    expectLoadFails(file("pipe.gltf"), "is not a regular file");
+
+    auto nested = [](int depth) {
+        return "{\"asset\": {\"version\": \"2.0\"}, \"extras\": " + std::string(depth, '[') + std::string(depth, ']') + "}";
+    };
+    std::ofstream(file("deep.gltf")) << nested(15000);  // 30 KB
+    expectLoadFails(file("deep.gltf"), "JSON nests 15001 levels deep; at most 128");
+    // A material's extras 100 levels deep (the file 103) are within the bound.
+    json deepExtras = json::array();
+    for (int level = 1; level < 100; ++level) deepExtras = json::array({deepExtras});
+    GltfBuilder deep = triangleWithMaterial(json{{"name", "Deep"}, {"extras", deepExtras}});
+    EXPECT_NO_THROW(loadBuilt(deep));
+}
+
+TEST(JsonNesting, CountsBracketsOutsideStrings) {
+    EXPECT_EQ(huygens::detail::jsonNestingDepth(R"({"a": "[[[\"{", "b": [1, [2]]})"), 3u);
+    EXPECT_EQ(huygens::detail::jsonNestingDepth("[]"), 1u);
+    EXPECT_EQ(huygens::detail::jsonNestingDepth("\"no brackets\""), 0u);
+    EXPECT_EQ(huygens::detail::jsonNestingDepth("]]]"), 0u);
 }
 
 // ---- materials, lights, cameras and geometry from small written files ----------------
