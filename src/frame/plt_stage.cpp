@@ -5,23 +5,18 @@
 namespace huygens::frame {
 
 namespace {
-vk::Buffer pathVertices(const FrameInputs& in) {
+// Path buffers hold one tile: the image's pixels when it is smaller than a tile.
+std::size_t tilePixels(const FrameInputs& in) {
     const std::size_t side = std::size_t(in.options.tileSize);
-    const std::size_t tilePixels = std::min(side * side, in.pixelCount);
-    return vk::Buffer(in.context, "plt path vertices", tilePixels * gpu::kPathSlots * sizeof(gpu::PathVertex));
-}
-vk::Buffer pathCounts(const FrameInputs& in) {
-    const std::size_t side = std::size_t(in.options.tileSize);
-    return vk::Buffer(in.context, "plt path vertex counts",
-                      std::min(side * side, in.pixelCount) * sizeof(std::uint32_t));
+    return std::min(side * side, in.pixelCount);
 }
 }  // namespace
 
 PltStage::PltStage(const FrameInputs& in, const vk::Buffer& radiance, const vk::Buffer& resampleConstants,
                    bool resampling)
     : options_(in.options),
-      vertices_(pathVertices(in)),
-      counts_(pathCounts(in)),
+      vertices_(in.context, "plt path vertices", tilePixels(in) * gpu::kPathSlots * sizeof(gpu::PathVertex)),
+      counts_(in.context, "plt path vertex counts", tilePixels(in) * sizeof(std::uint32_t)),
       sample_(in.context, &in.frame, &in.gbuffer, {&vertices_, &counts_}, &in.stats, in.scene),
       solve_(in.context, &in.frame, &in.gbuffer, {&vertices_, &counts_}, &in.stats, &radiance, &resampleConstants,
              in.scene, resampling) {}
