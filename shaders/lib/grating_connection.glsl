@@ -7,7 +7,7 @@
 // BSDF sample happens to hit the light (scenes/references/README.md, "grating").
 #ifndef HUYGENS_GRATING_CONNECTION_GLSL
 #define HUYGENS_GRATING_CONNECTION_GLSL
-#include "lib/plt_material.glsl"
+#include "lib/materials/materials.glsl"
 
 const int kGratingNewtonSteps = 12;  // it converges in 4–6 from the mirror point
 
@@ -44,14 +44,6 @@ void connectionOrderProbabilities(GpuGrating g, out float p[kGratingSlots]) {
     float even = 1.0 / float(2 * maxOrder + 1);
     for (int s = 0; s < kGratingSlots; ++s)
         p[s] = abs(s - kGratingMaxOrder) > maxOrder ? 0.0 : 0.5 * even + (total > 0.0 ? 0.5 * p[s] / total : 0.5 * even);
-}
-
-// The probability that sampleLobe picks `order` at a reflective grating for a ray arriving
-// along `incident` (n on the ray's side): the same weights, at full coherence.
-float gratingOrderSamplePmf(PltMaterial m, vec3 n, vec3 incident, int order, float heroLambda_nm) {
-    float weights[kGratingSlots];
-    gratingOrderWeights(m.grating, incident, n, m.gratingVector, heroLambda_nm, 1.0, 1.0, false, 1.0, weights);
-    return weights[order + kGratingMaxOrder];
 }
 
 // The point g on the plane (point p0, unit normal n, grating vector ĝ) where light from y

@@ -4,7 +4,7 @@
 #define HUYGENS_PLT_PATH_GLSL
 #include "shared/plt_layout.h"
 #include "lib/bvh.glsl"
-#include "lib/plt_material.glsl"
+#include "lib/materials/materials.glsl"
 #include "lib/random.glsl"
 
 // Workgroup w covers the w-th 8x8 block of the tile, in scan order (tiles are small, so

@@ -8,7 +8,7 @@
 #include "lib/beam.glsl"
 #include "lib/detector.glsl"
 #include "lib/emission.glsl"
-#include "lib/plt_material.glsl"
+#include "lib/materials/materials.glsl"
 #include "lib/punctual_lights.glsl"
 #include "lib/spectrum.glsl"
 
@@ -210,7 +210,7 @@ float targetFunction(Reservoir r, Receiver rc, uint target) {
     if (light) wl = sampleWavelengths(0.5);
     // The response is x1's f · cos for unpolarized light (an approximation is enough for
     // a target: any positive function that all passes agree on keeps the estimate unbiased).
-    vec4 response = target == kTargetResponse ? nonDeltaResponse(rc.bsdf, rc.normal, rc.toCamera, toSample, wl.lambda_nm)
+    vec4 response = target == kTargetResponse ? materialEvaluate(rc.bsdf, rc.normal, rc.toCamera, toSample, wl.lambda_nm)
                                               : vec4(1.0);
     vec4 emission = light ? reservoirLightSpectrum(r.h, rc.position) : vec4(0.0);
     float sum = 0.0;
@@ -235,7 +235,7 @@ vec3 measureSourceSets(vec4 emission, float weight, vec3 direction, Coherence co
     [[dont_unroll]] for (uint set = 0u; set < sets; ++set) {
         WavelengthSample wl = sourceWavelengths(heroU, set, sets);
         Beam beam = sourceBeam(emissionSpectrum4(emission, wl.lambda_nm) * weight, direction, coherence);
-        if (scatter) applyNonDelta(beam, rc.bsdf, rc.normal, rc.toCamera, wl.lambda_nm, 1.0);
+        if (scatter) materialApplyScatter(beam, rc.bsdf, rc.normal, rc.toCamera, wl.lambda_nm, 1.0);
         beamPropagate(beam, toCamera);
         bool valid;
         rgb += measureBeam(beam, wl, false, cameraRight, tile, valid) / float(sets);

@@ -53,7 +53,7 @@ void main() {
         vec3 n = viewerInFront ? p.shadingNormal : -p.shadingNormal;
         PltMaterial m = pltMaterial(p);
         vec3 u = vec3(nextRandom(rng), nextRandom(rng), nextRandom(rng));
-        LobeSample ls = sampleLobe(m, n, toViewer, viewerInFront, hero_nm, u);
+        LobeSample ls = materialSample(m, n, toViewer, viewerInFront, hero_nm, u);
         // Russian roulette from the third vertex on, on the hero's throughput estimate.
         float survival = depth >= 2u ? clamp(throughput * ls.weight, 0.05, 1.0) : 1.0;
         bool transmits = lobeTransmits(ls.lobe);

@@ -100,11 +100,11 @@ void carry(inout Beam beam, uint from, uint lastScatter, bool nee, inout bool he
         VertexData d = path[v];
         bool neeScatter = nee && v == int(from);
         if (sceneHasDeltaLobes() && !neeScatter && (d.lobe & kVertexDelta) != 0u) {
-            applySpecular(beam, d.material, d.normal, d.toViewer, d.lobe, d.viewerInFront, wavelengths.lambda_nm,
+            materialApplyDelta(beam, d.material, d.normal, d.toViewer, d.lobe, d.viewerInFront, wavelengths.lambda_nm,
                           d.pdf);
             heroOnly = heroOnly || dispersive(uint(v));
         } else {
-            applyNonDelta(beam, d.material, d.normal, d.toViewer, wavelengths.lambda_nm, neeScatter ? 1.0 : d.pdf);
+            materialApplyScatter(beam, d.material, d.normal, d.toViewer, wavelengths.lambda_nm, neeScatter ? 1.0 : d.pdf);
         }
     }
     vec3 receiver = lastScatter == 0u ? cameraPosition() : path[lastScatter - 1u].position;
@@ -225,7 +225,7 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
 float nextEventWeight(uint i, LightSample ls) {
     float misWeight = 1.0;
     if (ls.kind == kSampleSurface) {
-        float pdfLobe = nonDeltaPdf(path[i].material, path[i].normal, path[i].toViewer, ls.toLight,
+        float pdfLobe = materialPdf(path[i].material, path[i].normal, path[i].toViewer, ls.toLight,
                                     wavelengths.lambda_nm.x);
         misWeight = ls.pdf / (ls.pdf + pdfLobe);
     }
@@ -286,14 +286,14 @@ bool connectsAt(uint i) {
 // made it.
 float connectionPdfOfPath(uint i) {
     VertexData g = path[i + 1u];
-    if (!connectsAt(i) || (path[i].lobe & kVertexDelta) != 0u || (g.lobe & 0xffu) != kLobeGratingOrder ||
+    if (!connectsAt(i) || (path[i].lobe & kVertexDelta) != 0u || lobeKind(g.lobe) != kLobeGratingOrder ||
         g.material.gratingTransmits)
         return 0.0;
     uint plane = gratingPlaneOf(g.surface, tile.gratingPlanes);
     if (plane == kInvalidIndex) return 0.0;
     SurfacePoint light = path[i + 2u].surface;
     return connectionPdf(path[i].position, g.position, light, areaLightPointPdf(light), plane, tile.gratingPlanes,
-                         int((g.lobe >> 8) & 0xffu) - 128);
+                         lobeOrder(g.lobe));
 }
 
 // A grating connection from vertex i: a plane, an order and a light point; the point g on
@@ -346,14 +346,14 @@ bool gratingConnectionBeam(uint i, inout RandomStream rng, out Beam beam, out bo
     if (blocked) return false;
 
     float pdfConnection = connectionPdf(x, g, light, lightPdfArea, plane, tile.gratingPlanes, order);
-    float pdfPath = nonDeltaPdf(path[i].material, path[i].normal, path[i].toViewer, toGrating, wavelengths.lambda_nm.x) *
+    float pdfPath = materialPdf(path[i].material, path[i].normal, path[i].toViewer, toGrating, wavelengths.lambda_nm.x) *
                     gratingOrderSamplePmf(m, n, toGrating, order, wavelengths.lambda_nm.x);
     vec4 value = emissionSpectrum4(surfaceEmission(light.material, light.uv), wavelengths.lambda_nm);
     if (!(pdfConnection > 0.0) || all(equal(value, vec4(0.0)))) return false;
     beam = sourceBeam(value, -toLight, coherenceFromAreaSource(triangleArea(light.triangle)));
     beamPropagate(beam, lightDistance);
-    uint lobe = kLobeGratingOrder | kVertexDelta | (uint(order + 128) << 8) | (order != 0 ? kVertexDispersive : 0u);
-    applySpecular(beam, m, n, -toGrating, lobe, m.viewerInFront, wavelengths.lambda_nm, 1.0);
+    uint lobe = packLobe(kLobeGratingOrder, order, kVertexDelta | (order != 0 ? kVertexDispersive : 0u));
+    materialApplyDelta(beam, m, n, -toGrating, lobe, m.viewerInFront, wavelengths.lambda_nm, 1.0);
     beamPropagate(beam, gratingDistance);
     beamScale(beam, vec4(1.0 / (pdfConnection + pdfPath)));
     heroOnly = order != 0;  // the point is the hero's: other wavelengths leave elsewhere

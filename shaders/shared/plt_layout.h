@@ -49,7 +49,12 @@ HD_CONST(uint, kLobeGratingOrder, 4u);         // delta, dispersive
 HD_CONST(uint, kLobeGlossyTransmission, 5u);
 HD_CONST(uint, kLobeGratingTransmission, 6u);  // delta, dispersive: an order through a glass grating
 
-// PathVertex.lobe bits: kind (8 bits) | (order + 128) << 8 | flags.
+// PathVertex.lobe bits: kind (bits 0-7) | grating order + kLobeOrderBias (bits 8-15) |
+// flags (bits 16-19). Packed and read by lib/materials/lobe.glsl, nowhere else.
+HD_CONST(uint, kLobeKindMask, 0xffu);
+HD_CONST(uint, kLobeOrderShift, 8u);
+HD_CONST(uint, kLobeOrderMask, 0xffu);  // after the shift
+HD_CONST(int, kLobeOrderBias, 128);
 HD_CONST(uint, kVertexDelta, 1u << 16);          // sampled lobe is a delta: pdf is a probability
 HD_CONST(uint, kVertexDispersive, 1u << 17);     // collapse to the hero wavelength here
 HD_CONST(uint, kVertexNextIsEmitter, 1u << 18);  // the sampled ray hit an emitter

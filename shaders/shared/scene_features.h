@@ -25,7 +25,7 @@ HD_CONST(uint, kSceneFeaturePunctualLights, 1u << 8);  // KHR_lights_punctual (o
 HD_CONST(uint, kSceneFeatureNormalMaps, 1u << 9);    // a material's normalTexture
 HD_CONST(uint, kSceneFeaturesAll, 0x3ffu);
 
-// GGX α below which a rough interface is a mirror (lib/plt_material.glsl): the host
+// GGX α below which a rough interface is a mirror (lib/materials/material.glsl): the host
 // needs it to tell whether a scene has a glossy lobe.
 HD_CONST(float, kGlossyMinAlpha, 0.01f);
 

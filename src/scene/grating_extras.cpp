@@ -133,13 +133,6 @@ std::optional<Grating> parseGratingExtras(const Json& extras, const std::string&
     return params;
 }
 
-std::optional<Grating> parseGratingExtras(std::string_view extrasJson, const std::string& materialName) {
-    if (extrasJson.empty()) return std::nullopt;
-    const Json extras = Json::parse(extrasJson, nullptr, /*allow_exceptions=*/false);
-    if (extras.is_discarded()) throw InputError("material \"" + materialName + "\": extras are not valid JSON");
-    return parseGratingExtras(extras, materialName);
-}
-
 gpu::GpuGrating packGrating(const Grating& params) {
     gpu::GpuGrating g{};
     g.pitch_um = params.pitch_um;

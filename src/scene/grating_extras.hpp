@@ -5,7 +5,6 @@
 #pragma once
 #include <optional>
 #include <string>
-#include <string_view>
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -20,8 +19,6 @@ static_assert(static_cast<std::uint32_t>(GratingProfile::Binary) == gpu::kGratin
 // The grating of a material's extras; std::nullopt when they hold no huygens.grating.
 // Throws InputError naming the material and the field for a malformed declaration.
 std::optional<Grating> parseGratingExtras(const nlohmann::json& extras, const std::string& materialName);
-// The same from JSON text ("" for none).
-std::optional<Grating> parseGratingExtras(std::string_view extrasJson, const std::string& materialName);
 
 // Throws InputError "<where>.<field> must be ..." for a value out of range; `where` names
 // the material and how the grating was declared.

@@ -23,12 +23,6 @@ std::optional<Metal> parseMetalExtras(const nlohmann::json& extras, const std::s
     throw InputError(where + " '" + name.substr(0, 32) + "' is unknown; known: gold, silver, copper, aluminium");
 }
 
-std::optional<Metal> parseMetalExtras(std::string_view extrasJson, const std::string& materialName) {
-    if (extrasJson.empty()) return std::nullopt;
-    const nlohmann::json extras = nlohmann::json::parse(extrasJson, nullptr, false);
-    return parseMetalExtras(extras, materialName);
-}
-
 std::uint32_t gpuMetalId(Metal metal) {
     switch (metal) {
         case Metal::Gold:

@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <optional>
 #include <string>
-#include <string_view>
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -17,7 +16,6 @@ namespace huygens {
 // std::nullopt when none is declared. Throws InputError naming the material for an
 // unknown metal or a wrong type.
 std::optional<Metal> parseMetalExtras(const nlohmann::json& extras, const std::string& materialName);
-std::optional<Metal> parseMetalExtras(std::string_view extrasJson, const std::string& materialName);
 
 // The metal's id in the GPU's table (shared/materials_constants.h).
 std::uint32_t gpuMetalId(Metal metal);

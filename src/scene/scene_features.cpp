@@ -6,7 +6,7 @@
 namespace huygens {
 namespace {
 
-// The kinds lib/plt_material.glsl pltMaterial can give the material, in its order:
+// The kinds lib/materials/material.glsl pltMaterial can give the material, in its order:
 // grating, else glass (transmission > 0), else conductor (metallic >= 0.5), else coated (an
 // interface), else diffuse. A metallic-roughness texture scales metallic and roughness by
 // texels in [0, 1], so with one the material can be either side of the metallic threshold.

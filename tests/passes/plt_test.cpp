@@ -855,7 +855,7 @@ TEST_F(PltTest, SameSeedSameImage) {
 namespace huygens {
 namespace {
 
-// Rough glass (lib/glass.glsl) in the white furnace: a lossless dielectric inside a
+// Rough glass (lib/materials/glass.glsl) in the white furnace: a lossless dielectric inside a
 // uniformly emitting enclosure is invisible. Smooth glass returns 1. Rough glass may only
 // lose what single scattering leaves out, the microfacet interreflections, and never gain:
 // at roughness 0.3 (α = 0.09) the BSDF's own albedo (a one-off numerical integration) is

@@ -5,18 +5,26 @@
 #include <numbers>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "huygens/error.hpp"
 #include "scene/grating_extras.hpp"
 
 namespace huygens {
 namespace {
 
+// The grating of extras written as JSON text ("" for none, as tinygltf gives a material
+// without extras).
+std::optional<Grating> gratingOf(const std::string& extras, const std::string& materialName) {
+    return parseGratingExtras(extras.empty() ? nlohmann::json() : nlohmann::json::parse(extras), materialName);
+}
+
 std::string gratingExtras(const std::string& fields) { return R"({"huygens": {"grating": {)" + fields + "}}}"; }
 
 // The error message for extras that must be rejected ("" if they were accepted).
 std::string errorOf(const std::string& extras) {
     try {
-        parseGratingExtras(extras, "plate");
+        gratingOf(extras, "plate");
     } catch (const InputError& e) {
         return e.what();
     }
@@ -25,7 +33,7 @@ std::string errorOf(const std::string& extras) {
 
 TEST(GratingExtras, FullDeclarationIsParsed) {
     const auto params =
-        parseGratingExtras(gratingExtras(R"("pitch_um": 1.6, "profile": "sinusoidal", "phase_rad": 1.84, "orders": 3,
+        gratingOf(gratingExtras(R"("pitch_um": 1.6, "profile": "sinusoidal", "phase_rad": 1.84, "orders": 3,
                          "orientation_deg": 90)"),
                            "plate");
     ASSERT_TRUE(params.has_value());
@@ -60,36 +68,36 @@ TEST(GratingExtras, SceneBuiltInCodeIsCheckedWhenFinalized) {
 }
 
 TEST(GratingExtras, DefaultsArePerProfile) {
-    const auto sinusoidal = parseGratingExtras(gratingExtras(R"("pitch_um": 2)"), "plate");
+    const auto sinusoidal = gratingOf(gratingExtras(R"("pitch_um": 2)"), "plate");
     ASSERT_TRUE(sinusoidal.has_value());
     EXPECT_EQ(sinusoidal->profile, GratingProfile::Sinusoidal);
     EXPECT_NEAR(sinusoidal->phase_rad, 1.841f, 1e-6f);  // J1² maximum
     EXPECT_EQ(sinusoidal->orders, 3u);
     EXPECT_FLOAT_EQ(sinusoidal->orientation_deg, 0.0f);
 
-    const auto binary = parseGratingExtras(gratingExtras(R"("pitch_um": 2, "profile": "binary")"), "plate");
+    const auto binary = gratingOf(gratingExtras(R"("pitch_um": 2, "profile": "binary")"), "plate");
     ASSERT_TRUE(binary.has_value());
     EXPECT_EQ(binary->profile, GratingProfile::Binary);
     EXPECT_FLOAT_EQ(binary->phase_rad, std::numbers::pi_v<float>);
     EXPECT_FLOAT_EQ(binary->duty, 0.5f);
 
-    const auto duty = parseGratingExtras(gratingExtras(R"("pitch_um": 2, "profile": "binary", "duty": 0.3)"), "p");
+    const auto duty = gratingOf(gratingExtras(R"("pitch_um": 2, "profile": "binary", "duty": 0.3)"), "p");
     ASSERT_TRUE(duty.has_value());
     EXPECT_FLOAT_EQ(duty->duty, 0.3f);
 }
 
 TEST(GratingExtras, AbsentGratingIsNullopt) {
-    EXPECT_FALSE(parseGratingExtras("", "plate").has_value());
-    EXPECT_FALSE(parseGratingExtras("{}", "plate").has_value());
-    EXPECT_FALSE(parseGratingExtras(R"({"author": "someone else"})", "plate").has_value());
-    EXPECT_FALSE(parseGratingExtras(R"({"huygens": {}})", "plate").has_value());
-    EXPECT_FALSE(parseGratingExtras(R"({"huygens": {"somethingElse": 1}})", "plate").has_value());
-    EXPECT_FALSE(parseGratingExtras(R"("a string is valid glTF extras")", "plate").has_value());
-    EXPECT_FALSE(parseGratingExtras("[1, 2]", "plate").has_value());
+    EXPECT_FALSE(gratingOf("", "plate").has_value());
+    EXPECT_FALSE(gratingOf("{}", "plate").has_value());
+    EXPECT_FALSE(gratingOf(R"({"author": "someone else"})", "plate").has_value());
+    EXPECT_FALSE(gratingOf(R"({"huygens": {}})", "plate").has_value());
+    EXPECT_FALSE(gratingOf(R"({"huygens": {"somethingElse": 1}})", "plate").has_value());
+    EXPECT_FALSE(gratingOf(R"("a string is valid glTF extras")", "plate").has_value());
+    EXPECT_FALSE(gratingOf("[1, 2]", "plate").has_value());
 }
 
 TEST(GratingExtras, OrdersMayBeWrittenAsIntegralReal) {
-    const auto params = parseGratingExtras(gratingExtras(R"("pitch_um": 2, "orders": 10.0)"), "plate");
+    const auto params = gratingOf(gratingExtras(R"("pitch_um": 2, "orders": 10.0)"), "plate");
     ASSERT_TRUE(params.has_value());
     EXPECT_EQ(params->orders, 10u);
 }
@@ -135,7 +143,6 @@ TEST(GratingExtras, WrongContainerTypesAreErrors) {
     EXPECT_NE(errorOf(R"({"huygens": {"grating": [1.6]}})")
                   .find("material \"plate\": extras huygens.grating must be an object (got [1.6])"),
               std::string::npos);
-    EXPECT_NE(errorOf("{not json").find("material \"plate\": extras are not valid JSON"), std::string::npos);
 }
 
 TEST(GratingExtras, PackingConvertsDegreesAndCopiesFields) {

@@ -1,13 +1,18 @@
 // Named metals in a material's extras.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "huygens/error.hpp"
 #include "scene/metal_extras.hpp"
 
 namespace huygens {
 namespace {
 
-std::optional<Metal> metalOf(const std::string& json) { return parseMetalExtras(json, "plate"); }
+// The metal of extras written as JSON text ("" for none).
+std::optional<Metal> metalOf(const std::string& json) {
+    return parseMetalExtras(json.empty() ? nlohmann::json() : nlohmann::json::parse(json), "plate");
+}
 
 TEST(MetalExtras, NamesMapToMetals) {
     EXPECT_EQ(metalOf(R"({"huygens": {"metal": "gold"}})"), Metal::Gold);

@@ -1,5 +1,5 @@
 // The scene feature mask (shared/scene_features.h) that compiles unused material code out
-// of the passes: every material kind lib/plt_material.glsl can give a material must keep
+// of the passes: every material kind lib/materials/material.glsl can give a material must keep
 // its bits, or the specialized pipeline renders it wrong.
 #include <gtest/gtest.h>
 

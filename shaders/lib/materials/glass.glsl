@@ -3,10 +3,19 @@
 // rough interfaces: a coherent part (the mirror and the refraction, delta lobes) and an
 // incoherent part scattered by GGX microfacets into a glossy reflection and a glossy
 // transmission (Walter et al. 2007, "Microfacet Models for Refraction through Rough
-// Surfaces"), each with the Fresnel Mueller matrix at its microfacet normal. Part of
-// lib/plt_material.glsl (included there, after PltMaterial and ggxLocal).
-#ifndef HUYGENS_GLASS_GLSL
-#define HUYGENS_GLASS_GLSL
+// Surfaces"), each with the Fresnel Mueller matrix at its microfacet normal. Partly
+// transmissive glass (t < 1) has the diffuse base under its front for the rest.
+#ifndef HUYGENS_MATERIALS_GLASS_GLSL
+#define HUYGENS_MATERIALS_GLASS_GLSL
+#extension GL_EXT_control_flow_attributes : require
+#include "lib/beam.glsl"
+#include "lib/fresnel.glsl"
+#include "lib/microfacet.glsl"
+#include "lib/sampling.glsl"
+#include "lib/materials/diffuse.glsl"
+#include "lib/materials/interface.glsl"
+#include "lib/materials/lobe.glsl"
+#include "lib/materials/material.glsl"
 
 // Glass's index at λ. KHR_materials_dispersion: Cauchy's n(λ) = A + B/λ² through
 // n_d = ior at 587.6 nm with the Abbe number V = 20/dispersion, i.e.
@@ -137,7 +146,7 @@ float glassGlossyPdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec2 me
 // Solid-angle density of glass's non-delta sampling having produced toLight: the base's
 // cosine hemisphere with probability pBase, the glossy part with (1 − pBase)(1 − pCoherent).
 float glassNonDeltaPdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec2 media, float pBase, float pCoherent) {
-    float pdf = pBase * cosineHemispherePdf(dot(n, toLight));
+    float pdf = pBase * diffusePdf(n, toLight);
     if (hasGlassGlossy(m)) pdf += (1.0 - pBase) * (1.0 - pCoherent) * glassGlossyPdf(m, n, toViewer, toLight, media);
     return pdf;
 }
@@ -146,7 +155,8 @@ float glassNonDeltaPdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec2 
 // term: the incoherent share 1 − α_c, and in transmission the tinted transmittance.
 float glassGlossyShare(PltMaterial m, vec2 media, bool transmits, float cosView, float cosLight, float lambda_nm) {
     if (transmits)
-        return glassTransmittance(m, lambda_nm) * (1.0 - glassTransmissionCoherence(m, media, cosView, cosLight, lambda_nm));
+        return glassTransmittance(m, lambda_nm) *
+               (1.0 - glassTransmissionCoherence(m, media, cosView, cosLight, lambda_nm));
     return 1.0 - glassReflectionCoherence(m, media, cosLight, cosView, lambda_nm);
 }
 
@@ -178,8 +188,8 @@ bool sampleGlassGlossy(PltMaterial m, vec3 n, vec3 toViewer, vec2 media, vec3 u,
 // the two directions, whose s/p frame the Mueller matrices share): the Fresnel
 // reflection or transmission Mueller matrix at h × glassGlossyFactor × glassGlossyShare
 // × scale. The beam is left along toViewer with tangent `outTangent`.
-void applyGlassGlossyStokes(inout Beam beam, PltMaterial m, vec3 n, vec3 toViewer, vec4 lambda_nm, float scale,
-                            vec3 outTangent) {
+void glassApplyGlossy(inout Beam beam, PltMaterial m, vec3 n, vec3 toViewer, vec4 lambda_nm, float scale,
+                       vec3 outTangent) {
     vec3 incoming = beam.frame.direction;
     vec3 toLight = -incoming;
     float cosView = dot(n, toViewer), cosLight = dot(n, toLight);
@@ -203,8 +213,7 @@ void applyGlassGlossyStokes(inout Beam beam, PltMaterial m, vec3 n, vec3 toViewe
     beamRotateTo(beam, outTangent);
 }
 
-// glassGlossyFactor × Fresnel × glassGlossyShare per wavelength for unpolarized light:
-// Russian roulette's estimate.
+// glassGlossyFactor × Fresnel × glassGlossyShare per wavelength for unpolarized light.
 vec4 glassGlossyResponse(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec4 lambda_nm) {
     vec4 value = vec4(0.0);
     float cosView = dot(n, toViewer), cosLight = dot(n, toLight);
@@ -219,5 +228,86 @@ vec4 glassGlossyResponse(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec
                    glassGlossyShare(m, media, transmits, cosView, cosLight, lambda_nm[i]);
     }
     return value;
+}
+
+// Solid-angle pdf of glass's non-delta lobes (base and glossy) having sampled toLight.
+float glassPdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, float heroLambda_nm) {
+    vec2 media = glassMedia(m, m.viewerInFront, heroLambda_nm);
+    float cosView = max(dot(n, toViewer), 1e-4);
+    float pBase = glassBaseProbability(m, cosView, heroLambda_nm);
+    return glassNonDeltaPdf(m, n, toViewer, toLight, media, pBase,
+                            glassCoherentProbability(m, media, cosView, heroLambda_nm));
+}
+
+// `base` (the diffuse base's f · cos) plus the glossy part's, per wavelength.
+vec4 glassEvaluate(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec4 lambda_nm, vec4 base) {
+    return hasGlassGlossy(m) ? base + glassGlossyResponse(m, n, toViewer, toLight, lambda_nm) : base;
+}
+
+// u.z picks the diffuse base, the coherent (delta) part or the rough glossy part, in that
+// order along [0, 1); the delta part then reflects or refracts by the Fresnel split at
+// the hero. The delta lobes' weight is set here; the non-delta lobes' by the dispatch.
+LobeSample glassSample(PltMaterial m, vec3 n, vec3 toViewer, float heroLambda_nm, vec3 u) {
+    LobeSample s;
+    float cosView = max(dot(n, toViewer), 1e-4);
+    vec2 media = glassMedia(m, m.viewerInFront, heroLambda_nm);
+    float pBase = glassBaseProbability(m, cosView, heroLambda_nm);
+    float pCoherent = glassCoherentProbability(m, media, cosView, heroLambda_nm);
+    float pDelta = (1.0 - pBase) * pCoherent;
+    bool glossy = hasGlassGlossy(m) && u.z >= pBase + pDelta;
+    s.weight = 0.0;
+    if (u.z < pBase || glossy) {
+        s.pdf = 0.0;
+        if (glossy) {
+            vec3 uGlossy = vec3(u.xy, (u.z - pBase - pDelta) / (1.0 - pBase - pDelta));
+            if (!sampleGlassGlossy(m, n, toViewer, media, uGlossy, s.direction, s.lobe)) return s;
+        } else {
+            vec3 t, b;
+            orthonormalBasis(n, t, b);
+            s.direction = sampleDiffuse(n, t, b, u.xy);
+            s.lobe = kLobeDiffuse;
+        }
+        s.pdf = glassNonDeltaPdf(m, n, toViewer, s.direction, media, pBase, pCoherent);
+        return s;
+    }
+    float uDelta = (u.z - pBase) / pDelta;
+    vec3 refracted = refract(-toViewer, n, media.x / media.y);
+    bool totalInternal = dot(refracted, refracted) == 0.0;
+    float reflectance = totalInternal ? 1.0 : fresnelReflectanceUnpolarized(cosView, media.x, vec2(media.y, 0.0));
+    // Under total internal reflection the mirror is the only lobe (probability 1).
+    float pReflect = reflectProbability(reflectance);
+    // With dispersion, the refracted direction belongs to the hero alone, and so does a
+    // total internal reflection (other wavelengths could refract there).
+    uint dispersive = m.dispersion > 0.0 ? kVertexDispersive : 0u;
+    if (uDelta < pReflect) {
+        s.direction = reflect(-toViewer, n);
+        s.pdf = pReflect * pDelta;
+        s.lobe = kLobeSpecularReflection | kVertexDelta | (totalInternal ? dispersive : 0u);
+        s.weight = reflectance * glassReflectionCoherence(m, media, cosView, cosView, heroLambda_nm) / s.pdf;
+    } else {
+        s.direction = refracted;
+        s.pdf = (1.0 - pReflect) * pDelta;
+        s.lobe = kLobeSpecularTransmission | kVertexDelta | dispersive;
+        s.weight = (1.0 - reflectance) * glassTransmittance(m, heroLambda_nm) *
+                   glassTransmissionCoherence(m, media, cosView, abs(dot(n, refracted)), heroLambda_nm) / s.pdf;
+    }
+    return s;
+}
+
+// The smooth interface's Mueller matrix at λ for a delta lobe of glass (or of a grating
+// on glass), times `weight`: the refraction from the far side into the viewer's, whose
+// radiance scales by (n_t / n_i)², tinted and kept to its coherent fraction; or the
+// reflection on the viewer's side. media: (viewer side, far side) at λ.
+mat4 glassDeltaMueller(PltMaterial m, vec2 media, float cosIn, float cosOut, bool transmits, float lambda_nm,
+                       float weight) {
+    if (transmits) {
+        float ratio = media.x / media.y;
+        float coherentShare = glassTransmissionCoherence(m, media, cosOut, cosIn, lambda_nm);
+        float tint = isGlass(m) ? glassTransmittance(m, lambda_nm) : 1.0;
+        return fresnelTransmissionMueller(cosIn, media.y, vec2(media.x, 0.0)) *
+               (ratio * ratio * weight * coherentShare * tint);
+    }
+    return fresnelReflectionMueller(cosIn, media.x, vec2(media.y, 0.0)) *
+           (weight * glassReflectionCoherence(m, media, cosIn, cosIn, lambda_nm));
 }
 #endif

@@ -1,0 +1,130 @@
+// The materials of the PLT passes (docs/physics.md "Materials") and the one dispatch over
+// their kinds: what the passes call to sample a lobe at the hero wavelength, to weigh a
+// direction (pdf, unpolarized response) and to apply a lobe's Mueller operators to a
+// beam. pltMaterial (material.glsl) gives a surface point its kind:
+//
+//   diffuse    a dielectric whose specular layer is off (KHR_materials_specular factor 0)
+//              and that has no film: Lambertian, depolarizing (diffuse.glsl).
+//   coated     any other dielectric (metallic < 0.5): a rough dielectric interface
+//              (KHR_materials_ior, specularFactor), optionally under a thin film
+//              (KHR_materials_iridescence, thin_film_layer.glsl), over the base
+//              (coated.glsl, interface.glsl).
+//   conductor  metallic >= 0.5: the same rough interface, a conductor's (conductor.glsl),
+//              with no base.
+//   glass      KHR_materials_transmission t > 0: a rough dielectric interface that
+//              reflects, and refracts t of what it lets through; the other 1 − t goes to
+//              the base, seen from the front (glass.glsl).
+//   grating    a 1D grating in the extras on any of those interfaces: diffraction orders
+//              (grating.glsl).
+//
+// Each kind's file has the same functions: <kind>Sample (a lobe at the hero: direction,
+// pdf, lobe bits, and the weight of delta lobes), <kind>Pdf and <kind>Evaluate (its
+// non-delta lobes: solid-angle pdf, and f·cos added to the base's), <kind>ApplyGlossy
+// (its glossy lobe on a beam) and <kind>DeltaMueller (its delta lobes' Mueller matrix
+// at one wavelength); a kind without non-delta lobes (grating) has no Pdf, Evaluate or
+// ApplyGlossy. The base's f·cos, each Mueller matrix's application to the beam and the
+// coherence transfer are done here, once for every kind: every inlined copy of the
+// material code costs llvmpipe compile time (docs/performance.md "Shader compile time").
+#ifndef HUYGENS_MATERIALS_GLSL
+#define HUYGENS_MATERIALS_GLSL
+#extension GL_EXT_control_flow_attributes : require
+#include "lib/beam.glsl"
+#include "lib/coherence.glsl"
+#include "lib/fresnel.glsl"
+#include "lib/materials/coated.glsl"
+#include "lib/materials/diffuse.glsl"
+#include "lib/materials/glass.glsl"
+#include "lib/materials/grating.glsl"
+#include "lib/materials/lobe.glsl"
+#include "lib/materials/material.glsl"
+
+// Solid-angle pdf of the non-delta lobes having sampled toLight (what the sample pass
+// records for them, and what NEE's MIS compares with).
+float materialPdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, float heroLambda_nm) {
+    if (!hasNonDeltaLobe(m)) return 0.0;
+    if (isGlass(m)) return glassPdf(m, n, toViewer, toLight, heroLambda_nm);
+    return coatedPdf(m, n, toViewer, toLight, heroLambda_nm);
+}
+
+// The non-delta lobes' f · cos per wavelength for unpolarized light, the film taken as
+// incoherent: Russian roulette and the reservoirs' response target.
+vec4 materialEvaluate(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec4 lambda_nm) {
+    vec4 base = hasDiffuseBase(m) ? diffuseFactor(m, dot(n, toLight), dot(n, toViewer), lambda_nm) : vec4(0.0);
+    if (isGlass(m)) return glassEvaluate(m, n, toViewer, toLight, lambda_nm, base);
+    return coatedEvaluate(m, n, toViewer, toLight, lambda_nm, base);
+}
+
+// A lobe and its direction at the hero wavelength. n: the shading normal on the side
+// `toViewer` is on; viewerInFront: that side is the geometric front. u: three uniforms.
+LobeSample materialSample(PltMaterial m, vec3 n, vec3 toViewer, bool viewerInFront, float heroLambda_nm, vec3 u) {
+    m.viewerInFront = viewerInFront;
+    if (isGrating(m)) return gratingSample(m, n, toViewer, heroLambda_nm, u);
+    LobeSample s;
+    if (isGlass(m)) s = glassSample(m, n, toViewer, heroLambda_nm, u);
+    else s = coatedSample(m, n, toViewer, heroLambda_nm, u);
+    if ((s.lobe & kVertexDelta) == 0u)
+        s.weight = s.pdf > 0.0 ? materialEvaluate(m, n, toViewer, s.direction, vec4(heroLambda_nm)).x / s.pdf : 0.0;
+    return s;
+}
+
+// The non-delta lobes (the base and the glossy interface) applied to a beam arriving
+// along beam.frame.direction and leaving along toViewer: f · |cos θ_light| per
+// wavelength, divided by `pdf` (the density the path chose this direction with, or the
+// light's for NEE). The base's part leaves unpolarized, the glossy part polarized; the
+// coherence is deformed by the rough scatter in the s/p frame of the scattering plane
+// (lib/coherence.glsl roughScatter).
+void materialApplyScatter(inout Beam beam, PltMaterial m, vec3 n, vec3 toViewer, vec4 lambda_nm, float pdf) {
+    vec3 toLight = -beam.frame.direction;
+    float cosLight = max(dot(n, toLight), 0.0);
+    float cosView = max(dot(n, toViewer), 0.0);
+    float invPdf = 1.0 / max(pdf, 1e-20);
+    vec4 diffuse = hasDiffuseBase(m) ? beamIntensity(beam) * diffuseFactor(m, cosLight, cosView, lambda_nm) * invPdf
+                                     : vec4(0.0);
+    vec3 s = fresnelSDirection(n, toViewer);
+    beamRotateTo(beam, s);  // old direction; only D needs the s axis here
+    Coherence c = roughScatter(beam.coherence, cosView);
+    bool glassGlossy = hasGlassGlossy(m);
+    if (glassGlossy || (hasGlossyLobe(m) && cosLight > 0.0)) {
+        if (glassGlossy) glassApplyGlossy(beam, m, n, toViewer, lambda_nm, invPdf, s);
+        else coatedApplyGlossy(beam, m, n, toViewer, lambda_nm, invPdf, s);
+        for (uint i = 0u; i < 4u; ++i) beam.stokes[i].x += diffuse[i];
+        beam.coherence = c;
+    } else {
+        beam = sourceBeam(diffuse, toViewer, c);
+        beam.frame.tangent = transverseTangent(toViewer, s);
+    }
+}
+
+// A delta lobe (mirror reflection, refraction or grating order) with selection
+// probability `probability`. n faces the viewer (the outgoing side); viewerInFront as
+// for materialSample.
+void materialApplyDelta(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint lobe, bool viewerInFront,
+                        vec4 lambda_nm, float probability) {
+    vec3 incoming = beam.frame.direction;
+    // The light arrives from the viewer's side for reflection, from the far side for
+    // refraction; the Fresnel normal faces the light.
+    bool transmits = lobeTransmits(lobe);
+    vec3 nLight = transmits ? -n : n;
+    float cosIn = max(dot(nLight, -incoming), 1e-4);
+    vec3 s = fresnelSDirection(nLight, incoming);
+    BeamFrame inFrame = BeamFrame(incoming, fresnelPDirection(s, incoming));
+    beamRotateTo(beam, inFrame.tangent);
+    BeamFrame outFrame = BeamFrame(outgoing, fresnelPDirection(s, outgoing));
+    bool gratingOrder = isGratingLobe(lobe);
+    int order = lobeOrder(lobe);
+    mat4 mm[4];
+    [[dont_unroll]] for (uint i = 0u; i < 4u; ++i) {
+        vec2 media = glassMedia(m, viewerInFront, lambda_nm[i]);  // (viewer side, far side)
+        float orderWeight = gratingOrder ? gratingOrderWeight(m, beam.coherence, inFrame, n, media, transmits, order,
+                                                              lambda_nm[i])
+                                         : 1.0;
+        if (transmits || isGlass(m) || m.gratingTransmits)
+            mm[i] = glassDeltaMueller(m, media, cosIn, dot(n, outgoing), transmits, lambda_nm[i], orderWeight);
+        else mm[i] = coatedDeltaMueller(m, beam, cosIn, lambda_nm[i], orderWeight);
+    }
+    beamApply(beam, mm[0], mm[1], mm[2], mm[3]);
+    beamScale(beam, vec4(1.0 / max(probability, 1e-20)));
+    beam.coherence = transferCoherence(beam.coherence, inFrame, outFrame, nLight);
+    beam.frame = outFrame;
+}
+#endif
