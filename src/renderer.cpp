@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -137,7 +138,28 @@ void RenderOptions::validate() const {
 }
 
 namespace {
-bool unlit(const Scene& scene) { return scene.lights.empty() && scene.emissiveTriangles.empty(); }
+// Whether a scene brings too little light of its own to be seen: no punctual light, no
+// environment, and no emitter meant as a light. Files made for viewers' image-based
+// lighting often carry emissive details (a helmet's lamps, a test sheet's labels, a
+// car's lamps) that light nothing else: core glTF emission (at most 1) through an
+// emissive texture. An emitter counts as a light when KHR_materials_emissive_strength
+// lifts it above 1, or when it is a uniform (untextured) panel whose power, spread over
+// the scene's bounding box, would give at least kFaintExitance there (docs/decisions.md
+// "Scenes"). Every built-in scene has such a light.
+constexpr float kFaintExitance = 0.05f;
+bool faintlyLit(const Scene& scene) {
+    if (!scene.lights.empty() || scene.environment) return false;
+    for (const Material& m : scene.materials) {
+        const glm::vec3 e = m.emission();
+        if (std::max({e.r, e.g, e.b}) > 1.0f) return false;
+    }
+    float panelPower = 0.0f;
+    for (const EmissiveTriangle& t : scene.emissiveTriangles)
+        if (!scene.materials.at(scene.triangleMaterial.at(t.triangle)).emissiveTexture.valid()) panelPower += t.power;
+    const glm::vec3 extent = glm::max(scene.bounds.extent(), glm::vec3(1e-6f));
+    const float boxArea = 2.0f * (extent.x * extent.y + extent.y * extent.z + extent.z * extent.x);
+    return panelPower < kFaintExitance * boxArea;
+}
 // The per-pixel buffers the passes bind whole (g-buffer, accumulation) must fit the
 // device's storage-buffer range: a clear error before any allocation, not an internal one.
 void checkImageFitsDevice(const vk::Context& context, const RenderOptions& o) {
@@ -149,20 +171,24 @@ void checkImageFitsDevice(const vk::Context& context, const RenderOptions& o) {
                      std::to_string(bytes >> 20) + " MiB per-pixel buffers; this device binds at most " +
                      std::to_string(limit >> 20) + " MiB (" + std::to_string(limit / perPixel) + " pixels)");
 }
+std::string unlitReason(const Scene& scene) {
+    return scene.emissiveTriangles.empty() ? " has no lights (no KHR_lights_punctual, no emitter, no environment)"
+                                           : " has no lights but emissive details (no KHR_lights_punctual, no "
+                                             "environment, no emitter above core glTF strength)";
+}
+// The environment as the EXR header names it: its name, and its intensity and rotation
+// where they are not 1 and 0.
+std::string describe(const Environment& env) {
+    std::string text = env.name;
+    char part[64];
+    if (env.intensity != 1.0f) std::snprintf(part, sizeof part, ", intensity %g", env.intensity), text += part;
+    if (env.rotation_deg != 0.0f) std::snprintf(part, sizeof part, ", rotated %g deg", env.rotation_deg), text += part;
+    return text;
+}
 bool needsDefaultLight(const Scene& scene, const RenderOptions& options) {
-    return options.defaultLight && frame::transportsLight(options.mode) && unlit(scene);
+    return options.defaultLight && frame::transportsLight(options.mode) && faintlyLit(scene);
 }
 }  // namespace
-
-PunctualLight defaultKeyLight(const Camera& camera) {
-    PunctualLight light;
-    light.name = "huygens default key light";
-    light.type = LightType::Directional;
-    light.intensity = 0.8f * std::numbers::pi_v<float>;
-    const glm::vec3 travelInCamera = glm::normalize(glm::vec3(0.4f, -0.5f, -1.0f));  // camera looks down -Z
-    light.direction = glm::normalize(glm::mat3(camera.worldFromCamera) * travelInCamera);
-    return light;
-}
 
 struct Renderer::Impl {
     Impl(Engine& engine, const Scene& scene, const RenderOptions& opts)
@@ -170,9 +196,12 @@ struct Renderer::Impl {
           options((opts.validate(), checkImageFitsDevice(context, opts), opts)),
           sceneName(scene.name),
           camera(scene.selectCamera(opts.camera, float(opts.width) / float(opts.height))),
-          defaultLights(needsDefaultLight(scene, opts) ? std::vector<PunctualLight>{defaultKeyLight(camera)}
-                                                       : std::vector<PunctualLight>{}),
-          gpuScene(context, scene, defaultLights, options.specializeShaders),
+          defaultEnvironment(needsDefaultLight(scene, opts) ? std::optional<Environment>(Environment::studio())
+                                                            : std::nullopt),
+          environmentName(scene.environment    ? describe(*scene.environment)
+                          : defaultEnvironment ? describe(*defaultEnvironment)
+                                               : std::string()),
+          gpuScene(context, scene, defaultEnvironment ? &*defaultEnvironment : nullptr, options.specializeShaders),
           pixelCount(std::size_t(opts.width) * std::size_t(opts.height)),
           frame(context, "frame constants", sizeof(gpu::FrameConstants), vk::MemoryUse::Upload),
           gbuffer(context, "gbuffer", pixelCount * sizeof(gpu::GBufferTexel)),
@@ -184,12 +213,12 @@ struct Renderer::Impl {
           accumulatePass(context, {&frame, &gbuffer, &albedo, &modePipeline->radiance(), &gpuScene}, &accum),
           sequence(context),
           timer(context) {
-        if (!defaultLights.empty())
-            warnings.push_back(scene.name +
-                               " has no lights (no emissive material, no KHR_lights_punctual): lit by a "
-                               "default white key light over the camera's shoulder");
-        else if (modePipeline->transportsLight() && unlit(scene))
-            warnings.push_back(scene.name + " has no lights and the default light is off: the image is black");
+        if (defaultEnvironment)
+            warnings.push_back(scene.name + unlitReason(scene) +
+                               ": lit by the default studio environment (choose one with --env FILE or "
+                               "Scene::environment; none with --env none or RenderOptions::defaultLight = false)");
+        else if (modePipeline->transportsLight() && faintlyLit(scene))
+            warnings.push_back(scene.name + unlitReason(scene) + " and the default light is off: the image is dark");
         randomIndex = opts.firstSample;
         initialWorldFromCamera = camera.worldFromCamera;
         orbitCentre = scene.bounds.empty() ? glm::vec3(0.0f) : scene.bounds.center();
@@ -345,7 +374,8 @@ struct Renderer::Impl {
     RenderOptions options;
     std::string sceneName;
     Camera camera;
-    std::vector<PunctualLight> defaultLights;  // added to the scene's (none, or the key light)
+    std::optional<Environment> defaultEnvironment;  // the studio, for a scene that brings no light
+    std::string environmentName;                    // the environment in use, described ("" for none)
     GpuScene gpuScene;
     std::vector<std::string> warnings;
     std::size_t pixelCount;
@@ -387,7 +417,8 @@ ImageMetadata Renderer::metadata() const {
     m.extra["camera"] = impl_->camera.name;
     m.extra["device"] = impl_->context.info().name;
     m.extra["mode"] = modeName(impl_->options.mode);
-    if (!impl_->defaultLights.empty()) m.extra["lighting"] = "default key light (the scene has no lights)";
+    if (impl_->defaultEnvironment) m.extra["lighting"] = "default studio environment (the scene brings no light)";
+    if (!impl_->environmentName.empty()) m.extra["environment"] = impl_->environmentName;
     impl_->modePipeline->describe(m, impl_->frameIndex);
     return m;
 }

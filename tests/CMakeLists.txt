@@ -28,6 +28,7 @@ huygens_gtest(huygens_unit_tests unit
   scene/grating_extras_test.cpp
   scene/grating_planes_test.cpp
   scene/metal_extras_test.cpp
+  scene/environment_test.cpp
   scene/scene_features_test.cpp
   io/exr_test.cpp
   vk/workgroups_test.cpp)
@@ -47,6 +48,7 @@ huygens_gtest(huygens_gpu_tests gpu
   passes/plt_test.cpp
   passes/grating_connection_test.cpp
   passes/emission_test.cpp
+  passes/environment_light_test.cpp
   renderer_test.cpp)
 
 # Analytic checks of the GLSL optics libraries (docs/physics.md "Checks"), one binary per library so

@@ -1,5 +1,5 @@
 // The Renderer's own decisions (src/renderer.cpp): a scene without any light is lit by
-// the default key light, and says so; without it, the image is black and says so; the
+// the default studio environment, and says so; without it, the image is black and says so; the
 // passes are specialized for the scene's features without changing the image.
 #include <gtest/gtest.h>
 
@@ -7,6 +7,7 @@
 #include <string>
 
 #include "huygens/renderer.hpp"
+#include "support/environment_reference.hpp"
 #include "support/gpu_test.hpp"
 
 namespace huygens {
@@ -53,17 +54,38 @@ glm::dvec3 meanCoveredRgb(const Image& image) {
 
 class RendererTest : public testing::GpuTest {};
 
-TEST_F(RendererTest, SceneWithoutLightsGetsTheDefaultKeyLightAndSaysSo) {
+TEST_F(RendererTest, SceneWithoutLightsGetsTheStudioAndSaysSo) {
     const Scene scene = unlitWall();
     Renderer renderer(engine(), scene, smallPlt());
     renderer.renderFrame();
     ASSERT_EQ(renderer.warnings().size(), 1u);
     EXPECT_NE(renderer.warnings()[0].find("no lights"), std::string::npos) << renderer.warnings()[0];
     EXPECT_EQ(renderer.metadata().extra.count("lighting"), 1u);
-    // Irradiance 0.8π at cos θ = 1/|(0.4, 0.5, 1)| on albedo 0.8: radiance 0.8 · 0.8 · cos θ.
-    const double expected = 0.8 * 0.8 / std::sqrt(0.4 * 0.4 + 0.5 * 0.5 + 1.0);
+    // The wall (albedo 0.8, facing +Z) reflects 0.8 of the studio's cosine-weighted
+    // radiance over its front hemisphere; the wall itself hides the back one.
+    const double expected = 0.8 * testing::lambertianRadiance(Environment::studio(), {0.0, 0.0, 1.0}).g;
     const glm::dvec3 mean = meanCoveredRgb(renderer.image());
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(mean[c], expected, 0.1 * expected) << "channel " << c;
+}
+
+// Emission at core glTF strength through an emissive texture is a detail, not a light:
+// such a scene gets the studio too; an emitter above strength 1 is a light.
+TEST_F(RendererTest, EmissiveDetailsAreNotLights) {
+    Scene scene = unlitWall();
+    Material label = scene.materials[0];
+    label.emissiveFactor = glm::vec3(1.0f);
+    label.emissiveTexture.index = 0;
+    scene.textures.push_back({"label", 1, 1, {255, 255, 255, 255}});
+    scene.materials.push_back(label);
+    scene.triangleMaterial = {0, 1};
+    scene.finalize();
+    ASSERT_FALSE(scene.emissiveTriangles.empty());
+    RenderOptions options = smallPlt();
+    options.samplesPerPixel = 1;
+    EXPECT_EQ(Renderer(engine(), scene, options).metadata().extra.count("lighting"), 1u);
+    scene.materials[1].emissiveStrength = 5.0f;
+    scene.finalize();
+    EXPECT_EQ(Renderer(engine(), scene, options).metadata().extra.count("lighting"), 0u);
 }
 
 TEST_F(RendererTest, WithoutTheDefaultLightAnUnlitSceneIsBlackAndSaysSo) {
@@ -73,7 +95,7 @@ TEST_F(RendererTest, WithoutTheDefaultLightAnUnlitSceneIsBlackAndSaysSo) {
     Renderer renderer(engine(), scene, options);
     renderer.renderFrame();
     ASSERT_EQ(renderer.warnings().size(), 1u);
-    EXPECT_NE(renderer.warnings()[0].find("black"), std::string::npos) << renderer.warnings()[0];
+    EXPECT_NE(renderer.warnings()[0].find("dark"), std::string::npos) << renderer.warnings()[0];
     EXPECT_EQ(meanCoveredRgb(renderer.image()), glm::dvec3(0.0));
 }
 

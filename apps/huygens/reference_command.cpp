@@ -55,6 +55,9 @@ std::map<std::string, std::string> fingerprint(const RenderArgs& args) {
             {"camera", o.camera.value_or("default")},
             {"polarizer", o.polarizer ? describe(*o.polarizer) : "none"},
             {"default-light", o.defaultLight ? "on" : "off"},
+            {"env", args.environment.empty() ? "scene" : args.environment},
+            {"env-intensity", std::to_string(args.environmentIntensity.value_or(1.0f))},
+            {"env-rotation", std::to_string(args.environmentRotation.value_or(0.0f))},
             {"grating-connections", o.gratingConnections ? "on" : "off"},
             {"aov", aovs.empty() ? "none" : aovs},
             {"software", versionString()}};
@@ -169,7 +172,7 @@ int runReference(ReferenceArgs& a) {
     const int stopAt = a.pauseAfter > 0 ? std::min(target, acc.samples + a.pauseAfter) : target;
     const int firstOfRun = acc.samples;
 
-    Scene scene = loadScene(args.scene);
+    Scene scene = loadScene(args);
     printWarnings(scene.warnings, args.quiet);
     Engine engine(args.device.engineOptions());
     std::unique_ptr<Renderer> renderer;

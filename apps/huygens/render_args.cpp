@@ -1,8 +1,9 @@
 #include "render_args.hpp"
 
-#include <unistd.h>
-
+#include <cmath>
 #include <cstdio>
+
+#include <unistd.h>
 
 namespace huygens::cli {
 
@@ -66,8 +67,16 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& args, bool reference) {
                         "preview (no light transport), plt (Physical Light Transport), temporal or spatiotemporal "
                         "(PLT with reservoir resampling of beams); default: plt, spatiotemporal when --frames > 1");
     if (!reference) addResamplingOptions(cmd, args);
+    cmd->add_option("--env", args.environment,
+                    "Environment light: an equirectangular .exr or .hdr map, constant:R,G,B (a uniform sky), or "
+                    "none (no environment, and no default lighting); default: the scene's own, else, for a scene "
+                    "that brings no light, a neutral studio");
+    cmd->add_option("--env-intensity", args.environmentIntensity, "Scales the --env radiance (default 1)");
+    cmd->add_option("--env-rotation", args.environmentRotation,
+                    "Turns the --env map about +Y, in degrees (default 0: the map's centre looks along -Z)");
     cmd->add_flag("!--no-default-light", args.render.defaultLight,
-                  "Render a scene without lights black instead of lighting it with a default key light");
+                  "Render a scene that brings no light (or only emissive details) dark instead of lighting it "
+                  "with the default studio environment");
     cmd->add_flag("!--no-specialize", args.render.specializeShaders,
                   "One pipeline with every material feature for any scene, instead of pipelines compiled for this "
                   "scene's features (slower to run, but one shader compile serves every scene)");
@@ -120,11 +129,54 @@ void checkOutputPath(const std::filesystem::path& path, const char* what, const 
                          "' is not writable");
 }
 
-Scene loadScene(const std::string& argument) {
+namespace {
+Scene loadSceneFile(const std::string& argument) {
     if (argument.empty()) return Scene::builtin(Scene::defaultBuiltin());
     const std::string prefix = "builtin:";
     if (argument.rfind(prefix, 0) == 0) return Scene::builtin(argument.substr(prefix.size()));
     return Scene::load(argument);
+}
+
+// --env constant:R,G,B (or constant:V for grey).
+Environment constantEnvironment(const std::string& spec) {
+    const std::string values = spec.substr(std::string("constant:").size());
+    float rgb[3];
+    char extra = 0;
+    const int n = std::sscanf(values.c_str(), "%f,%f,%f%c", &rgb[0], &rgb[1], &rgb[2], &extra);
+    if (n == 1 && values.find(',') == std::string::npos)
+        rgb[1] = rgb[2] = rgb[0];
+    else if (n != 3)
+        throw InputError("--env '" + spec.substr(0, 64) +
+                         "': expected constant:R,G,B (or constant:V), e.g. constant:1,1,1");
+    for (float v : rgb)
+        if (!std::isfinite(v) || v < 0.0f || v > 1e6f)
+            throw InputError("--env '" + spec.substr(0, 64) + "': radiance must be in [0, 1e6]");
+    return Environment::constant(glm::vec3(rgb[0], rgb[1], rgb[2]));
+}
+}  // namespace
+
+Scene loadScene(const RenderArgs& args) {
+    Scene scene = loadSceneFile(args.scene);
+    const std::string& env = args.environment;
+    if (env == "none")
+        scene.environment.reset();
+    else if (env.rfind("constant:", 0) == 0)
+        scene.environment = constantEnvironment(env);
+    else if (!env.empty())
+        scene.environment = Environment::load(env);
+    if ((args.environmentIntensity || args.environmentRotation) && (env.empty() || env == "none"))
+        throw InputError("--env-intensity and --env-rotation need --env FILE or --env constant:R,G,B");
+    if (args.environmentIntensity) {
+        if (!std::isfinite(*args.environmentIntensity) || *args.environmentIntensity < 0.0f ||
+            *args.environmentIntensity > 1e6f)
+            throw InputError("--env-intensity must be in [0, 1e6]");
+        scene.environment->intensity = *args.environmentIntensity;
+    }
+    if (args.environmentRotation) {
+        if (!std::isfinite(*args.environmentRotation)) throw InputError("--env-rotation must be a finite angle");
+        scene.environment->rotation_deg = *args.environmentRotation;
+    }
+    return scene;
 }
 
 void printWarnings(const std::vector<std::string>& warnings, bool quiet) {

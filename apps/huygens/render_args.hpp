@@ -24,6 +24,9 @@ struct RenderArgs {
     std::string bias = "unbiased";
     std::string jitter = "auto";
     std::string target;
+    std::string environment;  // --env: a file, constant:R,G,B, none, or "" (the scene's / the default)
+    std::optional<float> environmentIntensity;
+    std::optional<float> environmentRotation;
     std::optional<float> polarizerAngle;
     float polarizerStrength = 1.0f;
     bool halfFloat = false;
@@ -40,8 +43,9 @@ void prepareRenderOptions(RenderArgs& args);
 // Fails before a long render, not after it: the output must be a writable `extension` file.
 void checkOutputPath(const std::filesystem::path& path, const char* what, const char* extension);
 
-// A scene file, builtin:NAME, or (empty) the default built-in scene.
-Scene loadScene(const std::string& argument);
+// A scene file, builtin:NAME, or (empty) the default built-in scene, with the lighting
+// of --env, --env-intensity and --env-rotation applied.
+Scene loadScene(const RenderArgs& args);
 
 // An option error in the words of the command line: the library names a RenderOptions or
 // EngineOptions field, the CLI its flag ("--spp 0 must be at least 1").

@@ -54,7 +54,7 @@ int runRender(RenderArgs& args) {
     checkOutputPath(pattern ? frameFile(*pattern, 0) : args.output, "output", ".exr");
     if (!args.preview.empty()) checkOutputPath(args.preview, "preview", ".png");
 
-    Scene scene = loadScene(args.scene);
+    Scene scene = loadScene(args);
     printWarnings(scene.warnings, args.quiet);
     Engine engine(args.device.engineOptions());
     Renderer renderer(engine, scene, args.render);

@@ -94,9 +94,10 @@ struct HUYGENS_API RenderOptions {
     enum class Jitter { Auto, On, Off } jitter = Jitter::Auto;
     float orbitDegreesPerFrame = 0.0f;  // camera turns about the vertical axis through the scene centre
     float orbitStartDegrees = 0.0f;     // ... starting this far along
-    // A scene with no lights (no emissive material, no KHR_lights_punctual) would render
-    // black: it is lit by a default key light over the first camera's shoulder instead
-    // (Renderer::warnings says so). false: render it unlit, black, with the warning.
+    // A scene that brings no light of its own (no KHR_lights_punctual, no environment,
+    // and no emitters or only faint ones: files made for image-based lighting) would
+    // render black: it is lit by Environment::studio() instead (Renderer::warnings says
+    // so). false: render it as it is, with the warning.
     bool defaultLight = true;
     // Compile each pass for the features the scene's materials and lights have (thin
     // film, gratings, glass, ...), leaving the rest of the code out: on lavapipe, which
@@ -108,11 +109,6 @@ struct HUYGENS_API RenderOptions {
     // Throws InputError naming the first absurd value.
     void validate() const;
 };
-
-// The light a scene without any gets when RenderOptions::defaultLight is set: white,
-// directional, from over the camera's upper-left shoulder, irradiance 0.8π so that a
-// white Lambertian surface facing it reads about 0.8.
-HUYGENS_API PunctualLight defaultKeyLight(const Camera& camera);
 
 struct PassTiming {
     std::string pass;

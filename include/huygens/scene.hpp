@@ -105,6 +105,36 @@ struct PunctualLight {  // KHR_lights_punctual, in world space
     glm::vec3 direction{0.0f, 0.0f, -1.0f};  // the direction light travels, unit length
 };
 
+// Light from infinitely far in every direction: an equirectangular (latitude-longitude)
+// map of linear RGB radiance, +Y up. Texel (u, v) of a width x height map looks along
+// θ = π (v + 0.5) / height from +Y and φ = 2π ((u + 0.5) / width − 0.5) about +Y from −Z
+// toward +X, so the map's centre looks along −Z (the glTF camera's default view);
+// rotation_deg turns the map about +Y. Unpolarized; docs/physics.md "Environment light".
+struct HUYGENS_API Environment {
+    std::string name;  // the file, "constant:R,G,B" or "studio"
+    int width = 0;
+    int height = 0;
+    std::vector<glm::vec3> radiance;  // width*height, row 0 the zenith row
+    float intensity = 1.0f;           // scales every texel
+    float rotation_deg = 0.0f;
+
+    // Reads a .exr (its R, G, B channels) or a .hdr (Radiance RGBE). Maps larger than
+    // kMaxWidth x kMaxHeight are box-filtered down by halves until they fit. Throws
+    // InputError with one line naming the file and the problem (missing, unreadable,
+    // empty, not 2:1-ish, non-finite or negative texels).
+    static Environment load(const std::filesystem::path& path);
+    // A uniform sky of this radiance.
+    static Environment constant(const glm::vec3& rgb);
+    // The default lighting of scenes that bring none: a neutral grey studio (a soft
+    // overhead key, a dimmer fill, a brighter upper hemisphere than lower).
+    static Environment studio();
+    // Throws InputError naming the field of a value out of range.
+    void validate() const;
+
+    static constexpr int kMaxWidth = 2048;
+    static constexpr int kMaxHeight = 1024;
+};
+
 struct Camera {
     std::string name;
     glm::mat4 worldFromCamera{1.0f};  // camera looks down -Z, +Y up (glTF convention)
@@ -144,6 +174,7 @@ struct HUYGENS_API Scene {
     std::vector<Material> materials;              // never empty: [0] may be the default
     std::vector<Texture> textures;
     std::vector<PunctualLight> lights;
+    std::optional<Environment> environment;  // none: no light from infinity
     std::vector<Camera> cameras;
     std::vector<EmissiveTriangle> emissiveTriangles;
     std::vector<AliasSlot> emissiveAlias;  // one slot per emissive triangle

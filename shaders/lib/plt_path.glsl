@@ -4,6 +4,7 @@
 #define HUYGENS_PLT_PATH_GLSL
 #include "shared/plt_layout.h"
 #include "lib/bvh.glsl"
+#include "lib/environment.glsl"
 #include "lib/materials/materials.glsl"
 #include "lib/random.glsl"
 

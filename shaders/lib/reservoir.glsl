@@ -8,6 +8,7 @@
 #include "lib/beam.glsl"
 #include "lib/detector.glsl"
 #include "lib/emission.glsl"
+#include "lib/environment.glsl"
 #include "lib/materials/materials.glsl"
 #include "lib/punctual_lights.glsl"
 #include "lib/spectrum.glsl"
@@ -165,7 +166,8 @@ void addStoredBeam(inout Reservoir r, Beam b, bool heroOnly, uint beamsPerPixel)
 
 // A light sample's emission as lib/spectrum.glsl emissionSpectrum takes it (coefficients
 // xyz, scale w): an area light's at its point x2 (emitter: the emissive triangle, GPU
-// order), or a punctual light's (light: its index) × its falloff at the receiver x1.
+// order), a punctual light's (light: its index) × its falloff at the receiver x1, or the
+// environment's along x2 (light: kEnvironmentLight).
 // A spectrum, not values: the final pass reads light samples at the receiver's own
 // wavelengths (docs/resampling.md "Wavelengths"), several sets of them.
 // kind: kSampleSurface, kSamplePointLight or kSampleDirectional.
@@ -175,6 +177,8 @@ vec4 lightSampleSpectrum(uint kind, uint emitter, uint light, vec3 x2, vec3 x1) 
         if (!hasEmissiveTexture(material)) return materialSpectra[material].emission;
         return surfaceEmission(material, surfaceAt(emitter, barycentricsOf(emitter, x2)).uv);
     }
+    // x2 of a directional sample is the direction toward it.
+    if (hasEnvironment() && kind == kSampleDirectional && light == kEnvironmentLight) return environmentEmission(x2);
     GpuPunctualLight l = punctualLights[light];
     float falloff = kind == kSamplePointLight ? punctualFalloff(l, x1) : 1.0;
     return vec4(l.spectrum, l.spectrumScale * falloff);

@@ -23,6 +23,10 @@ layout(set = 0, binding = SCENE_BINDING + kScenePunctualLights, scalar) readonly
 layout(set = 0, binding = SCENE_BINDING + kSceneGratings, scalar) readonly buffer GratingBuffer { GpuGrating materialGratings[]; };
 layout(set = 0, binding = SCENE_BINDING + kSceneUpliftTable, scalar) readonly buffer UpliftBuffer { float upliftTable[]; };
 layout(set = 0, binding = SCENE_BINDING + kSceneGratingPlanes, scalar) readonly buffer GratingPlaneBuffer { GpuGratingPlane gratingPlanes[]; };
+layout(set = 0, binding = SCENE_BINDING + kSceneEnvironment, scalar) readonly buffer EnvironmentBuffer {
+    GpuEnvironmentInfo environmentInfo;
+    GpuEnvironmentTexel environmentTexels[];
+};
 
 GpuTriangle loadTriangle(uint index) {
     int base = int(3u * index);

@@ -84,15 +84,15 @@ float triangleArea(uint triangleIndex) {
 
 // Octahedral encoding of unit vectors in 32 bits (2 x snorm16).
 vec2 octWrap(vec2 v) { return (1.0 - abs(v.yx)) * vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0); }
-uint packDirection(vec3 d) {
+vec2 octEncode(vec3 d) {
     d /= abs(d.x) + abs(d.y) + abs(d.z);
-    vec2 e = d.z >= 0.0 ? d.xy : octWrap(d.xy);
-    return packSnorm2x16(e);
+    return d.z >= 0.0 ? d.xy : octWrap(d.xy);
 }
-vec3 unpackDirection(uint bits) {
-    vec2 e = unpackSnorm2x16(bits);
+vec3 octDecode(vec2 e) {
     vec3 d = vec3(e, 1.0 - abs(e.x) - abs(e.y));
     if (d.z < 0.0) d.xy = octWrap(d.xy);
     return normalize(d);
 }
+uint packDirection(vec3 d) { return packSnorm2x16(octEncode(d)); }
+vec3 unpackDirection(uint bits) { return octDecode(unpackSnorm2x16(bits)); }
 #endif

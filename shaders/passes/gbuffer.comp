@@ -40,7 +40,7 @@ void main() {
     texel.geometricNormal = vec3(0.0);
     texel.triangle = kInvalidIndex;
     texel.prevPixel = vec2(pixel) + 0.5;
-    texel.barycentrics = vec2(0.0);
+    texel.barycentrics = octEncode(ray.direction);  // what the solve pass sees of the environment
     vec4 surfaceAlbedo = vec4(0.0);
 
     if (hit.triangle != kInvalidIndex) {

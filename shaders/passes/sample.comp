@@ -72,7 +72,7 @@ void main() {
         Hit hit = traceClosest(ray, 1.0 / 0.0);
         if (hit.truncated) atomicAdd(stats.truncatedRays, 1u);
         if (hit.triangle == kInvalidIndex) {
-            v.lobe |= kVertexLast;  // escaped: no environment light yet
+            v.lobe |= kVertexLast | (hasEnvironment() ? kVertexNextIsEnvironment : 0u);  // escaped
             vertices[slot * kPathSlots + depth] = v;
             break;
         }

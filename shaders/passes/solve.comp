@@ -111,11 +111,13 @@ void carry(inout Beam beam, uint from, uint lastScatter, bool nee, inout bool he
     beamPropagate(beam, distance(path[lastScatter].position, receiver));
 }
 
-// How often NEE picks the area lights rather than one punctual light.
+// NEE picks one of: the area lights (choice 0), each punctual light, the environment
+// (the last choice), uniformly.
 bool hasAreaLights() { return sceneHas(kSceneFeatureAreaLights) && tile.emissiveCount > 0u; }
 uint punctualLightCount() { return sceneHas(kSceneFeaturePunctualLights) ? tile.lightCount : 0u; }
-uint lightChoices() { return (hasAreaLights() ? 1u : 0u) + punctualLightCount(); }
+uint lightChoices() { return (hasAreaLights() ? 1u : 0u) + punctualLightCount() + (hasEnvironment() ? 1u : 0u); }
 float areaLightShare() { return hasAreaLights() ? 1.0 / float(lightChoices()) : 0.0; }
+float environmentShare() { return hasEnvironment() ? 1.0 / float(lightChoices()) : 0.0; }
 
 // One light sample for vertex i: the beam arriving at i (unscattered, not divided by any
 // pdf), where it comes from, and how likely NEE was to pick it.
@@ -124,7 +126,7 @@ struct LightSample {
     vec3 point;      // light point, light position, or (directional) the direction to it
     vec3 normal;     // area lights: the light's geometric normal
     uint kind;       // kSampleSurface, kSamplePointLight, kSampleDirectional
-    uint light;      // punctual light index
+    uint light;      // punctual light index, or kEnvironmentLight
     uint emitter;    // area lights: the emissive triangle (GPU order)
     float pdf;       // solid angle (area lights) or the choice probability (punctual)
     vec3 toLight;
@@ -156,9 +158,22 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
     uint choice = min(uint(nextRandom(rng) * float(choices)), choices - 1u);
     float lightDistance;
     Coherence coherence;
-    // Without punctual lights the choice is always the area lights (the other side of
-    // the branch compiles out).
-    if (hasAreaLights() && (choice == 0u || !sceneHas(kSceneFeaturePunctualLights))) {
+    // Without punctual lights the choice is always the area lights or the environment
+    // (the other side of the branch compiles out).
+    if (hasEnvironment() && choice == choices - 1u) {
+        float pdfDirection;
+        vec4 u = vec4(nextRandom(rng), nextRandom(rng), nextRandom(rng), nextRandom(rng));
+        ls.toLight = sampleEnvironment(u, pdfDirection);
+        if (!(pdfDirection > 0.0) || !lightSideReachable(i, ls.toLight)) return false;
+        ls.pdf = environmentShare() * pdfDirection;
+        ls.emission = environmentEmission(ls.toLight);
+        lightDistance = 1e30;
+        coherence = environmentCoherence(pdfDirection);
+        ls.point = ls.toLight;
+        ls.normal = vec3(0.0);
+        ls.kind = kSampleDirectional;
+        ls.light = kEnvironmentLight;
+    } else if (hasAreaLights() && (choice == 0u || !sceneHas(kSceneFeaturePunctualLights))) {
         float pdfArea;
         SurfacePoint light = sampleAreaLightPoint(rng, pdfArea);
         ls.toLight = light.position - position;
@@ -224,7 +239,7 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
 // direction, over the light's pdf.
 float nextEventWeight(uint i, LightSample ls) {
     float misWeight = 1.0;
-    if (ls.kind == kSampleSurface) {
+    if (ls.kind == kSampleSurface || (hasEnvironment() && ls.light == kEnvironmentLight)) {
         float pdfLobe = materialPdf(path[i].material, path[i].normal, path[i].toViewer, ls.toLight,
                                     wavelengths.lambda_nm.x);
         misWeight = ls.pdf / (ls.pdf + pdfLobe);
@@ -383,6 +398,23 @@ bool emitterBeam(uint i, out Beam beam) {
 }
 
 bool emitterHitAt(uint i, uint count) { return (path[i].lobe & kVertexNextIsEmitter) != 0u && i + 1u < count; }
+bool environmentHitAt(uint i) { return hasEnvironment() && (path[i].lobe & kVertexNextIsEnvironment) != 0u; }
+
+// The environment's light arriving at vertex i along its sampled ray, which left the
+// scene: MIS-weighted against NEE from i where NEE could have sampled the direction.
+bool environmentBeam(uint i, out Beam beam) {
+    vec3 toLight = unpackDirection(vertices[slotBase + i].direction);
+    float pdfDirection = environmentPdf(toLight);
+    float misWeight = 1.0;
+    if ((path[i].lobe & kVertexDelta) == 0u && hasNonDeltaLobe(path[i].material)) {
+        float pdfLobe = vertices[slotBase + i].pdf;  // without the survival probability
+        misWeight = pdfLobe / (pdfLobe + environmentShare() * pdfDirection);
+    }
+    vec4 value = emissionSpectrum4(environmentEmission(toLight), wavelengths.lambda_nm) * misWeight;
+    if (all(equal(value, vec4(0.0)))) return false;
+    beam = sourceBeam(value, -toLight, environmentCoherence(pdfDirection));  // from infinitely far
+    return true;
+}
 
 // The beam of one light event at vertex i, arriving at i (unscattered) and weighted:
 // NEE from i (MIS-weighted, divided by the light's pdf), or the emitter that i's sampled
@@ -395,6 +427,7 @@ bool eventBeam(uint i, bool nee, uint count, inout RandomStream rng, out Beam be
         beamScale(beam, vec4(nextEventWeight(i, ls)));
         return true;
     }
+    if (environmentHitAt(i)) return environmentBeam(i, beam);
     return emitterHitAt(i, count) && emitterBeam(i, beam);
 }
 
@@ -462,6 +495,21 @@ void finishCandidate(inout Reservoir r, float pdf, Receiver rc) {
     if (!kept) r.h.info = kSampleNone;
 }
 
+// The environment where the camera ray left the scene (the g-buffer keeps its direction),
+// seen directly at kEmissionSpectra wavelength sets.
+vec3 environmentSeen(uvec2 pixel, uint pixelIndex) {
+    vec3 toLight = octDecode(gbuffer[pixelIndex].barycentrics);
+    RandomStream pathRng = pathStream(pixel, tile.sampleIndex, frame.seed);
+    Receiver camera;
+    camera.position = cameraPosition();
+    uint invalid = 0u;
+    vec3 rgb = measureSourceSets(environmentEmission(toLight), 1.0, -toLight, environmentCoherence(environmentPdf(toLight)),
+                                 false, kEmissionSpectra, camera, nextRandom(pathRng), cameraPosition(),
+                                 frame.worldFromCamera[0].xyz, tile, invalid);
+    if (invalid > 0u) atomicAdd(stats.invalidBeams, invalid);
+    return rgb;
+}
+
 void storeEmpty(uint pixelIndex) {
     for (uint layer = 0u; layer < kReservoirLayers; ++layer) storeTo(currentStore(resampling, layer), pixelIndex, emptyReservoir());
 }
@@ -474,7 +522,7 @@ void main() {
     uint count = min(vertexCounts[slot], kPathSlots);
     bool resample = kResamplingPipeline != 0u && tile.resample != 0u;
     if (count == 0u) {
-        radiance[pixelIndex] = vec4(0.0);
+        radiance[pixelIndex] = vec4(hasEnvironment() ? environmentSeen(pixel, pixelIndex) : vec3(0.0), 0.0);
         if (resample) storeEmpty(pixelIndex);
         return;
     }

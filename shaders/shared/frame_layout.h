@@ -55,7 +55,8 @@ struct GBufferTexel {
     vec3 geometricNormal; // facing the camera
     uint triangle;        // GPU order; kInvalidIndex where nothing was hit
     vec2 prevPixel;       // where x1 was in the previous frame (pixel coordinates)
-    vec2 barycentrics;    // of the hit in `triangle` (lib/surface.glsl surfaceAt)
+    vec2 barycentrics;    // of the hit in `triangle` (lib/surface.glsl surfaceAt); where nothing
+                          // was hit, the camera ray's direction (lib/surface.glsl octEncode)
 };
 HD_CHECK_SIZE(GBufferTexel, 64);
 HD_CHECK_OFFSET(GBufferTexel, shadingNormal, 16);

@@ -59,6 +59,7 @@ HD_CONST(uint, kVertexDelta, 1u << 16);          // sampled lobe is a delta: pdf
 HD_CONST(uint, kVertexDispersive, 1u << 17);     // collapse to the hero wavelength here
 HD_CONST(uint, kVertexNextIsEmitter, 1u << 18);  // the sampled ray hit an emitter
 HD_CONST(uint, kVertexLast, 1u << 19);           // path ends after this vertex
+HD_CONST(uint, kVertexNextIsEnvironment, 1u << 20);  // the sampled ray left the scene (environment light)
 
 // One scattering vertex of a backward path: 24 bytes. The position and normals are
 // rebuilt from the triangle and barycentrics, exactly as the intersection found them.

@@ -30,7 +30,8 @@ HD_CONST(uint, kScenePunctualLights, 8u);   // GpuPunctualLight
 HD_CONST(uint, kSceneGratings, 9u);         // GpuGrating per material
 HD_CONST(uint, kSceneUpliftTable, 10u);     // shared/uplift_table.h
 HD_CONST(uint, kSceneGratingPlanes, 11u);   // GpuGratingPlane
-HD_CONST(uint, kSceneBindingCount, 12u);
+HD_CONST(uint, kSceneEnvironment, 12u);     // GpuEnvironmentInfo, then GpuEnvironmentTexel[]
+HD_CONST(uint, kSceneBindingCount, 13u);
 
 // Geometry for intersection: 48 bytes.
 struct GpuTriangle {
@@ -134,6 +135,10 @@ struct GpuEmissiveTriangle {
 };
 HD_CHECK_SIZE(GpuEmissiveTriangle, 16);
 
+// The light index of the environment where a light index is stored (reservoirs' n2 of
+// a kSampleDirectional sample, the solve pass's light samples).
+HD_CONST(uint, kEnvironmentLight, 0xfffffffeu);
+
 struct GpuPunctualLight {
     vec3 position;
     uint type;           // 0 point, 1 spot, 2 directional
@@ -147,6 +152,31 @@ struct GpuPunctualLight {
     uint pad1;
 };
 HD_CHECK_SIZE(GpuPunctualLight, 64);
+
+// The environment light (include/huygens/scene.hpp Environment), at the start of its
+// buffer: 32 bytes, then width x height GpuEnvironmentTexel in the map's row order.
+struct GpuEnvironmentInfo {
+    uint width;
+    uint height;
+    uint texelCount;   // width x height; 0: the scene has no environment
+    float rotation_rad;  // about +Y
+    float pdfScale;    // texel pdf -> solid-angle pdf: width x height / (2π²) (÷ sin θ)
+    uint pad0;
+    uint pad1;
+    uint pad2;
+};
+HD_CHECK_SIZE(GpuEnvironmentInfo, 32);
+
+// One texel: its radiance as lib/spectrum.glsl emissionSpectrum takes it (× intensity),
+// and its slot of the alias table that picks texels ∝ luminance × sin θ: 32 bytes.
+struct GpuEnvironmentTexel {
+    vec4 emission;      // sigmoid coefficients (xyz), scale (w)
+    float probability;  // of keeping this slot
+    uint alias;         // slot taken otherwise
+    float pdf;          // probability of choosing this texel
+    uint pad;
+};
+HD_CHECK_SIZE(GpuEnvironmentTexel, 32);
 
 HD_END_NAMESPACE
 #endif

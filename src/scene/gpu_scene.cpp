@@ -1,5 +1,7 @@
 #include "scene/gpu_scene.hpp"
 
+#include <cstring>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -87,9 +89,19 @@ vk::Buffer uploadArray(vk::Context& context, const char* name, const std::vector
     return buffer;
 }
 
+// The environment's buffer: its info, then its texels (lib/scene_buffers.glsl).
+vk::Buffer uploadEnvironment(vk::Context& context, const PackedEnvironment& environment) {
+    std::vector<std::byte> bytes(sizeof(gpu::GpuEnvironmentInfo) +
+                                 environment.texels.size() * sizeof(gpu::GpuEnvironmentTexel));
+    std::memcpy(bytes.data(), &environment.info, sizeof environment.info);
+    std::memcpy(bytes.data() + sizeof environment.info, environment.texels.data(),
+                environment.texels.size() * sizeof(gpu::GpuEnvironmentTexel));
+    return uploadArray(context, "scene environment", bytes);
+}
+
 }  // namespace
 
-PackedScene packScene(const Scene& scene, const std::vector<PunctualLight>& extraLights) {
+PackedScene packScene(const Scene& scene, const Environment* defaultEnvironment) {
     std::vector<BvhTriangle> input(scene.triangles.size());
     for (std::size_t i = 0; i < scene.triangles.size(); ++i) {
         const glm::uvec3 t = scene.triangles[i];
@@ -150,14 +162,13 @@ PackedScene packScene(const Scene& scene, const std::vector<PunctualLight>& extr
             gpu::kTriangleEmissive | (static_cast<std::uint32_t>(i) << gpu::kTriangleEmissiveSlotShift);
     }
     for (const PunctualLight& l : scene.lights) packed.lights.push_back(packLight(l));
-    for (const PunctualLight& l : extraLights) packed.lights.push_back(packLight(l));
+    packed.environment = packEnvironment(scene.environment ? &*scene.environment : defaultEnvironment);
     packed.features = sceneFeatures(packed);
     return packed;
 }
 
-GpuScene::GpuScene(vk::Context& context, const Scene& scene, const std::vector<PunctualLight>& extraLights,
-                   bool specialize) {
-    const PackedScene packed = packScene(scene, extraLights);
+GpuScene::GpuScene(vk::Context& context, const Scene& scene, const Environment* defaultEnvironment, bool specialize) {
+    const PackedScene packed = packScene(scene, defaultEnvironment);
     triangles_ = uploadArray(context, "scene triangles", packed.triangles);
     shading_ = uploadArray(context, "scene shading", packed.shading);
     nodes_ = uploadArray(context, "scene bvh nodes", packed.nodes);
@@ -175,6 +186,8 @@ GpuScene::GpuScene(vk::Context& context, const Scene& scene, const std::vector<P
     uplift_ =
         uploadArray(context, "uplift table",
                     scene.textures.empty() ? std::vector<float>{} : std::vector<float>(table.begin(), table.end()));
+    environment_ = uploadEnvironment(context, packed.environment);
+    hasEnvironment_ = packed.environment.info.texelCount > 0;
     triangleCount_ = static_cast<std::uint32_t>(packed.triangles.size());
     nodeCount_ = static_cast<std::uint32_t>(packed.nodes.size());
     materialCount_ = static_cast<std::uint32_t>(packed.materials.size());
@@ -203,8 +216,9 @@ std::vector<vk::Binding> GpuScene::bindings(std::uint32_t firstBinding) const {
             at(gpu::kScenePunctualLights, lights_),
             at(gpu::kSceneGratings, gratings_),
             at(gpu::kSceneUpliftTable, uplift_),
-            at(gpu::kSceneGratingPlanes, gratingPlanes_)};
+            at(gpu::kSceneGratingPlanes, gratingPlanes_),
+            at(gpu::kSceneEnvironment, environment_)};
 }
-static_assert(gpu::kSceneBindingCount == 12, "GpuScene::bindings lists every scene binding");
+static_assert(gpu::kSceneBindingCount == 13, "GpuScene::bindings lists every scene binding");
 
 }  // namespace huygens

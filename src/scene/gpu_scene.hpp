@@ -6,6 +6,7 @@
 
 #include "huygens/scene.hpp"
 #include "scene/bvh.hpp"
+#include "scene/environment_table.hpp"
 #include "shared/grating_layout.h"
 #include "shared/scene_layout.h"
 #include "vk/buffer.hpp"
@@ -30,17 +31,19 @@ struct PackedScene {
     std::vector<std::uint32_t> texels;
     std::vector<gpu::GpuEmissiveTriangle> emissive;
     std::vector<gpu::GpuPunctualLight> lights;
+    PackedEnvironment environment;
     std::uint32_t bvhDepth = 0;
     std::uint32_t features = 0;  // shared/scene_features.h bits (scene_features.cpp)
 };
-// extraLights: lights the renderer adds to the scene's own (the default key light).
-PackedScene packScene(const Scene& scene, const std::vector<PunctualLight>& extraLights = {});
+// The environment light is the scene's, else defaultEnvironment (the renderer's default
+// lighting of a scene that brings none), else none.
+PackedScene packScene(const Scene& scene, const Environment* defaultEnvironment = nullptr);
 
 class GpuScene {
 public:
     // specialize: the passes get the scene's feature mask (features()); else every
     // feature, so one pipeline serves every scene.
-    GpuScene(vk::Context& context, const Scene& scene, const std::vector<PunctualLight>& extraLights = {},
+    GpuScene(vk::Context& context, const Scene& scene, const Environment* defaultEnvironment = nullptr,
              bool specialize = true);
 
     // The scene's bindings for a pass whose scene bindings start at `firstBinding` (its
@@ -56,6 +59,7 @@ public:
     std::uint32_t textureCount() const { return textureCount_; }
     std::uint32_t emissiveCount() const { return emissiveCount_; }
     std::uint32_t lightCount() const { return lightCount_; }
+    bool hasEnvironment() const { return hasEnvironment_; }
     std::uint32_t gratingPlaneCount() const { return gratingPlaneCount_; }
     std::uint32_t bvhDepth() const { return bvhDepth_; }
     // The specialization constant of every scene pass (shared/scene_features.h).
@@ -64,9 +68,11 @@ public:
 private:
     vk::Buffer triangles_, shading_, nodes_, materials_, textures_, texels_, emissive_, lights_, spectra_, gratings_,
         gratingPlanes_;
-    vk::Buffer uplift_;  // shared/uplift_table.h
+    vk::Buffer uplift_;       // shared/uplift_table.h
+    vk::Buffer environment_;  // GpuEnvironmentInfo, then its texels
     std::uint32_t triangleCount_ = 0, nodeCount_ = 0, materialCount_ = 0, textureCount_ = 0;
     std::uint32_t emissiveCount_ = 0, lightCount_ = 0, gratingPlaneCount_ = 0, bvhDepth_ = 0, features_ = 0;
+    bool hasEnvironment_ = false;
 };
 
 }  // namespace huygens

@@ -119,6 +119,20 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
     EXPECT_FALSE(fs::exists(scratch("bad.exr"))) << "no output after a failure";
 }
 
+TEST(Cli, BadEnvironmentsAreOneLine) {
+    const std::string out = " -o " + scratch("env.exr").string();
+    expectOneLineError(run("render --env /no/such/sky.hdr" + out), "/no/such/sky.hdr");
+    expectOneLineError(run("render --env constant:1,2" + out), "constant:R,G,B");
+    expectOneLineError(run("render --env constant:-1,0,0" + out), "[0, 1e6]");
+    expectOneLineError(run("render --env-intensity 2" + out), "--env-intensity");
+    expectOneLineError(run("render --env constant:1 --env-intensity -3" + out), "--env-intensity");
+    expectOneLineError(run("render --env constant:1 --env-rotation nan" + out), "--env-rotation");
+    const std::filesystem::path notAMap = scratch("sky.png");
+    std::ofstream(notAMap) << "x";
+    expectOneLineError(run("render --env " + notAMap.string() + out), ".exr or .hdr");
+    EXPECT_FALSE(std::filesystem::exists(scratch("env.exr")));
+}
+
 TEST(Cli, AbsurdResamplingOptionsAreOneLine) {
     const std::string out = " -o " + scratch("bad-resampling.exr").string();
     expectOneLineError(run("render --frames 0" + out), "--frames");

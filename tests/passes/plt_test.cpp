@@ -25,6 +25,7 @@ namespace huygens {
 namespace {
 
 using testing::addQuad;
+using testing::addSphere;
 using testing::blackEmitter;
 using testing::diffuseMaterial;
 using testing::silverGrating;
@@ -44,21 +45,7 @@ Scene whiteFurnace(const Material& sphere = diffuseMaterial(glm::vec3(1.0f))) {
     addQuad(scene, corners[1], corners[5], corners[6], corners[2], {-1, 0, 0}, 1);  // right
     addQuad(scene, corners[0], corners[1], corners[5], corners[4], {0, 1, 0}, 1);   // floor
     addQuad(scene, corners[3], corners[2], corners[6], corners[7], {0, -1, 0}, 1);  // ceiling
-    // A UV sphere of radius 0.7 with smooth normals.
-    const int rings = 24, segments = 48;
-    const auto first = static_cast<std::uint32_t>(scene.vertices.size());
-    for (int r = 0; r <= rings; ++r)
-        for (int s = 0; s <= segments; ++s) {
-            const float theta = glm::pi<float>() * r / rings, phi = glm::two_pi<float>() * s / segments;
-            const glm::vec3 n{std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi)};
-            scene.vertices.push_back({0.7f * n, n, {}});
-        }
-    for (int r = 0; r < rings; ++r)
-        for (int s = 0; s < segments; ++s) {
-            const std::uint32_t a = first + r * (segments + 1) + s, b = a + 1, c = a + segments + 1, d = c + 1;
-            if (r != 0) scene.triangles.push_back({a, c, b}), scene.triangleMaterial.push_back(0);
-            if (r != rings - 1) scene.triangles.push_back({b, c, d}), scene.triangleMaterial.push_back(0);
-        }
+    addSphere(scene, glm::vec3(0.0f), 0.7f, 0);                                     // radius 0.7, smooth normals
     Camera camera;
     camera.name = "inside";
     camera.worldFromCamera =

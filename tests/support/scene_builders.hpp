@@ -1,8 +1,10 @@
 // Small hand-built scenes for the end-to-end tests: quads and the plain materials.
 #pragma once
+#include <cmath>
 #include <cstdint>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
 
 #include "huygens/scene.hpp"
 
@@ -19,6 +21,24 @@ inline void addQuad(Scene& scene, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::ve
     else
         scene.triangles.insert(scene.triangles.end(), {{base, base + 2, base + 1}, {base, base + 3, base + 2}});
     scene.triangleMaterial.insert(scene.triangleMaterial.end(), {material, material});
+}
+
+// Appends a UV sphere (24 rings, 48 segments) with smooth normals.
+inline void addSphere(Scene& scene, glm::vec3 centre, float radius, std::uint32_t material) {
+    const int rings = 24, segments = 48;
+    const auto first = static_cast<std::uint32_t>(scene.vertices.size());
+    for (int r = 0; r <= rings; ++r)
+        for (int s = 0; s <= segments; ++s) {
+            const float theta = glm::pi<float>() * r / rings, phi = glm::two_pi<float>() * s / segments;
+            const glm::vec3 n{std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi)};
+            scene.vertices.push_back({centre + radius * n, n, {}});
+        }
+    for (int r = 0; r < rings; ++r)
+        for (int s = 0; s < segments; ++s) {
+            const std::uint32_t a = first + r * (segments + 1) + s, b = a + 1, c = a + segments + 1, d = c + 1;
+            if (r != 0) scene.triangles.push_back({a, c, b}), scene.triangleMaterial.push_back(material);
+            if (r != rings - 1) scene.triangles.push_back({b, c, d}), scene.triangleMaterial.push_back(material);
+        }
 }
 
 // A Lambertian glTF material (rough dielectric, KHR_materials_specular factor 0).
