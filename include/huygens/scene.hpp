@@ -22,9 +22,19 @@ struct Vertex {
 
 // Index into Scene::textures, or -1 when the material has no such texture.
 // texCoord other than 0 is recorded but only UV0 is loaded.
+// KHR_texture_transform: uv' = T(offset) R(rotation) S(scale) uv, rotation in radians
+// counter-clockwise in UV space (the image turns clockwise).
+struct TextureTransform {
+    glm::vec2 offset{0.0f};
+    float rotation = 0.0f;
+    glm::vec2 scale{1.0f};
+    bool identity() const { return offset == glm::vec2(0.0f) && rotation == 0.0f && scale == glm::vec2(1.0f); }
+};
+
 struct TextureRef {
     int index = -1;
     int texCoord = 0;
+    TextureTransform transform;
     bool valid() const { return index >= 0; }
 };
 

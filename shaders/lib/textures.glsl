@@ -19,6 +19,7 @@ vec4 fetchTexel(GpuTexture tex, ivec2 xy) {
 // srgb: decode each texel before filtering (base colour, emissive).
 vec4 sampleTexture(uint index, vec2 uv, bool srgb) {
     GpuTexture tex = textures[index];
+    uv = vec2(dot(tex.uRow, vec3(uv, 1.0)), dot(tex.vRow, vec3(uv, 1.0)));  // KHR_texture_transform
     vec2 p = uv * vec2(tex.width, tex.height) - 0.5;
     ivec2 base = ivec2(floor(p));
     vec2 f = p - vec2(base);

@@ -118,13 +118,22 @@ HD_CHECK_SIZE(GpuMaterialSpectrum, 32);
 
 // Textures are packed by hand into one texel buffer (lavapipe has no descriptor
 // indexing): RGBA8 texels, one uint each, rows top to bottom.
+// A texture as one material slot reads it: its texels, and its KHR_texture_transform
+// as the two rows of the affine map uv' = (uRow · (u, v, 1), vRow · (u, v, 1)): 48 bytes.
+// Slots of one image with different transforms have one entry each, sharing texels.
 struct GpuTexture {
     uint firstTexel;
     uint width;
     uint height;
     uint flags;
+    vec3 uRow;
+    uint pad0;
+    vec3 vRow;
+    uint pad1;
 };
-HD_CHECK_SIZE(GpuTexture, 16);
+HD_CHECK_SIZE(GpuTexture, 48);
+HD_CHECK_OFFSET(GpuTexture, uRow, 16);
+HD_CHECK_OFFSET(GpuTexture, vRow, 32);
 
 // Power-proportional emissive triangle choice (Vose alias table): 16 bytes.
 struct GpuEmissiveTriangle {

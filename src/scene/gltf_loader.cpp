@@ -64,8 +64,9 @@ glm::dmat4 localTransform(const tinygltf::Node& node, const std::string& what) {
 
 bool isSupportedExtension(const std::string& name) {
     static const char* const supported[] = {
-        "KHR_lights_punctual",       "KHR_materials_dispersion", "KHR_materials_emissive_strength", "KHR_materials_ior",
-        "KHR_materials_iridescence", "KHR_materials_specular",   "KHR_materials_transmission"};
+        "KHR_lights_punctual",        "KHR_materials_dispersion",  "KHR_materials_emissive_strength",
+        "KHR_materials_ior",          "KHR_materials_iridescence", "KHR_materials_specular",
+        "KHR_materials_transmission", "KHR_texture_transform"};
     for (const char* known : supported)
         if (name == known) return true;
     return false;
@@ -394,7 +395,8 @@ Scene Scene::load(const std::filesystem::path& path) {
     std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (in.bad()) fail("read error");
     if (bytes.empty()) fail("file is empty");
-    if (bytes.size() > kMaxSceneFileBytes) fail("file grew past " + std::to_string(kMaxSceneFileBytes >> 20) + " MiB while read");
+    if (bytes.size() > kMaxSceneFileBytes)
+        fail("file grew past " + std::to_string(kMaxSceneFileBytes >> 20) + " MiB while read");
 
     // The magic bytes decide; a .glb without them is not a GLB.
     const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
@@ -411,8 +413,8 @@ Scene Scene::load(const std::filesystem::path& path) {
     const std::string_view text = binary ? std::string_view(jsonText)
                                          : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
     if (const std::size_t depth = detail::jsonNestingDepth(text); depth > detail::kMaxJsonNesting)
-        fail("JSON nests " + std::to_string(depth) + " levels deep; at most " + std::to_string(detail::kMaxJsonNesting) +
-             " are accepted");
+        fail("JSON nests " + std::to_string(depth) + " levels deep; at most " +
+             std::to_string(detail::kMaxJsonNesting) + " are accepted");
     nlohmann::json document;
     try {
         document = binary ? nlohmann::json::parse(jsonText) : nlohmann::json::parse(bytes.begin(), bytes.end());

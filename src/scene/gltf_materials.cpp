@@ -163,6 +163,32 @@ private:
     std::string firstOtherTexCoord_;
 };
 
+// [x, y] of finite numbers, or `fallback` when absent.
+glm::vec2 vec2Or(const tinygltf::Value& object, const std::string& key, glm::vec2 fallback, const std::string& what) {
+    if (!object.Has(key)) return fallback;
+    const tinygltf::Value& value = object.Get(key);
+    if (!value.IsArray() || value.ArrayLen() != 2 || !value.Get(0).IsNumber() || !value.Get(1).IsNumber())
+        throw InputError(what + "." + key + " must be an array of 2 numbers");
+    return {finiteNumber(value.Get(0).GetNumberAsDouble(), what + "." + key),
+            finiteNumber(value.Get(1).GetNumberAsDouble(), what + "." + key)};
+}
+
+// KHR_texture_transform of a textureInfo: its transform, and its texCoord override.
+void readTextureTransform(const tinygltf::ExtensionMap& extensions, const std::string& what, TextureRef& ref) {
+    const tinygltf::Value* ext = findExtension(extensions, "KHR_texture_transform", what);
+    if (!ext) return;
+    const std::string where = what + " KHR_texture_transform";
+    ref.transform.offset = vec2Or(*ext, "offset", glm::vec2(0.0f), where);
+    ref.transform.rotation = numberOr(*ext, "rotation", 0.0f, where);
+    ref.transform.scale = vec2Or(*ext, "scale", glm::vec2(1.0f), where);
+    if (ext->Has("texCoord")) {
+        const tinygltf::Value& value = ext->Get("texCoord");
+        if (!value.IsInt() || value.GetNumberAsInt() < 0)
+            throw InputError(where + ".texCoord must be a non-negative integer");
+        ref.texCoord = value.GetNumberAsInt();
+    }
+}
+
 // A textureInfo object inside an extension: {"index": n, "texCoord": m}.
 TextureRef extensionTexture(TextureTable& textures, const tinygltf::Value& extension, const std::string& key,
                             const std::string& what) {
@@ -179,12 +205,26 @@ TextureRef extensionTexture(TextureTable& textures, const tinygltf::Value& exten
             throw InputError(where + ".texCoord must be a non-negative integer");
         texCoord = value.GetNumberAsInt();
     }
-    return textures.reference(index.GetNumberAsInt(), texCoord, where);
+    tinygltf::ExtensionMap extensions;
+    if (info.Has("extensions") && info.Get("extensions").IsObject())
+        for (const std::string& key : info.Get("extensions").Keys()) extensions[key] = info.Get("extensions").Get(key);
+    TextureRef probe;
+    probe.texCoord = texCoord;
+    readTextureTransform(extensions, where, probe);
+    TextureRef ref = textures.reference(index.GetNumberAsInt(), probe.texCoord, where);
+    ref.transform = probe.transform;
+    return ref;
 }
 
-TextureRef coreTexture(TextureTable& textures, int index, int texCoord, const std::string& what) {
+TextureRef coreTexture(TextureTable& textures, int index, int texCoord, const tinygltf::ExtensionMap& extensions,
+                       const std::string& what) {
     if (index < 0) return {};  // absent
-    return textures.reference(index, texCoord, what);
+    TextureRef probe;
+    probe.texCoord = texCoord;
+    readTextureTransform(extensions, what, probe);
+    TextureRef ref = textures.reference(index, probe.texCoord, what);
+    ref.transform = probe.transform;
+    return ref;
 }
 
 Material convertMaterial(const tinygltf::Material& source, const std::string& what, TextureTable& textures) {
@@ -194,15 +234,15 @@ Material convertMaterial(const tinygltf::Material& source, const std::string& wh
     if (pbr.baseColorFactor.size() != 4) fail(what, "baseColorFactor must have 4 numbers");
     for (int c = 0; c < 4; ++c)
         material.baseColorFactor[c] = finiteNumber(pbr.baseColorFactor[std::size_t(c)], what + " baseColorFactor");
-    material.baseColorTexture =
-        coreTexture(textures, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, what + " baseColorTexture");
+    material.baseColorTexture = coreTexture(textures, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
+                                            pbr.baseColorTexture.extensions, what + " baseColorTexture");
     material.metallicFactor = finiteNumber(pbr.metallicFactor, what + " metallicFactor");
     material.roughnessFactor = finiteNumber(pbr.roughnessFactor, what + " roughnessFactor");
     material.metallicRoughnessTexture =
         coreTexture(textures, pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
-                    what + " metallicRoughnessTexture");
-    material.normalTexture =
-        coreTexture(textures, source.normalTexture.index, source.normalTexture.texCoord, what + " normalTexture");
+                    pbr.metallicRoughnessTexture.extensions, what + " metallicRoughnessTexture");
+    material.normalTexture = coreTexture(textures, source.normalTexture.index, source.normalTexture.texCoord,
+                                         source.normalTexture.extensions, what + " normalTexture");
     material.normalScale = finiteNumber(source.normalTexture.scale, what + " normalTexture.scale");
 
     if (!source.emissiveFactor.empty()) {
@@ -210,8 +250,8 @@ Material convertMaterial(const tinygltf::Material& source, const std::string& wh
         for (int c = 0; c < 3; ++c)
             material.emissiveFactor[c] = finiteNumber(source.emissiveFactor[std::size_t(c)], what + " emissiveFactor");
     }
-    material.emissiveTexture =
-        coreTexture(textures, source.emissiveTexture.index, source.emissiveTexture.texCoord, what + " emissiveTexture");
+    material.emissiveTexture = coreTexture(textures, source.emissiveTexture.index, source.emissiveTexture.texCoord,
+                                           source.emissiveTexture.extensions, what + " emissiveTexture");
     material.doubleSided = source.doubleSided;
     const nlohmann::json extras = toJson(source.extras);
     material.grating = parseGratingExtras(extras, material.name);

@@ -18,11 +18,35 @@
 namespace huygens {
 namespace {
 
-std::uint32_t textureIndex(const TextureRef& ref) {
-    return ref.valid() ? static_cast<std::uint32_t>(ref.index) : gpu::kInvalidIndex;
-}
+// The GPU texture entries: one per image, then one per distinct (image, transform) pair
+// that a material slot asks for (sharing the image's texels).
+class TextureSlots {
+public:
+    explicit TextureSlots(std::vector<gpu::GpuTexture>& entries) : entries_(entries) {}
+    std::uint32_t operator()(const TextureRef& ref) {
+        if (!ref.valid()) return gpu::kInvalidIndex;
+        if (ref.transform.identity()) return static_cast<std::uint32_t>(ref.index);
+        const TextureTransform& t = ref.transform;
+        const float c = std::cos(t.rotation), s = std::sin(t.rotation);
+        // T R S as rows: u' = c sx u − s sy v + ox, v' = s sx u + c sy v + oy.
+        const glm::vec3 uRow{c * t.scale.x, -s * t.scale.y, t.offset.x}, vRow{s * t.scale.x, c * t.scale.y, t.offset.y};
+        for (std::size_t i = extraFrom_; i < entries_.size(); ++i)
+            if (entries_[i].firstTexel == entries_.at(std::size_t(ref.index)).firstTexel && entries_[i].uRow == uRow &&
+                entries_[i].vRow == vRow)
+                return static_cast<std::uint32_t>(i);
+        gpu::GpuTexture entry = entries_.at(std::size_t(ref.index));
+        entry.uRow = uRow;
+        entry.vRow = vRow;
+        entries_.push_back(entry);
+        return static_cast<std::uint32_t>(entries_.size() - 1);
+    }
 
-gpu::GpuMaterial packMaterial(const Material& m) {
+private:
+    std::vector<gpu::GpuTexture>& entries_;
+    std::size_t extraFrom_ = entries_.size();
+};
+
+gpu::GpuMaterial packMaterial(const Material& m, TextureSlots& textureIndex) {
     gpu::GpuMaterial g{};
     g.baseColor = m.baseColorFactor;
     g.emission = m.emission();
@@ -139,19 +163,25 @@ PackedScene packScene(const Scene& scene, const Environment* defaultEnvironment)
         packed.shading[slot] = {glm::vec4(a.normal, a.uv.x), glm::vec4(b.normal, b.uv.x), glm::vec4(c.normal, c.uv.x),
                                 glm::vec4(a.uv.y, b.uv.y, c.uv.y, 0.0f)};
     }
-    for (const Material& m : scene.materials) {
-        packed.materials.push_back(packMaterial(m));
-        packed.materialSpectra.push_back(packSpectrum(m));
-        packed.materialGratings.push_back(m.grating ? packGrating(*m.grating) : gpu::GpuGrating{});
-    }
-    packed.gratingPlanes = findGratingPlanes(packed.triangles, packed.materialGratings);
     for (const Texture& t : scene.textures) {
-        packed.textures.push_back({static_cast<std::uint32_t>(packed.texels.size()),
-                                   static_cast<std::uint32_t>(t.width), static_cast<std::uint32_t>(t.height), 0u});
+        gpu::GpuTexture entry{};
+        entry.firstTexel = static_cast<std::uint32_t>(packed.texels.size());
+        entry.width = static_cast<std::uint32_t>(t.width);
+        entry.height = static_cast<std::uint32_t>(t.height);
+        entry.uRow = {1.0f, 0.0f, 0.0f};
+        entry.vRow = {0.0f, 1.0f, 0.0f};
+        packed.textures.push_back(entry);
         for (std::size_t i = 0; i < t.rgba8.size(); i += 4)
             packed.texels.push_back(std::uint32_t(t.rgba8[i]) | std::uint32_t(t.rgba8[i + 1]) << 8 |
                                     std::uint32_t(t.rgba8[i + 2]) << 16 | std::uint32_t(t.rgba8[i + 3]) << 24);
     }
+    TextureSlots textureSlots(packed.textures);
+    for (const Material& m : scene.materials) {
+        packed.materials.push_back(packMaterial(m, textureSlots));
+        packed.materialSpectra.push_back(packSpectrum(m));
+        packed.materialGratings.push_back(m.grating ? packGrating(*m.grating) : gpu::GpuGrating{});
+    }
+    packed.gratingPlanes = findGratingPlanes(packed.triangles, packed.materialGratings);
     for (std::size_t i = 0; i < scene.emissiveTriangles.size(); ++i) {
         const EmissiveTriangle& e = scene.emissiveTriangles[i];
         const AliasSlot& slot = scene.emissiveAlias[i];

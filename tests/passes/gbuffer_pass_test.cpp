@@ -95,3 +95,78 @@ TEST_F(GBufferPassTest, RejectsAbsurdOptions) {
 
 }  // namespace
 }  // namespace huygens
+
+namespace huygens {
+namespace {
+
+// KHR_texture_transform through the g-buffer's albedo: a quad whose UVs run 0..1 left to
+// right shows an 8x1 texture (4 red texels | 4 blue); offset 0.5 swaps the halves (repeat
+// wrap), scale (-1, 1) with offset 1 mirrors them, and a quarter turn reads along v (the
+// image's one row): the transform reaches the GPU as the glTF extension defines it. The
+// pixel at quad coordinate u is found from the position AOV (x = 2u − 1).
+class TextureTransformTest : public testing::GpuTest {
+protected:
+    glm::vec3 albedoAt(const TextureTransform& transform, float u) {
+        Scene scene;
+        scene.name = "transformed texture";
+        Material m;
+        m.baseColorTexture.index = 0;
+        m.baseColorTexture.transform = transform;
+        scene.materials = {m};
+        Texture texture{"red | blue", 8, 1, {}};
+        for (int t = 0; t < 8; ++t)
+            texture.rgba8.insert(texture.rgba8.end(),
+                                 {std::uint8_t(t < 4 ? 255 : 0), 0, std::uint8_t(t < 4 ? 0 : 255), 255});
+        scene.textures = {texture};
+        for (glm::vec2 p : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)})
+            scene.vertices.push_back({glm::vec3(p, 0.0f), glm::vec3(0, 0, 1), glm::vec2(0.5f * (p.x + 1.0f), 0.5f)});
+        scene.triangles = {{0, 1, 2}, {0, 2, 3}};
+        scene.triangleMaterial = {0, 0};
+        scene.finalize();
+        RenderOptions options;
+        options.width = 32;
+        options.height = 32;
+        options.mode = Mode::Preview;
+        options.jitter = RenderOptions::Jitter::Off;
+        options.aovs = {Aov::Albedo, Aov::Position};
+        Renderer renderer(engine(), scene, options);
+        renderer.renderFrame();
+        const Image image = renderer.image();
+        const ImageLayer* albedo = image.find("albedo.R");
+        const ImageLayer* position = image.find("position.X");
+        EXPECT_TRUE(albedo && position);
+        if (!albedo || !position) return glm::vec3(0.0f);
+        const std::size_t row = 16 * 32;
+        std::size_t best = row;
+        for (std::size_t x = 0; x < 32; ++x)
+            if (std::abs(position->pixels[(row + x) * 3] - (2.0f * u - 1.0f)) <
+                std::abs(position->pixels[best * 3] - (2.0f * u - 1.0f)))
+                best = row + x;
+        const float* p = &albedo->pixels[best * 3];
+        return {p[0], p[1], p[2]};
+    }
+};
+
+TEST_F(TextureTransformTest, OffsetScaleAndRotationMoveTheTexture) {
+    EXPECT_GT(albedoAt({}, 0.2f).r, 0.9f);
+    EXPECT_GT(albedoAt({}, 0.8f).b, 0.9f);
+    TextureTransform shift;
+    shift.offset = {0.5f, 0.0f};
+    EXPECT_GT(albedoAt(shift, 0.2f).b, 0.9f);
+    EXPECT_GT(albedoAt(shift, 0.8f).r, 0.9f);
+    TextureTransform mirror;
+    mirror.offset = {1.0f, 0.0f};
+    mirror.scale = {-1.0f, 1.0f};
+    EXPECT_GT(albedoAt(mirror, 0.2f).b, 0.9f);
+    EXPECT_GT(albedoAt(mirror, 0.8f).r, 0.9f);
+    // A quarter turn: u' = −v = −0.5 everywhere (repeat: 0.5, the red | blue edge), so
+    // the colour no longer changes along the quad.
+    TextureTransform turn;
+    turn.rotation = 1.5707963f;
+    const glm::vec3 left = albedoAt(turn, 0.2f), right = albedoAt(turn, 0.8f);
+    EXPECT_NEAR(left.r, right.r, 0.05f);
+    EXPECT_NEAR(left.b, right.b, 0.05f);
+}
+
+}  // namespace
+}  // namespace huygens

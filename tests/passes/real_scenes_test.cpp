@@ -1,6 +1,6 @@
 // Scenes made elsewhere (found in HUYGENS_SHARED_SCENES_DIR when present, and Debian's
 // glTF sample models) render every AOV in PLT mode, and a few frames in each resampling
-// mode, without validation messages, NaNs or lost work.
+// mode, lit, without validation messages, NaNs or lost work.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,13 +21,46 @@ std::filesystem::path resolve(const std::string& spec) {
     return spec;
 }
 
-TEST_P(RealScenesTest, RendersAllAovsCleanly) {
+// Mean luminance of the pixels an object covers (depth > 0 in the depth AOV).
+double objectLuminance(const Image& image) {
+    const ImageLayer* depth = image.find("depth.Z");
+    EXPECT_NE(depth, nullptr);
+    if (!depth) return 0.0;
+    double sum = 0.0;
+    int count = 0;
+    for (std::size_t p = 0; p < depth->pixels.size(); ++p) {
+        if (!(depth->pixels[p] > 0.0f)) continue;
+        const float* rgb = &image.layers[0].pixels[4 * p];
+        sum += 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];
+        ++count;
+    }
+    EXPECT_GT(count, 0) << "no pixel sees the object";
+    return count > 0 ? sum / count : 0.0;
+}
+
+// Every pipeline here has every feature (RenderOptions::specializeShaders = false): one
+// compile serves all the files, where pipelines specialized per file would each compile
+// anew from a cold cache (minutes apiece on lavapipe). Specialization itself is checked
+// against the every-feature image by RendererTest.
+RenderOptions realSceneOptions(Mode mode) {
+    RenderOptions options;
+    options.width = 64;
+    options.height = 64;
+    options.mode = mode;
+    options.specializeShaders = false;
+    return options;
+}
+
+// Lit as their authors meant (their own lights, or the default studio): the objects'
+// mean luminance at least kLitFloor. Measured on the files below at 64x64, 2 spp (the
+// lowest, CornellBox_bevy's, about 0.1; most read 0.2-0.5).
+constexpr double kLitFloor = 0.03;
+
+TEST_P(RealScenesTest, RendersAllAovsCleanlyAndLit) {
     const std::filesystem::path path = resolve(GetParam());
     if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present (../shared or assimp-testmodels missing)";
     const Scene scene = Scene::load(path);
-    RenderOptions options;
-    options.width = 48;
-    options.height = 32;
+    RenderOptions options = realSceneOptions(Mode::Plt);
     options.samplesPerPixel = 2;
     options.aovs = {Aov::Albedo, Aov::Normal, Aov::Depth, Aov::Position, Aov::Motion};
     Renderer renderer(engine(), scene, options);
@@ -35,30 +68,23 @@ TEST_P(RealScenesTest, RendersAllAovsCleanly) {
     EXPECT_EQ(renderer.statistics().truncatedRays, 0u);
     EXPECT_EQ(renderer.statistics().invalidBeams, 0u);
     const Image image = renderer.image();
-    double coverage = 0.0;
     for (const ImageLayer& layer : image.layers)
         for (float v : layer.pixels) ASSERT_TRUE(std::isfinite(v)) << path;
-    for (std::size_t i = 3; i < image.layers[0].pixels.size(); i += 4) coverage += image.layers[0].pixels[i];
-    EXPECT_GT(coverage, 0.0) << "the framed scene is empty: " << path;
-    double rgb = 0.0;
-    for (std::size_t i = 0; i < image.layers[0].pixels.size(); ++i)
-        if (i % 4 != 3) rgb += image.layers[0].pixels[i];
-    EXPECT_GT(rgb, 0.0) << "black image (scenes without lights get the default key light): " << path;
+    const double lit = objectLuminance(image);
+    RecordProperty("object_luminance", std::to_string(lit));
+    EXPECT_GE(lit, kLitFloor) << "the object is dark: " << path;
 }
 
-TEST_P(RealScenesTest, RendersInTheResamplingModesCleanly) {
+TEST_P(RealScenesTest, RendersInTheResamplingModesCleanlyAndLit) {
     const std::filesystem::path path = resolve(GetParam());
     if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present (../shared or assimp-testmodels missing)";
     const Scene scene = Scene::load(path);
     for (Mode mode : {Mode::Temporal, Mode::Spatiotemporal}) {
-        RenderOptions options;
-        options.width = 48;
-        options.height = 32;
-        options.mode = mode;
+        RenderOptions options = realSceneOptions(mode);
         options.frames = 3;
         options.orbitDegreesPerFrame = 1.0f;  // reprojection too
+        options.aovs = {Aov::Depth};
         Renderer renderer(engine(), scene, options);
-        double sum = 0.0;
         for (int f = 0; f < options.frames; ++f) {
             renderer.renderFrame();
             EXPECT_EQ(renderer.statistics().truncatedRays, 0u);
@@ -67,12 +93,10 @@ TEST_P(RealScenesTest, RendersInTheResamplingModesCleanly) {
         // The image must outlive the loop: a range over renderer.image().layers[0].pixels
         // would read a destroyed temporary.
         const Image image = renderer.image();
-        const std::vector<float>& rgba = image.layers[0].pixels;
-        for (std::size_t i = 0; i < rgba.size(); ++i) {
-            ASSERT_TRUE(std::isfinite(rgba[i])) << path << " " << modeName(mode);
-            if (i % 4 != 3) sum += rgba[i];
-        }
-        EXPECT_GT(sum, 0.0) << "black image in " << modeName(mode) << ": " << path;
+        for (float v : image.layers[0].pixels) ASSERT_TRUE(std::isfinite(v)) << path << " " << modeName(mode);
+        const double lit = objectLuminance(image);
+        RecordProperty(std::string(modeName(mode)) + "_object_luminance", std::to_string(lit));
+        EXPECT_GE(lit, kLitFloor) << "the object is dark in " << modeName(mode) << ": " << path;
     }
 }
 
@@ -80,6 +104,9 @@ INSTANTIATE_TEST_SUITE_P(
     Files, RealScenesTest,
     ::testing::Values("shared:CornellBox_bevy/CornellBox.glb",
                       "shared:IridescenceMetallicSpheres/glTF/IridescenceMetallicSpheres.gltf",
+                      "shared:IridescenceSuzanne/glTF-Binary/IridescenceSuzanne.glb",
+                      "shared:ClearCoatTest/glTF/ClearCoatTest.gltf", "shared:ToyCar/glTF/ToyCar.gltf",
+                      "shared:GlamVelvetSofa/glTF/GlamVelvetSofa.gltf",
                       "/usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf",
                       "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb"));
 

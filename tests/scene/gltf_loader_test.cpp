@@ -277,7 +277,7 @@ TEST(GltfCorpus, OtherGoodFilesLoad) {
         {"glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf", 12, "morph targets ignored"},
         {"issue_3269/texcoord_crash.gltf", 10, nullptr},
         {"simple_skin/simple_skin.gltf", 8, "skin ignored"},
-        {"textureTransform/TextureTransformTest.gltf", 24, "KHR_texture_transform"},
+        {"textureTransform/TextureTransformTest.gltf", 24, nullptr},  // KHR_texture_transform: read
     };
     for (const Expected& expected : files) {
         SCOPED_TRACE(expected.file);
@@ -348,7 +348,8 @@ TEST_F(GltfFileTest, DevicesFifosAndDeepNestingAreRefused) {
     expectLoadFails(file("pipe.gltf"), "is not a regular file");
 
     auto nested = [](int depth) {
-        return "{\"asset\": {\"version\": \"2.0\"}, \"extras\": " + std::string(depth, '[') + std::string(depth, ']') + "}";
+        return "{\"asset\": {\"version\": \"2.0\"}, \"extras\": " + std::string(depth, '[') + std::string(depth, ']') +
+               "}";
     };
     std::ofstream(file("deep.gltf")) << nested(15000);  // 30 KB
     expectLoadFails(file("deep.gltf"), "JSON nests 15001 levels deep; at most 128");
@@ -595,6 +596,45 @@ TEST_F(GltfFileTest, ExtensionTexturesDecodedOnceEachAsRgba8) {
     EXPECT_EQ(scene.textures[1].height, 1);
     EXPECT_EQ(scene.textures[1].rgba8,  // high byte, grey expanded, opaque
               (std::vector<std::uint8_t>{0x12, 0x12, 0x12, 255, 0xAB, 0xAB, 0xAB, 255}));
+}
+
+// KHR_texture_transform on a core and on an extension textureInfo: offset, rotation,
+// scale and the texCoord override; absent, the identity; a malformed one is an error
+// naming the slot; a file that requires the extension loads.
+TEST_F(GltfFileTest, TextureTransformIsRead) {
+    const std::string rgba8Png =
+        "iVBORw0KGgoAAAANSUhEUgAAAAIAAAABCAYAAAD0In+KAAAAEUlEQVR4nGP4z8Dwn6HhvwMAELoDvkeW"
+        "IKAAAAAASUVORK5CYII=";
+    const json transform = {{"KHR_texture_transform", {{"offset", {0.5, -1}}, {"rotation", 1.5}, {"scale", {2, 3}}}}};
+    json material;
+    material["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}, {"extensions", transform}};
+    material["emissiveTexture"] = {{"index", 0}};
+    material["extensions"]["KHR_materials_transmission"]["transmissionTexture"] = {
+        {"index", 0}, {"extensions", {{"KHR_texture_transform", {{"texCoord", 1}}}}}};
+    GltfBuilder gltf = triangleWithMaterial(material);
+    gltf.doc["textures"] = {{{"source", 0}}};
+    gltf.doc["images"] = {{{"uri", "data:image/png;base64," + rgba8Png}}};
+    gltf.doc["extensionsUsed"] = {"KHR_texture_transform", "KHR_materials_transmission"};
+    gltf.doc["extensionsRequired"] = {"KHR_texture_transform"};
+    const Scene scene = loadBuilt(gltf);
+    const huygens::Material& m = scene.materials[0];
+    EXPECT_EQ(m.baseColorTexture.transform.offset, glm::vec2(0.5f, -1.0f));
+    EXPECT_FLOAT_EQ(m.baseColorTexture.transform.rotation, 1.5f);
+    EXPECT_EQ(m.baseColorTexture.transform.scale, glm::vec2(2.0f, 3.0f));
+    EXPECT_TRUE(m.emissiveTexture.transform.identity());
+    EXPECT_EQ(m.transmissionTexture.texCoord, 1);
+    EXPECT_TRUE(m.transmissionTexture.transform.identity());
+
+    GltfBuilder bad = gltf;
+    bad.doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]["KHR_texture_transform"]
+           ["scale"] = {1};
+    try {
+        loadBuilt(bad, "bad.gltf");
+        ADD_FAILURE() << "a one-number scale was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("baseColorTexture KHR_texture_transform.scale"), std::string::npos)
+            << e.what();
+    }
 }
 
 TEST_F(GltfFileTest, NormalTextureAndItsScale) {
