@@ -138,27 +138,21 @@ void RenderOptions::validate() const {
 }
 
 namespace {
-// Whether a scene brings too little light of its own to be seen: no punctual light, no
-// environment, and no emitter meant as a light. Files made for viewers' image-based
-// lighting often carry emissive details (a helmet's lamps, a test sheet's labels, a
-// car's lamps) that light nothing else: core glTF emission (at most 1) through an
-// emissive texture. An emitter counts as a light when KHR_materials_emissive_strength
-// lifts it above 1, or when it is a uniform (untextured) panel whose power, spread over
-// the scene's bounding box, would give at least kFaintExitance there (docs/decisions.md
+// Whether a scene brings no light of its own: no punctual light, no environment, and no
+// emitter meant as a light. Files made for viewers' image-based lighting often carry
+// emissive details (a helmet's lamps, a test sheet's labels, a car's lamps) that light
+// nothing else: core glTF emission (at most 1) through an emissive texture. An emitter
+// counts as a light when KHR_materials_emissive_strength lifts it above 1, or when it
+// is a uniform (untextured) emitter: a panel or a bulb someone placed (docs/decisions.md
 // "Scenes"). Every built-in scene has such a light.
-constexpr float kFaintExitance = 0.05f;
 bool faintlyLit(const Scene& scene) {
     if (!scene.lights.empty() || scene.environment) return false;
     for (const Material& m : scene.materials) {
+        if (!m.isEmissive()) continue;
         const glm::vec3 e = m.emission();
-        if (std::max({e.r, e.g, e.b}) > 1.0f) return false;
+        if (std::max({e.r, e.g, e.b}) > 1.0f || !m.emissiveTexture.valid()) return false;
     }
-    float panelPower = 0.0f;
-    for (const EmissiveTriangle& t : scene.emissiveTriangles)
-        if (!scene.materials.at(scene.triangleMaterial.at(t.triangle)).emissiveTexture.valid()) panelPower += t.power;
-    const glm::vec3 extent = glm::max(scene.bounds.extent(), glm::vec3(1e-6f));
-    const float boxArea = 2.0f * (extent.x * extent.y + extent.y * extent.z + extent.z * extent.x);
-    return panelPower < kFaintExitance * boxArea;
+    return true;
 }
 // The per-pixel buffers the passes bind whole (g-buffer, accumulation) must fit the
 // device's storage-buffer range: a clear error before any allocation, not an internal one.
@@ -174,7 +168,7 @@ void checkImageFitsDevice(const vk::Context& context, const RenderOptions& o) {
 std::string unlitReason(const Scene& scene) {
     return scene.emissiveTriangles.empty() ? " has no lights (no KHR_lights_punctual, no emitter, no environment)"
                                            : " has no lights but emissive details (no KHR_lights_punctual, no "
-                                             "environment, no emitter above core glTF strength)";
+                                             "environment; its only emission is textured, at core glTF strength)";
 }
 // The environment as the EXR header names it: its name, and its intensity and rotation
 // where they are not 1 and 0.

@@ -69,7 +69,8 @@ TEST_F(RendererTest, SceneWithoutLightsGetsTheStudioAndSaysSo) {
 }
 
 // Emission at core glTF strength through an emissive texture is a detail, not a light:
-// such a scene gets the studio too; an emitter above strength 1 is a light.
+// such a scene gets the studio too; an emitter above strength 1, or an untextured one,
+// is a light.
 TEST_F(RendererTest, EmissiveDetailsAreNotLights) {
     Scene scene = unlitWall();
     Material label = scene.materials[0];
@@ -84,6 +85,11 @@ TEST_F(RendererTest, EmissiveDetailsAreNotLights) {
     options.samplesPerPixel = 1;
     EXPECT_EQ(Renderer(engine(), scene, options).metadata().extra.count("lighting"), 1u);
     scene.materials[1].emissiveStrength = 5.0f;
+    scene.finalize();
+    EXPECT_EQ(Renderer(engine(), scene, options).metadata().extra.count("lighting"), 0u);
+    // A uniform emitter at strength 1 is a light someone placed.
+    scene.materials[1].emissiveStrength = 1.0f;
+    scene.materials[1].emissiveTexture = {};
     scene.finalize();
     EXPECT_EQ(Renderer(engine(), scene, options).metadata().extra.count("lighting"), 0u);
 }

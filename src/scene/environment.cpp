@@ -92,6 +92,12 @@ void fitToLimits(Environment& env) {
     }
 }
 
+bool finiteAndNonNegative(const std::vector<glm::vec3>& texels) {
+    return std::all_of(texels.begin(), texels.end(), [](const glm::vec3& t) {
+        return std::isfinite(t.r) && std::isfinite(t.g) && std::isfinite(t.b) && std::min({t.r, t.g, t.b}) >= 0.0f;
+    });
+}
+
 // The direction of the centre of texel (u, v) (scene.hpp's convention).
 glm::vec3 texelDirection(float u, float v, int width, int height) {
     const float theta = std::numbers::pi_v<float> * (v + 0.5f) / float(height);
@@ -115,10 +121,7 @@ Environment Environment::load(const std::filesystem::path& path) {
         env = readExrMap(path);
     else
         fail(path, "unknown environment map format (expected .exr or .hdr)");
-    for (const glm::vec3& texel : env.radiance)
-        if (!std::isfinite(texel.r) || !std::isfinite(texel.g) || !std::isfinite(texel.b) ||
-            std::min({texel.r, texel.g, texel.b}) < 0.0f)
-            fail(path, "the environment map has non-finite or negative texels");
+    if (!finiteAndNonNegative(env.radiance)) fail(path, "the environment map has non-finite or negative texels");
     fitToLimits(env);
     env.name = path.filename().string();
     return env;
@@ -176,10 +179,7 @@ void Environment::validate() const {
     if (!std::isfinite(intensity) || intensity < 0.0f || intensity > 1e6f)
         throw InputError(where + "intensity must be in [0, 1e6]");
     if (!std::isfinite(rotation_deg)) throw InputError(where + "rotation_deg must be finite");
-    for (const glm::vec3& texel : radiance)
-        if (!std::isfinite(texel.r) || !std::isfinite(texel.g) || !std::isfinite(texel.b) ||
-            std::min({texel.r, texel.g, texel.b}) < 0.0f)
-            throw InputError(where + "radiance must be finite and non-negative");
+    if (!finiteAndNonNegative(radiance)) throw InputError(where + "radiance must be finite and non-negative");
 }
 
 }  // namespace huygens
