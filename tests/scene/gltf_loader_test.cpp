@@ -738,6 +738,19 @@ TEST_F(GltfFileTest, MalformedAccessorsAreErrors) {
 
 // ---- scenes made elsewhere (HUYGENS_SHARED_SCENES_DIR, when present) -----------------
 
+// GlamVelvetSofa requires KHR_texture_transform: it loads, with its transforms.
+TEST(GltfSharedScenes, SofaThatRequiresTextureTransformLoads) {
+    SKIP_WITHOUT_SHARED(dir);
+    const Scene scene = Scene::load(*dir / "GlamVelvetSofa/glTF/GlamVelvetSofa.gltf");
+    EXPECT_FALSE(scene.triangles.empty());
+    EXPECT_FALSE(scene.lights.empty());
+    bool transformed = false;
+    for (const huygens::Material& m : scene.materials)
+        for (const huygens::TextureRef* ref : {&m.baseColorTexture, &m.normalTexture, &m.metallicRoughnessTexture})
+            transformed = transformed || (ref->valid() && !ref->transform.identity());
+    EXPECT_TRUE(transformed);
+}
+
 TEST(GltfSharedScenes, CornellBoxHasStrongEmitters) {
     SKIP_WITHOUT_SHARED(dir);
     const Scene scene = Scene::load(*dir / "CornellBox_bevy/CornellBox.glb");
