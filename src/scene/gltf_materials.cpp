@@ -189,6 +189,18 @@ void readTextureTransform(const tinygltf::ExtensionMap& extensions, const std::s
     }
 }
 
+// A textureInfo: its texture, with KHR_texture_transform (which may override texCoord).
+TextureRef coreTexture(TextureTable& textures, int index, int texCoord, const tinygltf::ExtensionMap& extensions,
+                       const std::string& what) {
+    if (index < 0) return {};  // absent
+    TextureRef probe;
+    probe.texCoord = texCoord;
+    readTextureTransform(extensions, what, probe);
+    TextureRef ref = textures.reference(index, probe.texCoord, what);
+    ref.transform = probe.transform;
+    return ref;
+}
+
 // A textureInfo object inside an extension: {"index": n, "texCoord": m}.
 TextureRef extensionTexture(TextureTable& textures, const tinygltf::Value& extension, const std::string& key,
                             const std::string& what) {
@@ -208,23 +220,7 @@ TextureRef extensionTexture(TextureTable& textures, const tinygltf::Value& exten
     tinygltf::ExtensionMap extensions;
     if (info.Has("extensions") && info.Get("extensions").IsObject())
         for (const std::string& key : info.Get("extensions").Keys()) extensions[key] = info.Get("extensions").Get(key);
-    TextureRef probe;
-    probe.texCoord = texCoord;
-    readTextureTransform(extensions, where, probe);
-    TextureRef ref = textures.reference(index.GetNumberAsInt(), probe.texCoord, where);
-    ref.transform = probe.transform;
-    return ref;
-}
-
-TextureRef coreTexture(TextureTable& textures, int index, int texCoord, const tinygltf::ExtensionMap& extensions,
-                       const std::string& what) {
-    if (index < 0) return {};  // absent
-    TextureRef probe;
-    probe.texCoord = texCoord;
-    readTextureTransform(extensions, what, probe);
-    TextureRef ref = textures.reference(index, probe.texCoord, what);
-    ref.transform = probe.transform;
-    return ref;
+    return coreTexture(textures, index.GetNumberAsInt(), texCoord, extensions, where);
 }
 
 Material convertMaterial(const tinygltf::Material& source, const std::string& what, TextureTable& textures) {
