@@ -22,6 +22,7 @@ endfunction()
 # CPU-only units: scene loading, BVH build, EXR/PNG, workgroup mapping.
 huygens_gtest(huygens_unit_tests unit
   scene/gltf_loader_test.cpp
+  scene/gltf_attributes_test.cpp
   scene/builtin_scenes_test.cpp
   scene/bvh_test.cpp
   scene/scene_files_test.cpp

@@ -17,11 +17,17 @@ namespace huygens {
 struct Vertex {
     glm::vec3 position{0.0f};
     glm::vec3 normal{0.0f, 0.0f, 1.0f};  // world space, unit length
-    glm::vec2 uv{0.0f};
+    glm::vec2 uv{0.0f};                  // TEXCOORD_0
+    glm::vec2 uv1{0.0f};                 // TEXCOORD_1
+    glm::vec4 color{1.0f};               // COLOR_0, linear RGBA: multiplies the base colour
+    // TANGENT: world-space unit xyz along ∂P/∂u and w = ±1, the bitangent's sign
+    // (bitangent = w · normal × tangent, as glTF defines it); w = 0: none, the shaders
+    // derive the frame from the triangle's UVs.
+    glm::vec4 tangent{0.0f};
 };
 
-// Index into Scene::textures, or -1 when the material has no such texture.
-// texCoord other than 0 is recorded but only UV0 is loaded.
+// Index into Scene::textures, or -1 when the material has no such texture; texCoord
+// picks Vertex::uv (0) or Vertex::uv1 (1).
 // KHR_texture_transform: uv' = T(offset) R(rotation) S(scale) uv, rotation in radians
 // counter-clockwise in UV space (the image turns clockwise).
 struct TextureTransform {

@@ -11,19 +11,19 @@ bool hasEmissiveTexture(uint material) {
 }
 
 // Linear RGB: the factor, modulated by the texture.
-vec3 emissiveRgb(uint material, vec2 uv) {
+vec3 emissiveRgb(uint material, vec4 texCoords) {
     vec3 rgb = materials[material].emission;
-    if (hasEmissiveTexture(material)) rgb *= sampleTexture(materials[material].emissiveTexture, uv, true).rgb;
+    if (hasEmissiveTexture(material)) rgb *= sampleTexture(materials[material].emissiveTexture, texCoords, true).rgb;
     return rgb;
 }
 
 // As lib/spectrum.glsl emissionSpectrum takes it: coefficients (xyz) and scale (w; 0: dark).
 // The factor alone was fitted on the host; factor × texel is a new colour, uplifted per
 // texel like spectrum::fitEmission does (scale = 2·max, the shape from the uplift table).
-vec4 surfaceEmission(uint material, vec2 uv) {
+vec4 surfaceEmission(uint material, vec4 texCoords) {
     vec4 fitted = materialSpectra[material].emission;
     if (fitted.w <= 0.0 || !hasEmissiveTexture(material)) return fitted;
-    vec3 rgb = max(emissiveRgb(material, uv), vec3(0.0));
+    vec3 rgb = max(emissiveRgb(material, texCoords), vec3(0.0));
     float scale = 2.0 * max(rgb.r, max(rgb.g, rgb.b));
     return scale > 0.0 ? vec4(upliftCoefficients(rgb / scale), scale) : vec4(0.0);
 }

@@ -175,7 +175,7 @@ vec4 lightSampleSpectrum(uint kind, uint emitter, uint light, vec3 x2, vec3 x1) 
     if (kind == kSampleSurface) {
         uint material = loadTriangle(emitter).material;
         if (!hasEmissiveTexture(material)) return materialSpectra[material].emission;
-        return surfaceEmission(material, surfaceAt(emitter, barycentricsOf(emitter, x2)).uv);
+        return surfaceEmission(material, surfaceAt(emitter, barycentricsOf(emitter, x2)).texCoords);
     }
     // x2 of a directional sample is the direction toward it.
     if (hasEnvironment() && kind == kSampleDirectional && light == kEnvironmentLight) return environmentEmission(x2);

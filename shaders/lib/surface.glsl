@@ -9,36 +9,78 @@ struct SurfacePoint {
     vec3 position;
     vec3 geometricNormal;  // from the winding (front side), unit
     vec3 shadingNormal;    // interpolated, on the same side as geometricNormal
-    vec2 uv;
+    vec4 texCoords;        // TEXCOORD_0 (xy) and TEXCOORD_1 (zw): what sampleTexture takes
+    vec3 color;            // COLOR_0 (white without one, or without kSceneFeatureVertexColors)
     uint material;
     uint triangle;
     uint flags;            // GpuTriangle flags
     vec2 barycentrics;     // what surfaceAt was given
 };
 
+// Octahedral encoding of unit vectors in 32 bits (2 x snorm16).
+vec2 octWrap(vec2 v) { return (1.0 - abs(v.yx)) * vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0); }
+vec2 octEncode(vec3 d) {
+    d /= abs(d.x) + abs(d.y) + abs(d.z);
+    return d.z >= 0.0 ? d.xy : octWrap(d.xy);
+}
+vec3 octDecode(vec2 e) {
+    vec3 d = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+    if (d.z < 0.0) d.xy = octWrap(d.xy);
+    return normalize(d);
+}
+uint packDirection(vec3 d) { return packSnorm2x16(octEncode(d)); }
+vec3 unpackDirection(uint bits) { return octDecode(unpackSnorm2x16(bits)); }
+
 // glTF's tangent-space normal map (+x along ∂P/∂u, +y "up" in the image, +z the
-// interpolated normal n): the tangent frame comes from the triangle's positions and UVs
-// (the derivative frame; files' TANGENT attributes are not read). glTF's v runs down the
-// image, so the map's +y is −∂P/∂v. Returns n where the UVs are degenerate, or where the
-// mapped normal would face below the geometric surface.
-vec3 normalMapped(vec3 n, vec3 geometricNormal, GpuTriangle tri, vec2 uv0, vec2 uv1, vec2 uv2, uint texture,
-                  float scale, vec2 uv) {
+// interpolated normal n). The tangent frame is the file's TANGENT attribute where the
+// triangle has one (bitangent w · n × t, as glTF defines it), else it comes from the
+// triangle's positions and UVs (the derivative frame). glTF's v runs down the image, so
+// the map's +y is −∂P/∂v. Returns n where the frame is degenerate, or where the mapped
+// normal would face below the geometric surface.
+bool derivativeFrame(GpuTriangle tri, vec2 uv0, vec2 uv1, vec2 uv2, vec3 n, out vec3 t, out vec3 b) {
     vec2 du1 = uv1 - uv0, du2 = uv2 - uv0;
     float det = du1.x * du2.y - du2.x * du1.y;
-    if (abs(det) < 1e-12) return n;
+    if (abs(det) < 1e-12) return false;
     vec3 dPdu = (tri.edge1 * du2.y - tri.edge2 * du1.y) / det;
     vec3 dPdv = (tri.edge2 * du1.x - tri.edge1 * du2.x) / det;
-    vec3 t = dPdu - n * dot(n, dPdu);
-    if (dot(t, t) < 1e-20) return n;
+    t = dPdu - n * dot(n, dPdu);
+    if (dot(t, t) < 1e-20) return false;
     t = normalize(t);
-    vec3 b = cross(n, t);
+    b = cross(n, t);
     if (dot(b, dPdv) > 0.0) b = -b;  // along −∂P/∂v
-    vec3 c = sampleTexture(texture, uv, false).xyz * 2.0 - 1.0;
+    return true;
+}
+
+// The interpolated TANGENT, made orthogonal to n. normalFlipped: n was turned to the
+// geometric side; the bitangent takes the stored normal, so that w · n × t keeps the
+// file's handedness on either side (as the derivative frame does).
+bool attributeFrame(GpuTriangleShading sh, vec3 weights, vec3 n, bool normalFlipped, out vec3 t, out vec3 b) {
+    vec3 tangent = weights.x * unpackDirection(sh.tangent0) + weights.y * unpackDirection(sh.tangent1) +
+                   weights.z * unpackDirection(sh.tangent2);
+    t = tangent - n * dot(n, tangent);
+    if (dot(t, t) < 1e-20) return false;
+    t = normalize(t);
+    // The sign of the nearest vertex: w is constant over a well-formed triangle.
+    uint nearest = weights.x >= weights.y && weights.x >= weights.z ? 0u : (weights.y >= weights.z ? 1u : 2u);
+    float w = (sh.flags & (1u << (kShadingBitangentFlippedShift + nearest))) != 0u ? -1.0 : 1.0;
+    b = w * cross(normalFlipped ? -n : n, t);
+    return true;
+}
+
+vec3 normalMapped(vec3 n, vec3 geometricNormal, bool normalFlipped, GpuTriangle tri, GpuTriangleShading sh,
+                  vec3 weights, vec2 uv0, vec2 uv1, vec2 uv2, uint texture, float scale, vec4 texCoords) {
+    vec3 t, b;
+    bool framed = (sh.flags & kShadingHasTangents) != 0u ? attributeFrame(sh, weights, n, normalFlipped, t, b)
+                                                         : derivativeFrame(tri, uv0, uv1, uv2, n, t, b);
+    if (!framed) return n;
+    vec3 c = sampleTexture(texture, texCoords, false).xyz * 2.0 - 1.0;
     vec3 mapped = t * (c.x * scale) + b * (c.y * scale) + n * c.z;
     if (dot(mapped, mapped) < 1e-12) return n;
     mapped = normalize(mapped);
     return dot(mapped, geometricNormal) > 1e-3 ? mapped : n;
 }
+
+vec3 unpackColor(uint rg, uint ba) { return vec3(unpackHalf2x16(rg), unpackHalf2x16(ba).x); }
 
 // u, v: the barycentric weights of vertices 1 and 2.
 SurfacePoint surfaceAt(uint triangleIndex, vec2 barycentrics) {
@@ -48,16 +90,23 @@ SurfacePoint surfaceAt(uint triangleIndex, vec2 barycentrics) {
     SurfacePoint p;
     p.position = tri.v0 + barycentrics.x * tri.edge1 + barycentrics.y * tri.edge2;
     p.geometricNormal = normalize(cross(tri.edge1, tri.edge2));
+    vec3 weights = vec3(w0, barycentrics);
     vec3 shading = w0 * sh.normalU0.xyz + barycentrics.x * sh.normalU1.xyz + barycentrics.y * sh.normalU2.xyz;
     shading = dot(shading, shading) > 0.0 ? normalize(shading) : p.geometricNormal;
-    p.shadingNormal = dot(shading, p.geometricNormal) < 0.0 ? -shading : shading;
+    bool flipped = dot(shading, p.geometricNormal) < 0.0;
+    p.shadingNormal = flipped ? -shading : shading;
     vec2 uv0 = vec2(sh.normalU0.w, sh.v012.x), uv1 = vec2(sh.normalU1.w, sh.v012.y), uv2 = vec2(sh.normalU2.w, sh.v012.z);
-    p.uv = w0 * uv0 + barycentrics.x * uv1 + barycentrics.y * uv2;
+    p.texCoords.xy = w0 * uv0 + barycentrics.x * uv1 + barycentrics.y * uv2;
+    p.texCoords.zw = w0 * sh.uv1First.xy + barycentrics.x * sh.uv1First.zw + barycentrics.y * sh.uv1Last;
+    p.color = vec3(1.0);
+    if (sceneHas(kSceneFeatureVertexColors))
+        p.color = w0 * unpackColor(sh.colorRg0, sh.colorBa0) + barycentrics.x * unpackColor(sh.colorRg1, sh.colorBa1) +
+                  barycentrics.y * unpackColor(sh.colorRg2, sh.colorBa2);
     if (sceneHas(kSceneFeatureNormalMaps)) {
         uint normalTexture = materials[tri.material].normalTexture;
         if (normalTexture != kInvalidIndex)
-            p.shadingNormal = normalMapped(p.shadingNormal, p.geometricNormal, tri, uv0, uv1, uv2, normalTexture,
-                                           materials[tri.material].normalScale, p.uv);
+            p.shadingNormal = normalMapped(p.shadingNormal, p.geometricNormal, flipped, tri, sh, weights, uv0, uv1,
+                                           uv2, normalTexture, materials[tri.material].normalScale, p.texCoords);
     }
     p.material = tri.material;
     p.triangle = triangleIndex;
@@ -82,17 +131,4 @@ float triangleArea(uint triangleIndex) {
     return 0.5 * length(cross(tri.edge1, tri.edge2));
 }
 
-// Octahedral encoding of unit vectors in 32 bits (2 x snorm16).
-vec2 octWrap(vec2 v) { return (1.0 - abs(v.yx)) * vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0); }
-vec2 octEncode(vec3 d) {
-    d /= abs(d.x) + abs(d.y) + abs(d.z);
-    return d.z >= 0.0 ? d.xy : octWrap(d.xy);
-}
-vec3 octDecode(vec2 e) {
-    vec3 d = vec3(e, 1.0 - abs(e.x) - abs(e.y));
-    if (d.z < 0.0) d.xy = octWrap(d.xy);
-    return normalize(d);
-}
-uint packDirection(vec3 d) { return packSnorm2x16(octEncode(d)); }
-vec3 unpackDirection(uint bits) { return octDecode(unpackSnorm2x16(bits)); }
 #endif

@@ -16,9 +16,11 @@ vec4 fetchTexel(GpuTexture tex, ivec2 xy) {
     return unpackUnorm4x8(texels[tex.firstTexel + uint(xy.y) * tex.width + uint(xy.x)]);
 }
 
+// texCoords: TEXCOORD_0 (xy) and TEXCOORD_1 (zw); the slot says which it reads.
 // srgb: decode each texel before filtering (base colour, emissive).
-vec4 sampleTexture(uint index, vec2 uv, bool srgb) {
+vec4 sampleTexture(uint index, vec4 texCoords, bool srgb) {
     GpuTexture tex = textures[index];
+    vec2 uv = (tex.flags & kTextureTexCoord1) != 0u ? texCoords.zw : texCoords.xy;
     uv = vec2(dot(tex.uRow, vec3(uv, 1.0)), dot(tex.vRow, vec3(uv, 1.0)));  // KHR_texture_transform
     vec2 p = uv * vec2(tex.width, tex.height) - 0.5;
     ivec2 base = ivec2(floor(p));

@@ -26,8 +26,8 @@ vec3 previewShading(GBufferTexel g, vec3 surfaceAlbedo) {
     if (g.material == kInvalidIndex) return vec3(0.0);
     vec3 toCamera = normalize(frame.worldFromCamera[3].xyz - g.position);
     float headlight = max(dot(g.shadingNormal, toCamera), 0.0);
-    vec2 uv = hasEmissiveTexture(g.material) ? surfaceAt(g.triangle, g.barycentrics).uv : vec2(0.0);
-    return emissiveRgb(g.material, uv) + surfaceAlbedo * (0.1 + 0.9 * headlight);
+    vec4 texCoords = hasEmissiveTexture(g.material) ? surfaceAt(g.triangle, g.barycentrics).texCoords : vec4(0.0);
+    return emissiveRgb(g.material, texCoords) + surfaceAlbedo * (0.1 + 0.9 * headlight);
 }
 
 void main() {

@@ -56,13 +56,12 @@ void main() {
         texel.triangle = hit.triangle;
         texel.prevPixel = previousPixel(frame, texel.position);
         texel.barycentrics = vec2(hit.u, hit.v);
-        vec2 uv = surface.uv;
         uint materialIndex = surface.material;
 
         GpuMaterial material = materials[materialIndex];
-        surfaceAlbedo = material.baseColor;
+        surfaceAlbedo = material.baseColor * vec4(surface.color, 1.0);
         if (sceneHas(kSceneFeatureTextures) && material.baseColorTexture != kInvalidIndex)
-            surfaceAlbedo *= sampleTexture(material.baseColorTexture, uv, true);
+            surfaceAlbedo *= sampleTexture(material.baseColorTexture, surface.texCoords, true);
     }
     gbuffer[index] = texel;
     albedo[index] = surfaceAlbedo;

@@ -182,7 +182,7 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
         float cosLight = dot(light.geometricNormal, -ls.toLight);
         if (cosLight <= 0.0 || !lightSideReachable(i, ls.toLight)) return false;
         ls.pdf = areaLightShare() * areaToSolidAnglePdf(pdfArea, lightDistance, cosLight);
-        ls.emission = surfaceEmission(light.material, light.uv);  // front face: cosLight > 0
+        ls.emission = surfaceEmission(light.material, light.texCoords);  // front face: cosLight > 0
         coherence = coherenceFromAreaSource(triangleArea(light.triangle));
         ls.point = light.position;
         ls.normal = light.geometricNormal;
@@ -363,7 +363,7 @@ bool gratingConnectionBeam(uint i, inout RandomStream rng, out Beam beam, out bo
     float pdfConnection = connectionPdf(x, g, light, lightPdfArea, plane, tile.gratingPlanes, order);
     float pdfPath = materialPdf(path[i].material, path[i].normal, path[i].toViewer, toGrating, wavelengths.lambda_nm.x) *
                     gratingOrderSamplePmf(m, n, toGrating, order, wavelengths.lambda_nm.x);
-    vec4 value = emissionSpectrum4(surfaceEmission(light.material, light.uv), wavelengths.lambda_nm);
+    vec4 value = emissionSpectrum4(surfaceEmission(light.material, light.texCoords), wavelengths.lambda_nm);
     if (!(pdfConnection > 0.0) || all(equal(value, vec4(0.0)))) return false;
     beam = sourceBeam(value, -toLight, coherenceFromAreaSource(triangleArea(light.triangle)));
     beamPropagate(beam, lightDistance);

@@ -24,7 +24,8 @@ HD_CONST(uint, kSceneFeatureAreaLights, 1u << 7);    // emissive triangles
 HD_CONST(uint, kSceneFeaturePunctualLights, 1u << 8);  // KHR_lights_punctual (or the default light)
 HD_CONST(uint, kSceneFeatureNormalMaps, 1u << 9);    // a material's normalTexture
 HD_CONST(uint, kSceneFeatureEnvironment, 1u << 10);  // an environment light (a file's, --env, or the default)
-HD_CONST(uint, kSceneFeaturesAll, 0x7ffu);
+HD_CONST(uint, kSceneFeatureVertexColors, 1u << 11);  // COLOR_0 other than white
+HD_CONST(uint, kSceneFeaturesAll, 0xfffu);
 
 // GGX α below which a rough interface is a mirror (lib/materials/material.glsl): the host
 // needs it to tell whether a scene has a glossy lobe.

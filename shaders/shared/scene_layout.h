@@ -50,14 +50,38 @@ HD_CONST(uint, kTriangleDoubleSided, 1u);
 HD_CONST(uint, kTriangleEmissive, 2u);            // in the emissive table, at slot flags >> 8
 HD_CONST(uint, kTriangleEmissiveSlotShift, 8u);
 
-// Shading attributes, same order as GpuTriangle: 64 bytes.
+// Shading attributes, same order as GpuTriangle: 128 bytes. Vertex i's TEXCOORD_0 is
+// (normalUi.w, v012[i]), its TEXCOORD_1 (uv1[2i], uv1[2i+1]); colours are linear RGBA as
+// two packHalf2x16 words (rg, ba); tangents are packDirection words (lib/surface.glsl)
+// with the bitangent signs in flags.
 struct GpuTriangleShading {
     vec4 normalU0;  // vertex 0 normal (xyz), u (w)
     vec4 normalU1;
     vec4 normalU2;
-    vec4 v012;      // v of the three vertices, then padding
+    vec3 v012;      // v of the three vertices
+    uint flags;     // kShadingHasTangents, 1 << (kShadingBitangentFlippedShift + i)
+    vec4 uv1First;  // TEXCOORD_1 of vertices 0 and 1
+    vec2 uv1Last;   // TEXCOORD_1 of vertex 2
+    uint tangent0;
+    uint tangent1;
+    uint tangent2;
+    uint colorRg0;
+    uint colorRg1;
+    uint colorRg2;
+    uint colorBa0;
+    uint colorBa1;
+    uint colorBa2;
+    uint pad0;
 };
-HD_CHECK_SIZE(GpuTriangleShading, 64);
+HD_CHECK_SIZE(GpuTriangleShading, 128);
+HD_CHECK_OFFSET(GpuTriangleShading, flags, 60);
+HD_CHECK_OFFSET(GpuTriangleShading, uv1Last, 80);
+HD_CHECK_OFFSET(GpuTriangleShading, tangent0, 88);
+HD_CHECK_OFFSET(GpuTriangleShading, colorRg0, 100);
+HD_CHECK_OFFSET(GpuTriangleShading, colorBa0, 112);
+
+HD_CONST(uint, kShadingHasTangents, 1u);          // all three vertices carry TANGENT
+HD_CONST(uint, kShadingBitangentFlippedShift, 1u);  // bit 1 + i: vertex i's w is −1
 
 // Two-child node holding both children's boxes: one fetch decides which to visit.
 // A child is internal when count == 0, a leaf of `count` triangles from `index` when
@@ -134,6 +158,8 @@ struct GpuTexture {
 HD_CHECK_SIZE(GpuTexture, 48);
 HD_CHECK_OFFSET(GpuTexture, uRow, 16);
 HD_CHECK_OFFSET(GpuTexture, vRow, 32);
+
+HD_CONST(uint, kTextureTexCoord1, 1u);  // flags: the slot reads TEXCOORD_1, not TEXCOORD_0
 
 // Power-proportional emissive triangle choice (Vose alias table): 16 bytes.
 struct GpuEmissiveTriangle {

@@ -1,5 +1,6 @@
 #include "scene/gltf_accessors.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 #include "huygens/error.hpp"
@@ -151,51 +152,94 @@ AccessorData accessorData(const tinygltf::Model& model, int accessorIndex, const
     return data;
 }
 
-std::vector<glm::vec3> readVec3Floats(const tinygltf::Model& model, int accessorIndex, const std::string& what) {
-    const AccessorData data = accessorData(model, accessorIndex, what);
-    requireType(data, TINYGLTF_TYPE_VEC3, what);
-    if (data.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
-        fail(what, "accessor must be float, not " + componentTypeName(data.componentType));
-    std::vector<glm::vec3> values(data.count);
-    for (std::size_t i = 0; i < data.count; ++i) {
-        const unsigned char* element = data.first + i * data.stride;
-        values[i] = {load<float>(element), load<float>(element + 4), load<float>(element + 8)};
-    }
-    return values;
+namespace {
+
+struct AttributeRule {
+    const char* name;
+    int types[2];               // accepted accessor types (0: none)
+    bool anyInteger;            // byte/ubyte/short/ushort, normalized or not
+    bool signedNormalized;      // byte/short normalized
+    bool unsignedNormalized;    // ubyte/ushort normalized
+    const char* accepted;       // for the error message
+};
+
+// glTF 2.0's attribute table, widened by KHR_mesh_quantization (positions and texture
+// coordinates in any 8/16-bit integer form, normals and tangents as normalized signed
+// integers). The extension only adds forms the core forbids, so reading them whether or
+// not a file declares it changes nothing for a valid file.
+const AttributeRule& ruleFor(VertexAttribute attribute) {
+    static const AttributeRule rules[] = {
+        {"POSITION", {TINYGLTF_TYPE_VEC3, 0}, true, false, false, "float or (byte/short, normalized or not)"},
+        {"NORMAL", {TINYGLTF_TYPE_VEC3, 0}, false, true, false, "float or normalized byte/short"},
+        {"TANGENT", {TINYGLTF_TYPE_VEC4, 0}, false, true, false, "float or normalized byte/short"},
+        {"TEXCOORD", {TINYGLTF_TYPE_VEC2, 0}, true, false, false, "float or (byte/short, normalized or not)"},
+        {"COLOR", {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, false, false, true,
+         "float or normalized unsigned byte/short"},
+    };
+    return rules[static_cast<int>(attribute)];
 }
 
-std::vector<glm::vec2> readTexcoords(const tinygltf::Model& model, int accessorIndex, const std::string& what) {
-    const AccessorData data = accessorData(model, accessorIndex, what);
-    requireType(data, TINYGLTF_TYPE_VEC2, what);
-    std::vector<glm::vec2> values(data.count);
-    switch (data.componentType) {
+bool isSmallInteger(int componentType) {
+    return componentType == TINYGLTF_COMPONENT_TYPE_BYTE || componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+           componentType == TINYGLTF_COMPONENT_TYPE_SHORT || componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+}
+bool isSigned(int componentType) {
+    return componentType == TINYGLTF_COMPONENT_TYPE_BYTE || componentType == TINYGLTF_COMPONENT_TYPE_SHORT;
+}
+
+bool accepts(const AttributeRule& rule, int componentType, bool normalized) {
+    if (componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) return !normalized;
+    if (!isSmallInteger(componentType)) return false;
+    if (rule.anyInteger) return true;
+    if (!normalized) return false;
+    return isSigned(componentType) ? rule.signedNormalized : rule.unsignedNormalized;
+}
+
+// One component by glTF's decoding: normalized signed integers map to [-1, 1] with
+// max(c / (2^(n-1) - 1), -1), unsigned ones to [0, 1]; others are their value.
+float component(const unsigned char* bytes, int componentType, bool normalized) {
+    switch (componentType) {
         case TINYGLTF_COMPONENT_TYPE_FLOAT:
-            for (std::size_t i = 0; i < data.count; ++i) {
-                const unsigned char* element = data.first + i * data.stride;
-                values[i] = {load<float>(element), load<float>(element + 4)};
-            }
-            return values;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-            // Integer texture coordinates are only meaningful normalized (without
-            // KHR_mesh_quantization, which we do not support).
-            if (!data.normalized)
-                fail(what, "accessor of " + componentTypeName(data.componentType) + " must be normalized");
-            const bool isByte = data.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-            for (std::size_t i = 0; i < data.count; ++i) {
-                const unsigned char* element = data.first + i * data.stride;
-                if (isByte) {
-                    values[i] = glm::vec2(element[0], element[1]) / 255.0f;
-                } else {
-                    values[i] = glm::vec2(load<std::uint16_t>(element), load<std::uint16_t>(element + 2)) / 65535.0f;
-                }
-            }
-            return values;
+            return load<float>(bytes);
+        case TINYGLTF_COMPONENT_TYPE_BYTE: {
+            const float c = float(load<std::int8_t>(bytes));
+            return normalized ? std::max(c / 127.0f, -1.0f) : c;
         }
-        default:
-            fail(what, "accessor must be float or normalized unsigned byte/short, not " +
-                           componentTypeName(data.componentType));
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            return normalized ? float(bytes[0]) / 255.0f : float(bytes[0]);
+        case TINYGLTF_COMPONENT_TYPE_SHORT: {
+            const float c = float(load<std::int16_t>(bytes));
+            return normalized ? std::max(c / 32767.0f, -1.0f) : c;
+        }
+        default: {  // TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT
+            const float c = float(load<std::uint16_t>(bytes));
+            return normalized ? c / 65535.0f : c;
+        }
     }
+}
+
+}  // namespace
+
+std::vector<glm::vec4> readAttribute(const tinygltf::Model& model, int accessorIndex, VertexAttribute attribute,
+                                     const std::string& what) {
+    const AttributeRule& rule = ruleFor(attribute);
+    const AccessorData data = accessorData(model, accessorIndex, what);
+    if (data.type != rule.types[0] && data.type != rule.types[1])
+        fail(what, "accessor must be " + typeName(rule.types[0]) +
+                       (rule.types[1] ? " or " + typeName(rule.types[1]) : std::string()) + ", not " +
+                       typeName(data.type));
+    if (!accepts(rule, data.componentType, data.normalized))
+        fail(what, "accessor must be " + std::string(rule.accepted) + ", not " +
+                       (data.normalized ? "normalized " : "") + componentTypeName(data.componentType));
+    const std::size_t components = componentCount(data.type);
+    const std::size_t size = componentSize(data.componentType);
+    std::vector<glm::vec4> values(data.count, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    for (std::size_t i = 0; i < data.count; ++i) {
+        const unsigned char* element = data.first + i * data.stride;
+        for (std::size_t c = 0; c < components; ++c)
+            values[i][int(c)] = component(element + c * size, data.componentType, data.normalized);
+    }
+    return values;
 }
 
 std::vector<std::uint32_t> readIndices(const tinygltf::Model& model, int accessorIndex, const std::string& what) {

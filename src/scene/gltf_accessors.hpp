@@ -25,10 +25,13 @@ struct AccessorData {
 
 AccessorData accessorData(const tinygltf::Model& model, int accessorIndex, const std::string& what);
 
-// VEC3 float (POSITION, NORMAL). Values are returned as stored, finite or not.
-std::vector<glm::vec3> readVec3Floats(const tinygltf::Model& model, int accessorIndex, const std::string& what);
-// VEC2 float, or normalized unsigned byte / short (TEXCOORD_n).
-std::vector<glm::vec2> readTexcoords(const tinygltf::Model& model, int accessorIndex, const std::string& what);
+// The vertex attributes we read, each with glTF's accessor rules (gltf_accessors.cpp).
+enum class VertexAttribute { Position, Normal, Tangent, Texcoord, Color };
+// Every element as four floats, decoded (normalized integers to [0, 1] or [-1, 1],
+// others by value); components the accessor lacks are 0, and w is 1 (a colour's alpha).
+// Values are returned as stored, finite or not.
+std::vector<glm::vec4> readAttribute(const tinygltf::Model& model, int accessorIndex, VertexAttribute attribute,
+                                     const std::string& what);
 // SCALAR unsigned byte / short / int.
 std::vector<std::uint32_t> readIndices(const tinygltf::Model& model, int accessorIndex, const std::string& what);
 

@@ -66,7 +66,7 @@ bool isSupportedExtension(const std::string& name) {
     static const char* const supported[] = {
         "KHR_lights_punctual",        "KHR_materials_dispersion",  "KHR_materials_emissive_strength",
         "KHR_materials_ior",          "KHR_materials_iridescence", "KHR_materials_specular",
-        "KHR_materials_transmission", "KHR_texture_transform"};
+        "KHR_materials_transmission", "KHR_mesh_quantization",     "KHR_texture_transform"};
     for (const char* known : supported)
         if (name == known) return true;
     return false;

@@ -91,10 +91,10 @@ public:
 
     TextureRef reference(int textureIndex, int texCoord, const std::string& what) {
         TextureRef ref;
-        ref.texCoord = texCoord;
+        ref.texCoord = texCoord <= 1 ? texCoord : 0;
         if (textureIndex < 0 || std::size_t(textureIndex) >= model_.textures.size())
             fail(what, "texture " + std::to_string(textureIndex) + " does not exist");
-        if (texCoord != 0 && otherTexCoords_++ == 0)
+        if (texCoord > 1 && otherTexCoords_++ == 0)
             firstOtherTexCoord_ = what + " uses TEXCOORD_" + std::to_string(texCoord);
         const int source = model_.textures[std::size_t(textureIndex)].source;
         if (source < 0) {
@@ -111,10 +111,10 @@ public:
         return ref;
     }
 
-    // One line for all textures on other UV sets: lightmapped files have hundreds.
+    // One line for all textures on UV sets past TEXCOORD_1: files may have hundreds.
     void warnAboutOtherTexCoords() {
         if (otherTexCoords_ == 0) return;
-        std::string warning = firstOtherTexCoord_ + "; only TEXCOORD_0 is loaded";
+        std::string warning = firstOtherTexCoord_ + "; only TEXCOORD_0 and TEXCOORD_1 are loaded, TEXCOORD_0 used";
         if (otherTexCoords_ > 1) warning += " (" + std::to_string(otherTexCoords_ - 1) + " more such textures)";
         scene_.warnings.push_back(warning);
     }

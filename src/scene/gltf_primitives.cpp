@@ -19,13 +19,30 @@ int attribute(const tinygltf::Primitive& primitive, const char* name) {
     return it == primitive.attributes.end() ? -1 : it->second;
 }
 
-// The primitive's data as stored, validated and in its own vertex numbering.
+// The primitive's data as stored, validated and in its own vertex numbering. Empty
+// optional attributes: absent.
 struct LocalPrimitive {
-    std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;  // empty: generate
-    std::vector<glm::vec2> uvs;      // empty: all zero
+    std::vector<glm::vec4> positions;
+    std::vector<glm::vec4> normals;   // empty: generate
+    std::vector<glm::vec4> tangents;  // empty: the shaders' UV frame
+    std::vector<glm::vec4> uvs;       // empty: all zero
+    std::vector<glm::vec4> uvs1;
+    std::vector<glm::vec4> colors;    // empty: white
     std::vector<glm::uvec3> triangles;
 };
+
+// An optional attribute with as many elements as POSITION, or empty.
+std::vector<glm::vec4> optionalAttribute(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
+                                         const char* name, VertexAttribute kind, std::size_t vertexCount,
+                                         const std::string& what) {
+    const int accessor = attribute(primitive, name);
+    if (accessor < 0) return {};
+    std::vector<glm::vec4> values = readAttribute(model, accessor, kind, what + " " + name);
+    if (values.size() != vertexCount)
+        fail(what, std::string(name) + " has " + std::to_string(values.size()) + " elements but POSITION has " +
+                       std::to_string(vertexCount));
+    return values;
+}
 
 // Triangles as index triples, following glTF's rules for each mode.
 std::vector<glm::uvec3> assembleTriangles(const std::vector<std::uint32_t>& indices, int mode,
@@ -53,24 +70,16 @@ LocalPrimitive readPrimitive(const tinygltf::Model& model, const tinygltf::Primi
     LocalPrimitive local;
     const int positionAccessor = attribute(primitive, "POSITION");
     if (positionAccessor < 0) fail(what, "has no POSITION attribute");
-    local.positions = readVec3Floats(model, positionAccessor, what + " POSITION");
+    local.positions = readAttribute(model, positionAccessor, VertexAttribute::Position, what + " POSITION");
     const std::size_t vertexCount = local.positions.size();
     for (std::size_t i = 0; i < vertexCount; ++i)
         if (!finite(glm::dvec3(local.positions[i])))
             fail(what + " POSITION", "vertex " + std::to_string(i) + " is not finite");
-
-    if (int accessor = attribute(primitive, "NORMAL"); accessor >= 0) {
-        local.normals = readVec3Floats(model, accessor, what + " NORMAL");
-        if (local.normals.size() != vertexCount)
-            fail(what, "NORMAL has " + std::to_string(local.normals.size()) + " elements but POSITION has " +
-                           std::to_string(vertexCount));
-    }
-    if (int accessor = attribute(primitive, "TEXCOORD_0"); accessor >= 0) {
-        local.uvs = readTexcoords(model, accessor, what + " TEXCOORD_0");
-        if (local.uvs.size() != vertexCount)
-            fail(what, "TEXCOORD_0 has " + std::to_string(local.uvs.size()) + " elements but POSITION has " +
-                           std::to_string(vertexCount));
-    }
+    local.normals = optionalAttribute(model, primitive, "NORMAL", VertexAttribute::Normal, vertexCount, what);
+    local.tangents = optionalAttribute(model, primitive, "TANGENT", VertexAttribute::Tangent, vertexCount, what);
+    local.uvs = optionalAttribute(model, primitive, "TEXCOORD_0", VertexAttribute::Texcoord, vertexCount, what);
+    local.uvs1 = optionalAttribute(model, primitive, "TEXCOORD_1", VertexAttribute::Texcoord, vertexCount, what);
+    local.colors = optionalAttribute(model, primitive, "COLOR_0", VertexAttribute::Color, vertexCount, what);
 
     std::vector<std::uint32_t> indices;
     if (primitive.indices >= 0) {
@@ -103,7 +112,7 @@ void appendPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& pr
     const bool mirrored = glm::determinant(linear) < 0.0;
     std::vector<glm::vec3> positions(vertexCount);
     for (std::size_t i = 0; i < vertexCount; ++i) {
-        const glm::dvec3 p(world * glm::dvec4(glm::dvec3(local.positions[i]), 1.0));
+        const glm::dvec3 p(world * glm::dvec4(glm::dvec3(glm::vec3(local.positions[i])), 1.0));
         if (!finite(p))
             fail(what + " POSITION", "vertex " + std::to_string(i) + " is not finite after the node transform");
         positions[i] = glm::vec3(p);
@@ -130,7 +139,16 @@ void appendPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& pr
     triangles.resize(kept);
 
     const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(linear));
-    std::size_t replacedNormals = 0, badUvs = 0;
+    // A mirroring transform also mirrors the bitangent against normal × tangent.
+    const float bitangentFlip = mirrored ? -1.0f : 1.0f;
+    std::size_t replacedNormals = 0, badUvs = 0, badTangents = 0, badColors = 0;
+    auto finiteUv = [&](const std::vector<glm::vec4>& uvs, std::size_t i) {
+        if (uvs.empty()) return glm::vec2(0.0f);
+        const glm::vec2 uv(uvs[i]);
+        if (std::isfinite(uv.x) && std::isfinite(uv.y)) return uv;
+        ++badUvs;
+        return glm::vec2(0.0f);
+    };
     for (std::size_t i = 0; i < vertexCount; ++i) {
         Vertex vertex;
         vertex.position = positions[i];
@@ -145,20 +163,34 @@ void appendPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& pr
         // A vertex of dropped triangles only has no normal; it is never shaded.
         vertex.normal =
             (length > 0.0 && std::isfinite(length)) ? glm::vec3(normal / length) : glm::vec3(0.0f, 0.0f, 1.0f);
-        if (!local.uvs.empty()) {
-            vertex.uv = local.uvs[i];
-            if (!std::isfinite(vertex.uv.x) || !std::isfinite(vertex.uv.y)) {
-                vertex.uv = glm::vec2(0.0f);
-                ++badUvs;
-            }
+        vertex.uv = finiteUv(local.uvs, i);
+        vertex.uv1 = finiteUv(local.uvs1, i);
+        if (!local.tangents.empty()) {
+            // Tangents transform with the surface (not as normals do).
+            const glm::dvec3 tangent = linear * glm::dvec3(local.tangents[i]);
+            const double tangentLength = glm::length(tangent);
+            const float sign = local.tangents[i].w;
+            if (tangentLength > 1e-12 && std::isfinite(tangentLength) && (sign == 1.0f || sign == -1.0f))
+                vertex.tangent = glm::vec4(glm::vec3(tangent / tangentLength), sign * bitangentFlip);
+            else
+                ++badTangents;  // w = 0: this vertex's triangles use the UV frame
+        }
+        if (!local.colors.empty()) {
+            const glm::vec4 color = local.colors[i];
+            if (glm::all(glm::greaterThanEqual(color, glm::vec4(0.0f))) && std::isfinite(color.x + color.y + color.z + color.w))
+                vertex.color = color;
+            else
+                ++badColors;
         }
         scene.vertices.push_back(vertex);
     }
-    if (replacedNormals > 0)
-        scene.warnings.push_back(what + ": " + std::to_string(replacedNormals) +
-                                 " invalid normals replaced by generated ones");
-    if (badUvs > 0)
-        scene.warnings.push_back(what + ": " + std::to_string(badUvs) + " non-finite texture coordinates set to 0");
+    auto warnIf = [&](std::size_t count, const char* what_) {
+        if (count > 0) scene.warnings.push_back(what + ": " + std::to_string(count) + " " + what_);
+    };
+    warnIf(replacedNormals, "invalid normals replaced by generated ones");
+    warnIf(badUvs, "non-finite texture coordinates set to 0");
+    warnIf(badTangents, "invalid tangents (zero, non-finite, or w not ±1) replaced by the UV frame");
+    warnIf(badColors, "negative or non-finite vertex colours set to white");
 
     for (const glm::uvec3& t : triangles) {
         scene.triangles.push_back(t + glm::uvec3(std::uint32_t(base)));

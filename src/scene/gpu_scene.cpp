@@ -15,28 +15,32 @@
 #include "spectrum/uplift_table.hpp"
 #include "vk/context.hpp"
 
+#include <glm/gtc/packing.hpp>
+
 namespace huygens {
 namespace {
 
-// The GPU texture entries: one per image, then one per distinct (image, transform) pair
-// that a material slot asks for (sharing the image's texels).
+// The GPU texture entries: one per image, then one per distinct (image, transform, UV
+// set) that a material slot asks for (sharing the image's texels).
 class TextureSlots {
 public:
     explicit TextureSlots(std::vector<gpu::GpuTexture>& entries) : entries_(entries) {}
     std::uint32_t operator()(const TextureRef& ref) {
         if (!ref.valid()) return gpu::kInvalidIndex;
-        if (ref.transform.identity()) return static_cast<std::uint32_t>(ref.index);
+        if (ref.transform.identity() && ref.texCoord == 0) return static_cast<std::uint32_t>(ref.index);
         const TextureTransform& t = ref.transform;
         const float c = std::cos(t.rotation), s = std::sin(t.rotation);
         // T R S as rows: u' = c sx u − s sy v + ox, v' = s sx u + c sy v + oy.
         const glm::vec3 uRow{c * t.scale.x, -s * t.scale.y, t.offset.x}, vRow{s * t.scale.x, c * t.scale.y, t.offset.y};
+        const std::uint32_t flags = ref.texCoord == 1 ? gpu::kTextureTexCoord1 : 0u;
         for (std::size_t i = extraFrom_; i < entries_.size(); ++i)
             if (entries_[i].firstTexel == entries_.at(std::size_t(ref.index)).firstTexel && entries_[i].uRow == uRow &&
-                entries_[i].vRow == vRow)
+                entries_[i].vRow == vRow && entries_[i].flags == flags)
                 return static_cast<std::uint32_t>(i);
         gpu::GpuTexture entry = entries_.at(std::size_t(ref.index));
         entry.uRow = uRow;
         entry.vRow = vRow;
+        entry.flags = flags;
         entries_.push_back(entry);
         return static_cast<std::uint32_t>(entries_.size() - 1);
     }
@@ -101,6 +105,44 @@ gpu::GpuMaterialSpectrum packSpectrum(const Material& m) {
     return g;
 }
 
+// The same octahedral words as lib/surface.glsl packDirection (snorm16 x 2).
+std::uint32_t packDirection(glm::vec3 d) {
+    d /= std::abs(d.x) + std::abs(d.y) + std::abs(d.z);
+    glm::vec2 e(d.x, d.y);
+    if (d.z < 0.0f)
+        e = (glm::vec2(1.0f) - glm::abs(glm::vec2(e.y, e.x))) *
+            glm::vec2(e.x >= 0.0f ? 1.0f : -1.0f, e.y >= 0.0f ? 1.0f : -1.0f);
+    return glm::packSnorm2x16(e);
+}
+
+bool hasColor(const Vertex& v) { return glm::vec3(v.color) != glm::vec3(1.0f); }
+
+gpu::GpuTriangleShading packShading(const Vertex& a, const Vertex& b, const Vertex& c) {
+    gpu::GpuTriangleShading g{};
+    g.normalU0 = glm::vec4(a.normal, a.uv.x);
+    g.normalU1 = glm::vec4(b.normal, b.uv.x);
+    g.normalU2 = glm::vec4(c.normal, c.uv.x);
+    g.v012 = glm::vec3(a.uv.y, b.uv.y, c.uv.y);
+    g.uv1First = glm::vec4(a.uv1, b.uv1);
+    g.uv1Last = c.uv1;
+    if (a.tangent.w != 0.0f && b.tangent.w != 0.0f && c.tangent.w != 0.0f) {
+        g.flags = gpu::kShadingHasTangents;
+        const Vertex* vertices[] = {&a, &b, &c};
+        for (std::uint32_t i = 0; i < 3; ++i)
+            if (vertices[i]->tangent.w < 0.0f) g.flags |= 1u << (gpu::kShadingBitangentFlippedShift + i);
+        g.tangent0 = packDirection(glm::vec3(a.tangent));
+        g.tangent1 = packDirection(glm::vec3(b.tangent));
+        g.tangent2 = packDirection(glm::vec3(c.tangent));
+    }
+    g.colorRg0 = glm::packHalf2x16(glm::vec2(a.color.r, a.color.g));
+    g.colorRg1 = glm::packHalf2x16(glm::vec2(b.color.r, b.color.g));
+    g.colorRg2 = glm::packHalf2x16(glm::vec2(c.color.r, c.color.g));
+    g.colorBa0 = glm::packHalf2x16(glm::vec2(a.color.b, a.color.a));
+    g.colorBa1 = glm::packHalf2x16(glm::vec2(b.color.b, b.color.a));
+    g.colorBa2 = glm::packHalf2x16(glm::vec2(c.color.b, c.color.a));
+    return g;
+}
+
 template <typename T>
 vk::Buffer uploadArray(vk::Context& context, const char* name, const std::vector<T>& values) {
     // Never zero-sized: an empty list still binds a one-element buffer the shader ignores.
@@ -160,8 +202,8 @@ PackedScene packScene(const Scene& scene, const Environment* defaultEnvironment)
         g.material = materialIndex;
         g.sourceIndex = source;
         g.flags = material.doubleSided ? gpu::kTriangleDoubleSided : 0u;
-        packed.shading[slot] = {glm::vec4(a.normal, a.uv.x), glm::vec4(b.normal, b.uv.x), glm::vec4(c.normal, c.uv.x),
-                                glm::vec4(a.uv.y, b.uv.y, c.uv.y, 0.0f)};
+        packed.shading[slot] = packShading(a, b, c);
+        packed.vertexColors = packed.vertexColors || hasColor(a) || hasColor(b) || hasColor(c);
     }
     for (const Texture& t : scene.textures) {
         gpu::GpuTexture entry{};

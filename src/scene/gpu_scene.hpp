@@ -33,6 +33,7 @@ struct PackedScene {
     std::vector<gpu::GpuPunctualLight> lights;
     PackedEnvironment environment;
     std::uint32_t bvhDepth = 0;
+    bool vertexColors = false;   // a COLOR_0 other than white
     std::uint32_t features = 0;  // shared/scene_features.h bits (scene_features.cpp)
 };
 // The environment light is the scene's, else defaultEnvironment (the renderer's default

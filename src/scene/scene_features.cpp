@@ -47,6 +47,7 @@ std::uint32_t sceneFeatures(const PackedScene& scene) {
         if (scene.materialSpectra[i].emission.w > 0.0f) features |= gpu::kSceneFeatureAreaLights;
     }
     if (!scene.lights.empty()) features |= gpu::kSceneFeaturePunctualLights;
+    if (scene.vertexColors) features |= gpu::kSceneFeatureVertexColors;
     if (scene.environment.info.texelCount > 0) features |= gpu::kSceneFeatureEnvironment;
     return features;
 }

@@ -24,11 +24,13 @@
 #include "huygens/image.hpp"
 #include "huygens/scene.hpp"
 #include "scene/gltf_schema.hpp"
+#include "support/gltf_test_file.hpp"
 
 namespace fs = std::filesystem;
 using huygens::InputError;
 using huygens::Scene;
 using nlohmann::json;
+using namespace huygens::gltf_test;
 
 namespace {
 
@@ -50,99 +52,12 @@ std::optional<fs::path> sharedScenes() {
     const auto dir = sharedScenes(); \
     if (!dir || !fs::is_directory(*dir)) GTEST_SKIP() << "../shared not present"
 
-// Loading `path` must throw an InputError whose message is one line that names the
-// file and contains `expected`.
-void expectLoadFails(const fs::path& path, const std::string& expected) {
-    try {
-        Scene::load(path);
-        ADD_FAILURE() << path << " loaded but must fail";
-    } catch (const InputError& error) {
-        const std::string message = error.what();
-        EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-        EXPECT_NE(message.find(path.filename().string()), std::string::npos) << message;
-        EXPECT_NE(message.find(expected), std::string::npos) << "expected '" << expected << "' in: " << message;
-    } catch (const std::exception& other) {
-        ADD_FAILURE() << path << " threw a non-InputError: " << other.what();
-    }
-}
-
-bool hasWarning(const Scene& scene, const std::string& text) {
-    for (const auto& warning : scene.warnings)
-        if (warning.find(text) != std::string::npos) return true;
-    return false;
-}
-
 glm::vec3 geometricNormal(const Scene& scene, std::size_t triangle) {
     const glm::uvec3 t = scene.triangles[triangle];
     const glm::vec3 a = scene.vertices[t.x].position, b = scene.vertices[t.y].position,
                     c = scene.vertices[t.z].position;
     return glm::normalize(glm::cross(b - a, c - a));
 }
-
-// ---- small glTF files with an embedded (data URI) buffer ------------------------------
-
-std::string base64(const std::vector<unsigned char>& bytes) {
-    static const char alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (std::size_t i = 0; i < bytes.size(); i += 3) {
-        const std::uint32_t n = std::uint32_t(bytes[i]) << 16 |
-                                (i + 1 < bytes.size() ? std::uint32_t(bytes[i + 1]) << 8 : 0) |
-                                (i + 2 < bytes.size() ? std::uint32_t(bytes[i + 2]) : 0);
-        out += alphabet[n >> 18 & 63];
-        out += alphabet[n >> 12 & 63];
-        out += i + 1 < bytes.size() ? alphabet[n >> 6 & 63] : '=';
-        out += i + 2 < bytes.size() ? alphabet[n & 63] : '=';
-    }
-    return out;
-}
-
-class GltfBuilder {
-public:
-    json doc = {{"asset", {{"version", "2.0"}}}};
-
-    template <typename T>
-    int addAccessor(const std::vector<T>& values, int componentType, std::size_t count, const char* type) {
-        while (buffer_.size() % 4) buffer_.push_back(0);
-        const std::size_t offset = buffer_.size();
-        const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
-        buffer_.insert(buffer_.end(), bytes, bytes + values.size() * sizeof(T));
-        doc["bufferViews"].push_back(
-            {{"buffer", 0}, {"byteOffset", offset}, {"byteLength", values.size() * sizeof(T)}});
-        doc["accessors"].push_back({{"bufferView", doc["bufferViews"].size() - 1},
-                                    {"componentType", componentType},
-                                    {"count", count},
-                                    {"type", type}});
-        return int(doc["accessors"].size() - 1);
-    }
-    int addPositions(const std::vector<float>& xyz) { return addAccessor(xyz, 5126, xyz.size() / 3, "VEC3"); }
-    // A mesh of one primitive; returns the mesh index.
-    int addMesh(const json& primitive, const std::string& name = "") {
-        json mesh = {{"primitives", json::array({primitive})}};
-        if (!name.empty()) mesh["name"] = name;
-        doc["meshes"].push_back(mesh);
-        return int(doc["meshes"].size() - 1);
-    }
-    int addNode(const json& node) {
-        doc["nodes"].push_back(node);
-        const int index = int(doc["nodes"].size() - 1);
-        return index;
-    }
-    // withScene: add a scene listing every node, unless the document has scenes.
-    void write(const fs::path& path, bool withScene = true) {
-        if (withScene && !doc.contains("scenes")) {
-            json roots = json::array();
-            for (std::size_t i = 0; i < doc["nodes"].size(); ++i) roots.push_back(i);
-            doc["scenes"] = json::array({{{"nodes", roots}}});
-            doc["scene"] = 0;
-        }
-        doc["buffers"] = json::array(
-            {{{"byteLength", buffer_.size()}, {"uri", "data:application/octet-stream;base64," + base64(buffer_)}}});
-        std::ofstream(path) << doc.dump(2);
-    }
-
-private:
-    std::vector<unsigned char> buffer_;
-};
 
 // One triangle in the z = 0 plane facing +Z, with `material` (if any) as material 0.
 GltfBuilder triangleWithMaterial(const std::optional<json>& material) {
@@ -156,28 +71,6 @@ GltfBuilder triangleWithMaterial(const std::optional<json>& material) {
     gltf.addNode({{"mesh", gltf.addMesh(primitive, "Tri")}});
     return gltf;
 }
-
-class GltfFileTest : public ::testing::Test {
-protected:
-    void SetUp() override {
-        static std::atomic<int> counter{0};
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() /
-               ("huygens-gltf-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" + info->name());
-        fs::create_directories(dir_);
-    }
-    void TearDown() override {
-        std::error_code ignored;
-        fs::remove_all(dir_, ignored);
-    }
-    fs::path file(const std::string& name) const { return dir_ / name; }
-    Scene loadBuilt(GltfBuilder& gltf, const std::string& name = "scene.gltf") {
-        gltf.write(file(name));
-        return Scene::load(file(name));
-    }
-
-    fs::path dir_;
-};
 
 }  // namespace
 
@@ -270,7 +163,7 @@ TEST(GltfCorpus, OtherGoodFilesLoad) {
     const Expected files[] = {
         {"2CylinderEngine-glTF-Binary/2CylinderEngine.glb", 100000, "zero-area triangles"},
         {"BoxBadNormals-glTF-Binary/BoxBadNormals.glb", 12, "invalid normals replaced"},
-        {"BoxTexcoords-glTF/boxTexcoords.gltf", 12, "TEXCOORD_1"},
+        {"BoxTexcoords-glTF/boxTexcoords.gltf", 12, nullptr},  // TEXCOORD_1: read (GltfCorpus.SecondUvSet)
         {"BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf", 12,
          "KHR_materials_pbrSpecularGlossiness is not supported"},
         {"ClearCoat-glTF/ClearCoatTest.gltf", 1000, "KHR_materials_clearcoat"},
@@ -293,6 +186,17 @@ TEST(GltfCorpus, OtherGoodFilesLoad) {
         for (const auto& t : scene.triangles)
             for (std::uint32_t v : {t.x, t.y, t.z}) ASSERT_LT(v, scene.vertices.size());
     }
+}
+
+TEST(GltfCorpus, SecondUvSet) {
+    SKIP_WITHOUT_CORPUS();
+    const Scene scene = Scene::load(kCorpus / "BoxTexcoords-glTF/boxTexcoords.gltf");
+    EXPECT_EQ(scene.materials[0].baseColorTexture.texCoord, 0);
+    EXPECT_EQ(scene.materials[0].metallicRoughnessTexture.texCoord, 1);
+    bool differ = false;  // the file's two sets are not copies of each other
+    for (const huygens::Vertex& v : scene.vertices) differ = differ || v.uv != v.uv1;
+    EXPECT_TRUE(differ);
+    EXPECT_TRUE(scene.warnings.empty()) << scene.warnings.front();
 }
 
 TEST(GltfCorpus, CamerasWithoutDefaultScene) {
@@ -703,12 +607,14 @@ TEST_F(GltfFileTest, MissingImageIsAWarningNotAFailure) {
 }
 
 TEST_F(GltfFileTest, MalformedAccessorsAreErrors) {
-    {  // POSITION must be float
+    {  // POSITION must be float or a KHR_mesh_quantization 8/16-bit integer
         GltfBuilder gltf;
-        const int positions = gltf.addAccessor(std::vector<std::uint16_t>(9, 1), 5123, 3, "VEC3");
+        const int positions = gltf.addAccessor(std::vector<std::uint32_t>(9, 1), 5125, 3, "VEC3");
         gltf.addNode({{"mesh", gltf.addMesh({{"attributes", {{"POSITION", positions}}}}, "Q")}});
-        gltf.write(file("ushort.gltf"));
-        expectLoadFails(file("ushort.gltf"), "mesh 'Q' primitive 0 POSITION: accessor must be float");
+        gltf.write(file("uint.gltf"));
+        expectLoadFails(file("uint.gltf"),
+                        "mesh 'Q' primitive 0 POSITION: accessor must be float or (byte/short, normalized or not), "
+                        "not unsigned int");
     }
     {  // more elements than the bufferView holds
         GltfBuilder gltf;

@@ -72,11 +72,12 @@ PltMaterial pltMaterial(SurfacePoint p) {
     PltMaterial m;
     vec4 base = g.baseColor;
     m.reflectance = spectrum.reflectance;  // fitted on the host for the factor alone
-    if (sceneHas(kSceneFeatureTextures) && g.baseColorTexture != kInvalidIndex) {
-        // factor × texel is a new colour: uplifted per texel through the table.
-        base *= sampleTexture(g.baseColorTexture, p.uv, true);
-        m.reflectance = upliftCoefficients(base.rgb);
-    }
+    bool textured = sceneHas(kSceneFeatureTextures) && g.baseColorTexture != kInvalidIndex;
+    if (textured) base *= sampleTexture(g.baseColorTexture, p.texCoords, true);
+    // COLOR_0 multiplies the base colour (glTF).
+    if (sceneHas(kSceneFeatureVertexColors)) base.rgb *= p.color;
+    // factor × texel × colour is a new colour: uplifted per point through the table.
+    if (textured || sceneHas(kSceneFeatureVertexColors)) m.reflectance = upliftCoefficients(base.rgb);
     m.baseColor = base.rgb;
     m.ior = g.ior;
     m.dispersion = g.dispersion;
@@ -85,7 +86,7 @@ PltMaterial pltMaterial(SurfacePoint p) {
     float roughness = g.roughness;
     float metallic = g.metallic;
     if (sceneHas(kSceneFeatureTextures) && g.metallicRoughnessTexture != kInvalidIndex) {
-        vec4 texel = sampleTexture(g.metallicRoughnessTexture, p.uv, false);
+        vec4 texel = sampleTexture(g.metallicRoughnessTexture, p.texCoords, false);
         roughness *= texel.g;
         metallic *= texel.b;
     }
@@ -97,20 +98,20 @@ PltMaterial pltMaterial(SurfacePoint p) {
     // without one).
     m.filmFactor = sceneHas(kSceneFeatureFilm) ? g.filmFactor : 0.0;
     if (sceneHas(kSceneFeatureTextures) && g.filmTexture != kInvalidIndex)
-        m.filmFactor *= sampleTexture(g.filmTexture, p.uv, false).r;
+        m.filmFactor *= sampleTexture(g.filmTexture, p.texCoords, false).r;
     m.filmIor = g.filmIor;
     m.filmThickness_nm = g.filmThicknessMax_nm;
     if (sceneHas(kSceneFeatureTextures) && g.filmThicknessTexture != kInvalidIndex)
         m.filmThickness_nm = mix(g.filmThicknessMin_nm, g.filmThicknessMax_nm,
-                                 sampleTexture(g.filmThicknessTexture, p.uv, false).g);
-    m.emission = sceneHas(kSceneFeatureAreaLights) ? surfaceEmission(p.material, p.uv) : vec4(0.0);
+                                 sampleTexture(g.filmThicknessTexture, p.texCoords, false).g);
+    m.emission = sceneHas(kSceneFeatureAreaLights) ? surfaceEmission(p.material, p.texCoords) : vec4(0.0);
     m.grating = materialGratings[p.material];
     m.conductorBase = sceneHas(kSceneFeatureConductor) && metallic >= 0.5;
     // KHR_materials_transmission: the factor times the texture's red channel (linear).
     m.transmission = sceneHas(kSceneFeatureTransmission) ? g.transmission : 0.0;
     if (sceneHas(kSceneFeatureTransmission) && sceneHas(kSceneFeatureTextures) &&
         g.transmissionTexture != kInvalidIndex)
-        m.transmission *= sampleTexture(g.transmissionTexture, p.uv, false).r;
+        m.transmission *= sampleTexture(g.transmissionTexture, p.texCoords, false).r;
     m.gratingTransmits = sceneHas(kSceneFeatureTransmission) && !m.conductorBase && m.transmission > 0.0;
     m.metal = g.metal;
     m.viewerInFront = true;
