@@ -50,6 +50,7 @@ huygens_gtest(huygens_gpu_tests gpu
   passes/grating_connection_test.cpp
   passes/emission_test.cpp
   passes/environment_light_test.cpp
+  passes/vertex_attributes_test.cpp
   renderer_test.cpp)
 
 # Analytic checks of the GLSL optics libraries (docs/physics.md "Checks"), one binary per library so

@@ -252,12 +252,12 @@ GpuScene::GpuScene(vk::Context& context, const Scene& scene, const Environment* 
     spectra_ = uploadArray(context, "scene material spectra", packed.materialSpectra);
     gratings_ = uploadArray(context, "scene material gratings", packed.materialGratings);
     gratingPlanes_ = uploadArray(context, "scene grating planes", packed.gratingPlanes);
-    // Texture colours are uplifted per texel through the table; without textures nothing
-    // reads it and a one-element buffer stands in.
+    // Texture and vertex colours are uplifted per point through the table; without either
+    // nothing reads it and a one-element buffer stands in.
     const std::span<const float> table = spectrum::embeddedUpliftTable();
-    uplift_ =
-        uploadArray(context, "uplift table",
-                    scene.textures.empty() ? std::vector<float>{} : std::vector<float>(table.begin(), table.end()));
+    const bool upliftsOnDevice = !scene.textures.empty() || packed.vertexColors;
+    uplift_ = uploadArray(context, "uplift table",
+                          upliftsOnDevice ? std::vector<float>(table.begin(), table.end()) : std::vector<float>{});
     environment_ = uploadEnvironment(context, packed.environment);
     hasEnvironment_ = packed.environment.info.texelCount > 0;
     triangleCount_ = static_cast<std::uint32_t>(packed.triangles.size());

@@ -82,8 +82,10 @@ void Scene::finalize() {
         double power = double(luminance(material.emission())) * area * std::numbers::pi;
         const TextureRef& texture = material.emissiveTexture;
         if (texture.valid() && std::size_t(texture.index) < textures.size())
-            power *= emissiveTextureWeight(textures[std::size_t(texture.index)], vertices[t.x].uv, vertices[t.y].uv,
-                                           vertices[t.z].uv);
+        {
+            auto uvOf = [&](std::uint32_t v) { return texture.texCoord == 1 ? vertices[v].uv1 : vertices[v].uv; };
+            power *= emissiveTextureWeight(textures[std::size_t(texture.index)], uvOf(t.x), uvOf(t.y), uvOf(t.z));
+        }
         if (!(power > 0.0) || !std::isfinite(power)) continue;  // black or zero-area emitters
         emissiveTriangles.push_back({std::uint32_t(i), float(power)});
         powers.push_back(power);

@@ -60,7 +60,7 @@ bool hasFilm(PltMaterial m) { return sceneHas(kSceneFeatureFilm) && m.filmFactor
 
 // ĝ on a surface of normal n: at orientation 0, world +x projected onto the surface (+z
 // where the surface faces ±x), the same on every triangle of a plate, whatever its
-// meshing. (UV tangents would let textures orient it; we load no tangents yet.)
+// meshing (not the TANGENT attribute, whose frame can turn from triangle to triangle).
 vec3 surfaceGratingVector(vec3 n, float orientation_rad) {
     vec3 axis = abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 0.0, 1.0);
     return gratingVector(n, axis, orientation_rad);
