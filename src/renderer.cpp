@@ -182,6 +182,25 @@ std::string describe(const Environment& env) {
 bool needsDefaultLight(const Scene& scene, const RenderOptions& options) {
     return options.defaultLight && frame::transportsLight(options.mode) && faintlyLit(scene);
 }
+
+// The camera a render uses, checked: a library user may build any Camera.
+Camera usableCamera(Camera camera) {
+    const std::string what = "camera '" + camera.name + "': ";
+    if (camera.projection == Projection::Orthographic) {
+        if (!(camera.ymag > 0.0f) || !std::isfinite(camera.ymag))
+            throw InputError(what + "ymag must be positive and finite");
+    } else if (camera.projection == Projection::Perspective) {
+        if (!(camera.yfov > 0.0f && camera.yfov < std::numbers::pi_v<float>))
+            throw InputError(what + "yfov must lie in (0, π) radians");
+    } else {
+        throw InputError(what + "unknown projection");
+    }
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(camera.worldFromCamera[c][r])) throw InputError(what + "transform is not finite");
+    return camera;
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -189,7 +208,7 @@ struct Renderer::Impl {
         : context(contextOf(engine)),
           options((opts.validate(), checkImageFitsDevice(context, opts), opts)),
           sceneName(scene.name),
-          camera(scene.selectCamera(opts.camera, float(opts.width) / float(opts.height))),
+          camera(usableCamera(scene.selectCamera(opts.camera, float(opts.width) / float(opts.height)))),
           defaultEnvironment(needsDefaultLight(scene, opts) ? std::optional<Environment>(Environment::studio())
                                                             : std::nullopt),
           environmentName(scene.environment    ? describe(*scene.environment)
@@ -241,6 +260,8 @@ struct Renderer::Impl {
     glm::mat4 projection() const {
         const float aspect = float(options.width) / float(options.height);
         const float zfar = camera.zfar > camera.znear ? camera.zfar : 1e6f;
+        if (camera.projection == Projection::Orthographic)
+            return glm::ortho(-camera.ymag * aspect, camera.ymag * aspect, -camera.ymag, camera.ymag, camera.znear, zfar);
         return glm::perspective(camera.yfov, aspect, camera.znear, zfar);
     }
     glm::mat4 worldToClip() const { return projection() * glm::inverse(camera.worldFromCamera); }
@@ -260,8 +281,11 @@ struct Renderer::Impl {
         gpu::FrameConstants constants{};
         constants.worldFromCamera = camera.worldFromCamera;
         constants.prevWorldToClip = previousWorldToClip;  // for motion vectors and reprojection
-        const float tanHalfY = std::tan(0.5f * camera.yfov);
-        constants.tanHalfFov = {tanHalfY * float(options.width) / float(options.height), tanHalfY};
+        const float halfY =
+            camera.projection == Projection::Orthographic ? camera.ymag : std::tan(0.5f * camera.yfov);
+        constants.filmHalfExtent = {halfY * float(options.width) / float(options.height), halfY};
+        constants.projection = camera.projection == Projection::Orthographic ? gpu::kProjectionOrthographic
+                                                                              : gpu::kProjectionPerspective;
         constants.frameIndex = randomIndex;
         constants.seed = options.seed;
         constants.triangleCount = gpuScene.triangleCount();

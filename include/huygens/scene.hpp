@@ -151,11 +151,15 @@ struct HUYGENS_API Environment {
     static constexpr int kMaxHeight = 1024;
 };
 
+enum class Projection : std::uint32_t { Perspective = 0, Orthographic = 1 };
+
 struct Camera {
     std::string name;
     glm::mat4 worldFromCamera{1.0f};  // camera looks down -Z, +Y up (glTF convention)
-    float yfov = 0.8f;                // radians
-    float aspectRatio = 0.0f;         // 0: take the image's
+    Projection projection = Projection::Perspective;
+    float yfov = 0.8f;  // perspective: radians
+    float ymag = 1.0f;  // orthographic: half the view's height in world units (glTF ymag)
+    float aspectRatio = 0.0f;         // the file's, kept but not used: the image decides
     float znear = 0.01f;
     float zfar = 0.0f;  // 0: infinite
 };

@@ -1,4 +1,4 @@
-// Pinhole camera rays and reprojection, from FrameConstants.
+// Camera rays (pinhole or orthographic) and reprojection, from FrameConstants.
 #ifndef HUYGENS_CAMERA_GLSL
 #define HUYGENS_CAMERA_GLSL
 #include "shared/frame_layout.h"
@@ -7,10 +7,16 @@
 // filmPoint in pixels, (0,0) the top-left corner of the image.
 Ray cameraRay(FrameConstants frame, vec2 filmPoint) {
     vec2 ndc = 2.0 * filmPoint / vec2(frame.dispatch.imageSize) - 1.0;
-    vec3 local = normalize(vec3(ndc.x * frame.tanHalfFov.x, -ndc.y * frame.tanHalfFov.y, -1.0));
+    vec2 film = vec2(ndc.x, -ndc.y) * frame.filmHalfExtent;
     Ray ray;
-    ray.origin = frame.worldFromCamera[3].xyz;
-    ray.direction = mat3(frame.worldFromCamera) * local;
+    if (frame.projection == kProjectionOrthographic) {
+        // Parallel rays along −Z from the camera's plane.
+        ray.origin = (frame.worldFromCamera * vec4(film, 0.0, 1.0)).xyz;
+        ray.direction = -normalize(frame.worldFromCamera[2].xyz);
+    } else {
+        ray.origin = frame.worldFromCamera[3].xyz;
+        ray.direction = mat3(frame.worldFromCamera) * normalize(vec3(film, -1.0));
+    }
     return ray;
 }
 

@@ -21,10 +21,15 @@ HD_CONST(uint, kAccumulateOutputBinding, 3u);    // AccumTexel per pixel
 HD_CONST(uint, kAccumulateRadianceBinding, 4u);  // this round's beauty (plt and resampling)
 HD_CONST(uint, kAccumulateSceneBinding, 5u);
 
+// FrameConstants::projection, the values of huygens::Projection.
+HD_CONST(uint, kProjectionPerspective, 0u);
+HD_CONST(uint, kProjectionOrthographic, 1u);
+
 struct FrameConstants {
     mat4 worldFromCamera;    // camera looks down -Z
     mat4 prevWorldToClip;    // previous frame's view-projection, for motion vectors
-    vec2 tanHalfFov;         // x: horizontal, y: vertical
+    vec2 filmHalfExtent;     // perspective: tan(half the field of view); orthographic: half
+                             // the view's size in world units (x: horizontal, y: vertical)
     uint frameIndex;
     uint seed;
     uint triangleCount;
@@ -32,9 +37,13 @@ struct FrameConstants {
     uint materialCount;
     uint textureCount;
     TileDispatch dispatch;
+    uint projection;         // kProjectionPerspective or kProjectionOrthographic
+    uint pad0;
+    uint pad1;
+    uint pad2;
 };
-HD_CHECK_SIZE(FrameConstants, 192);
-HD_CHECK_OFFSET(FrameConstants, tanHalfFov, 128);
+HD_CHECK_SIZE(FrameConstants, 208);
+HD_CHECK_OFFSET(FrameConstants, filmHalfExtent, 128);
 HD_CHECK_OFFSET(FrameConstants, dispatch, 160);
 
 // Changes every dispatch round (one sample per round).

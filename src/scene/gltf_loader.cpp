@@ -198,15 +198,37 @@ private:
             fail(what, "camera " + std::to_string(node.camera) + " does not exist");
         const tinygltf::Camera& source = model_.cameras[std::size_t(node.camera)];
         const std::string cameraName = label("camera", source.name, std::size_t(node.camera));
-        if (source.type != "perspective") {
+        Camera camera;
+        if (source.type == "perspective") {
+            const tinygltf::PerspectiveCamera& perspective = source.perspective;
+            if (!(perspective.yfov > 0.0 && perspective.yfov < std::numbers::pi) || !(perspective.znear >= 0.0) ||
+                !(perspective.aspectRatio >= 0.0) || !(perspective.zfar >= 0.0) || !std::isfinite(perspective.zfar)) {
+                scene_.warnings.push_back(cameraName + ": invalid perspective parameters, skipped");
+                return;
+            }
+            camera.yfov = float(perspective.yfov);
+            camera.aspectRatio = float(perspective.aspectRatio);
+            if (perspective.znear > 0.0) camera.znear = float(perspective.znear);
+            camera.zfar = perspective.zfar > perspective.znear ? float(perspective.zfar) : 0.0f;
+        } else if (source.type == "orthographic") {
+            // xmag and ymag are half the view's width and height; the image's aspect
+            // ratio decides the width, as for perspective cameras.
+            const tinygltf::OrthographicCamera& orthographic = source.orthographic;
+            const double ymag = std::abs(orthographic.ymag);
+            if (!(ymag > 0.0) || !(ymag < 1e30) || !(orthographic.znear >= 0.0) ||
+                !(orthographic.zfar > orthographic.znear) || !std::isfinite(orthographic.zfar)) {
+                scene_.warnings.push_back(cameraName + ": invalid orthographic parameters, skipped");
+                return;
+            }
+            camera.projection = Projection::Orthographic;
+            camera.ymag = float(ymag);
+            if (orthographic.xmag != 0.0 && std::isfinite(orthographic.xmag))
+                camera.aspectRatio = float(std::abs(orthographic.xmag) / ymag);
+            camera.znear = float(orthographic.znear);
+            camera.zfar = float(orthographic.zfar);
+        } else {
             scene_.warnings.push_back(cameraName + ": " + (source.type.empty() ? "untyped" : source.type) +
                                       " cameras are not supported, skipped");
-            return;
-        }
-        const tinygltf::PerspectiveCamera& perspective = source.perspective;
-        if (!(perspective.yfov > 0.0 && perspective.yfov < std::numbers::pi) || !(perspective.znear >= 0.0) ||
-            !(perspective.aspectRatio >= 0.0) || !(perspective.zfar >= 0.0) || !std::isfinite(perspective.zfar)) {
-            scene_.warnings.push_back(cameraName + ": invalid perspective parameters, skipped");
             return;
         }
         // Rigid frame: keep the viewing direction (-Z) and the up vector's plane exactly;
@@ -219,14 +241,9 @@ private:
             scene_.warnings.push_back(cameraName + ": degenerate node transform, skipped");
             return;
         }
-        Camera camera;
         camera.name = source.name.empty() ? "camera " + std::to_string(scene_.cameras.size()) : source.name;
         camera.worldFromCamera =
             glm::mat4(glm::dmat4(glm::dvec4(x, 0.0), glm::dvec4(y, 0.0), glm::dvec4(z, 0.0), world[3]));
-        camera.yfov = float(perspective.yfov);
-        camera.aspectRatio = float(perspective.aspectRatio);
-        if (perspective.znear > 0.0) camera.znear = float(perspective.znear);
-        camera.zfar = perspective.zfar > perspective.znear ? float(perspective.zfar) : 0.0f;
         scene_.cameras.push_back(camera);
     }
 

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include <glm/gtc/type_ptr.hpp>
+
 #include "huygens/error.hpp"
 #include "huygens/renderer.hpp"
 #include "support/gpu_test.hpp"
@@ -166,6 +168,105 @@ TEST_F(TextureTransformTest, OffsetScaleAndRotationMoveTheTexture) {
     const glm::vec3 left = albedoAt(turn, 0.2f), right = albedoAt(turn, 0.8f);
     EXPECT_NEAR(left.r, right.r, 0.05f);
     EXPECT_NEAR(left.b, right.b, 0.05f);
+}
+
+}  // namespace
+}  // namespace huygens
+
+namespace huygens {
+namespace {
+
+// An orthographic camera: parallel rays from the camera's plane. A quad [-1, 1]² seen from
+// z = 4 with ymag 2 on a 64² image covers the pixels whose centres lie within ±1 (the
+// central 32 x 32), every one at depth 4, at the position the pixel centre maps to; and in
+// plt under a uniform sky of radiance 1 the Lambertian quad reflects its albedo.
+class OrthographicCameraTest : public testing::GpuTest {
+protected:
+    static Scene quadScene() {
+        Scene scene;
+        scene.name = "orthographic quad";
+        Material m;
+        m.baseColorFactor = glm::vec4(0.5f, 0.5f, 0.5f, 1.0f);
+        m.metallicFactor = 0.0f;
+        m.specularFactor = 0.0f;
+        scene.materials = {m};
+        for (glm::vec2 p : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)})
+            scene.vertices.push_back({glm::vec3(p, 0.0f), glm::vec3(0, 0, 1), {}});
+        scene.triangles = {{0, 1, 2}, {0, 2, 3}};
+        scene.triangleMaterial = {0, 0};
+        Camera camera;
+        camera.name = "top";
+        camera.projection = Projection::Orthographic;
+        camera.ymag = 2.0f;
+        camera.worldFromCamera[3] = glm::vec4(0.0f, 0.0f, 4.0f, 1.0f);
+        scene.cameras = {camera};
+        scene.environment = Environment::constant(glm::vec3(1.0f));
+        scene.finalize();
+        return scene;
+    }
+};
+
+TEST_F(OrthographicCameraTest, ParallelRaysSeeTheQuadAtItsTrueSize) {
+    RenderOptions options;
+    options.width = 64;
+    options.height = 64;
+    options.mode = Mode::Preview;
+    options.jitter = RenderOptions::Jitter::Off;
+    options.aovs = {Aov::Depth, Aov::Position};
+    Renderer renderer(engine(), quadScene(), options);
+    renderer.renderFrame();
+    const Image image = renderer.image();
+    const ImageLayer* depth = image.find("depth.Z");
+    const ImageLayer* position = image.find("position.X");
+    ASSERT_TRUE(depth && position);
+    int covered = 0;
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+            const std::size_t i = std::size_t(y) * 64 + x;
+            const float wx = ((x + 0.5f) / 32.0f - 1.0f) * 2.0f, wy = (1.0f - (y + 0.5f) / 32.0f) * 2.0f;
+            const bool inside = std::abs(wx) < 1.0f && std::abs(wy) < 1.0f;
+            EXPECT_EQ(depth->pixels[i] > 0.0f, inside) << x << "," << y;
+            if (!inside) continue;
+            ++covered;
+            EXPECT_NEAR(depth->pixels[i], 4.0f, 1e-4f);
+            EXPECT_NEAR(position->pixels[3 * i], wx, 1e-4f);
+            EXPECT_NEAR(position->pixels[3 * i + 1], wy, 1e-4f);
+        }
+    EXPECT_EQ(covered, 32 * 32);
+}
+
+TEST_F(OrthographicCameraTest, PltUnderAUniformSkyReflectsTheAlbedo) {
+    Renderer renderer(engine(), quadScene(), pltOptions(16, 8));
+    renderer.renderFrame();
+    EXPECT_EQ(renderer.statistics().invalidBeams, 0u);
+    const Image image = renderer.image();
+    glm::dvec3 sum(0.0);  // over the quad's 8 x 8 pixels
+    for (int y = 4; y < 12; ++y)
+        for (int x = 4; x < 12; ++x) sum += glm::dvec3(glm::make_vec3(&image.layers[0].pixels[(std::size_t(y) * 16 + x) * 4]));
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(sum[c] / 64.0, 0.5, 0.02) << "channel " << c;
+    EXPECT_NEAR(image.layers[0].pixels[0], 1.0f, 0.01f);  // the sky past the quad
+}
+
+TEST_F(OrthographicCameraTest, UnusableCamerasAreOneLineErrors) {
+    Scene scene = quadScene();
+    RenderOptions options;
+    options.width = 8;
+    options.height = 8;
+    options.mode = Mode::Preview;
+    scene.cameras[0].ymag = 0.0f;
+    EXPECT_THROW(
+        {
+            try {
+                Renderer(engine(), scene, options);
+            } catch (const InputError& e) {
+                EXPECT_STREQ(e.what(), "camera 'top': ymag must be positive and finite");
+                throw;
+            }
+        },
+        InputError);
+    scene.cameras[0].projection = Projection::Perspective;
+    scene.cameras[0].yfov = 3.2f;
+    EXPECT_THROW(Renderer(engine(), scene, options), InputError);
 }
 
 }  // namespace

@@ -205,9 +205,16 @@ TEST(GltfCorpus, CamerasWithoutDefaultScene) {
     EXPECT_EQ(scene.triangles.size(), 2u);
     ASSERT_EQ(scene.materials.size(), 1u);  // the default material
     EXPECT_FLOAT_EQ(scene.materials[0].metallicFactor, 0.0f);
-    ASSERT_EQ(scene.cameras.size(), 1u);  // the orthographic one is skipped
-    EXPECT_TRUE(hasWarning(scene, "orthographic"));
+    ASSERT_EQ(scene.cameras.size(), 2u);
+    EXPECT_TRUE(scene.warnings.empty()) << scene.warnings.front();
+    const huygens::Camera& orthographic = scene.cameras[1];
+    EXPECT_EQ(orthographic.projection, huygens::Projection::Orthographic);
+    EXPECT_FLOAT_EQ(orthographic.ymag, 1.0f);
+    EXPECT_FLOAT_EQ(orthographic.aspectRatio, 1.0f);
+    EXPECT_FLOAT_EQ(orthographic.znear, 0.01f);
+    EXPECT_FLOAT_EQ(orthographic.zfar, 100.0f);
     const huygens::Camera& camera = scene.cameras[0];
+    EXPECT_EQ(camera.projection, huygens::Projection::Perspective);
     EXPECT_EQ(camera.name, "camera 0");
     EXPECT_FLOAT_EQ(camera.yfov, 0.7f);
     EXPECT_FLOAT_EQ(camera.aspectRatio, 1.0f);
@@ -217,6 +224,24 @@ TEST(GltfCorpus, CamerasWithoutDefaultScene) {
     EXPECT_NEAR(camera.worldFromCamera[3].z, 3.0f, 1e-6f);
     EXPECT_EQ(scene.selectCamera(std::nullopt, 1.0f).name, "camera 0");
     EXPECT_EQ(scene.selectCamera("0", 1.0f).name, "camera 0");
+}
+
+TEST_F(GltfFileTest, InvalidOrthographicCamerasAreSkipped) {
+    GltfBuilder gltf = triangleWithMaterial(std::nullopt);
+    gltf.doc["cameras"] = {
+        {{"type", "orthographic"}, {"orthographic", {{"xmag", 2.0}, {"ymag", 0.0}, {"znear", 0.0}, {"zfar", 10.0}}}},
+        {{"type", "orthographic"}, {"orthographic", {{"xmag", 1.0}, {"ymag", 1.0}, {"znear", 5.0}, {"zfar", 1.0}}}},
+        {{"name", "wide"},
+         {"type", "orthographic"},
+         {"orthographic", {{"xmag", 3.0}, {"ymag", 1.5}, {"znear", 0.0}, {"zfar", 10.0}}}}};
+    for (int c = 0; c < 3; ++c) gltf.addNode({{"camera", c}, {"translation", {0, 0, 2}}});
+    const Scene scene = loadBuilt(gltf);
+    ASSERT_EQ(scene.cameras.size(), 1u);
+    EXPECT_EQ(scene.cameras[0].name, "wide");
+    EXPECT_FLOAT_EQ(scene.cameras[0].ymag, 1.5f);
+    EXPECT_FLOAT_EQ(scene.cameras[0].aspectRatio, 2.0f);
+    EXPECT_TRUE(hasWarning(scene, "camera 0: invalid orthographic parameters, skipped"));
+    EXPECT_TRUE(hasWarning(scene, "camera 1: invalid orthographic parameters, skipped"));
 }
 
 // ---- files that do not get as far as glTF ---------------------------------------------
