@@ -51,6 +51,8 @@ huygens_gtest(huygens_gpu_tests gpu
   passes/emission_test.cpp
   passes/environment_light_test.cpp
   passes/vertex_attributes_test.cpp
+  passes/clearcoat_test.cpp
+  passes/volume_test.cpp
   renderer_test.cpp)
 
 # Analytic checks of the GLSL optics libraries (docs/physics.md "Checks"), one binary per library so

@@ -2,6 +2,7 @@
 // every glTF parameter we parse (the wave-optics passes use more of them than the
 // g-buffer does), textures, punctual lights, cameras and emissive triangles.
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <limits>
@@ -53,6 +54,30 @@ struct ThinFilm {  // KHR_materials_iridescence
     TextureRef thicknessTexture;  // green channel lerps min..max
 };
 
+// KHR_materials_clearcoat: a clear dielectric layer (IOR 1.5) over the whole material,
+// with its own roughness and normal (docs/physics.md "Clear coat").
+struct Clearcoat {
+    float factor = 0.0f;  // 0: no coat
+    TextureRef texture;   // factor multiplier, red channel
+    float roughness = 0.0f;
+    TextureRef roughnessTexture;  // roughness multiplier, green channel
+    TextureRef normalTexture;     // the coat's own normal map (none: the base's shading normal)
+    float normalScale = 1.0f;
+};
+
+// KHR_materials_volume: Beer–Lambert absorption inside a transmissive material, with
+// attenuation coefficient −ln(attenuationColor) / attenuationDistance per channel.
+// thicknessFactor 0 makes the material thin-walled (no volume).
+struct Volume {
+    float thicknessFactor = 0.0f;
+    glm::vec3 attenuationColor{1.0f};
+    float attenuationDistance = std::numeric_limits<float>::infinity();  // infinite: no absorption
+    bool absorbs() const {
+        return thicknessFactor > 0.0f && std::isfinite(attenuationDistance) &&
+               glm::any(glm::lessThan(attenuationColor, glm::vec3(1.0f)));
+    }
+};
+
 // A 1D diffraction grating on a surface (docs/physics/coherence_and_gratings.md). In glTF
 // it is declared in a material's extras: {"huygens": {"grating": {"pitch_um": 1.6, ...}}}.
 enum class GratingProfile : std::uint32_t {
@@ -91,6 +116,8 @@ struct Material {
     float dispersion = 0.0f;          // KHR_materials_dispersion: 20 / Abbe number (0: none)
     TextureRef transmissionTexture;
     ThinFilm thinFilm;
+    Clearcoat clearcoat;
+    Volume volume;
     bool doubleSided = false;
     std::optional<Grating> grating;  // a diffraction grating on the surface
     std::optional<Metal> metal;      // measured optical constants for the conductor

@@ -20,6 +20,16 @@ Ray cameraRay(FrameConstants frame, vec2 filmPoint) {
     return ray;
 }
 
+// Where the camera ray that sees `seen` starts: the pinhole, or for an orthographic
+// camera the foot of `seen` on the camera's plane. The passes take x1's viewer from it and
+// measure x1's light there.
+vec3 cameraEye(FrameConstants frame, vec3 seen) {
+    vec3 pinhole = frame.worldFromCamera[3].xyz;
+    if (frame.projection != kProjectionOrthographic) return pinhole;
+    vec3 back = normalize(frame.worldFromCamera[2].xyz);
+    return seen + back * dot(pinhole - seen, back);
+}
+
 // Pixel position of a world point in the previous frame (may lie outside the image).
 vec2 previousPixel(FrameConstants frame, vec3 world) {
     vec4 clip = frame.prevWorldToClip * vec4(world, 1.0);

@@ -4,6 +4,7 @@
 #include "shared/frame_layout.h"
 #include "shared/plt_layout.h"
 #include "shared/resample_layout.h"
+#include "lib/camera.glsl"
 #include "lib/reservoir.glsl"
 
 layout(set = 0, binding = kResampleFrameBinding, scalar) readonly buffer FrameBuffer { FrameConstants frame; };
@@ -14,7 +15,8 @@ layout(set = 0, binding = kResampleStatsBinding, scalar) buffer StatsBuffer { Fr
 // tile.resample: the layer (temporal, spatial) or which reservoirs to resolve (final).
 layout(push_constant, scalar) uniform Push { TilePush tile; };
 
-vec3 cameraPosition() { return frame.worldFromCamera[3].xyz; }
+// Where the camera ray seeing x starts (lib/camera.glsl cameraEye).
+vec3 cameraPosition(vec3 x) { return cameraEye(frame, x); }
 // View-space distance along the camera's forward axis, as the g-buffer stores depth.
-float viewDepth(vec3 x) { return dot(x - cameraPosition(), -normalize(frame.worldFromCamera[2].xyz)); }
+float viewDepth(vec3 x) { return dot(x - frame.worldFromCamera[3].xyz, -normalize(frame.worldFromCamera[2].xyz)); }
 #endif

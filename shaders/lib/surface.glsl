@@ -9,6 +9,7 @@ struct SurfacePoint {
     vec3 position;
     vec3 geometricNormal;  // from the winding (front side), unit
     vec3 shadingNormal;    // interpolated, on the same side as geometricNormal
+    vec3 coatNormal;       // the clear coat's: interpolated, or its own normal map's (same side)
     vec4 texCoords;        // TEXCOORD_0 (xy) and TEXCOORD_1 (zw): what sampleTexture takes
     vec3 color;            // COLOR_0 (white without one, or without kSceneFeatureVertexColors)
     uint material;
@@ -102,11 +103,18 @@ SurfacePoint surfaceAt(uint triangleIndex, vec2 barycentrics) {
     if (sceneHas(kSceneFeatureVertexColors))
         p.color = w0 * unpackColor(sh.colorRg0, sh.colorBa0) + barycentrics.x * unpackColor(sh.colorRg1, sh.colorBa1) +
                   barycentrics.y * unpackColor(sh.colorRg2, sh.colorBa2);
+    // KHR_materials_clearcoat: without a map of its own the coat keeps the interpolated
+    // normal, not the base's mapped one.
+    p.coatNormal = p.shadingNormal;
     if (sceneHas(kSceneFeatureNormalMaps)) {
-        uint normalTexture = materials[tri.material].normalTexture;
-        if (normalTexture != kInvalidIndex)
-            p.shadingNormal = normalMapped(p.shadingNormal, p.geometricNormal, flipped, tri, sh, weights, uv0, uv1,
-                                           uv2, normalTexture, materials[tri.material].normalScale, p.texCoords);
+        GpuMaterial material = materials[tri.material];
+        vec3 interpolated = p.shadingNormal;
+        if (material.normalTexture != kInvalidIndex)
+            p.shadingNormal = normalMapped(interpolated, p.geometricNormal, flipped, tri, sh, weights, uv0, uv1, uv2,
+                                           material.normalTexture, material.normalScale, p.texCoords);
+        if (sceneHas(kSceneFeatureClearcoat) && material.clearcoatNormalTexture != kInvalidIndex)
+            p.coatNormal = normalMapped(interpolated, p.geometricNormal, flipped, tri, sh, weights, uv0, uv1, uv2,
+                                        material.clearcoatNormalTexture, material.clearcoatNormalScale, p.texCoords);
     }
     p.material = tri.material;
     p.triangle = triangleIndex;

@@ -8,6 +8,7 @@
 
 #define SCENE_BINDING kAccumulateSceneBinding
 #include "shared/frame_layout.h"
+#include "lib/camera.glsl"
 #include "lib/dispatch.glsl"
 #include "lib/emission.glsl"
 #include "lib/scene_buffers.glsl"
@@ -24,7 +25,7 @@ layout(push_constant, scalar) uniform Push { SamplePush push; };
 
 vec3 previewShading(GBufferTexel g, vec3 surfaceAlbedo) {
     if (g.material == kInvalidIndex) return vec3(0.0);
-    vec3 toCamera = normalize(frame.worldFromCamera[3].xyz - g.position);
+    vec3 toCamera = normalize(cameraEye(frame, g.position) - g.position);
     float headlight = max(dot(g.shadingNormal, toCamera), 0.0);
     vec4 texCoords = hasEmissiveTexture(g.material) ? surfaceAt(g.triangle, g.barycentrics).texCoords : vec4(0.0);
     return emissiveRgb(g.material, texCoords) + surfaceAlbedo * (0.1 + 0.9 * headlight);

@@ -24,7 +24,8 @@ layout(set = 0, binding = kFinalRadianceBinding, scalar) buffer RadianceBuffer {
 // The contribution of one reservoir's sample, measured at the camera (W not applied).
 vec3 resolve(Reservoir r, Receiver rc, uvec2 pixel, inout uint invalid) {
     vec3 rgb = vec3(0.0);
-    float toCamera = distance(rc.position, cameraPosition());
+    vec3 eye = cameraPosition(rc.position);
+    float toCamera = distance(rc.position, eye);
     vec3 cameraRight = frame.worldFromCamera[0].xyz;
     if (isLightSample(r.h)) {
         // Measured at this pixel's own wavelengths (the solve pass's stream) and more
@@ -33,7 +34,7 @@ vec3 resolve(Reservoir r, Receiver rc, uvec2 pixel, inout uint invalid) {
         // reused sample.
         RandomStream pathRng = pathStream(pixel, tile.sampleIndex, frame.seed);
         return measureLightSample(reservoirLightSpectrum(r.h, rc.position), r.beams[0], 1.0, rc, nextRandom(pathRng),
-                                  cameraPosition(), cameraRight, tile, invalid);
+                                  eye, cameraRight, tile, invalid);
     }
     WavelengthSample wavelengths = sampleWavelengths(r.h.heroU);
     for (uint k = 0u; k < beamCount(r.h); ++k) {
@@ -53,7 +54,7 @@ void main() {
     uint index = pixel.y * frame.dispatch.imageSize.x + pixel.x;
     GBufferTexel g = gbuffer[index];
     if (g.material == kInvalidIndex) return;
-    Receiver rc = receiverAt(g, cameraPosition());
+    Receiver rc = receiverAt(g, cameraPosition(g.position));
     vec3 rgb = vec3(0.0);
     uint invalid = 0u;
     for (uint layer = 0u; layer < kReservoirLayers; ++layer) {

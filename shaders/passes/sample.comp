@@ -9,6 +9,7 @@
 #define SCENE_BINDING kSampleSceneBinding
 #include "shared/frame_layout.h"
 #include "shared/plt_layout.h"
+#include "lib/camera.glsl"
 #include "lib/plt_path.glsl"
 
 layout(local_size_x = kTileSize, local_size_y = kTileSize) in;
@@ -33,7 +34,7 @@ void main() {
     float hero_nm = sampleWavelengths(nextRandom(rng)).lambda_nm.x;
 
     SurfacePoint p = surfaceAt(g.triangle, g.barycentrics);
-    vec3 toViewer = normalize(frame.worldFromCamera[3].xyz - p.position);
+    vec3 toViewer = normalize(cameraEye(frame, p.position) - p.position);
     float throughput = 1.0;
     uint count = 0u;
     for (uint depth = 0u; depth <= tile.maxDepth; ++depth) {

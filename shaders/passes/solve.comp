@@ -15,11 +15,13 @@
 #define SCENE_BINDING kSolveSceneBinding
 #include "shared/frame_layout.h"
 #include "shared/plt_layout.h"
+#include "lib/camera.glsl"
 #include "lib/detector.glsl"
 #include "lib/grating_connection.glsl"
 #include "lib/plt_path.glsl"
 #include "lib/punctual_lights.glsl"
 #include "lib/reservoir.glsl"
+#include "lib/materials/volume.glsl"
 
 layout(local_size_x = kTileSize, local_size_y = kTileSize) in;
 
@@ -55,13 +57,14 @@ struct VertexData {
 };
 VertexData path[kPathSlots];
 
-vec3 cameraPosition() { return frame.worldFromCamera[3].xyz; }
+// Where x1's light is measured (lib/camera.glsl cameraEye); loadPath sets path[0].
+vec3 cameraPosition() { return cameraEye(frame, path[0].position); }
 
 void loadPath(uint count) {
-    vec3 viewer = cameraPosition();
     for (uint i = 0u; i < count; ++i) {
         PathVertex v = vertices[slotBase + i];
         SurfacePoint p = surfaceAt(v.triangle, unpackUnorm2x16(v.barycentrics));
+        vec3 viewer = i == 0u ? cameraEye(frame, p.position) : path[i - 1u].position;
         VertexData d;
         d.position = p.position;
         d.toViewer = normalize(viewer - p.position);
@@ -75,7 +78,6 @@ void loadPath(uint count) {
         d.material.viewerInFront = d.viewerInFront;
         d.surface = p;
         path[i] = d;
-        viewer = p.position;
     }
 }
 
@@ -88,6 +90,26 @@ vec3 measure(Beam beam, bool heroOnly) {
 
 bool dispersive(uint i) { return (path[i].lobe & kVertexDispersive) != 0u; }
 
+// The glass whose inside the segment between path[near] and path[far] = near + 1 runs
+// through, or kInvalidIndex: near sent it into its glass (refracted in from the front, or
+// reflected inside), or it reaches far's glass from behind the front.
+uint segmentMedium(uint near, uint far) {
+    VertexData a = path[near], b = path[far];
+    if (isGlass(a.material) && lobeTransmits(a.lobe) == a.viewerInFront) return a.surface.material;
+    if (isGlass(b.material) && !b.viewerInFront) return b.surface.material;
+    return kInvalidIndex;
+}
+
+// Propagation from path[far] to path[near], with the volume's absorption on the way.
+void propagateSegment(inout Beam beam, uint near, uint far) {
+    float length_m = distance(path[far].position, path[near].position);
+    beamPropagate(beam, length_m);
+    if (sceneHas(kSceneFeatureVolume)) {
+        uint medium = segmentMedium(near, far);
+        if (medium != kInvalidIndex) beamScale(beam, volumeTransmittance(medium, length_m, wavelengths.lambda_nm));
+    }
+}
+
 // Carries a beam arriving at vertex `from` (unscattered) down the path: it scatters at
 // every vertex from `from` down to `lastScatter` — at `from` through the non-delta lobes
 // with pdf 1 for NEE (the light sample's pdf is in its weight), else with the lobe each
@@ -96,7 +118,7 @@ bool dispersive(uint i) { return (path[i].lobe & kVertexDispersive) != 0u; }
 // copy of the material operators costs llvmpipe compile time (docs/performance.md).
 void carry(inout Beam beam, uint from, uint lastScatter, bool nee, inout bool heroOnly) {
     for (int v = int(from); v >= int(lastScatter); --v) {
-        if (v < int(from)) beamPropagate(beam, distance(path[v + 1].position, path[v].position));
+        if (v < int(from)) propagateSegment(beam, uint(v), uint(v + 1));
         VertexData d = path[v];
         bool neeScatter = nee && v == int(from);
         if (sceneHasDeltaLobes() && !neeScatter && (d.lobe & kVertexDelta) != 0u) {
@@ -107,8 +129,8 @@ void carry(inout Beam beam, uint from, uint lastScatter, bool nee, inout bool he
             materialApplyScatter(beam, d.material, d.normal, d.toViewer, wavelengths.lambda_nm, neeScatter ? 1.0 : d.pdf);
         }
     }
-    vec3 receiver = lastScatter == 0u ? cameraPosition() : path[lastScatter - 1u].position;
-    beamPropagate(beam, distance(path[lastScatter].position, receiver));
+    if (lastScatter > 0u) propagateSegment(beam, lastScatter - 1u, lastScatter);
+    else beamPropagate(beam, distance(path[0].position, cameraPosition()));
 }
 
 // NEE picks one of: the area lights (choice 0), each punctual light, the environment
@@ -393,7 +415,7 @@ bool emitterBeam(uint i, out Beam beam) {
     vec4 value = emittedRadiance(path[i + 1u].material, light, -toLight, wavelengths.lambda_nm) * misWeight;
     if (all(equal(value, vec4(0.0)))) return false;
     beam = sourceBeam(value, -toLight, coherenceFromAreaSource(triangleArea(light.triangle)));
-    beamPropagate(beam, distance(light.position, path[i].position));
+    propagateSegment(beam, i, i + 1u);  // an emitter inside glass is seen through its volume
     return true;
 }
 
@@ -501,10 +523,10 @@ vec3 environmentSeen(uvec2 pixel, uint pixelIndex) {
     vec3 toLight = octDecode(gbuffer[pixelIndex].barycentrics);
     RandomStream pathRng = pathStream(pixel, tile.sampleIndex, frame.seed);
     Receiver camera;
-    camera.position = cameraPosition();
+    camera.position = frame.worldFromCamera[3].xyz;  // the sky is as far from every eye
     uint invalid = 0u;
     vec3 rgb = measureSourceSets(environmentEmission(toLight), 1.0, -toLight, environmentCoherence(environmentPdf(toLight)),
-                                 false, kEmissionSpectra, camera, nextRandom(pathRng), cameraPosition(),
+                                 false, kEmissionSpectra, camera, nextRandom(pathRng), camera.position,
                                  frame.worldFromCamera[0].xyz, tile, invalid);
     if (invalid > 0u) atomicAdd(stats.invalidBeams, invalid);
     return rgb;

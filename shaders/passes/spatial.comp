@@ -34,7 +34,7 @@ void main() {
     Receiver rc;
     bool resamples = g.material != kInvalidIndex;
     if (resamples) {
-        rc = receiverAt(g, cameraPosition());
+        rc = receiverAt(g, cameraPosition(g.position));
         resamples = receiverResamples(rc);
     }
     if (!resamples) {

@@ -24,7 +24,7 @@ void main() {
     Reservoir current = loadFrom(currentStore(resampling, layer), index);
     GBufferTexel g = gbuffer[index];
     if (g.material == kInvalidIndex || resampling.historyValid == 0u) return;
-    Receiver rc = receiverAt(g, cameraPosition());
+    Receiver rc = receiverAt(g, cameraPosition(g.position));
     if (!receiverResamples(rc)) return;
 
     ivec2 previous = ivec2(floor(g.prevPixel));

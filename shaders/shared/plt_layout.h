@@ -48,6 +48,7 @@ HD_CONST(uint, kLobeSpecularTransmission, 3u); // delta
 HD_CONST(uint, kLobeGratingOrder, 4u);         // delta, dispersive
 HD_CONST(uint, kLobeGlossyTransmission, 5u);
 HD_CONST(uint, kLobeGratingTransmission, 6u);  // delta, dispersive: an order through a glass grating
+HD_CONST(uint, kLobeCoatReflection, 7u);       // delta: the clear coat's mirror, about its own normal
 
 // PathVertex.lobe bits: kind (bits 0-7) | grating order + kLobeOrderBias (bits 8-15) |
 // flags (bits 16-19). Packed and read by lib/materials/lobe.glsl, nowhere else.

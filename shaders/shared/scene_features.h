@@ -25,7 +25,9 @@ HD_CONST(uint, kSceneFeaturePunctualLights, 1u << 8);  // KHR_lights_punctual (o
 HD_CONST(uint, kSceneFeatureNormalMaps, 1u << 9);    // a material's normalTexture
 HD_CONST(uint, kSceneFeatureEnvironment, 1u << 10);  // an environment light (a file's, --env, or the default)
 HD_CONST(uint, kSceneFeatureVertexColors, 1u << 11);  // COLOR_0 other than white
-HD_CONST(uint, kSceneFeaturesAll, 0xfffu);
+HD_CONST(uint, kSceneFeatureClearcoat, 1u << 12);  // KHR_materials_clearcoat on a material
+HD_CONST(uint, kSceneFeatureVolume, 1u << 13);     // KHR_materials_volume absorption in glass
+HD_CONST(uint, kSceneFeaturesAll, 0x3fffu);
 
 // GGX α below which a rough interface is a mirror (lib/materials/material.glsl): the host
 // needs it to tell whether a scene has a glossy lobe.

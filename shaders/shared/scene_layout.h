@@ -99,7 +99,7 @@ struct GpuBvhNode {
 HD_CHECK_SIZE(GpuBvhNode, 64);
 HD_CHECK_OFFSET(GpuBvhNode, index1, 44);
 
-// Every material parameter the passes read: 112 bytes. Texture fields index GpuTexture
+// Every material parameter the passes read: 144 bytes. Texture fields index GpuTexture
 // entries or are kInvalidIndex.
 struct GpuMaterial {
     vec4 baseColor;          // linear RGBA factor
@@ -124,21 +124,34 @@ struct GpuMaterial {
     float specular;          // KHR_materials_specular specularFactor (dielectrics)
     float dispersion;        // KHR_materials_dispersion: 20 / Abbe number (glass; 0: none)
     float normalScale;       // normalTexture.scale: the map's x and y are scaled by it
-    uint reserved2;
+    float clearcoat;         // KHR_materials_clearcoat factor (0: no coat)
+    float clearcoatRoughness;
+    uint clearcoatTexture;           // factor multiplier, red
+    uint clearcoatRoughnessTexture;  // roughness multiplier, green
+    uint clearcoatNormalTexture;
+    float clearcoatNormalScale;
+    float attenuationDistance;       // KHR_materials_volume; 0: no absorption
+    uint pad0;
+    uint pad1;
 };
-HD_CHECK_SIZE(GpuMaterial, 112);
+HD_CHECK_SIZE(GpuMaterial, 144);
+HD_CHECK_OFFSET(GpuMaterial, clearcoat, 108);
 HD_CHECK_OFFSET(GpuMaterial, metallic, 32);
 HD_CHECK_OFFSET(GpuMaterial, filmFactor, 64);
 
-// A material's colours as spectra (RGB → spectrum uplift, src/spectrum): 32 bytes.
+// A material's colours as spectra (RGB → spectrum uplift, src/spectrum): 48 bytes.
 // Reflectance ρ(λ) = sigmoidPolynomial(reflectance, λ); emission
-// L(λ) = emissionSpectrum(emission, λ) (lib/spectrum.glsl).
+// L(λ) = emissionSpectrum(emission, λ) (lib/spectrum.glsl); the volume's attenuation
+// colour T(λ) = sigmoidPolynomial(attenuation, λ), whose absorption coefficient is
+// −ln T(λ) / GpuMaterial::attenuationDistance.
 struct GpuMaterialSpectrum {
     vec3 reflectance;    // base colour factor's sigmoid-polynomial coefficients
     float baseLuminance; // Rec.709 luminance of the base colour factor (texture modulation)
     vec4 emission;       // emission's coefficients (xyz) and scale (w); w = 0: not emissive
+    vec3 attenuation;    // attenuation colour's sigmoid-polynomial coefficients
+    uint pad0;
 };
-HD_CHECK_SIZE(GpuMaterialSpectrum, 32);
+HD_CHECK_SIZE(GpuMaterialSpectrum, 48);
 
 // Textures are packed by hand into one texel buffer (lavapipe has no descriptor
 // indexing): RGBA8 texels, one uint each, rows top to bottom.

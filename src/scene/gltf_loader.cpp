@@ -64,7 +64,8 @@ glm::dmat4 localTransform(const tinygltf::Node& node, const std::string& what) {
 
 bool isSupportedExtension(const std::string& name) {
     static const char* const supported[] = {
-        "KHR_lights_punctual",        "KHR_materials_dispersion",  "KHR_materials_emissive_strength",
+        "KHR_lights_punctual",        "KHR_materials_clearcoat",   "KHR_materials_dispersion",
+        "KHR_materials_emissive_strength", "KHR_materials_volume",
         "KHR_materials_ior",          "KHR_materials_iridescence", "KHR_materials_specular",
         "KHR_materials_transmission", "KHR_mesh_quantization",     "KHR_texture_transform"};
     for (const char* known : supported)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <optional>
 
@@ -291,6 +292,42 @@ Material convertMaterial(const tinygltf::Material& source, const std::string& wh
         thinFilm.thicknessMin_nm = numberOr(*film, "iridescenceThicknessMinimum", 100.0f, where);
         thinFilm.thicknessMax_nm = numberOr(*film, "iridescenceThicknessMaximum", 400.0f, where);
         thinFilm.thicknessTexture = extensionTexture(textures, *film, "iridescenceThicknessTexture", where);
+    }
+    if (auto* coat = findExtension(extensions, "KHR_materials_clearcoat", what)) {
+        const std::string where = what + " KHR_materials_clearcoat";
+        Clearcoat& clearcoat = material.clearcoat;
+        clearcoat.factor = numberOr(*coat, "clearcoatFactor", 0.0f, where);
+        clearcoat.texture = extensionTexture(textures, *coat, "clearcoatTexture", where);
+        clearcoat.roughness = numberOr(*coat, "clearcoatRoughnessFactor", 0.0f, where);
+        clearcoat.roughnessTexture = extensionTexture(textures, *coat, "clearcoatRoughnessTexture", where);
+        clearcoat.normalTexture = extensionTexture(textures, *coat, "clearcoatNormalTexture", where);
+        if (coat->Has("clearcoatNormalTexture") && coat->Get("clearcoatNormalTexture").Has("scale"))
+            clearcoat.normalScale = numberOr(coat->Get("clearcoatNormalTexture"), "scale", 1.0f, where);
+        if (clearcoat.factor < 0.0f || clearcoat.factor > 1.0f) fail(where, "clearcoatFactor must be in [0, 1]");
+        if (clearcoat.roughness < 0.0f || clearcoat.roughness > 1.0f)
+            fail(where, "clearcoatRoughnessFactor must be in [0, 1]");
+    }
+    if (auto* volume = findExtension(extensions, "KHR_materials_volume", what)) {
+        // A path tracer measures the thickness it crosses: thicknessFactor (and its
+        // texture, for rasterizers) only says whether there is a volume (> 0).
+        const std::string where = what + " KHR_materials_volume";
+        Volume& v = material.volume;
+        v.thicknessFactor = numberOr(*volume, "thicknessFactor", 0.0f, where);
+        v.attenuationDistance =
+            numberOr(*volume, "attenuationDistance", std::numeric_limits<float>::infinity(), where);
+        if (volume->Has("attenuationColor")) {
+            const tinygltf::Value& color = volume->Get("attenuationColor");
+            if (!color.IsArray() || color.ArrayLen() != 3) fail(where, "attenuationColor must have 3 numbers");
+            for (int c = 0; c < 3; ++c) {
+                if (!color.Get(c).IsNumber()) fail(where, "attenuationColor must have 3 numbers");
+                v.attenuationColor[c] = finiteNumber(color.Get(c).GetNumberAsDouble(), where + ".attenuationColor");
+            }
+        }
+        if (v.thicknessFactor < 0.0f) fail(where, "thicknessFactor must be >= 0");
+        if (!(v.attenuationDistance > 0.0f)) fail(where, "attenuationDistance must be > 0");
+        if (glm::any(glm::lessThan(v.attenuationColor, glm::vec3(0.0f))) ||
+            glm::any(glm::greaterThan(v.attenuationColor, glm::vec3(1.0f))))
+            fail(where, "attenuationColor must lie in [0, 1]");
     }
     return material;
 }

@@ -74,6 +74,13 @@ gpu::GpuMaterial packMaterial(const Material& m, TextureSlots& textureIndex) {
     g.metal = m.metal ? gpuMetalId(*m.metal) : gpu::kInvalidIndex;
     g.specular = m.specularFactor;
     g.dispersion = m.dispersion;
+    g.clearcoat = m.clearcoat.factor;
+    g.clearcoatRoughness = m.clearcoat.roughness;
+    g.clearcoatTexture = textureIndex(m.clearcoat.texture);
+    g.clearcoatRoughnessTexture = textureIndex(m.clearcoat.roughnessTexture);
+    g.clearcoatNormalTexture = textureIndex(m.clearcoat.normalTexture);
+    g.clearcoatNormalScale = m.clearcoat.normalScale;
+    g.attenuationDistance = m.volume.absorbs() ? m.volume.attenuationDistance : 0.0f;
     return g;
 }
 
@@ -102,6 +109,8 @@ gpu::GpuMaterialSpectrum packSpectrum(const Material& m) {
     g.reflectance = spectrum::fitReflectance(base).coefficients;
     g.baseLuminance = float(spectrum::rgbLuminance(base));
     if (m.isEmissive()) g.emission = spectrum::fitEmission(glm::dvec3(m.emission())).coefficientsScale;
+    if (m.volume.absorbs())
+        g.attenuation = spectrum::fitReflectance(glm::clamp(glm::dvec3(m.volume.attenuationColor), 0.0, 1.0)).coefficients;
     return g;
 }
 
@@ -252,10 +261,12 @@ GpuScene::GpuScene(vk::Context& context, const Scene& scene, const Environment* 
     spectra_ = uploadArray(context, "scene material spectra", packed.materialSpectra);
     gratings_ = uploadArray(context, "scene material gratings", packed.materialGratings);
     gratingPlanes_ = uploadArray(context, "scene grating planes", packed.gratingPlanes);
-    // Texture and vertex colours are uplifted per point through the table; without either
+    features_ = specialize ? packed.features : gpu::kSceneFeaturesAll;
+    // Texture and vertex colours are uplifted per point through the table (in every
+    // pipeline that has either feature, the unspecialized one included); without either
     // nothing reads it and a one-element buffer stands in.
     const std::span<const float> table = spectrum::embeddedUpliftTable();
-    const bool upliftsOnDevice = !scene.textures.empty() || packed.vertexColors;
+    const bool upliftsOnDevice = (features_ & (gpu::kSceneFeatureTextures | gpu::kSceneFeatureVertexColors)) != 0u;
     uplift_ = uploadArray(context, "uplift table",
                           upliftsOnDevice ? std::vector<float>(table.begin(), table.end()) : std::vector<float>{});
     environment_ = uploadEnvironment(context, packed.environment);
@@ -268,7 +279,6 @@ GpuScene::GpuScene(vk::Context& context, const Scene& scene, const Environment* 
     lightCount_ = static_cast<std::uint32_t>(packed.lights.size());
     gratingPlaneCount_ = static_cast<std::uint32_t>(packed.gratingPlanes.size());
     bvhDepth_ = packed.bvhDepth;
-    features_ = specialize ? packed.features : gpu::kSceneFeaturesAll;
 }
 
 std::vector<vk::Binding> GpuScene::bindings(std::uint32_t firstBinding) const {

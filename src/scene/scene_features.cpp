@@ -17,6 +17,15 @@ std::uint32_t materialFeatures(const gpu::GpuMaterial& m, const gpu::GpuGrating&
     const bool transmits = m.transmission > 0.0f;
     const std::uint32_t glossy = m.roughness * m.roughness >= gpu::kGlossyMinAlpha ? gpu::kSceneFeatureGlossy : 0u;
     std::uint32_t features = m.filmFactor > 0.0f ? gpu::kSceneFeatureFilm : 0u;
+    // A coat is an interface of its own, glossy when rough (its texture only scales the
+    // roughness down), over coated and conductor kinds: a dielectric under one is coated.
+    if (m.clearcoat > 0.0f) {
+        features |= gpu::kSceneFeatureClearcoat;
+        if (canBeDielectric) features |= gpu::kSceneFeatureCoated;
+        if (m.clearcoatRoughness * m.clearcoatRoughness >= gpu::kGlossyMinAlpha) features |= gpu::kSceneFeatureGlossy;
+        if (hasTextures && m.clearcoatNormalTexture != gpu::kInvalidIndex) features |= gpu::kSceneFeatureNormalMaps;
+    }
+    if (m.transmission > 0.0f && m.attenuationDistance > 0.0f) features |= gpu::kSceneFeatureVolume;
     if (hasTextures && m.normalTexture != gpu::kInvalidIndex) features |= gpu::kSceneFeatureNormalMaps;
     if (grating.profile != gpu::kGratingProfileNone) {
         features |= gpu::kSceneFeatureGrating;

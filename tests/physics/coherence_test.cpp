@@ -647,6 +647,56 @@ TEST_F(CoherenceTest, ThinFilmIridescenceFadesUnderALargeCloseSource) {
     EXPECT_LT(results[5].value[0], 0.1f);
 }
 
+// The environment light's coherence (docs/physics.md "Environment light": the sampled
+// region's extent Ω = 1/p, clamped to 4π, as lib/environment.glsl environmentCoherence
+// takes it) on a thin film's fringes: a beam from a distant source of solid angle Ω has
+// μ(v) = exp(−½ Ω v²/λ²) at the film's shear v (the area source's exp(−½ A v²/(λ r)²)
+// with A/r² = Ω). Film n = 1.33 in air at 30°, 550 nm: v = 2 d tan θ1 cos θ0.
+//   small bright region, p = 100 /sr (Ω = 0.01 sr), 400 nm film: μ = 0.99869
+//   uniform sky, p = 1/4π (Ω = 4π), 400 nm film: Ω v²/λ² = 3.2814 → μ = 0.19378
+//   uniform sky, 100 nm film: μ = 0.90269; 1.5 µm film: μ = 1.0e-10
+// So the fringes of a 400 nm film keep all their contrast under a small bright region and
+// a fifth of it under a uniform sky, where only films of ~100 nm stay iridescent.
+TEST_F(CoherenceTest, ThinFilmFringesUnderASmallBrightRegionAndUnderAUniformSky) {
+    const double cos30 = std::cos(30.0 * kPi / 180.0), sin1 = 0.5 / 1.33;
+    const double tan1 = sin1 / std::sqrt(1.0 - sin1 * sin1);
+    struct Case {
+        double pdf, d_nm;
+    };
+    const Case cases[] = {{100.0, 400.0}, {1.0 / (4.0 * kPi), 400.0}, {1.0 / (4.0 * kPi), 100.0},
+                          {1.0 / (4.0 * kPi), 1500.0}};
+    std::vector<CoherenceProbeRow> sources;
+    for (const Case& c : cases) {
+        auto r = row(gpu::kProbeDistantSource);
+        r.a.x = float(std::min(1.0 / c.pdf, 4.0 * kPi));
+        sources.push_back(r);
+    }
+    const auto states = run(sources);
+    std::vector<CoherenceProbeRow> rows;
+    for (std::size_t i = 0; i < std::size(cases); ++i) {
+        auto r = row(gpu::kProbeThinFilmCoherence);
+        r.coherence = packed(cohOf(states[i]));
+        r.a = glm::vec4(550.0f, float(cos30), 1.0f, 1.33f);
+        r.b.x = float(cases[i].d_nm);
+        rows.push_back(r);
+    }
+    const auto results = run(rows);
+    double mu[std::size(cases)];
+    for (std::size_t i = 0; i < std::size(cases); ++i) {
+        const double omega = std::min(1.0 / cases[i].pdf, 4.0 * kPi);
+        const double v = 2.0 * cases[i].d_nm * tan1 * cos30, lambda = 550.0;
+        const double want = std::exp(-0.5 * omega * v * v / (lambda * lambda));
+        mu[i] = results[i].value[0];
+        std::printf("  film %4.0f nm, environment pdf %8.4f /sr: mu = %.6g (closed form %.6g)\n", cases[i].d_nm,
+                    cases[i].pdf, mu[i], want);
+        EXPECT_TRUE(close(mu[i], want, 2e-3, 1e-9)) << i;
+    }
+    EXPECT_GT(mu[0], 0.99) << "a small bright region keeps the 400 nm film's fringes";
+    EXPECT_LT(mu[1], 0.25) << "a uniform sky washes them out";
+    EXPECT_GT(mu[2], 0.85) << "a thin film stays iridescent under the sky";
+    EXPECT_LT(mu[3], 1e-6);
+}
+
 // ==== grating: Bessel functions and efficiencies ===========================================
 
 TEST_F(CoherenceTest, BesselJMatchesStdCylBesselJ) {

@@ -244,3 +244,77 @@ TEST_F(GltfAttributesTest, FormsNoRuleAllowsAreRefused) {
         expectLoadFails(file("form.gltf"), std::string("mesh 'F' primitive 0 ") + c.expected);
     }
 }
+
+// ---- KHR_materials_clearcoat and KHR_materials_volume ---------------------------------
+
+TEST_F(GltfAttributesTest, ClearcoatAndVolumeAreRead) {
+    GltfBuilder gltf;
+    const std::string png =
+        "iVBORw0KGgoAAAANSUhEUgAAAAIAAAABCAYAAAD0In+KAAAAEUlEQVR4nGP4z8Dwn6HhvwMAELoDvkeW"
+        "IKAAAAAASUVORK5CYII=";
+    gltf.doc["textures"] = {{{"source", 0}}};
+    gltf.doc["images"] = {{{"uri", "data:image/png;base64," + png}}};
+    gltf.doc["extensionsUsed"] = {"KHR_materials_clearcoat", "KHR_materials_volume", "KHR_materials_transmission"};
+    gltf.doc["materials"] = {
+        {{"name", "Coated"},
+         {"pbrMetallicRoughness", {{"metallicFactor", 0.0}}},
+         {"extensions",
+          {{"KHR_materials_clearcoat",
+            {{"clearcoatFactor", 0.8},
+             {"clearcoatTexture", {{"index", 0}}},
+             {"clearcoatRoughnessFactor", 0.25},
+             {"clearcoatRoughnessTexture", {{"index", 0}}},
+             {"clearcoatNormalTexture", {{"index", 0}, {"scale", 0.5}}}}}}}},
+        {{"name", "Tinted glass"},
+         {"extensions",
+          {{"KHR_materials_transmission", {{"transmissionFactor", 1.0}}},
+           {"KHR_materials_volume",
+            {{"thicknessFactor", 0.02}, {"attenuationColor", {0.9, 0.5, 0.2}}, {"attenuationDistance", 0.1}}}}}}};
+    const int positions = gltf.addPositions({0, 0, 0, 1, 0, 0, 0, 1, 0});
+    gltf.addNode({{"mesh", gltf.addMesh({{"attributes", {{"POSITION", positions}}}, {"material", 0}})}});
+    const int more = gltf.addPositions({0, 0, 1, 1, 0, 1, 0, 1, 1});
+    gltf.addNode({{"mesh", gltf.addMesh({{"attributes", {{"POSITION", more}}}, {"material", 1}})}});
+    const Scene scene = loadBuilt(gltf);
+    EXPECT_TRUE(scene.warnings.empty()) << scene.warnings.front();
+    const huygens::Clearcoat& coat = scene.materials[0].clearcoat;
+    EXPECT_FLOAT_EQ(coat.factor, 0.8f);
+    EXPECT_FLOAT_EQ(coat.roughness, 0.25f);
+    EXPECT_TRUE(coat.texture.valid() && coat.roughnessTexture.valid() && coat.normalTexture.valid());
+    EXPECT_FLOAT_EQ(coat.normalScale, 0.5f);
+    const huygens::Volume& volume = scene.materials[1].volume;
+    EXPECT_FLOAT_EQ(volume.thicknessFactor, 0.02f);
+    EXPECT_EQ(volume.attenuationColor, glm::vec3(0.9f, 0.5f, 0.2f));
+    EXPECT_FLOAT_EQ(volume.attenuationDistance, 0.1f);
+    EXPECT_TRUE(volume.absorbs());
+
+    const huygens::PackedScene packed = huygens::packScene(scene);
+    EXPECT_TRUE(packed.features & gpu::kSceneFeatureClearcoat);
+    EXPECT_TRUE(packed.features & gpu::kSceneFeatureCoated);   // the diffuse base became coated
+    EXPECT_TRUE(packed.features & gpu::kSceneFeatureGlossy);   // roughness 0.25: α 0.0625
+    EXPECT_TRUE(packed.features & gpu::kSceneFeatureVolume);
+    EXPECT_FLOAT_EQ(packed.materials[1].attenuationDistance, 0.1f);
+    EXPECT_EQ(packed.materials[0].attenuationDistance, 0.0f);
+}
+
+TEST_F(GltfAttributesTest, ClearcoatAndVolumeValuesOutOfRangeAreRefused) {
+    const struct {
+        const char* extension;
+        json value;
+        const char* expected;
+    } cases[] = {
+        {"KHR_materials_clearcoat", {{"clearcoatFactor", 1.5}}, "clearcoatFactor must be in [0, 1]"},
+        {"KHR_materials_clearcoat", {{"clearcoatRoughnessFactor", -0.1}}, "clearcoatRoughnessFactor must be in [0, 1]"},
+        {"KHR_materials_volume", {{"attenuationDistance", 0.0}}, "attenuationDistance must be > 0"},
+        {"KHR_materials_volume", {{"attenuationColor", {1.2, 0.5, 0.5}}}, "attenuationColor must lie in [0, 1]"},
+        {"KHR_materials_volume", {{"thicknessFactor", -1.0}}, "thicknessFactor must be >= 0"},
+    };
+    for (const auto& c : cases) {
+        SCOPED_TRACE(c.expected);
+        GltfBuilder gltf;
+        gltf.doc["materials"] = {{{"name", "M"}, {"extensions", {{c.extension, c.value}}}}};
+        const int positions = gltf.addPositions({0, 0, 0, 1, 0, 0, 0, 1, 0});
+        gltf.addNode({{"mesh", gltf.addMesh({{"attributes", {{"POSITION", positions}}}, {"material", 0}})}});
+        gltf.write(file("bad.gltf"));
+        expectLoadFails(file("bad.gltf"), std::string("material 'M' ") + c.extension + ": " + c.expected);
+    }
+}

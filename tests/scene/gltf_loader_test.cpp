@@ -166,7 +166,7 @@ TEST(GltfCorpus, OtherGoodFilesLoad) {
         {"BoxTexcoords-glTF/boxTexcoords.gltf", 12, nullptr},  // TEXCOORD_1: read (GltfCorpus.SecondUvSet)
         {"BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf", 12,
          "KHR_materials_pbrSpecularGlossiness is not supported"},
-        {"ClearCoat-glTF/ClearCoatTest.gltf", 1000, "KHR_materials_clearcoat"},
+        {"ClearCoat-glTF/ClearCoatTest.gltf", 1000, nullptr},  // KHR_materials_clearcoat: read
         {"glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf", 12, "morph targets ignored"},
         {"issue_3269/texcoord_crash.gltf", 10, nullptr},
         {"simple_skin/simple_skin.gltf", 8, "skin ignored"},

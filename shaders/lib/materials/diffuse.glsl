@@ -6,15 +6,17 @@
 #ifndef HUYGENS_MATERIALS_DIFFUSE_GLSL
 #define HUYGENS_MATERIALS_DIFFUSE_GLSL
 #include "lib/sampling.glsl"
+#include "lib/materials/clearcoat.glsl"
 #include "lib/materials/interface.glsl"
 #include "lib/materials/material.glsl"
 
 vec4 diffuseReflectance(PltMaterial m, vec4 lambda_nm) { return sigmoidPolynomial4(m.reflectance, lambda_nm); }
 
-// f · cos θ_light of the base per wavelength. Under an interface it sees light that
-// crossed it twice: (1 − R_in)(1 − R_out), R at the macro-normal.
+// f · cos θ_light of the base per wavelength. Under an interface (and a clear coat) it
+// sees light that crossed each twice: (1 − R_in)(1 − R_out), R at the macro-normal.
 vec4 diffuseFactor(PltMaterial m, float cosLight, float cosView, vec4 lambda_nm) {
-    vec4 factor = diffuseReflectance(m, lambda_nm) * (kInvPi * max(cosLight, 0.0));
+    vec4 factor = diffuseReflectance(m, lambda_nm) * (kInvPi * max(cosLight, 0.0)) *
+                  coatTransmittance(m, max(cosView, 1e-4), max(cosLight, 1e-4));
     if (isGlass(m)) factor *= 1.0 - m.transmission;
     if (isCoated(m) || isGlass(m)) {
         // One loop over (wavelength, crossing): the interface is a lot of code, and each

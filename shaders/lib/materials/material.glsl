@@ -34,6 +34,10 @@ struct PltMaterial {
     float specularWeight;  // KHR_materials_specular: scales a dielectric's interface
     float alpha;           // GGX α of the glossy lobe; 0: the interface is a mirror
     float heightRms_nm;    // RMS height behind the coherent fraction (0: smooth)
+    float coat;            // KHR_materials_clearcoat factor × texture (0: no coat; coated and conductor only)
+    float coatAlpha;       // the coat's GGX α; 0: a mirror
+    float coatHeightRms_nm;
+    vec3 coatNormal;       // the coat's normal, on the geometric front's side (SurfacePoint)
     float filmFactor;
     float filmIor;
     float filmThickness_nm;
@@ -93,6 +97,18 @@ PltMaterial pltMaterial(SurfacePoint p) {
     float alpha = roughness * roughness;
     m.alpha = sceneHas(kSceneFeatureGlossy) && alpha >= kGlossyMinAlpha ? alpha : 0.0;
     m.heightRms_nm = m.alpha > 0.0 ? roughnessToHeightRms_nm(roughness) : 0.0;
+    // KHR_materials_clearcoat: factor × red, roughness × green (linear).
+    m.coat = sceneHas(kSceneFeatureClearcoat) ? g.clearcoat : 0.0;
+    float coatRoughness = g.clearcoatRoughness;
+    if (sceneHas(kSceneFeatureClearcoat) && sceneHas(kSceneFeatureTextures)) {
+        if (g.clearcoatTexture != kInvalidIndex) m.coat *= sampleTexture(g.clearcoatTexture, p.texCoords, false).r;
+        if (g.clearcoatRoughnessTexture != kInvalidIndex)
+            coatRoughness *= sampleTexture(g.clearcoatRoughnessTexture, p.texCoords, false).g;
+    }
+    float coatAlpha = coatRoughness * coatRoughness;
+    m.coatAlpha = sceneHas(kSceneFeatureGlossy) && coatAlpha >= kGlossyMinAlpha ? coatAlpha : 0.0;
+    m.coatHeightRms_nm = m.coatAlpha > 0.0 ? roughnessToHeightRms_nm(coatRoughness) : 0.0;
+    m.coatNormal = p.coatNormal;
     // KHR_materials_iridescence: the factor times the texture's red channel; the thickness
     // from minimum to maximum by the thickness texture's green channel (the maximum
     // without one).
@@ -119,8 +135,11 @@ PltMaterial pltMaterial(SurfacePoint p) {
     if (sceneHas(kSceneFeatureGrating) && m.grating.profile != kGratingProfileNone) m.kind = kMaterialGrating;
     else if (sceneHas(kSceneFeatureTransmission) && m.transmission > 0.0) m.kind = kMaterialGlass;
     else if (m.conductorBase) m.kind = kMaterialConductor;
-    else if (sceneHas(kSceneFeatureCoated) && (m.specularWeight > 0.0 || m.filmFactor > 0.0)) m.kind = kMaterialCoated;
+    else if (sceneHas(kSceneFeatureCoated) && (m.specularWeight > 0.0 || m.filmFactor > 0.0 || m.coat > 0.0))
+        m.kind = kMaterialCoated;
     else m.kind = kMaterialDiffuse;
+    // The coat is layered over coated and conductor kinds only (docs/physics.md "Clear coat").
+    if (m.kind != kMaterialCoated && m.kind != kMaterialConductor) m.coat = 0.0;
     // Smooth surfaces: gratings have no glossy lobe yet.
     if (isGrating(m) || m.kind == kMaterialDiffuse) m.alpha = 0.0;
     return m;
@@ -131,7 +150,11 @@ bool hasInterfaceLobes(PltMaterial m) { return isCoated(m) || isConductor(m); }
 // for the rest, on its front: seen from inside, that share is absorbed.
 bool glassHasBase(PltMaterial m) { return isGlass(m) && m.transmission < 1.0 && m.viewerInFront; }
 bool hasDiffuseBase(PltMaterial m) { return m.kind == kMaterialDiffuse || isCoated(m) || glassHasBase(m); }
-bool hasGlossyLobe(PltMaterial m) { return sceneHas(kSceneFeatureGlossy) && m.alpha > 0.0 && hasInterfaceLobes(m); }
+// The glossy lobe: the interface's, the clear coat's, or both.
+bool hasGlossyLobe(PltMaterial m) {
+    bool coatGlossy = sceneHas(kSceneFeatureClearcoat) && m.coat > 0.0 && m.coatAlpha > 0.0;
+    return sceneHas(kSceneFeatureGlossy) && (m.alpha > 0.0 || coatGlossy) && hasInterfaceLobes(m);
+}
 // Rough glass: glossy reflection and transmission (lib/materials/glass.glsl).
 bool hasGlassGlossy(PltMaterial m) { return sceneHas(kSceneFeatureGlossy) && m.alpha > 0.0 && isGlass(m); }
 // Whether the BSDF has a non-delta part (diffuse or glossy): what NEE works with.

@@ -10,7 +10,8 @@
 //              (KHR_materials_iridescence, thin_film_layer.glsl), over the base
 //              (coated.glsl, interface.glsl).
 //   conductor  metallic >= 0.5: the same rough interface, a conductor's (conductor.glsl),
-//              with no base.
+//              with no base. Coated and conductor kinds may carry a clear coat
+//              (KHR_materials_clearcoat, clearcoat.glsl) over everything.
 //   glass      KHR_materials_transmission t > 0: a rough dielectric interface that
 //              reflects, and refracts t of what it lets through; the other 1 − t goes to
 //              the base, seen from the front (glass.glsl).
@@ -104,7 +105,8 @@ void materialApplyDelta(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, u
     // The light arrives from the viewer's side for reflection, from the far side for
     // refraction; the Fresnel normal faces the light.
     bool transmits = lobeTransmits(lobe);
-    vec3 nLight = transmits ? -n : n;
+    bool coatMirror = sceneHas(kSceneFeatureClearcoat) && lobeKind(lobe) == kLobeCoatReflection;
+    vec3 nLight = transmits ? -n : coatMirror ? coatNormalFor(m, n) : n;
     float cosIn = max(dot(nLight, -incoming), 1e-4);
     vec3 s = fresnelSDirection(nLight, incoming);
     BeamFrame inFrame = BeamFrame(incoming, fresnelPDirection(s, incoming));
@@ -120,7 +122,7 @@ void materialApplyDelta(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, u
                                          : 1.0;
         if (transmits || isGlass(m) || m.gratingTransmits)
             mm[i] = glassDeltaMueller(m, media, cosIn, dot(n, outgoing), transmits, lambda_nm[i], orderWeight);
-        else mm[i] = coatedDeltaMueller(m, beam, cosIn, lambda_nm[i], orderWeight);
+        else mm[i] = coatedDeltaMueller(m, beam, cosIn, lambda_nm[i], orderWeight, lobe);
     }
     beamApply(beam, mm[0], mm[1], mm[2], mm[3]);
     beamScale(beam, vec4(1.0 / max(probability, 1e-20)));
