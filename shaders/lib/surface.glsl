@@ -99,8 +99,8 @@ SurfacePoint surfaceAt(uint triangleIndex, vec2 barycentrics) {
     vec2 uv0 = vec2(sh.normalU0.w, sh.v012.x), uv1 = vec2(sh.normalU1.w, sh.v012.y), uv2 = vec2(sh.normalU2.w, sh.v012.z);
     p.texCoords.xy = w0 * uv0 + barycentrics.x * uv1 + barycentrics.y * uv2;
     p.texCoords.zw = w0 * sh.uv1First.xy + barycentrics.x * sh.uv1First.zw + barycentrics.y * sh.uv1Last;
-    p.color = vec3(1.0);
-    if (sceneHas(kSceneFeatureVertexColors))
+    p.color = vec3(1.0);  // exactly: lib/materials/material.glsl tells coloured points by it
+    if (sceneHas(kSceneFeatureVertexColors) && (sh.flags & kShadingHasColors) != 0u)
         p.color = w0 * unpackColor(sh.colorRg0, sh.colorBa0) + barycentrics.x * unpackColor(sh.colorRg1, sh.colorBa1) +
                   barycentrics.y * unpackColor(sh.colorRg2, sh.colorBa2);
     // KHR_materials_clearcoat: without a map of its own the coat keeps the interpolated

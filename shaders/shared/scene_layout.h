@@ -59,7 +59,7 @@ struct GpuTriangleShading {
     vec4 normalU1;
     vec4 normalU2;
     vec3 v012;      // v of the three vertices
-    uint flags;     // kShadingHasTangents, 1 << (kShadingBitangentFlippedShift + i)
+    uint flags;     // kShadingHasTangents, 1 << (kShadingBitangentFlippedShift + i), kShadingHasColors
     vec4 uv1First;  // TEXCOORD_1 of vertices 0 and 1
     vec2 uv1Last;   // TEXCOORD_1 of vertex 2
     uint tangent0;
@@ -81,6 +81,7 @@ HD_CHECK_OFFSET(GpuTriangleShading, colorRg0, 100);
 HD_CHECK_OFFSET(GpuTriangleShading, colorBa0, 112);
 
 HD_CONST(uint, kShadingHasTangents, 1u);          // all three vertices carry TANGENT
+HD_CONST(uint, kShadingHasColors, 1u << 4);       // a vertex's COLOR_0 is not white
 HD_CONST(uint, kShadingBitangentFlippedShift, 1u);  // bit 1 + i: vertex i's w is −1
 
 // Two-child node holding both children's boxes: one fetch decides which to visit.

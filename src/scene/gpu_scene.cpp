@@ -143,6 +143,7 @@ gpu::GpuTriangleShading packShading(const Vertex& a, const Vertex& b, const Vert
         g.tangent1 = packDirection(glm::vec3(b.tangent));
         g.tangent2 = packDirection(glm::vec3(c.tangent));
     }
+    if (hasColor(a) || hasColor(b) || hasColor(c)) g.flags |= gpu::kShadingHasColors;
     g.colorRg0 = glm::packHalf2x16(glm::vec2(a.color.r, a.color.g));
     g.colorRg1 = glm::packHalf2x16(glm::vec2(b.color.r, b.color.g));
     g.colorRg2 = glm::packHalf2x16(glm::vec2(c.color.r, c.color.g));

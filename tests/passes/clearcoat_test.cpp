@@ -68,23 +68,8 @@ protected:
         const float half = 4.0f;
         testing::addQuad(scene, -half * along - half * up, half * along - half * up, half * along + half * up,
                          -half * along + half * up, n, 0);
-        Camera camera;
-        camera.name = "orthographic";
-        camera.projection = Projection::Orthographic;
-        camera.ymag = 1.0f;
-        camera.worldFromCamera[3] = glm::vec4(0.0f, 0.0f, 3.0f, 1.0f);
-        scene.cameras = {camera};
-        scene.environment = Environment::constant(glm::vec3(1.0f));
-        scene.finalize();
-        Renderer renderer(engine(), scene, pltOptions(16, spp));
-        renderer.renderFrame();
-        EXPECT_EQ(renderer.statistics().invalidBeams, 0u);
-        const Image image = renderer.image();
-        glm::dvec3 sum(0.0);
-        for (std::size_t i = 0; i < 16 * 16; ++i)
-            sum += glm::dvec3(image.layers[0].pixels[4 * i], image.layers[0].pixels[4 * i + 1],
-                              image.layers[0].pixels[4 * i + 2]);
-        return sum / 256.0;
+        testing::underUniformSkyFromAbove(scene);
+        return renderMeanRgb(scene, pltOptions(16, spp));
     }
     static Material coated(glm::vec3 base, float coat, float coatRoughness) {
         Material m = testing::diffuseMaterial(base);  // specularFactor 0: no interface of its own

@@ -41,23 +41,8 @@ protected:
         addQuad(scene, {-w, w, -h}, {w, w, -h}, {w, w, h}, {-w, w, h}, {0, 1, 0}, 0);
         addQuad(scene, {-w, -w, -h}, {-w, w, -h}, {-w, w, h}, {-w, -w, h}, {-1, 0, 0}, 0);
         addQuad(scene, {w, -w, -h}, {w, w, -h}, {w, w, h}, {w, -w, h}, {1, 0, 0}, 0);
-        Camera camera;
-        camera.name = "orthographic";
-        camera.projection = Projection::Orthographic;
-        camera.ymag = 1.0f;
-        camera.worldFromCamera[3] = glm::vec4(0.0f, 0.0f, 3.0f, 1.0f);
-        scene.cameras = {camera};
-        scene.environment = Environment::constant(glm::vec3(1.0f));
-        scene.finalize();
-        Renderer renderer(engine(), scene, pltOptions(16, 16));
-        renderer.renderFrame();
-        EXPECT_EQ(renderer.statistics().invalidBeams, 0u);
-        const Image image = renderer.image();
-        glm::dvec3 sum(0.0);
-        for (std::size_t i = 0; i < 16 * 16; ++i)
-            sum += glm::dvec3(image.layers[0].pixels[4 * i], image.layers[0].pixels[4 * i + 1],
-                              image.layers[0].pixels[4 * i + 2]);
-        return sum / 256.0;
+        testing::underUniformSkyFromAbove(scene);
+        return renderMeanRgb(scene, pltOptions(16, 16));
     }
 };
 

@@ -3,7 +3,11 @@
 #pragma once
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
 
 #include "engine_impl.hpp"
 #include "huygens/engine.hpp"
@@ -36,6 +40,17 @@ protected:
         return options;
     }
     vk::Context& context() { return contextOf(*engine_); }
+    // One frame of `scene`, with no invalid beams: the mean RGB of the whole image.
+    glm::dvec3 renderMeanRgb(const Scene& scene, const RenderOptions& options) {
+        Renderer renderer(*engine_, scene, options);
+        renderer.renderFrame();
+        EXPECT_EQ(renderer.statistics().invalidBeams, 0u);
+        const Image image = renderer.image();
+        const std::vector<float>& rgba = image.layers[0].pixels;
+        glm::dvec3 sum(0.0);
+        for (std::size_t i = 0; i + 3 < rgba.size(); i += 4) sum += glm::dvec3(rgba[i], rgba[i + 1], rgba[i + 2]);
+        return sum / double(std::max<std::size_t>(rgba.size() / 4, 1));
+    }
 
 private:
     static inline std::unique_ptr<Engine> engine_;

@@ -42,6 +42,20 @@ inline void addSphere(Scene& scene, glm::vec3 centre, float radius, std::uint32_
 }
 
 // A Lambertian glTF material (rough dielectric, KHR_materials_specular factor 0).
+// What the closed-form tests at one viewing angle look through: an orthographic camera
+// at +z looking down −z (every pixel sees along the same direction), half-height ymag,
+// and a uniform sky of radiance 1. Finalizes the scene.
+inline void underUniformSkyFromAbove(Scene& scene, float ymag = 1.0f, float height = 3.0f) {
+    Camera camera;
+    camera.name = "orthographic";
+    camera.projection = Projection::Orthographic;
+    camera.ymag = ymag;
+    camera.worldFromCamera[3] = glm::vec4(0.0f, 0.0f, height, 1.0f);
+    scene.cameras = {camera};
+    scene.environment = Environment::constant(glm::vec3(1.0f));
+    scene.finalize();
+}
+
 inline Material diffuseMaterial(glm::vec3 albedo) {
     Material m;
     m.baseColorFactor = glm::vec4(albedo, 1.0f);

@@ -78,10 +78,12 @@ PltMaterial pltMaterial(SurfacePoint p) {
     m.reflectance = spectrum.reflectance;  // fitted on the host for the factor alone
     bool textured = sceneHas(kSceneFeatureTextures) && g.baseColorTexture != kInvalidIndex;
     if (textured) base *= sampleTexture(g.baseColorTexture, p.texCoords, true);
-    // COLOR_0 multiplies the base colour (glTF).
-    if (sceneHas(kSceneFeatureVertexColors)) base.rgb *= p.color;
+    // COLOR_0 multiplies the base colour (glTF); white leaves the host's fit in place, so
+    // a pipeline with the feature renders uncoloured surfaces as one without it does.
+    bool coloured = sceneHas(kSceneFeatureVertexColors) && p.color != vec3(1.0);
+    base.rgb *= p.color;
     // factor × texel × colour is a new colour: uplifted per point through the table.
-    if (textured || sceneHas(kSceneFeatureVertexColors)) m.reflectance = upliftCoefficients(base.rgb);
+    if (textured || coloured) m.reflectance = upliftCoefficients(base.rgb);
     m.baseColor = base.rgb;
     m.ior = g.ior;
     m.dispersion = g.dispersion;
