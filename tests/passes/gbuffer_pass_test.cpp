@@ -125,12 +125,7 @@ protected:
         scene.triangles = {{0, 1, 2}, {0, 2, 3}};
         scene.triangleMaterial = {0, 0};
         scene.finalize();
-        RenderOptions options;
-        options.width = 32;
-        options.height = 32;
-        options.mode = Mode::Preview;
-        options.jitter = RenderOptions::Jitter::Off;
-        options.aovs = {Aov::Albedo, Aov::Position};
+        const RenderOptions options = gbufferOptions(32, {Aov::Albedo, Aov::Position});
         Renderer renderer(engine(), scene, options);
         renderer.renderFrame();
         const Image image = renderer.image();
@@ -207,12 +202,7 @@ protected:
 };
 
 TEST_F(OrthographicCameraTest, ParallelRaysSeeTheQuadAtItsTrueSize) {
-    RenderOptions options;
-    options.width = 64;
-    options.height = 64;
-    options.mode = Mode::Preview;
-    options.jitter = RenderOptions::Jitter::Off;
-    options.aovs = {Aov::Depth, Aov::Position};
+    const RenderOptions options = gbufferOptions(64, {Aov::Depth, Aov::Position});
     Renderer renderer(engine(), quadScene(), options);
     renderer.renderFrame();
     const Image image = renderer.image();

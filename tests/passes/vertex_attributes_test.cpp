@@ -53,12 +53,7 @@ protected:
     // The g-buffer (preview mode) of `scene`, unjittered.
     Image gbuffer(Scene scene) {
         scene.finalize();
-        RenderOptions options;
-        options.width = kSize;
-        options.height = kSize;
-        options.mode = Mode::Preview;
-        options.jitter = RenderOptions::Jitter::Off;
-        options.aovs = {Aov::Albedo, Aov::Normal, Aov::Position, Aov::Depth};
+        const RenderOptions options = gbufferOptions(kSize, {Aov::Albedo, Aov::Normal, Aov::Position, Aov::Depth});
         Renderer renderer(engine(), scene, options);
         renderer.renderFrame();
         return renderer.image();
@@ -228,12 +223,7 @@ TEST_F(QuantizedMeshTest, QuantizedQuadCoversItsProjection) {
     Scene scene = Scene::load(dir / "quantized.gltf");
     std::filesystem::remove_all(dir);
 
-    RenderOptions options;
-    options.width = 64;
-    options.height = 64;
-    options.mode = Mode::Preview;
-    options.jitter = RenderOptions::Jitter::Off;
-    options.aovs = {Aov::Normal, Aov::Depth};
+    const RenderOptions options = gbufferOptions(64, {Aov::Normal, Aov::Depth});
     Renderer renderer(engine(), scene, options);
     renderer.renderFrame();
     const Image image = renderer.image();

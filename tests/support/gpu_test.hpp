@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -37,6 +38,16 @@ protected:
         options.samplesPerPixel = spp;
         options.seed = seed;
         options.mode = Mode::Plt;
+        return options;
+    }
+    // The g-buffer alone (preview mode), rays through pixel centres, with these AOVs.
+    static RenderOptions gbufferOptions(int size, std::vector<Aov> aovs) {
+        RenderOptions options;
+        options.width = size;
+        options.height = size;
+        options.mode = Mode::Preview;
+        options.jitter = RenderOptions::Jitter::Off;
+        options.aovs = std::move(aovs);
         return options;
     }
     vk::Context& context() { return contextOf(*engine_); }
