@@ -8,6 +8,7 @@
 #include "huygens/error.hpp"
 #include "huygens/renderer.hpp"
 #include "support/gpu_test.hpp"
+#include "support/scene_builders.hpp"
 
 namespace huygens {
 namespace {
@@ -180,23 +181,9 @@ protected:
     static Scene quadScene() {
         Scene scene;
         scene.name = "orthographic quad";
-        Material m;
-        m.baseColorFactor = glm::vec4(0.5f, 0.5f, 0.5f, 1.0f);
-        m.metallicFactor = 0.0f;
-        m.specularFactor = 0.0f;
-        scene.materials = {m};
-        for (glm::vec2 p : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)})
-            scene.vertices.push_back({glm::vec3(p, 0.0f), glm::vec3(0, 0, 1), {}});
-        scene.triangles = {{0, 1, 2}, {0, 2, 3}};
-        scene.triangleMaterial = {0, 0};
-        Camera camera;
-        camera.name = "top";
-        camera.projection = Projection::Orthographic;
-        camera.ymag = 2.0f;
-        camera.worldFromCamera[3] = glm::vec4(0.0f, 0.0f, 4.0f, 1.0f);
-        scene.cameras = {camera};
-        scene.environment = Environment::constant(glm::vec3(1.0f));
-        scene.finalize();
+        scene.materials = {testing::diffuseMaterial(glm::vec3(0.5f))};
+        testing::addQuad(scene, {-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}, {0, 0, 1}, 0);
+        testing::underUniformSkyFromAbove(scene, 2.0f, 4.0f);
         return scene;
     }
 };
@@ -249,7 +236,7 @@ TEST_F(OrthographicCameraTest, UnusableCamerasAreOneLineErrors) {
             try {
                 Renderer(engine(), scene, options);
             } catch (const InputError& e) {
-                EXPECT_STREQ(e.what(), "camera 'top': ymag must be positive and finite");
+                EXPECT_STREQ(e.what(), "camera 'orthographic': ymag must be positive and finite");
                 throw;
             }
         },
