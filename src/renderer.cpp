@@ -138,21 +138,23 @@ void RenderOptions::validate() const {
 }
 
 namespace {
-// Whether a scene brings no light of its own: no punctual light, no environment, and no
-// emitter meant as a light. Files made for viewers' image-based lighting often carry
-// emissive details (a helmet's lamps, a test sheet's labels, a car's lamps) that light
-// nothing else: core glTF emission (at most 1) through an emissive texture. An emitter
-// counts as a light when KHR_materials_emissive_strength lifts it above 1, or when it
-// is a uniform (untextured) emitter: a panel or a bulb someone placed (docs/decisions.md
-// "Scenes"). Every built-in scene has such a light.
-bool faintlyLit(const Scene& scene) {
-    if (!scene.lights.empty() || scene.environment) return false;
+// Which lights a scene brings of its own, for the default-lighting rule (docs/decisions.md
+// "Scenes"). Files made for viewers' image-based lighting often carry emissive details (a
+// helmet's lamps, a test sheet's labels, a car's lamps) that light nothing else: core glTF
+// emission (at most 1) through an emissive texture. An emitter counts as a light when
+// KHR_materials_emissive_strength lifts it above 1, or when it is a uniform (untextured)
+// emitter: a panel or a bulb someone placed. Every built-in scene has such a light.
+// Punctual lights alone are accents: glTF viewers always add their environment to them.
+enum class OwnLight { Complete, PunctualOnly, EmissiveDetailsOnly, None };
+OwnLight ownLight(const Scene& scene) {
+    if (scene.environment) return OwnLight::Complete;
     for (const Material& m : scene.materials) {
         if (!m.isEmissive()) continue;
         const glm::vec3 e = m.emission();
-        if (std::max({e.r, e.g, e.b}) > 1.0f || !m.emissiveTexture.valid()) return false;
+        if (std::max({e.r, e.g, e.b}) > 1.0f || !m.emissiveTexture.valid()) return OwnLight::Complete;
     }
-    return true;
+    if (!scene.lights.empty()) return OwnLight::PunctualOnly;
+    return scene.emissiveTriangles.empty() ? OwnLight::None : OwnLight::EmissiveDetailsOnly;
 }
 // The per-pixel buffers the passes bind whole (g-buffer, accumulation) must fit the
 // device's storage-buffer range: a clear error before any allocation, not an internal one.
@@ -166,9 +168,16 @@ void checkImageFitsDevice(const vk::Context& context, const RenderOptions& o) {
                      std::to_string(limit >> 20) + " MiB (" + std::to_string(limit / perPixel) + " pixels)");
 }
 std::string unlitReason(const Scene& scene) {
-    return scene.emissiveTriangles.empty() ? " has no lights (no KHR_lights_punctual, no emitter, no environment)"
-                                           : " has no lights but emissive details (no KHR_lights_punctual, no "
-                                             "environment; its only emission is textured, at core glTF strength)";
+    switch (ownLight(scene)) {
+        case OwnLight::PunctualOnly:
+            return " has only punctual lights (" + std::to_string(scene.lights.size()) +
+                   " KHR_lights_punctual, no environment, no emitter meant as a light), which glTF viewers pair "
+                   "with an environment";
+        case OwnLight::EmissiveDetailsOnly:
+            return " has no lights but emissive details (no KHR_lights_punctual, no environment; its only "
+                   "emission is textured, at core glTF strength)";
+        default: return " has no lights (no KHR_lights_punctual, no emitter, no environment)";
+    }
 }
 // The environment as the EXR header names it: its name, and its intensity and rotation
 // where they are not 1 and 0.
@@ -180,7 +189,7 @@ std::string describe(const Environment& env) {
     return text;
 }
 bool needsDefaultLight(const Scene& scene, const RenderOptions& options) {
-    return options.defaultLight && frame::transportsLight(options.mode) && faintlyLit(scene);
+    return options.defaultLight && frame::transportsLight(options.mode) && ownLight(scene) != OwnLight::Complete;
 }
 
 // The camera a render uses, checked: a library user may build any Camera.
@@ -226,11 +235,14 @@ struct Renderer::Impl {
           accumulatePass(context, {&frame, &gbuffer, &albedo, &modePipeline->radiance(), &gpuScene}, &accum),
           sequence(context),
           timer(context) {
+        const OwnLight own = ownLight(scene);
         if (defaultEnvironment)
             warnings.push_back(scene.name + unlitReason(scene) +
-                               ": lit by the default studio environment (choose one with --env FILE or "
-                               "Scene::environment; none with --env none or RenderOptions::defaultLight = false)");
-        else if (modePipeline->transportsLight() && faintlyLit(scene))
+                               (own == OwnLight::PunctualOnly ? ": lit by them and the default studio environment"
+                                                              : ": lit by the default studio environment") +
+                               " (choose one with --env FILE or Scene::environment; none with --env none or "
+                               "RenderOptions::defaultLight = false)");
+        else if (modePipeline->transportsLight() && (own == OwnLight::None || own == OwnLight::EmissiveDetailsOnly))
             warnings.push_back(scene.name + unlitReason(scene) + " and the default light is off: the image is dark");
         randomIndex = opts.firstSample;
         initialWorldFromCamera = camera.worldFromCamera;

@@ -1,9 +1,11 @@
 // The Renderer's own decisions (src/renderer.cpp): a scene without any light is lit by
-// the default studio environment, and says so; without it, the image is black and says so; the
+// the default studio environment, and says so (one lit by punctual lights alone gets it beside
+// them); without it, the image is black and says so; the
 // passes are specialized for the scene's features without changing the image.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "huygens/renderer.hpp"
@@ -92,6 +94,37 @@ TEST_F(RendererTest, EmissiveDetailsAreNotLights) {
     scene.materials[1].emissiveTexture = {};
     scene.finalize();
     EXPECT_EQ(Renderer(engine(), scene, options).metadata().extra.count("lighting"), 0u);
+}
+
+// Punctual lights alone are accents that glTF viewers pair with their environment: such a
+// scene keeps its lights and gets the studio too, and says so; without the default light
+// it is lit by its lights alone, without a warning (it is not dark).
+TEST_F(RendererTest, PunctualLightsAloneGetTheStudioBesideThem) {
+    Scene scene = unlitWall();
+    PunctualLight sun;
+    sun.type = LightType::Directional;
+    sun.intensity = 1.0f;
+    sun.direction = {0.0f, 0.0f, -1.0f};  // straight onto the wall
+    scene.lights.push_back(sun);
+    scene.finalize();
+    Renderer withStudio(engine(), scene, smallPlt());
+    withStudio.renderFrame();
+    ASSERT_EQ(withStudio.warnings().size(), 1u);
+    EXPECT_NE(withStudio.warnings()[0].find("only punctual lights"), std::string::npos) << withStudio.warnings()[0];
+    EXPECT_EQ(withStudio.metadata().extra.count("lighting"), 1u);
+    // The sun adds ρ E / π = 0.8 / π on top of the studio's light (the test above).
+    const double sunAlone = 0.8 / std::numbers::pi;
+    const double expected = sunAlone + 0.8 * testing::lambertianRadiance(Environment::studio(), {0.0, 0.0, 1.0}).g;
+    const glm::dvec3 mean = meanCoveredRgb(withStudio.image());
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(mean[c], expected, 0.1 * expected) << "channel " << c;
+
+    RenderOptions options = smallPlt();
+    options.defaultLight = false;
+    Renderer alone(engine(), scene, options);
+    alone.renderFrame();
+    EXPECT_TRUE(alone.warnings().empty()) << alone.warnings()[0];
+    const glm::dvec3 lit = meanCoveredRgb(alone.image());
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(lit[c], sunAlone, 0.05 * sunAlone) << "channel " << c;
 }
 
 TEST_F(RendererTest, WithoutTheDefaultLightAnUnlitSceneIsBlackAndSaysSo) {

@@ -75,8 +75,8 @@ void addRenderOptions(CLI::App* cmd, RenderArgs& args, bool reference) {
     cmd->add_option("--env-rotation", args.environmentRotation,
                     "Turns the --env map about +Y, in degrees (default 0: the map's centre looks along -Z)");
     cmd->add_flag("!--no-default-light", args.render.defaultLight,
-                  "Render a scene that brings no light (or only emissive details) dark instead of lighting it "
-                  "with the default studio environment");
+                  "Render a scene that brings no light (or only emissive details, or only punctual lights) as "
+                  "it is instead of adding the default studio environment");
     cmd->add_flag("!--no-specialize", args.render.specializeShaders,
                   "One pipeline with every material feature for any scene, instead of pipelines compiled for this "
                   "scene's features (slower to run, but one shader compile serves every scene)");

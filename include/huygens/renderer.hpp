@@ -94,10 +94,10 @@ struct HUYGENS_API RenderOptions {
     enum class Jitter { Auto, On, Off } jitter = Jitter::Auto;
     float orbitDegreesPerFrame = 0.0f;  // camera turns about the vertical axis through the scene centre
     float orbitStartDegrees = 0.0f;     // ... starting this far along
-    // A scene that brings no light of its own (no KHR_lights_punctual, no environment,
-    // and no emitters or only faint ones: files made for image-based lighting) would
-    // render black: it is lit by Environment::studio() instead (Renderer::warnings says
-    // so). false: render it as it is, with the warning.
+    // A scene that brings no light of its own (no environment, and no emitters or only
+    // faint ones: files made for image-based lighting) would render black: it is lit by
+    // Environment::studio() instead, beside its KHR_lights_punctual lights if it has only
+    // those, as glTF viewers do (Renderer::warnings says so). false: render it as it is.
     bool defaultLight = true;
     // Compile each pass for the features the scene's materials and lights have (thin
     // film, gratings, glass, ...), leaving the rest of the code out: on lavapipe, which

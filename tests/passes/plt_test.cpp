@@ -62,6 +62,7 @@ protected:
         RenderOptions options = pltOptions(size, spp);
         options.maxDepth = maxDepth;
         options.tileSize = 32;  // several tiles even for small images
+        options.defaultLight = false;  // closed forms of the scene's own lights, punctual ones alone too
         Renderer renderer(engine(), scene, options);
         renderer.renderFrame();
         EXPECT_EQ(renderer.statistics().truncatedRays, 0u);

@@ -51,13 +51,12 @@ RenderOptions realSceneOptions(Mode mode) {
     return options;
 }
 
-// Lit as their authors meant (their own lights, or the default studio): the objects'
-// mean luminance at least kLitFloor. Measured in plt at 64x64, 2 spp: CornellBox_bevy
-// 0.71, IridescenceMetallicSpheres 0.24, IridescenceSuzanne 0.073 (its own punctual
-// light), ClearCoatTest 0.18, ToyCar 0.11, BoxTextured 0.29, 2CylinderEngine 0.45; a
-// black or unlit render reads 0. (GlamVelvetSofa loads, but its own punctual lights
-// leave it at 0.014: not in this list until the rule for files made for viewers'
-// image-based lighting covers files that also carry lights, issue 14.)
+// Lit as their authors meant (their own lights, or the default studio, beside punctual
+// lights where a file has only those): the objects' mean luminance at least kLitFloor.
+// Measured in plt at 64x64, 2 spp: CornellBox_bevy 0.71, IridescenceMetallicSpheres 0.24,
+// IridescenceSuzanne 0.31 (its punctual light and the studio), ClearCoatTest 0.18, ToyCar
+// 0.12, GlamVelvetSofa 0.052 (dark velvet; 0.014 under its own rim light alone),
+// BoxTextured 0.29, 2CylinderEngine 0.45; a black or unlit render reads 0.
 constexpr double kLitFloor = 0.03;
 
 TEST_P(RealScenesTest, RendersAllAovsCleanlyAndLit) {
@@ -110,6 +109,7 @@ INSTANTIATE_TEST_SUITE_P(
                       "shared:IridescenceMetallicSpheres/glTF/IridescenceMetallicSpheres.gltf",
                       "shared:IridescenceSuzanne/glTF-Binary/IridescenceSuzanne.glb",
                       "shared:ClearCoatTest/glTF/ClearCoatTest.gltf", "shared:ToyCar/glTF/ToyCar.gltf",
+                      "shared:GlamVelvetSofa/glTF/GlamVelvetSofa.gltf",
                       "/usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf",
                       "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb"));
 
