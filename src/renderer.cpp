@@ -14,6 +14,7 @@
 #include "passes/accumulate_pass.hpp"
 #include "passes/gbuffer_pass.hpp"
 #include "scene/gpu_scene.hpp"
+#include "scene/scene_values.hpp"
 #include "shared/plt_layout.h"
 #include "shared/resample_layout.h"
 #include "vk/commands.hpp"
@@ -176,7 +177,8 @@ std::string unlitReason(const Scene& scene) {
         case OwnLight::EmissiveDetailsOnly:
             return " has no lights but emissive details (no KHR_lights_punctual, no environment; its only "
                    "emission is textured, at core glTF strength)";
-        default: return " has no lights (no KHR_lights_punctual, no emitter, no environment)";
+        default:
+            return " has no lights (no KHR_lights_punctual, no emitter, no environment)";
     }
 }
 // The environment as the EXR header names it: its name, and its intensity and rotation
@@ -194,19 +196,7 @@ bool needsDefaultLight(const Scene& scene, const RenderOptions& options) {
 
 // The camera a render uses, checked: a library user may build any Camera.
 Camera usableCamera(Camera camera) {
-    const std::string what = "camera '" + camera.name + "': ";
-    if (camera.projection == Projection::Orthographic) {
-        if (!(camera.ymag > 0.0f) || !std::isfinite(camera.ymag))
-            throw InputError(what + "ymag must be positive and finite");
-    } else if (camera.projection == Projection::Perspective) {
-        if (!(camera.yfov > 0.0f && camera.yfov < std::numbers::pi_v<float>))
-            throw InputError(what + "yfov must lie in (0, π) radians");
-    } else {
-        throw InputError(what + "unknown projection");
-    }
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r)
-            if (!std::isfinite(camera.worldFromCamera[c][r])) throw InputError(what + "transform is not finite");
+    detail::checkCameraValues(camera, "camera '" + camera.name + "'");
     return camera;
 }
 
@@ -273,7 +263,8 @@ struct Renderer::Impl {
         const float aspect = float(options.width) / float(options.height);
         const float zfar = camera.zfar > camera.znear ? camera.zfar : 1e6f;
         if (camera.projection == Projection::Orthographic)
-            return glm::ortho(-camera.ymag * aspect, camera.ymag * aspect, -camera.ymag, camera.ymag, camera.znear, zfar);
+            return glm::ortho(-camera.ymag * aspect, camera.ymag * aspect, -camera.ymag, camera.ymag, camera.znear,
+                              zfar);
         return glm::perspective(camera.yfov, aspect, camera.znear, zfar);
     }
     glm::mat4 worldToClip() const { return projection() * glm::inverse(camera.worldFromCamera); }
@@ -293,11 +284,10 @@ struct Renderer::Impl {
         gpu::FrameConstants constants{};
         constants.worldFromCamera = camera.worldFromCamera;
         constants.prevWorldToClip = previousWorldToClip;  // for motion vectors and reprojection
-        const float halfY =
-            camera.projection == Projection::Orthographic ? camera.ymag : std::tan(0.5f * camera.yfov);
+        const float halfY = camera.projection == Projection::Orthographic ? camera.ymag : std::tan(0.5f * camera.yfov);
         constants.filmHalfExtent = {halfY * float(options.width) / float(options.height), halfY};
-        constants.projection = camera.projection == Projection::Orthographic ? gpu::kProjectionOrthographic
-                                                                              : gpu::kProjectionPerspective;
+        constants.projection =
+            camera.projection == Projection::Orthographic ? gpu::kProjectionOrthographic : gpu::kProjectionPerspective;
         constants.frameIndex = randomIndex;
         constants.seed = options.seed;
         constants.triangleCount = gpuScene.triangleCount();

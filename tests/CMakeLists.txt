@@ -23,6 +23,7 @@ endfunction()
 huygens_gtest(huygens_unit_tests unit
   scene/gltf_loader_test.cpp
   scene/gltf_attributes_test.cpp
+  scene/hostile_input_test.cpp
   scene/builtin_scenes_test.cpp
   scene/bvh_test.cpp
   scene/scene_files_test.cpp

@@ -54,6 +54,9 @@ void addResamplingOptions(CLI::App* cmd, RenderArgs& args) {
 
 void addRenderOptions(CLI::App* cmd, RenderArgs& args, bool reference) {
     cmd->add_option("scene", args.scene, "Scene file (.gltf or .glb), or builtin:NAME");
+    cmd->add_flag("--allow-external-files", args.load.allowExternalFiles,
+                  "Let the scene's buffer and image URIs name files outside its folder (default: refused, so a "
+                  "file from elsewhere cannot read the rest of the machine)");
     cmd->add_option("-o,--outfile", args.output, "Output EXR file")->capture_default_str();
     cmd->add_option("--width", args.render.width, "Image width in pixels")->capture_default_str();
     cmd->add_option("--height", args.render.height, "Image height in pixels")->capture_default_str();
@@ -130,11 +133,11 @@ void checkOutputPath(const std::filesystem::path& path, const char* what, const 
 }
 
 namespace {
-Scene loadSceneFile(const std::string& argument) {
+Scene loadSceneFile(const std::string& argument, const SceneLoadOptions& options) {
     if (argument.empty()) return Scene::builtin(Scene::defaultBuiltin());
     const std::string prefix = "builtin:";
     if (argument.rfind(prefix, 0) == 0) return Scene::builtin(argument.substr(prefix.size()));
-    return Scene::load(argument);
+    return Scene::load(argument, options);
 }
 
 // --env constant:R,G,B (or constant:V for grey).
@@ -156,7 +159,7 @@ Environment constantEnvironment(const std::string& spec) {
 }  // namespace
 
 Scene loadScene(const RenderArgs& args) {
-    Scene scene = loadSceneFile(args.scene);
+    Scene scene = loadSceneFile(args.scene, args.load);
     const std::string& env = args.environment;
     if (env == "none")
         scene.environment.reset();

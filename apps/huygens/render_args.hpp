@@ -15,6 +15,7 @@ namespace huygens::cli {
 
 struct RenderArgs {
     std::string scene;
+    SceneLoadOptions load;  // --allow-external-files
     std::string output = "render.exr";
     std::string preview;
     RenderOptions render;

@@ -213,6 +213,16 @@ struct Bounds {
     glm::vec3 extent() const { return max - min; }
 };
 
+// What Scene::load may read besides the scene file (docs/cli.md "Input limits").
+struct SceneLoadOptions {
+    // URIs may name files outside the scene file's folder (symbolic links resolved). Off:
+    // a file from elsewhere cannot reach the rest of the machine.
+    bool allowExternalFiles = false;
+    // Host bytes the scene file and its external files may take together; 0: half the
+    // machine's physical memory.
+    std::uintmax_t hostByteBudget = 0;
+};
+
 struct HUYGENS_API Scene {
     std::string name;  // file name or built-in name
     std::vector<Vertex> vertices;
@@ -231,7 +241,11 @@ struct HUYGENS_API Scene {
 
     // Loads a .gltf (external or embedded buffers) or .glb. Throws InputError with one
     // line naming the file and the problem.
-    static Scene load(const std::filesystem::path& path);
+    static Scene load(const std::filesystem::path& path, const SceneLoadOptions& options = {});
+    // The same from the file's bytes in memory (`name` names it in messages; its external
+    // URIs resolve in `folder`, under the same rules).
+    static Scene parse(const std::vector<unsigned char>& bytes, const std::string& name,
+                       const std::filesystem::path& folder, const SceneLoadOptions& options = {});
     // Scenes authored in code; "wave-optics" (thin film and grating in a Cornell box) is
     // the default. Throws InputError if unknown.
     static Scene builtin(const std::string& name);

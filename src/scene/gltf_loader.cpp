@@ -1,5 +1,6 @@
 // Scene::load and detail::sceneFromModel: glTF files to our flattened world-space Scene.
 // The geometry policy (what is an error, what is skipped) is in gltf_primitives.hpp.
+#include <unistd.h>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -16,10 +17,12 @@
 
 #include "huygens/error.hpp"
 #include "scene/gltf_error.hpp"
+#include "scene/gltf_files.hpp"
 #include "scene/gltf_materials.hpp"
 #include "scene/gltf_model.hpp"
 #include "scene/gltf_primitives.hpp"
 #include "scene/gltf_schema.hpp"
+#include "scene/scene_values.hpp"
 
 namespace huygens {
 namespace detail {
@@ -63,11 +66,12 @@ glm::dmat4 localTransform(const tinygltf::Node& node, const std::string& what) {
 }
 
 bool isSupportedExtension(const std::string& name) {
-    static const char* const supported[] = {
-        "KHR_lights_punctual",        "KHR_materials_clearcoat",   "KHR_materials_dispersion",
-        "KHR_materials_emissive_strength", "KHR_materials_volume",
-        "KHR_materials_ior",          "KHR_materials_iridescence", "KHR_materials_specular",
-        "KHR_materials_transmission", "KHR_mesh_quantization",     "KHR_texture_transform"};
+    static const char* const supported[] = {"KHR_lights_punctual",        "KHR_materials_clearcoat",
+                                            "KHR_materials_dispersion",   "KHR_materials_emissive_strength",
+                                            "KHR_materials_volume",       "KHR_materials_ior",
+                                            "KHR_materials_iridescence",  "KHR_materials_specular",
+                                            "KHR_materials_transmission", "KHR_mesh_quantization",
+                                            "KHR_texture_transform"};
     for (const char* known : supported)
         if (name == known) return true;
     return false;
@@ -202,7 +206,7 @@ private:
         Camera camera;
         if (source.type == "perspective") {
             const tinygltf::PerspectiveCamera& perspective = source.perspective;
-            if (!(perspective.yfov > 0.0 && perspective.yfov < std::numbers::pi) || !(perspective.znear >= 0.0) ||
+            if (!(perspective.yfov > 0.0 && perspective.yfov <= kMaxFieldOfView) || !(perspective.znear >= 0.0) ||
                 !(perspective.aspectRatio >= 0.0) || !(perspective.zfar >= 0.0) || !std::isfinite(perspective.zfar)) {
                 scene_.warnings.push_back(cameraName + ": invalid perspective parameters, skipped");
                 return;
@@ -277,9 +281,7 @@ private:
         light.range = float(source.range);
         light.innerConeAngle = float(source.spot.innerConeAngle);
         light.outerConeAngle = float(source.spot.outerConeAngle);
-        if (!finite(glm::dvec3(light.color)) || !std::isfinite(light.intensity) || !std::isfinite(light.range) ||
-            light.range < 0.0f || !std::isfinite(light.innerConeAngle) || !std::isfinite(light.outerConeAngle))
-            fail(lightName, "has non-finite or negative parameters");
+        checkLightValues(light, lightName);
 
         // The light sits at the node's origin and shines down the node's local -Z.
         const glm::dvec3 position(world[3]);
@@ -333,27 +335,64 @@ std::uint32_t littleEndian32(const std::vector<unsigned char>& bytes, std::size_
            std::uint32_t(bytes[at + 3]) << 24;
 }
 
-// The JSON chunk of a GLB container; "" in `problem` when the header is sound.
+// The JSON chunk of a GLB container; "" in `problem` when the container is sound: a
+// 12-byte header, a JSON chunk, then at most one BIN chunk, each 4-byte aligned.
 std::string glbJson(const std::vector<unsigned char>& bytes, std::string& problem) {
     if (bytes.size() < 20) {
         problem = "invalid GLB: truncated header";
         return {};
     }
     const std::uint32_t version = littleEndian32(bytes, 4);
-    const std::uint32_t length = littleEndian32(bytes, 8);
-    const std::uint32_t chunkLength = littleEndian32(bytes, 12);
-    const std::uint32_t chunkType = littleEndian32(bytes, 16);
+    const std::uint64_t length = littleEndian32(bytes, 8);
+    const std::uint64_t jsonLength = littleEndian32(bytes, 12);
+    const std::uint64_t jsonEnd = 20 + jsonLength;
     if (version != 2)
         problem = "GLB version " + std::to_string(version) + " is not supported";
     else if (length > bytes.size())
         problem = "invalid GLB: header says " + std::to_string(length) + " bytes but the file has " +
                   std::to_string(bytes.size());
-    else if (chunkType != 0x4E4F534Au)  // "JSON"
+    else if (littleEndian32(bytes, 16) != 0x4E4F534Au)  // "JSON"
         problem = "invalid GLB: the first chunk is not JSON";
-    else if (std::size_t(chunkLength) > std::size_t(length) - 20)
-        problem = "invalid GLB: the JSON chunk is truncated";
+    else if (jsonLength == 0 || jsonEnd > length)
+        problem = "invalid GLB: the JSON chunk is empty or truncated";
+    else if (jsonLength % 4 != 0)
+        problem = "invalid GLB: the JSON chunk's length " + std::to_string(jsonLength) + " is not a multiple of 4";
+    else if (jsonEnd < length) {  // a BIN chunk
+        if (length - jsonEnd < 8)
+            problem = "invalid GLB: " + std::to_string(length - jsonEnd) + " stray bytes after the JSON chunk";
+        else if (littleEndian32(bytes, std::size_t(jsonEnd) + 4) != 0x004E4942u)  // "BIN\0"
+            problem = "invalid GLB: the second chunk is not BIN";
+        else if (const std::uint64_t binLength = littleEndian32(bytes, std::size_t(jsonEnd));
+                 jsonEnd + 8 + binLength > length)
+            problem = "invalid GLB: the BIN chunk is truncated (" + std::to_string(binLength) + " bytes declared, " +
+                      std::to_string(length - jsonEnd - 8) + " present)";
+        else if (binLength % 4 != 0)
+            problem = "invalid GLB: the BIN chunk's length " + std::to_string(binLength) + " is not a multiple of 4";
+    }
     if (!problem.empty()) return {};
-    return std::string(bytes.begin() + 20, bytes.begin() + 20 + chunkLength);
+    return std::string(bytes.begin() + 20, bytes.begin() + std::ptrdiff_t(jsonEnd));
+}
+
+// tinygltf's errors, in this loader's words where it knows them; quoted values are cut
+// short (a data URI can be megabytes).
+std::string ownWords(const std::string& err, const ExternalFiles& files) {
+    const std::string text = oneLine(err);
+    if (text.find("Failed to decode 'uri'") != std::string::npos)
+        return "a data: URI is not valid base64 (or not the declared size)";
+    if (text.find("File size mismatch") != std::string::npos || text.find("File is empty") != std::string::npos)
+        return "an external buffer file's size is not its buffer's byteLength";
+    if (text.find("Invalid binary data in `Buffer'") != std::string::npos)
+        return "a GLB buffer without a uri needs the BIN chunk, and the file has none";
+    if (text.find("Invalid `byteLength'") != std::string::npos)
+        return "a GLB buffer's byteLength is larger than the BIN chunk";
+    if (text.find("File read error") != std::string::npos && !files.missing.empty()) return files.missing;
+    return excerpt(text, 240);
+}
+
+// tinygltf's warning about an image file it could not read: the texture table says so
+// in its own words ("image N could not be read, texture ignored").
+bool isImageReadWarning(const std::string& line) {
+    return line.rfind("File read error", 0) == 0 || line.rfind("Failed to load external 'uri' for image", 0) == 0;
 }
 
 std::vector<std::string> splitLines(const std::string& text) {
@@ -368,8 +407,9 @@ std::vector<std::string> splitLines(const std::string& text) {
     return lines;
 }
 
+// Messages stay short: a problem quotes at most an excerpt of what the file says.
 [[noreturn]] void failLoad(const std::string& where, const std::string& problem) {
-    throw InputError(where + ": " + oneLine(problem));
+    throw InputError(excerpt(where, 200) + ": " + excerpt(oneLine(problem), 300));
 }
 
 }  // namespace
@@ -392,7 +432,15 @@ Scene sceneFromModel(const tinygltf::Model& model, const std::string& name) {
 // Largest scene file read (the GLB container's lengths are 32-bit).
 constexpr std::uintmax_t kMaxSceneFileBytes = std::uintmax_t(std::numeric_limits<std::uint32_t>::max());
 
-Scene Scene::load(const std::filesystem::path& path) {
+namespace {
+std::uintmax_t hostBudget(const SceneLoadOptions& options) {
+    if (options.hostByteBudget > 0) return options.hostByteBudget;
+    const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGESIZE);
+    return pages > 0 && pageSize > 0 ? std::uintmax_t(pages) * std::uintmax_t(pageSize) / 2 : kMaxSceneFileBytes;
+}
+}  // namespace
+
+Scene Scene::load(const std::filesystem::path& path, const SceneLoadOptions& options) {
     const std::string where = path.string();
     auto fail = [&where](const std::string& problem) { detail::failLoad(where, problem); };
 
@@ -404,24 +452,35 @@ Scene Scene::load(const std::filesystem::path& path) {
     if (!std::filesystem::is_regular_file(status)) fail("is not a regular file (a device, FIFO or socket)");
     const std::uintmax_t size = std::filesystem::file_size(path, error);
     if (error) fail("cannot read its size: " + error.message());
-    if (size > kMaxSceneFileBytes)
-        fail("is " + std::to_string(size >> 20) + " MiB; scene files may have at most " +
-             std::to_string(kMaxSceneFileBytes >> 20) + " MiB");
+    const std::uintmax_t limit = std::min(kMaxSceneFileBytes, hostBudget(options));
+    if (size > limit)
+        fail("is " + std::to_string(size >> 20) + " MiB; scene files may have at most " + std::to_string(limit >> 20) +
+             " MiB");
 
     std::ifstream in(path, std::ios::binary);
     if (!in) fail(std::string("cannot open: ") + std::strerror(errno));
-    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) fail("read error");
+    std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
+    if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(size))) fail("read error");
     if (bytes.empty()) fail("file is empty");
-    if (bytes.size() > kMaxSceneFileBytes)
-        fail("file grew past " + std::to_string(kMaxSceneFileBytes >> 20) + " MiB while read");
 
-    // The magic bytes decide; a .glb without them is not a GLB.
-    const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
     std::string extension = path.extension().string();
     for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (extension == ".glb" && !binary) fail("not a binary glTF file (no 'glTF' magic)");
+    // The magic bytes decide; a .glb without them is not a GLB.
+    if (extension == ".glb" && !(bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0))
+        fail("not a binary glTF file (no 'glTF' magic)");
+    Scene scene = parse(bytes, where, path.parent_path(), options);
+    scene.name = path.filename().string();
+    return scene;
+}
 
+Scene Scene::parse(const std::vector<unsigned char>& bytes, const std::string& where,
+                   const std::filesystem::path& folder, const SceneLoadOptions& options) {
+    auto fail = [&where](const std::string& problem) { detail::failLoad(where, problem); };
+    if (bytes.empty()) fail("file is empty");
+    if (bytes.size() > std::min(kMaxSceneFileBytes, hostBudget(options)))
+        fail("is " + std::to_string(bytes.size() >> 20) + " MiB, more than scene files may have");
+
+    const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
     std::string jsonText;
     if (binary) {
         std::string problem;
@@ -435,7 +494,7 @@ Scene Scene::load(const std::filesystem::path& path) {
              std::to_string(detail::kMaxJsonNesting) + " are accepted");
     nlohmann::json document;
     try {
-        document = binary ? nlohmann::json::parse(jsonText) : nlohmann::json::parse(bytes.begin(), bytes.end());
+        document = nlohmann::json::parse(text.begin(), text.end());
     } catch (const nlohmann::json::exception& e) {
         std::string message = e.what();  // drop nlohmann's "[json.exception.…] " prefix
         if (auto close = message.find("] "); message.rfind("[json.", 0) == 0 && close != std::string::npos)
@@ -455,19 +514,26 @@ Scene Scene::load(const std::filesystem::path& path) {
     tinygltf::Model model;
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&detail::keepEncodedImage, &model);
+    detail::ExternalFiles files =
+        detail::externalFilesOf(folder, options.allowExternalFiles, hostBudget(options) - bytes.size());
+    loader.SetFsCallbacks(detail::confinedFileSystem(files));
     std::string err, warn;
-    const std::string baseDir = path.parent_path().string();
+    const std::string baseDir = folder.string();
     const bool loaded =
         binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), baseDir)
                : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
                                             unsigned(bytes.size()), baseDir);
-    // tinygltf also reports some errors while returning success; treat them as errors.
+    // A file refused by the rules fails the load, even where tinygltf would only warn (an
+    // image); tinygltf also reports some errors while returning success.
+    if (!files.refusal.empty()) fail(files.refusal);
     if (!loaded || !detail::oneLine(err).empty())
-        fail(detail::oneLine(err).empty() ? "tinygltf could not load it" : err);
+        fail(detail::ownWords(err, files).empty() ? "the glTF data cannot be read" : detail::ownWords(err, files));
 
     Scene scene = detail::sceneFromModel(model, where);
-    scene.name = path.filename().string();
-    const auto loaderWarnings = detail::splitLines(warn);
+    scene.name = std::filesystem::path(where).filename().string();
+    std::vector<std::string> loaderWarnings;
+    for (const std::string& line : detail::splitLines(warn))
+        if (!detail::isImageReadWarning(line)) loaderWarnings.push_back(line);
     scene.warnings.insert(scene.warnings.begin(), loaderWarnings.begin(), loaderWarnings.end());
     return scene;
 }

@@ -11,6 +11,7 @@
 #include "scene/gltf_error.hpp"
 #include "scene/grating_extras.hpp"
 #include "scene/metal_extras.hpp"
+#include "scene/scene_values.hpp"
 
 namespace huygens::detail {
 namespace {
@@ -267,8 +268,6 @@ Material convertMaterial(const tinygltf::Material& source, const std::string& wh
         // specularColorFactor and the textures are not applied (docs/physics.md).
         const std::string where = what + " KHR_materials_specular";
         material.specularFactor = numberOr(*specular, "specularFactor", 1.0f, where);
-        if (material.specularFactor < 0.0f || material.specularFactor > 1.0f)
-            fail(where, "specularFactor must be in [0, 1]");
     }
     if (auto* transmission = findExtension(extensions, "KHR_materials_transmission", what)) {
         const std::string where = what + " KHR_materials_transmission";
@@ -280,7 +279,6 @@ Material convertMaterial(const tinygltf::Material& source, const std::string& wh
         // 20/dispersion (docs/physics/optics.md "Dispersion").
         const std::string where = what + " KHR_materials_dispersion";
         material.dispersion = numberOr(*dispersion, "dispersion", 0.0f, where);
-        if (material.dispersion < 0.0f) fail(where, "dispersion must be >= 0");
     }
     if (auto* film = findExtension(extensions, "KHR_materials_iridescence", what)) {
         const std::string where = what + " KHR_materials_iridescence";
@@ -303,9 +301,6 @@ Material convertMaterial(const tinygltf::Material& source, const std::string& wh
         clearcoat.normalTexture = extensionTexture(textures, *coat, "clearcoatNormalTexture", where);
         if (coat->Has("clearcoatNormalTexture") && coat->Get("clearcoatNormalTexture").Has("scale"))
             clearcoat.normalScale = numberOr(coat->Get("clearcoatNormalTexture"), "scale", 1.0f, where);
-        if (clearcoat.factor < 0.0f || clearcoat.factor > 1.0f) fail(where, "clearcoatFactor must be in [0, 1]");
-        if (clearcoat.roughness < 0.0f || clearcoat.roughness > 1.0f)
-            fail(where, "clearcoatRoughnessFactor must be in [0, 1]");
     }
     if (auto* volume = findExtension(extensions, "KHR_materials_volume", what)) {
         // A path tracer measures the thickness it crosses: thicknessFactor (and its
@@ -323,11 +318,6 @@ Material convertMaterial(const tinygltf::Material& source, const std::string& wh
                 v.attenuationColor[c] = finiteNumber(color.Get(c).GetNumberAsDouble(), where + ".attenuationColor");
             }
         }
-        if (v.thicknessFactor < 0.0f) fail(where, "thicknessFactor must be >= 0");
-        if (!(v.attenuationDistance > 0.0f)) fail(where, "attenuationDistance must be > 0");
-        if (glm::any(glm::lessThan(v.attenuationColor, glm::vec3(0.0f))) ||
-            glm::any(glm::greaterThan(v.attenuationColor, glm::vec3(1.0f))))
-            fail(where, "attenuationColor must lie in [0, 1]");
     }
     return material;
 }
@@ -389,8 +379,12 @@ Material defaultMaterial() {
 
 void convertMaterials(const tinygltf::Model& model, Scene& scene) {
     TextureTable textures(model, scene);
-    for (std::size_t i = 0; i < model.materials.size(); ++i)
-        scene.materials.push_back(convertMaterial(model.materials[i], materialLabel(model.materials[i], i), textures));
+    for (std::size_t i = 0; i < model.materials.size(); ++i) {
+        const std::string what = materialLabel(model.materials[i], i);
+        Material material = convertMaterial(model.materials[i], what, textures);
+        checkMaterialValues(material, what, scene.warnings);  // Scene::finalize checks again, by the scene's names
+        scene.materials.push_back(material);
+    }
     textures.warnAboutOtherTexCoords();
 }
 

@@ -32,6 +32,9 @@ struct Property {
     Kind kind;
     std::string_view schema = {};
     bool required = false;
+    // The glTF schema's bounds of an Index or Integer.
+    double minimum = -std::numeric_limits<double>::infinity();
+    double maximum = std::numeric_limits<double>::infinity();
 };
 using Schema = std::vector<Property>;
 constexpr bool kRequired = true;
@@ -79,7 +82,7 @@ const std::map<std::string_view, Schema>& gltfSchemas() {
          {{"attributes", Kind::IndexMap, {}, kRequired},
           {"indices", Kind::Index},
           {"material", Kind::Index},
-          {"mode", Kind::Integer},
+          {"mode", Kind::Integer, {}, false, 0, 6},  // POINTS .. TRIANGLE_FAN
           {"targets", Kind::ObjectArray, "morphTarget"}}},
         {"morphTarget", {}},  // its values are checked as an IndexMap below
         {"accessor",
@@ -87,7 +90,7 @@ const std::map<std::string_view, Schema>& gltfSchemas() {
           {"byteOffset", Kind::Index},
           {"componentType", Kind::Integer, {}, kRequired},
           {"normalized", Kind::Bool},
-          {"count", Kind::Index, {}, kRequired},
+          {"count", Kind::Index, {}, kRequired, 1},
           {"type", Kind::String, {}, kRequired},
           {"max", Kind::NumberArray},
           {"min", Kind::NumberArray},
@@ -104,10 +107,10 @@ const std::map<std::string_view, Schema>& gltfSchemas() {
         {"bufferView",
          {{"buffer", Kind::Index, {}, kRequired},
           {"byteOffset", Kind::Index},
-          {"byteLength", Kind::Index, {}, kRequired},
-          {"byteStride", Kind::Index},
+          {"byteLength", Kind::Index, {}, kRequired, 1},
+          {"byteStride", Kind::Index, {}, false, 4, 252},
           {"target", Kind::Integer}}},
-        {"buffer", {{"uri", Kind::String}, {"byteLength", Kind::Index, {}, kRequired}}},
+        {"buffer", {{"uri", Kind::String}, {"byteLength", Kind::Index, {}, kRequired, 1}}},
         {"material",
          {{"pbrMetallicRoughness", Kind::Object, "pbrMetallicRoughness"},
           {"normalTexture", Kind::Object, "textureInfo"},
@@ -189,12 +192,23 @@ std::string checkArray(const json& value, const std::string& path, Predicate ok,
     return {};
 }
 
+// An Index or Integer within the property's bounds.
+std::string checkBounds(const json& value, const Property& property, const std::string& path) {
+    const double number = value.get<double>();
+    if (number >= property.minimum && number <= property.maximum) return {};
+    const auto bound = [](double b) { return std::to_string(static_cast<long long>(b)); };
+    if (property.maximum == std::numeric_limits<double>::infinity())
+        return path + " must be at least " + bound(property.minimum) + " (not " + bound(number) + ")";
+    return path + " must be in " + bound(property.minimum) + ".." + bound(property.maximum) + " (not " + bound(number) +
+           ")";
+}
+
 std::string checkValue(const json& value, const Property& property, const std::string& path) {
     switch (property.kind) {
         case Kind::Index:
-            return isIndex(value) ? "" : path + " must be a non-negative integer";
+            return isIndex(value) ? checkBounds(value, property, path) : path + " must be a non-negative integer";
         case Kind::Integer:
-            return isInteger(value) ? "" : path + " must be an integer";
+            return isInteger(value) ? checkBounds(value, property, path) : path + " must be an integer";
         case Kind::Number:
             return value.is_number() ? "" : path + " must be a number";
         case Kind::Bool:
@@ -262,11 +276,27 @@ std::string checkObject(const json& object, std::string_view schemaName, const s
     return {};
 }
 
+// glTF 2.x: asset.version "2.<minor>", and no minVersion past 2.0 (features of a later
+// minor version this loader cannot know).
+std::string checkVersion(const json& asset) {
+    auto major = [](const std::string& version) {
+        const auto dot = version.find('.');
+        return dot == std::string::npos ? std::string() : version.substr(0, dot);
+    };
+    const std::string version = asset.at("version").get<std::string>();
+    const auto excerpt = [](const std::string& text) { return text.size() > 16 ? text.substr(0, 16) + "..." : text; };
+    if (major(version) != "2") return "asset.version '" + excerpt(version) + "': only glTF 2.x files are read";
+    if (auto min = asset.find("minVersion"); min != asset.end() && min->get<std::string>() != "2.0")
+        return "asset.minVersion '" + excerpt(min->get<std::string>()) + "': this loader reads glTF 2.0";
+    return {};
+}
+
 }  // namespace
 
 std::string checkGltfSchema(const nlohmann::json& document) {
     if (!document.is_object()) return "the glTF JSON must be an object";
-    return checkObject(document, "glTF", "");
+    if (std::string problem = checkObject(document, "glTF", ""); !problem.empty()) return problem;
+    return checkVersion(document.at("asset"));
 }
 
 std::size_t jsonNestingDepth(std::string_view text) {
@@ -274,9 +304,12 @@ std::size_t jsonNestingDepth(std::string_view text) {
     bool inString = false, escaped = false;
     for (const char c : text) {
         if (inString) {
-            if (escaped) escaped = false;
-            else if (c == '\\') escaped = true;
-            else if (c == '"') inString = false;
+            if (escaped)
+                escaped = false;
+            else if (c == '\\')
+                escaped = true;
+            else if (c == '"')
+                inString = false;
         } else if (c == '"') {
             inString = true;
         } else if (c == '[' || c == '{') {

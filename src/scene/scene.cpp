@@ -9,6 +9,7 @@
 #include "huygens/scene.hpp"
 #include "scene/alias_table.hpp"
 #include "scene/grating_extras.hpp"
+#include "scene/scene_values.hpp"
 #include "spectrum/spectrum.hpp"
 
 namespace huygens {
@@ -58,8 +59,18 @@ double emissiveTextureWeight(const Texture& t, glm::vec2 uv0, glm::vec2 uv1, glm
 }  // namespace
 
 void Scene::finalize() {
-    for (const Material& material : materials)
-        if (material.grating) validateGrating(*material.grating, "material \"" + material.name + "\": grating");
+    for (std::size_t i = 0; i < materials.size(); ++i) {
+        Material& material = materials[i];
+        const std::string what =
+            material.name.empty() ? "material " + std::to_string(i) : "material \"" + material.name + "\"";
+        detail::checkMaterialValues(material, what, warnings);
+        if (material.grating) validateGrating(*material.grating, what + ": grating");
+    }
+    for (std::size_t i = 0; i < lights.size(); ++i)
+        detail::checkLightValues(
+            lights[i], lights[i].name.empty() ? "light " + std::to_string(i) : "light \"" + lights[i].name + "\"");
+    for (std::size_t i = 0; i < cameras.size(); ++i)
+        detail::checkCameraValues(cameras[i], "camera \"" + cameras[i].name + "\"");
     bounds = Bounds{};
     for (const glm::uvec3& t : triangles)
         for (std::uint32_t v : {t.x, t.y, t.z}) bounds.extend(vertices.at(v).position);
@@ -81,8 +92,7 @@ void Scene::finalize() {
         const double area = 0.5 * glm::length(glm::cross(b - a, c - a));
         double power = double(luminance(material.emission())) * area * std::numbers::pi;
         const TextureRef& texture = material.emissiveTexture;
-        if (texture.valid() && std::size_t(texture.index) < textures.size())
-        {
+        if (texture.valid() && std::size_t(texture.index) < textures.size()) {
             auto uvOf = [&](std::uint32_t v) { return texture.texCoord == 1 ? vertices[v].uv1 : vertices[v].uv; };
             power *= emissiveTextureWeight(textures[std::size_t(texture.index)], uvOf(t.x), uvOf(t.y), uvOf(t.z));
         }

@@ -236,7 +236,7 @@ TEST_F(OrthographicCameraTest, UnusableCamerasAreOneLineErrors) {
             try {
                 Renderer(engine(), scene, options);
             } catch (const InputError& e) {
-                EXPECT_STREQ(e.what(), "camera 'orthographic': ymag must be positive and finite");
+                EXPECT_STREQ(e.what(), "camera 'orthographic': ymag must be positive and finite (not 0)");
                 throw;
             }
         },

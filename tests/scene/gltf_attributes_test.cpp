@@ -315,6 +315,6 @@ TEST_F(GltfAttributesTest, ClearcoatAndVolumeValuesOutOfRangeAreRefused) {
         const int positions = gltf.addPositions({0, 0, 0, 1, 0, 0, 0, 1, 0});
         gltf.addNode({{"mesh", gltf.addMesh({{"attributes", {{"POSITION", positions}}}, {"material", 0}})}});
         gltf.write(file("bad.gltf"));
-        expectLoadFails(file("bad.gltf"), std::string("material 'M' ") + c.extension + ": " + c.expected);
+        expectLoadFails(file("bad.gltf"), std::string("material 'M': ") + c.extension + " " + c.expected);
     }
 }
