@@ -8,6 +8,8 @@ add_executable(huygens_cli
   huygens/bench_command.cpp
   huygens/compare_command.cpp
   huygens/frame_bench.cpp
+  huygens/interruption.cpp
+  huygens/interruption.cpp
   huygens/progress.cpp
   common/traversal_scene.cpp)
 set_target_properties(huygens_cli PROPERTIES OUTPUT_NAME huygens)

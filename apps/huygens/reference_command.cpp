@@ -4,14 +4,15 @@
 // one piece: `--resume` continues it, and a finished reference can be extended to more
 // samples the same way. Piece k renders rounds [first, first + n) of the seed's random
 // sequence (RenderOptions::firstSample), so the pieces together are the one-piece image.
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "interruption.hpp"
 #include "progress.hpp"
 #include "render_args.hpp"
 
@@ -24,14 +25,9 @@ namespace fs = std::filesystem;
 struct ReferenceArgs {
     RenderArgs render;
     int checkpointEvery = 64;
-    int pauseAfter = 0;  // 0: run to --spp
+    std::optional<int> pauseAfter;  // none: run to --spp
     bool resume = false;
 };
-
-volatile std::sig_atomic_t interruptSignal = 0;
-extern "C" void onInterrupt(int signal) { interruptSignal = signal; }
-
-struct Interrupted {};
 
 // "out.exr" -> "out.partial.exr".
 fs::path checkpointPathFor(const fs::path& output) {
@@ -129,8 +125,9 @@ Accumulation resumeFrom(const fs::path& source, const std::map<std::string, std:
 void checkReferenceOptions(const ReferenceArgs& a) {
     if (a.checkpointEvery < 1)
         throw InputError("--checkpoint-every " + std::to_string(a.checkpointEvery) + " must be at least 1");
-    if (a.pauseAfter < 0)
-        throw InputError("--pause-after " + std::to_string(a.pauseAfter) + " must be at least 1 (0: run to --spp)");
+    if (a.pauseAfter && *a.pauseAfter < 1)
+        throw InputError("--pause-after " + std::to_string(*a.pauseAfter) +
+                         " must be at least 1 (leave it out to run to --spp)");
     if (a.render.output.size() > 12 && a.render.output.rfind(".partial.exr") == a.render.output.size() - 12)
         throw InputError("output '" + a.render.output +
                          "' is a checkpoint name; choose one not ending in .partial.exr");
@@ -169,9 +166,10 @@ int runReference(ReferenceArgs& a) {
                          "' holds an interrupted reference: pass --resume to continue it, "
                          "or delete it to start over");
     }
-    const int stopAt = a.pauseAfter > 0 ? std::min(target, acc.samples + a.pauseAfter) : target;
+    const int stopAt = a.pauseAfter ? std::min(target, acc.samples + *a.pauseAfter) : target;
     const int firstOfRun = acc.samples;
 
+    const SignalHandling signals;
     Scene scene = loadScene(args);
     printWarnings(scene.warnings, args.quiet);
     Engine engine(args.device.engineOptions());
@@ -179,10 +177,9 @@ int runReference(ReferenceArgs& a) {
     int pieceSize = 0;
     ImageMetadata base;
     FrameStatistics lastStatistics;
-    interruptSignal = 0;
-    auto previousInt = std::signal(SIGINT, onInterrupt);
-    auto previousTerm = std::signal(SIGTERM, onInterrupt);
+    std::optional<Image> image;  // the finished reference
     try {
+        const Deferral deferral;  // checkpoints and the output are written whole, or not at all
         ProgressBar bar("reference", !args.quiet);
         while (acc.samples < stopAt) {
             const int piece = std::min(a.checkpointEvery, stopAt - acc.samples);
@@ -196,7 +193,7 @@ int runReference(ReferenceArgs& a) {
             }
             const int before = acc.samples;
             renderer->renderFrame([&](int done, int) {
-                if (interruptSignal) throw Interrupted{};
+                stopIfInterrupted();
                 bar.update(before + done, target, firstOfRun);
             });
             acc.add(renderer->image(), piece);
@@ -204,37 +201,42 @@ int runReference(ReferenceArgs& a) {
             base = renderer->metadata();
             lastStatistics = renderer->statistics();
             if (acc.samples < target) writeExr(checkpoint, acc.mean(), referenceMetadata(base, acc, keys));
+            stopIfInterrupted();
         }
-    } catch (const Interrupted&) {
-        std::signal(SIGINT, previousInt);
-        std::signal(SIGTERM, previousTerm);
-        if (fs::exists(checkpoint))
+        if (acc.samples == target) {
+            image = acc.mean();
+            writeExr(output, *image, referenceMetadata(base, acc, keys), {args.halfFloat});
+            std::error_code ignored;
+            fs::remove(checkpoint, ignored);
+            if (!args.preview.empty()) writePngPreview(args.preview, *image);
+        }
+        stopIfInterrupted();
+    } catch (const Interrupted& stop) {
+        if (image)
+            std::fprintf(stderr, "huygens: interrupted (%s); the reference had been written whole to %s\n",
+                         signalName(stop.signal), output.c_str());
+        else if (fs::exists(checkpoint))
             std::fprintf(stderr,
-                         "huygens: interrupted; %d/%d spp are in %s: run the same command with --resume to go on\n",
-                         acc.samples, target, checkpoint.c_str());
+                         "huygens: interrupted (%s); %d/%d spp are in %s: run the same command with --resume to go "
+                         "on\n",
+                         signalName(stop.signal), acc.samples, target, checkpoint.c_str());
         else
             std::fprintf(stderr,
-                         "huygens: interrupted before the first checkpoint (--checkpoint-every %d); nothing saved\n",
-                         a.checkpointEvery);
-        return 128 + int(interruptSignal);
+                         "huygens: interrupted (%s) before the first checkpoint (--checkpoint-every %d); nothing "
+                         "saved\n",
+                         signalName(stop.signal), a.checkpointEvery);
+        return 128 + stop.signal;
     }
-    std::signal(SIGINT, previousInt);
-    std::signal(SIGTERM, previousTerm);
 
-    if (acc.samples < target) {
+    if (!image) {
         if (!args.quiet)
             std::fprintf(stderr, "huygens: paused at %d/%d spp in %s: run the same command with --resume to go on\n",
                          acc.samples, target, checkpoint.c_str());
         return validationStatus(engine, 0);
     }
-    const Image image = acc.mean();
-    writeExr(output, image, referenceMetadata(base, acc, keys), {args.halfFloat});
-    std::error_code ignored;
-    fs::remove(checkpoint, ignored);
-    if (!args.preview.empty()) writePngPreview(args.preview, image);
     if (!args.quiet) {
         std::fprintf(stderr, "huygens: %s: %dx%d, %d spp (plt) on %s in %.2fs (%d spp in this run) -> %s\n",
-                     scene.name.c_str(), image.width, image.height, target, engine.device().name.c_str(), acc.seconds,
+                     scene.name.c_str(), image->width, image->height, target, engine.device().name.c_str(), acc.seconds,
                      target - firstOfRun, output.c_str());
         printPassTimes(lastStatistics);
     }

@@ -4,6 +4,7 @@
 #include <regex>
 #include <string>
 
+#include "interruption.hpp"
 #include "progress.hpp"
 #include "render_args.hpp"
 
@@ -54,6 +55,7 @@ int runRender(RenderArgs& args) {
     checkOutputPath(pattern ? frameFile(*pattern, 0) : args.output, "output", ".exr");
     if (!args.preview.empty()) checkOutputPath(args.preview, "preview", ".png");
 
+    const SignalHandling signals;
     Scene scene = loadScene(args);
     printWarnings(scene.warnings, args.quiet);
     Engine engine(args.device.engineOptions());
@@ -62,22 +64,44 @@ int runRender(RenderArgs& args) {
     const int frames = args.render.frames;
     const int spp = args.render.samplesPerPixel;
     double seconds = 0.0;
-    {
-        ProgressBar bar("render", !args.quiet);
-        for (int f = 0; f < frames; ++f) {
-            renderer.renderFrame([&](int done, int) { bar.update(f * spp + done, frames * spp); });
-            seconds += renderer.statistics().wallSeconds;
-            if (pattern) writeExr(frameFile(*pattern, f), renderer.image(), renderer.metadata(), {args.halfFloat});
+    int written = 0;            // frames of a pattern already on disk, whole
+    bool imageWritten = false;  // the one image of a render without a pattern
+    try {
+        const Deferral deferral;
+        {
+            ProgressBar bar("render", !args.quiet);
+            for (int f = 0; f < frames; ++f) {
+                renderer.renderFrame([&](int done, int) {
+                    stopIfInterrupted();
+                    bar.update(f * spp + done, frames * spp);
+                });
+                seconds += renderer.statistics().wallSeconds;
+                stopIfInterrupted();
+                if (pattern) writeExr(frameFile(*pattern, f), renderer.image(), renderer.metadata(), {args.halfFloat});
+                written = f + 1;
+                stopIfInterrupted();
+            }
         }
-    }
-    const Image image = renderer.image();
-    if (!pattern) writeExr(args.output, image, renderer.metadata(), {args.halfFloat});
-    if (!args.preview.empty()) writePngPreview(args.preview, image);
-    if (!args.quiet) {
-        std::fprintf(stderr, "huygens: %s: %dx%d, %d frame(s) x %d spp (%s) on %s in %.2fs -> %s\n", scene.name.c_str(),
-                     image.width, image.height, frames, spp, modeName(args.render.mode), engine.device().name.c_str(),
-                     seconds, args.output.c_str());
-        printPassTimes(renderer.statistics());
+        const Image image = renderer.image();
+        stopIfInterrupted();
+        if (!pattern) writeExr(args.output, image, renderer.metadata(), {args.halfFloat});
+        imageWritten = !pattern;
+        if (!args.preview.empty()) writePngPreview(args.preview, image);
+        if (!args.quiet) {
+            std::fprintf(stderr, "huygens: %s: %dx%d, %d frame(s) x %d spp (%s) on %s in %.2fs -> %s\n",
+                         scene.name.c_str(), image.width, image.height, frames, spp, modeName(args.render.mode),
+                         engine.device().name.c_str(), seconds, args.output.c_str());
+            printPassTimes(renderer.statistics());
+        }
+        stopIfInterrupted();  // a signal during the last write: the files are whole, the exit says so
+    } catch (const Interrupted& stop) {
+        if (pattern && written > 0)
+            std::fprintf(stderr, "huygens: interrupted (%s) after %d whole frame(s) of %d\n", signalName(stop.signal),
+                         written, frames);
+        else
+            std::fprintf(stderr, "huygens: interrupted (%s); %s\n", signalName(stop.signal),
+                         imageWritten ? "the image had been written whole" : "nothing written");
+        return 128 + stop.signal;
     }
     return validationStatus(engine, 0);
 }

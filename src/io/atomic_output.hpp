@@ -3,12 +3,14 @@
 // write leaves nothing behind. Shared by the EXR and PNG writers.
 #pragma once
 #include <atomic>
+#include <cerrno>
 #include <exception>
 #include <filesystem>
 #include <string>
 #include <system_error>
 #include <utility>
 
+#include <signal.h>
 #include <unistd.h>
 
 #include "huygens/error.hpp"
@@ -57,12 +59,36 @@ inline std::filesystem::path temporaryPathFor(const std::filesystem::path& path)
     return temporary;
 }
 
+// Removes "<name>.tmp-<pid>-<n>" files beside `path` whose process is gone: what a
+// writer killed by SIGKILL (or a crash) left; a live process's temporaries stay.
+inline void removeStaleTemporaries(const std::filesystem::path& path) {
+    namespace fs = std::filesystem;
+    const std::string prefix = path.filename().string() + ".tmp-";
+    std::error_code ec;
+    for (fs::directory_iterator it(parentDirectoryOf(path), ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.rfind(prefix, 0) != 0) continue;
+        const std::string rest = name.substr(prefix.size());  // "<pid>-<n>"
+        const std::size_t dash = rest.find('-');
+        const auto digits = [](const std::string& text) {
+            return !text.empty() && text.size() <= 10 && text.find_first_not_of("0123456789") == std::string::npos;
+        };
+        if (dash == std::string::npos || !digits(rest.substr(0, dash)) || !digits(rest.substr(dash + 1))) continue;
+        const long pid = std::stol(rest.substr(0, dash));
+        if (pid <= 0 || pid == long(::getpid())) continue;
+        if (::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;  // alive, or not ours to judge
+        std::error_code ignored;
+        fs::remove(it->path(), ignored);
+    }
+}
+
 // Calls writeTo(temporaryPath), then renames the temporary file onto `path` (replacing
 // an existing file atomically). Whatever writeTo throws, and a failed rename, become an
 // OutputError "<path>: <reason>", and the temporary file is removed.
 template <class WriteFunction>
 void writeAtomically(const std::filesystem::path& path, WriteFunction&& writeTo) {
     checkOutputDirectory(path);
+    removeStaleTemporaries(path);
     const std::filesystem::path temporary = temporaryPathFor(path);
     auto removeTemporary = [&] {
         std::error_code ignored;

@@ -2,14 +2,20 @@
 // clear line and a non-zero exit.
 #include <gtest/gtest.h>
 
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
+#include <tuple>
+#include <vector>
 
 #include "huygens/image.hpp"
 
@@ -223,8 +229,80 @@ TEST(Cli, ReferenceResumeRefusesWhatItCannotContinue) {
     expectOneLineError(run(scene + "--height 16 --spp 4 --seed 5 --resume -o " + out.string()), "seed 0");
     expectOneLineError(run(scene + "--height 12 --spp 4 --resume -o " + out.string()), "height 16");
     expectOneLineError(run(scene + "--spp 4 --checkpoint-every 0 -o " + out.string()), "--checkpoint-every");
+    expectOneLineError(run(scene + "--spp 4 --pause-after 0 -o " + out.string()), "--pause-after 0 must be at least 1");
     expectOneLineError(run(scene + "--spp 4 -o " + scratch("x.partial.exr").string()), ".partial.exr");
     EXPECT_FALSE(fs::exists(out));
+}
+
+// The CLI started in the background with its output in `log`: its pid.
+pid_t spawn(const std::string& arguments, const fs::path& log) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+        const std::string command = "exec " + std::string(HUYGENS_CLI) + " " + arguments + " >" + log.string() + " 2>&1";
+        execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    return pid;
+}
+
+// The exit status of `pid` after `signal` arrives `delay` into its run (-1: killed by a
+// signal instead of exiting).
+int signalAfter(pid_t pid, int signal, std::chrono::milliseconds delay) {
+    std::this_thread::sleep_for(delay);
+    kill(pid, signal);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::vector<std::string> temporariesIn(const fs::path& directory) {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(directory))
+        if (entry.path().filename().string().find(".tmp-") != std::string::npos)
+            names.push_back(entry.path().filename().string());
+    return names;
+}
+
+std::string fileText(const fs::path& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// SIGINT and SIGTERM at any moment (loading, compiling, rendering): exit 130 / 143 with
+// one line, and no output file or temporary left (docs/cli.md "Signals").
+TEST(Cli, SignalsStopARenderAndLeaveNoFile) {
+    const fs::path out = scratch("signalled.exr"), log = scratch("signalled.log");
+    const std::string endless = "render builtin:cornell-box --width 16 --height 16 --spp 1000000 -o " + out.string();
+    for (const auto& [signal, delay, status] : {std::tuple{SIGTERM, 300, 143}, std::tuple{SIGINT, 3000, 130},
+                                                std::tuple{SIGTERM, 8000, 143}}) {
+        const int exit = signalAfter(spawn(endless, log), signal, std::chrono::milliseconds(delay));
+        const std::string output = fileText(log);
+        EXPECT_EQ(exit, status) << "signal " << signal << " after " << delay << " ms: " << output;
+        EXPECT_NE(output.find("huygens: interrupted (SIG"), std::string::npos) << output;
+        EXPECT_FALSE(fs::exists(out)) << "after " << delay << " ms";
+        EXPECT_TRUE(temporariesIn(out.parent_path()).empty()) << "after " << delay << " ms";
+    }
+}
+
+// SIGTERM spread over a render whose writing is a large part of its run (16 MB of EXR):
+// every run ends with the output whole or absent, never a temporary file.
+TEST(Cli, SignalsDuringTheWriteLeaveTheOutputWholeOrAbsent) {
+    const fs::path out = scratch("written.exr"), log = scratch("written.log");
+    const std::string render =
+        "render --mode preview --width 1024 --height 1024 --aov albedo,normal,depth,position,motion -q -o " +
+        out.string();
+    const auto start = std::chrono::steady_clock::now();
+    ASSERT_EQ(run(render).status, 0);
+    const auto whole = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start);
+    constexpr int kTries = 8;
+    for (int i = 0; i < kTries; ++i) {
+        fs::remove(out);
+        const auto delay = whole * (2 * i + 1) / (2 * kTries);
+        const int exit = signalAfter(spawn(render, log), SIGTERM, delay);
+        EXPECT_TRUE(exit == 0 || exit == 143) << "exit " << exit << " after " << delay.count() << " ms";
+        EXPECT_TRUE(temporariesIn(out.parent_path()).empty()) << "after " << delay.count() << " ms";
+        if (fs::exists(out)) EXPECT_NO_THROW(huygens::readExr(out)) << "after " << delay.count() << " ms";
+    }
 }
 
 TEST(Cli, UnknownFlagOrMalformedValueIsOneLine) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <ImfHeader.h>
@@ -244,6 +245,24 @@ TEST_F(OutputDirectory, FailureAfterWritingRemovesTheTemporaryFile) {
     expectOneLineMentioning(message, path.string());
     EXPECT_EQ(filesInDirectory(), std::vector<std::string>{"taken.exr"});
     EXPECT_TRUE(fs::is_directory(path));
+}
+
+// A writer killed by SIGKILL leaves "<name>.tmp-<pid>-<n>" behind; the next write of the
+// same name removes those of processes that are gone, and only those.
+TEST_F(OutputDirectory, StaleTemporariesOfDeadProcessesAreRemoved) {
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) _exit(0);
+    ASSERT_EQ(waitpid(child, nullptr, 0), child);  // reaped: its pid names no process now
+    const fs::path path = directory / "out.exr";
+    const std::string dead = "out.exr.tmp-" + std::to_string(child) + "-0";
+    const std::string alive = "out.exr.tmp-" + std::to_string(::getppid()) + "-3";
+    for (const std::string& name : {dead, alive, std::string("out.exr.tmp-notes"), std::string("other.exr.tmp-1-0")})
+        std::ofstream(directory / name) << "partial";
+    huygens::writeExr(path, makeImage(), {});
+    std::vector<std::string> expected = {alive, "other.exr.tmp-1-0", "out.exr", "out.exr.tmp-notes"};
+    std::sort(expected.begin(), expected.end());
+    EXPECT_EQ(filesInDirectory(), expected);
 }
 
 TEST_F(OutputDirectory, WritingOverAnExistingFileReplacesIt) {
