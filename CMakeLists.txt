@@ -14,6 +14,17 @@ option(BUILD_SHARED_LIBS "Build huygens as a shared library" ON)
 option(HUYGENS_BUILD_APPS "Build the huygens CLI and the embedding example" ON)
 option(HUYGENS_BUILD_TESTS "Build the test suite" ON)
 option(HUYGENS_BUILD_BENCHMARKS "Build benchmark extras (Embree comparison when found)" ON)
+# Sanitizers for every target, e.g. -DHUYGENS_SANITIZE=address,undefined (scripts/test-sanitized.sh).
+set(HUYGENS_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize=...), empty for none")
+# The scene-loader fuzzer (tests/fuzz, label fuzz); needs Clang's libFuzzer.
+option(HUYGENS_FUZZ "Build the libFuzzer target of the scene loader and its CTest" OFF)
+if(HUYGENS_SANITIZE)
+  add_compile_options(-fsanitize=${HUYGENS_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${HUYGENS_SANITIZE})
+endif()
+if(HUYGENS_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "HUYGENS_FUZZ needs Clang (libFuzzer): configure with CXX=clang++ CC=clang")
+endif()
 
 include(GNUInstallDirs)
 # Installed executables find the installed shared library next to them.

@@ -11,6 +11,8 @@ packages=(
   libgtest-dev libgmock-dev libcli11-dev
   assimp-testmodels
 )
+# The sanitizer and fuzzer step (scripts/test-sanitized.sh): Clang and its libFuzzer runtime.
+if [ "${HUYGENS_WITH_SANITIZERS:-0}" = 1 ]; then packages+=(clang libclang-rt-14-dev); fi
 # Benchmark-only: Embree 3 is compared against in huygens-traversal-bench.
 if [ "${HUYGENS_WITH_EMBREE:-1}" = 1 ]; then packages+=(libembree-dev); fi
 

@@ -443,6 +443,11 @@ ImageMetadata Renderer::metadata() const {
     return m;
 }
 
+SceneStatistics Renderer::sceneStatistics() const {
+    const GpuScene& scene = impl_->gpuScene;
+    return {scene.triangleCount(), scene.nodeCount(), scene.bvhDepth(), scene.bvhBuildSeconds()};
+}
+
 std::vector<BufferInfo> Renderer::buffers() const {
     std::vector<BufferInfo> list;
     for (const vk::Binding& b : impl_->gpuScene.bindings(0)) list.push_back({b.buffer->name(), b.buffer->size()});

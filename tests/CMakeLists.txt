@@ -116,3 +116,19 @@ add_test(NAME install.consumer_builds_against_package
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.cmake)
 set_tests_properties(install.consumer_builds_against_package PROPERTIES
   LABELS "install;gpu" ENVIRONMENT "${HUYGENS_TEST_ENV}" TIMEOUT 600)
+
+# The scene-loader fuzzer (HUYGENS_FUZZ=ON, with Clang; scripts/test-sanitized.sh builds it
+# with ASan and UBSan): a bounded run over seeds made from the project's scenes.
+if(HUYGENS_FUZZ)
+  add_executable(huygens_scene_fuzzer fuzz/scene_fuzzer.cpp)
+  target_compile_options(huygens_scene_fuzzer PRIVATE -fsanitize=fuzzer)
+  target_link_options(huygens_scene_fuzzer PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(huygens_scene_fuzzer PRIVATE huygens_internal)
+  set(HUYGENS_FUZZ_SECONDS 90 CACHE STRING "How long the fuzz CTest mutates (at most 120)")
+  add_test(NAME fuzz.scene_loader
+           COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:huygens_scene_fuzzer>
+                   -DSCENEGEN=$<TARGET_FILE:huygens_scenegen> -DSECONDS=${HUYGENS_FUZZ_SECONDS}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.cmake)
+  set_tests_properties(fuzz.scene_loader PROPERTIES LABELS fuzz TIMEOUT 300)
+endif()

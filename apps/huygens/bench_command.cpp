@@ -28,6 +28,7 @@ struct BenchArgs {
     bool frame = false;
     bool specialization = false;
     bool gratingConnections = false;
+    int soakFrames = 0;
     DeviceOptions device;
 };
 
@@ -65,11 +66,12 @@ void benchTiles(Engine& engine, const BenchArgs& args) {
 
 int runBench(const BenchArgs& args) {
     const bool pairs = args.specialization || args.gratingConnections;
-    const bool frames = !pairs && (args.frame || !args.scene.empty());
-    if (!args.tiles && !frames && !pairs) {
+    const bool soak = args.soakFrames > 0;
+    const bool frames = !pairs && !soak && (args.frame || !args.scene.empty());
+    if (!args.tiles && !frames && !pairs && !soak) {
         std::fprintf(stderr,
                      "huygens: error: choose a benchmark: a scene (frame passes), --frame, --specialization, "
-                     "--grating-connections or --tiles (BVH traversal: huygens-traversal-bench)\n");
+                     "--grating-connections, --soak FRAMES or --tiles (BVH traversal: huygens-traversal-bench)\n");
         return 1;
     }
     Engine engine(args.device.engineOptions());
@@ -77,7 +79,8 @@ int runBench(const BenchArgs& args) {
     if (args.specialization) benchSpecialization(engine, {args.scene, args.width, args.height, args.repeats});
     if (args.gratingConnections) benchGratingConnections(engine, {args.scene, args.width, args.height, args.repeats});
     if (args.tiles) benchTiles(engine, args);
-    return validationStatus(engine, 0);
+    const int soakStatus = soak ? benchSoak(engine, {args.scene, args.width, args.height, 1}, args.soakFrames) : 0;
+    return validationStatus(engine, soakStatus);
 }
 
 }  // namespace
@@ -95,6 +98,10 @@ Command addBenchCommand(CLI::App& app) {
     cmd->add_flag("--grating-connections", args->gratingConnections,
                   "plt frame of the scene (default: the default scene) with and without the grating connections");
     cmd->add_flag("--tiles", args->tiles, "G-buffer time with scan-order vs interleaved workgroup tiles");
+    cmd->add_option("--soak", args->soakFrames,
+                    "Soak: this many spatiotemporal frames of the scene with the camera orbiting; reports NaN/Inf "
+                    "pixels, invalid beams, resident memory and mean luminance (exit 4 on any bad frame)")
+        ->check(CLI::Range(1, 1000000));
     cmd->add_option("--width", args->width, "Image width (frame) / primary ray grid width")
         ->check(CLI::Range(1, 8192))
         ->capture_default_str();

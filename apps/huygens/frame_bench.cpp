@@ -22,7 +22,7 @@ struct Run {
 // warm-up frame: lavapipe compiles a pipeline at its first dispatch, inside the first
 // frame's timestamps, and the resampling modes need history.
 std::map<std::string, double> timeFrame(Engine& engine, const Scene& scene, const FrameBenchArgs& args, const Run& run,
-                                        std::vector<BufferInfo>* buffers) {
+                                        std::vector<BufferInfo>* buffers, SceneStatistics* sceneStatistics = nullptr) {
     RenderOptions options;
     options.width = args.width;
     options.height = args.height;
@@ -46,19 +46,14 @@ std::map<std::string, double> timeFrame(Engine& engine, const Scene& scene, cons
         for (const auto& [group, ms] : groups) best[group] = repeat == 0 ? ms : std::min(best[group], ms);
     }
     if (buffers) *buffers = renderer.buffers();
+    if (sceneStatistics) *sceneStatistics = renderer.sceneStatistics();
     return best;
-}
-
-Scene benchScene(const FrameBenchArgs& args) {
-    return args.scene.empty()                     ? Scene::builtin(Scene::defaultBuiltin())
-           : args.scene.rfind("builtin:", 0) == 0 ? Scene::builtin(args.scene.substr(8))
-                                                  : Scene::load(args.scene);
 }
 
 // Two plt 1-spp runs of the scene that differ in one option: both rows and their ratio.
 void benchPair(Engine& engine, const FrameBenchArgs& args, const char* what, const char* column, const Run (&runs)[2],
                const char* ratio) {
-    const Scene scene = benchScene(args);
+    const Scene scene = benchScene(args.scene);
     std::printf("%s: %s, %dx%d, plt 1 spp, device %s (GPU timestamps, ms)\n", what, scene.name.c_str(), args.width,
                 args.height, engine.device().name.c_str());
     double ms[2][2] = {};
@@ -85,7 +80,7 @@ void benchGratingConnections(Engine& engine, const FrameBenchArgs& args) {
 }
 
 void benchFrames(Engine& engine, const FrameBenchArgs& args) {
-    const Scene scene = benchScene(args);
+    const Scene scene = benchScene(args.scene);
     std::printf("frame benchmark: %s, %dx%d, device %s (GPU timestamps, ms)\n", scene.name.c_str(), args.width,
                 args.height, engine.device().name.c_str());
     const Run runs[] = {
@@ -95,14 +90,18 @@ void benchFrames(Engine& engine, const FrameBenchArgs& args) {
     for (const char* g : groups) std::printf(" %12s", g);
     std::printf("\n");
     std::vector<BufferInfo> buffers;
+    SceneStatistics sceneStatistics;
     double frame[3] = {0, 0, 0};
     for (int i = 0; i < 3; ++i) {
-        auto times = timeFrame(engine, scene, args, runs[i], i == 2 ? &buffers : nullptr);
+        auto times = timeFrame(engine, scene, args, runs[i], i == 2 ? &buffers : nullptr, &sceneStatistics);
         std::printf("%-22s", runs[i].name);
         for (const char* g : groups) std::printf(" %12.2f", times.count(g) ? times[g] : 0.0);
         std::printf("\n");
         frame[i] = times["frame"];
     }
+    std::printf("\nscene: %u triangles; BVH of %u nodes, depth %u, built in %.1f ms on the host\n",
+                sceneStatistics.triangles, sceneStatistics.bvhNodes, sceneStatistics.bvhDepth,
+                1e3 * sceneStatistics.bvhBuildSeconds);
     std::printf("\nbuffers of the spatiotemporal run:\n");
     std::uint64_t total = 0, reservoirBytes = 0;
     for (const BufferInfo& b : buffers) {
@@ -120,6 +119,12 @@ void benchFrames(Engine& engine, const FrameBenchArgs& args) {
     std::printf("  bytes per stored beam (both reservoir buffers, K + 1 = %d)  %6.1f B (one buffer: %.1f B)\n",
                 defaults.resampling.beamsPerPixel + 1, double(reservoirBytes) / beams,
                 double(reservoirBytes) / beams / 2.0);
+}
+
+Scene benchScene(const std::string& scene) {
+    return scene.empty()                     ? Scene::builtin(Scene::defaultBuiltin())
+           : scene.rfind("builtin:", 0) == 0 ? Scene::builtin(scene.substr(8))
+                                             : Scene::load(scene);
 }
 
 }  // namespace huygens::cli

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "huygens/engine.hpp"
+#include "huygens/scene.hpp"
 
 namespace huygens::cli {
 
@@ -16,6 +17,11 @@ struct FrameBenchArgs {
 };
 
 void benchFrames(Engine& engine, const FrameBenchArgs& args);
+// The scene a benchmark names: a file, builtin:NAME, or empty for the default scene.
+Scene benchScene(const std::string& scene);
+// `--soak FRAMES` (soak_bench.cpp): spatiotemporal frames with the camera orbiting; exit
+// status 4 if any frame had a non-finite pixel or an invalid beam.
+int benchSoak(Engine& engine, const FrameBenchArgs& args, int frames);
 // plt 1 spp with pipelines specialized for the scene's features vs with every feature
 // (RenderOptions::specializeShaders), per pass group and the ratio.
 void benchSpecialization(Engine& engine, const FrameBenchArgs& args);

@@ -10,7 +10,8 @@ namespace {
 
 volatile std::sig_atomic_t recorded = 0;
 volatile std::sig_atomic_t deferring = 0;
-struct sigaction previousInt {}, previousTerm {};
+struct sigaction previousInt {
+}, previousTerm{};
 
 extern "C" void onSignal(int signal) {
     if (deferring) {

@@ -8,7 +8,7 @@
 
 namespace huygens::cli {
 
-// Installs the handlers for its lifetime; restores the previous ones after.
+// Installs the handlers for its lifetime (main's); restores the previous ones after.
 class SignalHandling {
 public:
     SignalHandling();

@@ -7,10 +7,12 @@
 
 #include "commands.hpp"
 #include "huygens/error.hpp"
+#include "interruption.hpp"
 #include "render_args.hpp"
 
 int main(int argc, char** argv) {
     using namespace huygens;
+    const cli::SignalHandling signals;  // from the start: a signal never meets the default handler
     CLI::App app{"huygens: wave-optical Physical Light Transport renderer for glTF scenes", "huygens"};
     app.set_version_flag("--version", versionString());
     app.require_subcommand(1);

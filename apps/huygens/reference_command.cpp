@@ -169,7 +169,6 @@ int runReference(ReferenceArgs& a) {
     const int stopAt = a.pauseAfter ? std::min(target, acc.samples + *a.pauseAfter) : target;
     const int firstOfRun = acc.samples;
 
-    const SignalHandling signals;
     Scene scene = loadScene(args);
     printWarnings(scene.warnings, args.quiet);
     Engine engine(args.device.engineOptions());

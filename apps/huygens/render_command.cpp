@@ -55,7 +55,6 @@ int runRender(RenderArgs& args) {
     checkOutputPath(pattern ? frameFile(*pattern, 0) : args.output, "output", ".exr");
     if (!args.preview.empty()) checkOutputPath(args.preview, "preview", ".png");
 
-    const SignalHandling signals;
     Scene scene = loadScene(args);
     printWarnings(scene.warnings, args.quiet);
     Engine engine(args.device.engineOptions());

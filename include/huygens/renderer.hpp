@@ -121,6 +121,15 @@ struct BufferInfo {
     std::uint64_t bytes = 0;
 };
 
+// The scene as the device holds it (Renderer::sceneStatistics; the bytes of each of its
+// buffers are in Renderer::buffers).
+struct SceneStatistics {
+    std::uint32_t triangles = 0;
+    std::uint32_t bvhNodes = 0;
+    std::uint32_t bvhDepth = 0;
+    double bvhBuildSeconds = 0.0;  // host time of the BVH build
+};
+
 struct FrameStatistics {
     std::uint32_t truncatedRays = 0;  // rays that ran out of their loop budget
     std::uint32_t invalidBeams = 0;   // PLT beams that measured NaN/Inf and were dropped
@@ -146,6 +155,7 @@ public:
     ImageMetadata metadata() const;
     const FrameStatistics& statistics() const;
     std::vector<BufferInfo> buffers() const;
+    SceneStatistics sceneStatistics() const;
     const Camera& camera() const;
     // Things the user should know about this render, one line each (e.g. the default
     // key light of a scene without lights).

@@ -7,6 +7,8 @@
 #include <map>
 #include <optional>
 
+#include <stb_image.h>
+
 #include "huygens/error.hpp"
 #include "scene/gltf_error.hpp"
 #include "scene/grating_extras.hpp"
@@ -137,6 +139,15 @@ private:
         tinygltf::Image decoded;
         const tinygltf::Image* pixels = &image;
         if (image.as_is) {
+            // The header's size, before the decoder allocates width x height x 4 bytes.
+            int width = 0, height = 0, channels = 0;
+            if (stbi_info_from_memory(image.image.data(), int(image.image.size()), &width, &height, &channels) &&
+                (width > kMaxTextureSide || height > kMaxTextureSide)) {
+                scene_.warnings.push_back(label + " is " + std::to_string(width) + "x" + std::to_string(height) +
+                                          ", larger than the largest texture (" + std::to_string(kMaxTextureSide) +
+                                          " a side), texture ignored");
+                return -1;
+            }
             std::string err, warn;
             if (!tinygltf::LoadImageData(&decoded, imageIndex, &err, &warn, 0, 0, image.image.data(),
                                          int(image.image.size()), nullptr)) {
@@ -308,8 +319,7 @@ Material convertMaterial(const tinygltf::Material& source, const std::string& wh
         const std::string where = what + " KHR_materials_volume";
         Volume& v = material.volume;
         v.thicknessFactor = numberOr(*volume, "thicknessFactor", 0.0f, where);
-        v.attenuationDistance =
-            numberOr(*volume, "attenuationDistance", std::numeric_limits<float>::infinity(), where);
+        v.attenuationDistance = numberOr(*volume, "attenuationDistance", std::numeric_limits<float>::infinity(), where);
         if (volume->Has("attenuationColor")) {
             const tinygltf::Value& color = volume->Get("attenuationColor");
             if (!color.IsArray() || color.ArrayLen() != 3) fail(where, "attenuationColor must have 3 numbers");

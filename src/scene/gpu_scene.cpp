@@ -1,8 +1,8 @@
 #include "scene/gpu_scene.hpp"
 
-#include <cstring>
-
+#include <chrono>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include "huygens/error.hpp"
@@ -110,7 +110,8 @@ gpu::GpuMaterialSpectrum packSpectrum(const Material& m) {
     g.baseLuminance = float(spectrum::rgbLuminance(base));
     if (m.isEmissive()) g.emission = spectrum::fitEmission(glm::dvec3(m.emission())).coefficientsScale;
     if (m.volume.absorbs())
-        g.attenuation = spectrum::fitReflectance(glm::clamp(glm::dvec3(m.volume.attenuationColor), 0.0, 1.0)).coefficients;
+        g.attenuation =
+            spectrum::fitReflectance(glm::clamp(glm::dvec3(m.volume.attenuationColor), 0.0, 1.0)).coefficients;
     return g;
 }
 
@@ -184,16 +185,19 @@ PackedScene packScene(const Scene& scene, const Environment* defaultEnvironment)
         input[i] = {scene.vertices[t.x].position, scene.vertices[t.y].position, scene.vertices[t.z].position};
     }
     Bvh bvh;
+    const auto buildStart = std::chrono::steady_clock::now();
     try {
         bvh = buildBvh(input);
     } catch (const std::invalid_argument& e) {
         throw InputError(scene.name + ": " + e.what());
     }
+    const double bvhBuildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - buildStart).count();
 
     std::vector<std::uint32_t> gpuSlotOf(scene.triangles.size());
     PackedScene packed;
     packed.nodes = bvh.nodes;
     packed.bvhDepth = bvh.depth;
+    packed.bvhBuildSeconds = bvhBuildSeconds;
     packed.triangles.resize(bvh.triangleOrder.size());
     packed.shading.resize(bvh.triangleOrder.size());
     for (std::size_t slot = 0; slot < bvh.triangleOrder.size(); ++slot) {
@@ -280,6 +284,7 @@ GpuScene::GpuScene(vk::Context& context, const Scene& scene, const Environment* 
     lightCount_ = static_cast<std::uint32_t>(packed.lights.size());
     gratingPlaneCount_ = static_cast<std::uint32_t>(packed.gratingPlanes.size());
     bvhDepth_ = packed.bvhDepth;
+    bvhBuildSeconds_ = packed.bvhBuildSeconds;
 }
 
 std::vector<vk::Binding> GpuScene::bindings(std::uint32_t firstBinding) const {

@@ -33,6 +33,7 @@ struct PackedScene {
     std::vector<gpu::GpuPunctualLight> lights;
     PackedEnvironment environment;
     std::uint32_t bvhDepth = 0;
+    double bvhBuildSeconds = 0.0;  // host time of buildBvh
     bool vertexColors = false;   // a COLOR_0 other than white
     std::uint32_t features = 0;  // shared/scene_features.h bits (scene_features.cpp)
 };
@@ -63,6 +64,7 @@ public:
     bool hasEnvironment() const { return hasEnvironment_; }
     std::uint32_t gratingPlaneCount() const { return gratingPlaneCount_; }
     std::uint32_t bvhDepth() const { return bvhDepth_; }
+    double bvhBuildSeconds() const { return bvhBuildSeconds_; }
     // The specialization constant of every scene pass (shared/scene_features.h).
     std::uint32_t features() const { return features_; }
 
@@ -74,6 +76,7 @@ private:
     std::uint32_t triangleCount_ = 0, nodeCount_ = 0, materialCount_ = 0, textureCount_ = 0;
     std::uint32_t emissiveCount_ = 0, lightCount_ = 0, gratingPlaneCount_ = 0, bvhDepth_ = 0, features_ = 0;
     bool hasEnvironment_ = false;
+    double bvhBuildSeconds_ = 0.0;
 };
 
 }  // namespace huygens

@@ -27,6 +27,10 @@ inline constexpr float kMaxFilmThickness_nm = 1e5f;
 // image's centre pixel, a black image.
 inline constexpr float kMaxFieldOfView = 179.0f * std::numbers::pi_v<float> / 180.0f;
 
+// Largest texture side read (a 16384² RGBA8 texture is 1 GiB): larger images are left
+// out with a warning before they are decoded.
+inline constexpr int kMaxTextureSide = 16384;
+
 // `what` names the thing ("material 2 \"glass\""). Clamps in place; warnings get one line each.
 void checkMaterialValues(Material& material, const std::string& what, std::vector<std::string>& warnings);
 void checkLightValues(const PunctualLight& light, const std::string& what);

@@ -48,6 +48,7 @@ Buffer::Buffer(Context& context, std::string name, VkDeviceSize bytes, MemoryUse
     VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, &flagsInfo};
     alloc.allocationSize = requirements.size;
     alloc.memoryTypeIndex = type;
+    context.checkAllocationFits(type, requirements.size, "buffer '" + name_ + "'");
     VkDeviceMemory memory = VK_NULL_HANDLE;
     const VkResult result = vkAllocateMemory(device, &alloc, nullptr, &memory);
     if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
@@ -55,6 +56,7 @@ Buffer::Buffer(Context& context, std::string name, VkDeviceSize bytes, MemoryUse
                           " MiB); lower the resolution or tile size");
     HUYGENS_VK(result);
     memory_ = UniqueMemory(device, memory);
+    held_ = DeviceBytes(context, type, requirements.size);
     HUYGENS_VK(vkBindBufferMemory(device, buffer_, memory_, 0));
     if (flags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) {
         HUYGENS_VK(vkMapMemory(device, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));

@@ -7,11 +7,10 @@
 #include <span>
 #include <string>
 
+#include "vk/context.hpp"
 #include "vk/handle.hpp"
 
 namespace huygens::vk {
-
-class Context;
 
 enum class MemoryUse {
     Device,    // GPU working memory (device-local preferred)
@@ -49,6 +48,7 @@ private:
     Context* context_ = nullptr;
     std::string name_;
     VkDeviceSize bytes_ = 0;
+    DeviceBytes held_;     // what memory_ takes of its heap, for Context::checkAllocationFits
     UniqueMemory memory_;  // declared first so the buffer is destroyed before its memory
     UniqueBuffer buffer_;
     void* mapped_ = nullptr;

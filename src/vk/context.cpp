@@ -1,5 +1,7 @@
 #include "vk/context.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -199,6 +201,19 @@ Context::Context(const EngineOptions& options) : printValidation_(options.printV
             throw DeviceError("device " + std::to_string(chosen) + " (" + info_.name + ") lacks " + info_.unsupported);
         vkGetPhysicalDeviceProperties(physical_, &properties_);
         vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
+        {
+            VkPhysicalDeviceMaintenance3Properties maintenance3{
+                VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
+            VkPhysicalDeviceProperties2 properties2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &maintenance3};
+            vkGetPhysicalDeviceProperties2(physical_, &properties2);
+            maxAllocation_ = maintenance3.maxMemoryAllocationSize;
+            std::uint32_t count = 0;
+            HUYGENS_VK(vkEnumerateDeviceExtensionProperties(physical_, nullptr, &count, nullptr));
+            std::vector<VkExtensionProperties> available(count);
+            HUYGENS_VK(vkEnumerateDeviceExtensionProperties(physical_, nullptr, &count, available.data()));
+            for (const VkExtensionProperties& e : available)
+                if (std::strcmp(e.extensionName, VK_EXT_MEMORY_BUDGET_EXTENSION_NAME) == 0) memoryBudget_ = true;
+        }
 
         queueFamily_ = *computeQueueFamily(physical_);
         {
@@ -223,6 +238,11 @@ Context::Context(const EngineOptions& options) : printValidation_(options.printV
         VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
         deviceInfo.queueCreateInfoCount = 1;
         deviceInfo.pQueueCreateInfos = &queueInfo;
+        const char* budgetExtension = VK_EXT_MEMORY_BUDGET_EXTENSION_NAME;
+        if (memoryBudget_) {
+            deviceInfo.enabledExtensionCount = 1;
+            deviceInfo.ppEnabledExtensionNames = &budgetExtension;
+        }
         HUYGENS_VK(vkCreateDevice(physical_, &deviceInfo, nullptr, &device_));
         vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
 
@@ -272,6 +292,55 @@ std::uint32_t Context::findMemoryType(std::uint32_t typeBits, VkMemoryPropertyFl
 
 VkMemoryPropertyFlags Context::memoryTypeFlags(std::uint32_t type) const {
     return memory_.memoryTypes[type].propertyFlags;
+}
+
+namespace {
+// The host's available memory (MemAvailable: free memory and what the kernel can reclaim).
+VkDeviceSize hostAvailableBytes() {
+    std::FILE* meminfo = std::fopen("/proc/meminfo", "r");
+    unsigned long long kib = 0;
+    if (meminfo) {
+        char line[256];
+        while (std::fgets(line, sizeof line, meminfo))
+            if (std::sscanf(line, "MemAvailable: %llu kB", &kib) == 1) break;
+        std::fclose(meminfo);
+    }
+    if (kib > 0) return VkDeviceSize(kib) * 1024;
+    const long pages = sysconf(_SC_AVPHYS_PAGES), pageSize = sysconf(_SC_PAGESIZE);
+    return pages > 0 && pageSize > 0 ? VkDeviceSize(pages) * VkDeviceSize(pageSize) : 0;
+}
+}  // namespace
+
+void Context::checkAllocationFits(std::uint32_t type, VkDeviceSize bytes, const std::string& what) const {
+    auto mib = [](VkDeviceSize b) { return std::to_string((b + (1u << 20) - 1) >> 20) + " MiB"; };
+    if (maxAllocation_ > 0 && bytes > maxAllocation_)
+        throw DeviceError(what + " needs " + mib(bytes) + " in one allocation; " + info_.name + " allocates at most " +
+                          mib(maxAllocation_) + " at once: lower the resolution or the scene's size");
+    const std::uint32_t heap = memory_.memoryTypes[type].heapIndex;
+    const VkDeviceSize size = memory_.memoryHeaps[heap].size;
+    VkDeviceSize left = size > held_[heap] ? size - held_[heap] : 0;
+    const char* source = "the heap's size less what this render holds";
+    if (isCpuDevice()) {  // lavapipe: its heap is the host's memory, and its size a nominal figure
+        left = hostAvailableBytes();
+        source = "a CPU device: the host's available memory";
+    } else if (memoryBudget_) {
+        VkPhysicalDeviceMemoryBudgetPropertiesEXT budget{
+            VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MEMORY_BUDGET_PROPERTIES_EXT};
+        VkPhysicalDeviceMemoryProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MEMORY_PROPERTIES_2, &budget};
+        vkGetPhysicalDeviceMemoryProperties2(physical_, &properties);
+        left = budget.heapBudget[heap] > budget.heapUsage[heap] ? budget.heapBudget[heap] - budget.heapUsage[heap] : 0;
+        source = "VK_EXT_memory_budget";
+    }
+    if (bytes > left)
+        throw DeviceError(what + " needs " + mib(bytes) + "; " + info_.name + " has " + mib(left) + " left (" + source +
+                          ", heap " + mib(size) + "): lower the resolution or the scene's size");
+}
+
+void Context::holdDeviceBytes(std::uint32_t type, VkDeviceSize bytes) {
+    held_[memory_.memoryTypes[type].heapIndex] += bytes;
+}
+void Context::releaseDeviceBytes(std::uint32_t type, VkDeviceSize bytes) {
+    held_[memory_.memoryTypes[type].heapIndex] -= bytes;
 }
 
 std::vector<std::string> Context::validationMessages() const {

@@ -2,9 +2,12 @@
 #pragma once
 #include <vulkan/vulkan.h>
 
+#include <array>
+#include <atomic>
 #include <cstdint>
 #include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "huygens/engine.hpp"
@@ -36,6 +39,16 @@ public:
                                  VkMemoryPropertyFlags preferred = 0) const;
     VkMemoryPropertyFlags memoryTypeFlags(std::uint32_t type) const;
 
+    // Before each allocation: throws DeviceError, saying how much is needed and how much
+    // there is, when `bytes` of memory type `type` cannot fit: more than the device
+    // allocates at once (maxMemoryAllocationSize), or more than the heap has left
+    // (VK_EXT_memory_budget's budget less its usage where the device has the extension,
+    // else the heap's size less what this context holds).
+    void checkAllocationFits(std::uint32_t type, VkDeviceSize bytes, const std::string& what) const;
+    // What this context holds of each heap (DeviceBytes keeps it).
+    void holdDeviceBytes(std::uint32_t type, VkDeviceSize bytes);
+    void releaseDeviceBytes(std::uint32_t type, VkDeviceSize bytes);
+
     std::vector<std::string> validationMessages() const;
     void recordValidationMessage(std::string message);
     bool printValidationMessages() const { return printValidation_; }
@@ -53,10 +66,44 @@ private:
     VkCommandPool commandPool_ = VK_NULL_HANDLE;
     VkPhysicalDeviceProperties properties_{};
     VkPhysicalDeviceMemoryProperties memory_{};
+    bool memoryBudget_ = false;  // VK_EXT_memory_budget enabled
+    VkDeviceSize maxAllocation_ = 0;
+    std::array<std::atomic<VkDeviceSize>, VK_MAX_MEMORY_HEAPS> held_{};
     DeviceInfo info_;
     bool printValidation_ = true;
     mutable std::mutex messagesMutex_;
     std::vector<std::string> messages_;
+};
+
+// Device memory an allocation holds, released with it; movable like the handles.
+class DeviceBytes {
+public:
+    DeviceBytes() = default;
+    DeviceBytes(Context& context, std::uint32_t type, VkDeviceSize bytes)
+        : context_(&context), type_(type), bytes_(bytes) {
+        context.holdDeviceBytes(type, bytes);
+    }
+    DeviceBytes(DeviceBytes&& other) noexcept { *this = std::move(other); }
+    DeviceBytes& operator=(DeviceBytes&& other) noexcept {
+        if (this != &other) {
+            release();
+            context_ = std::exchange(other.context_, nullptr);
+            type_ = other.type_;
+            bytes_ = std::exchange(other.bytes_, 0);
+        }
+        return *this;
+    }
+    ~DeviceBytes() { release(); }
+
+private:
+    void release() {
+        if (context_ && bytes_) context_->releaseDeviceBytes(type_, bytes_);
+        context_ = nullptr;
+        bytes_ = 0;
+    }
+    Context* context_ = nullptr;
+    std::uint32_t type_ = 0;
+    VkDeviceSize bytes_ = 0;
 };
 
 // Instance creation shared by Context and listDevices().

@@ -2,6 +2,7 @@
 // clear line and a non-zero exit.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -234,19 +235,28 @@ TEST(Cli, ReferenceResumeRefusesWhatItCannotContinue) {
     EXPECT_FALSE(fs::exists(out));
 }
 
-// The CLI started in the background with its output in `log`: its pid.
+// The CLI started in the background (no shell between) with its output in `log`.
 pid_t spawn(const std::string& arguments, const fs::path& log) {
+    std::vector<std::string> words;
+    std::istringstream split(arguments);
+    for (std::string word; split >> word;) words.push_back(word);
     const pid_t pid = fork();
     if (pid == 0) {
-        const std::string command = "exec " + std::string(HUYGENS_CLI) + " " + arguments + " >" + log.string() + " 2>&1";
-        execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        dup2(fd, STDOUT_FILENO);
+        dup2(fd, STDERR_FILENO);
+        std::vector<char*> argv = {const_cast<char*>(HUYGENS_CLI)};
+        for (std::string& word : words) argv.push_back(word.data());
+        argv.push_back(nullptr);
+        execv(HUYGENS_CLI, argv.data());
         _exit(127);
     }
     return pid;
 }
 
-// The exit status of `pid` after `signal` arrives `delay` into its run (-1: killed by a
-// signal instead of exiting).
+// The exit status of `pid` after `signal` arrives `delay` into its run. -1: the signal
+// killed it, which only happens before main() installs the handlers (while the kernel
+// and the dynamic loader start the process: nothing is written then either).
 int signalAfter(pid_t pid, int signal, std::chrono::milliseconds delay) {
     std::this_thread::sleep_for(delay);
     kill(pid, signal);
@@ -273,8 +283,8 @@ std::string fileText(const fs::path& path) {
 TEST(Cli, SignalsStopARenderAndLeaveNoFile) {
     const fs::path out = scratch("signalled.exr"), log = scratch("signalled.log");
     const std::string endless = "render builtin:cornell-box --width 16 --height 16 --spp 1000000 -o " + out.string();
-    for (const auto& [signal, delay, status] : {std::tuple{SIGTERM, 300, 143}, std::tuple{SIGINT, 3000, 130},
-                                                std::tuple{SIGTERM, 8000, 143}}) {
+    for (const auto& [signal, delay, status] :
+         {std::tuple{SIGTERM, 1000, 143}, std::tuple{SIGINT, 3000, 130}, std::tuple{SIGTERM, 8000, 143}}) {
         const int exit = signalAfter(spawn(endless, log), signal, std::chrono::milliseconds(delay));
         const std::string output = fileText(log);
         EXPECT_EQ(exit, status) << "signal " << signal << " after " << delay << " ms: " << output;
@@ -299,9 +309,35 @@ TEST(Cli, SignalsDuringTheWriteLeaveTheOutputWholeOrAbsent) {
         fs::remove(out);
         const auto delay = whole * (2 * i + 1) / (2 * kTries);
         const int exit = signalAfter(spawn(render, log), SIGTERM, delay);
-        EXPECT_TRUE(exit == 0 || exit == 143) << "exit " << exit << " after " << delay.count() << " ms";
+        EXPECT_TRUE(exit == 0 || exit == 143 || (exit == -1 && i == 0))
+            << "exit " << exit << " after " << delay.count() << " ms";
         EXPECT_TRUE(temporariesIn(out.parent_path()).empty()) << "after " << delay.count() << " ms";
         if (fs::exists(out)) EXPECT_NO_THROW(huygens::readExr(out)) << "after " << delay.count() << " ms";
+    }
+}
+
+// The same scene, options and seed give bit-identical pixels: run to run, and across
+// lavapipe's thread counts (LP_NUM_THREADS), in plt and in spatiotemporal resampling.
+TEST(Cli, RendersAreBitIdenticalAcrossRunsAndThreadCounts) {
+    for (const std::string mode : {"plt --spp 2", "spatiotemporal --frames 3"}) {
+        const std::string render =
+            "render builtin:cornell-box --width 24 --height 24 --seed 3 -q --aov depth --mode " + mode + " -o ";
+        std::vector<huygens::Image> images;
+        int index = 0;
+        for (const char* threads : {"1", "2", "2"}) {
+            const fs::path out = scratch("determinism-" + std::to_string(index++) + ".exr");
+            const Result r = runCommand(std::string("LP_NUM_THREADS=") + threads + " " + HUYGENS_CLI + " " + render +
+                                        out.string() + " 2>&1");
+            ASSERT_EQ(r.status, 0) << r.output;
+            images.push_back(huygens::readExr(out));
+        }
+        for (std::size_t i = 1; i < images.size(); ++i) {
+            ASSERT_EQ(images[i].layers.size(), images[0].layers.size());
+            for (std::size_t l = 0; l < images[0].layers.size(); ++l)
+                EXPECT_TRUE(images[i].layers[l].pixels == images[0].layers[l].pixels)
+                    << mode << ": run " << i << " differs in layer " << l
+                    << (i == 1 ? " (LP_NUM_THREADS 2 vs 1)" : " (a second run)");
+        }
     }
 }
 

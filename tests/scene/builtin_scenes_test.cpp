@@ -183,7 +183,8 @@ TEST(BuiltinScenes, WaveScenesCarryTheirOptics) {
     const Scene large = Scene::builtin("thin-film-sphere-large-light");
     EXPECT_NEAR(large.emissivePowerTotal / film.emissivePowerTotal, 1.0f, 1e-3f);
 
-    const huygens::Material* grating = materialNamed(Scene::builtin("grating"), "grating");
+    const Scene gratingScene = Scene::builtin("grating");  // kept alive: the pointer is into it
+    const huygens::Material* grating = materialNamed(gratingScene, "grating");
     ASSERT_NE(grating, nullptr);
     ASSERT_TRUE(grating->grating.has_value());
     EXPECT_FLOAT_EQ(grating->grating->pitch_um, 1.6f);

@@ -35,7 +35,7 @@ protected:
     // The same triangle with one material (`material` is its JSON).
     fs::path withMaterial(const std::string& name, const json& material) {
         return triangle(name, "tri.bin", [&](json& doc) {
-            doc["materials"] = {material};
+            doc["materials"] = json::array({material});
             doc["meshes"][0]["primitives"][0]["material"] = 0;
         });
     }
@@ -106,6 +106,23 @@ TEST_F(HostileInputTest, TheHostBudgetIsCheckedBeforeReading) {
         EXPECT_NE(std::string(e.what()).find("uri 'tri.bin' is 1 MiB; the scene's files may take"), std::string::npos)
             << e.what();
     }
+}
+
+// A PNG whose header declares 20000 x 10000 pixels (800 MB decoded; stb_image itself
+// refuses only past 1 GiB) is left out before the decoder allocates anything.
+TEST_F(HostileInputTest, HugeDeclaredTexturesAreLeftOutBeforeDecoding) {
+    std::vector<unsigned char> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
+    for (int side : {20000, 10000})
+        for (int shift : {24, 16, 8, 0}) png.push_back(static_cast<unsigned char>((side >> shift) & 0xff));
+    png.insert(png.end(), {8, 6, 0, 0, 0, 0, 0, 0, 0});  // 8-bit RGBA, then a CRC no decoder gets to
+    const Scene scene = Scene::load(triangle("huge.gltf", "tri.bin", [&](json& doc) {
+        doc["images"] = json::array({{{"uri", "data:image/png;base64," + base64(png)}}});
+        doc["textures"] = json::array({{{"source", 0}}});
+        doc["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
+        doc["meshes"][0]["primitives"][0]["material"] = 0;
+    }));
+    EXPECT_TRUE(scene.textures.empty());
+    EXPECT_TRUE(hasWarning(scene, "image 0 is 20000x10000, larger than the largest texture (16384 a side)"));
 }
 
 TEST_F(HostileInputTest, DeepNestingIsRefusedWithoutRecursion) {
@@ -207,7 +224,7 @@ TEST_F(HostileInputTest, MeaninglessLightsAndCamerasAreRefusedOrSkipped) {
     auto withLight = [&](const std::string& name, const json& light) {
         return triangle(name, "tri.bin", [&](json& doc) {
             doc["extensionsUsed"] = {"KHR_lights_punctual"};
-            doc["extensions"] = {{"KHR_lights_punctual", {{"lights", {light}}}}};
+            doc["extensions"] = {{"KHR_lights_punctual", {{"lights", json::array({light})}}}};
             doc["nodes"].push_back({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
             doc["scenes"][0]["nodes"].push_back(1);
         });
@@ -220,7 +237,8 @@ TEST_F(HostileInputTest, MeaninglessLightsAndCamerasAreRefusedOrSkipped) {
         "innerConeAngle must be in [0, outerConeAngle");
 
     const Scene wide = Scene::load(triangle("fov.gltf", "tri.bin", [](json& doc) {
-        doc["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 3.14159}, {"znear", 0.01}}}}};
+        doc["cameras"] =
+            json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 3.14159}, {"znear", 0.01}}}}});
         doc["nodes"].push_back({{"camera", 0}, {"translation", {0, 0, 3}}});
         doc["scenes"][0]["nodes"].push_back(1);
     }));

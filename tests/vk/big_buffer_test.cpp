@@ -2,6 +2,7 @@
 // shader through its device address, and read back on the host.
 #include <gtest/gtest.h>
 
+#include "huygens/error.hpp"
 #include "shared/test_layout.h"
 #include "support/gpu_test.hpp"
 #include "vk/buffer.hpp"
@@ -52,6 +53,21 @@ TEST_F(BigBufferTest, BindingAboveTheLimitIsRefused) {
     vk::ComputePipeline pipeline(context(),
                                  {"big_buffer", {{gpu::kBigBufferMismatchesBinding}}, sizeof(gpu::BigBufferPush)});
     EXPECT_THROW(pipeline.bind({{gpu::kBigBufferMismatchesBinding, &big}}), std::logic_error);
+}
+
+// Memory is checked before it is allocated: a buffer past what the device allocates at
+// once, or past what its heap has left, is a DeviceError saying how much is needed and
+// how much there is (lavapipe: 2048 MiB at once; its heap is the host's memory).
+TEST_F(BigBufferTest, AllocationsPastTheDevicesMemoryAreRefusedBeforehand) {
+    const VkDeviceSize tooLarge = VkDeviceSize(3) << 30;  // 3 GiB: past lavapipe's 2 GiB at once
+    try {
+        vk::Buffer huge(context(), "huge", tooLarge);
+        GTEST_SKIP() << "this device allocated 3 GiB at once";
+    } catch (const DeviceError& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("buffer 'huge' needs 3072 MiB"), std::string::npos) << message;
+        EXPECT_NE(message.find(" at most "), std::string::npos) << message;
+    }
 }
 
 }  // namespace
