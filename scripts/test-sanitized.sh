@@ -18,7 +18,7 @@ ctest --output-on-failure -L 'unit|fuzz' -E '^(spirv_val|install)\.' "$@"
 # are not instrumented and keep allocations until exit that LeakSanitizer would report
 # as Mesa's, not ours.
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 ctest --output-on-failure \
-  -R 'Cli\.(BadInput|UnknownFlag|AbsurdResampling|BadEnvironments|Compare)'
+  -R 'Cli\.(BadInput|UnknownFlag|AbsurdResampling|BadEnvironments|Compare|HostileScenes)'
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 HUYGENS_VALIDATION=1 \
   apps/huygens render builtin:cornell-box --width 32 --height 32 --validation -q -o smoke.exr
 cat tests/fuzz/stats.txt

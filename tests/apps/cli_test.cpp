@@ -48,6 +48,15 @@ fs::path scratch(const std::string& name) {
     return dir / name;
 }
 
+// The temporary files (NAME.tmp-<pid>-<n>) in `directory`.
+std::vector<std::string> temporariesIn(const fs::path& directory) {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(directory))
+        if (entry.path().filename().string().find(".tmp-") != std::string::npos)
+            names.push_back(entry.path().filename().string());
+    return names;
+}
+
 // The error is one line, starts with "huygens: error:", and names what is wrong.
 void expectOneLineError(const Result& r, const std::string& mentions) {
     EXPECT_NE(r.status, 0) << r.output;
@@ -124,6 +133,59 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
     std::ofstream(broken) << "{ \"asset\": { \"version\": \"2.0\" }, \"meshes\": [ ";
     expectOneLineError(run("render " + broken.string() + out), "broken.gltf");
     EXPECT_FALSE(fs::exists(scratch("bad.exr"))) << "no output after a failure";
+}
+
+// One file per class of hostile input (tests/scene/hostile_input_test.cpp has the
+// loader's side): the CLI exits 1 with one line naming the problem, and leaves no output
+// and no temporary file.
+TEST(Cli, HostileScenesAreOneLineAndLeaveNoOutput) {
+    const fs::path folder = scratch("hostile");
+    fs::create_directories(folder);
+    const fs::path out = folder / "out.exr";
+    const std::string triangle =
+        R"("buffers": [{"byteLength": 36, "uri": "URI"}], "bufferViews": [{"buffer": 0, "byteLength": 36}],
+           "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
+           "meshes": [{"primitives": [{"attributes": {"POSITION": 0}MATERIAL}]}], "nodes": [{"mesh": 0}],
+           "scenes": [{"nodes": [0]}])";
+    auto scene = [&](const std::string& name, const std::string& uri, const std::string& extra = "",
+                     const std::string& material = "") {
+        std::string body = triangle;
+        body.replace(body.find("URI"), 3, uri);
+        body.replace(body.find("MATERIAL"), 8, material.empty() ? "" : ", \"material\": 0");
+        std::ofstream(folder / name) << R"({"asset": {"version": "2.0"}, )" << body << extra
+                                     << (material.empty() ? "" : ", \"materials\": [" + material + "]") << "}";
+        return (folder / name).string();
+    };
+    std::ofstream(folder / "deep.gltf") << R"({"asset": {"version": "2.0"}, "extras": )" << std::string(15000, '[')
+                                        << std::string(15000, ']') << "}";
+    const struct {
+        std::string file;
+        const char* mentions;
+    } cases[] = {
+        {(folder / "deep.gltf").string(), "JSON nests 15001 levels deep"},
+        {scene("dir.gltf", "."), "names a directory"},
+        {scene("up.gltf", "../../../../../../../../etc/passwd"), "points outside the scene's folder"},
+        {scene("dev.gltf", "../../../../../../../../dev/zero"), "points outside the scene's folder"},
+        {scene("ior.gltf", "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA", "",
+               R"({"extensions": {"KHR_materials_ior": {"ior": 1e30}}})"),
+         "ior must be a refractive index in [1, 10]"},
+        {"/dev/zero", "not a regular file"},
+    };
+    for (const auto& c : cases) {
+        expectOneLineError(run("render " + c.file + " -o " + out.string()), c.mentions);
+        EXPECT_FALSE(fs::exists(out)) << c.file;
+        EXPECT_TRUE(temporariesIn(folder).empty()) << c.file;
+    }
+    // A zero-length GLB buffer.
+    std::string json = R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":0}]})";
+    while (json.size() % 4) json += ' ';
+    std::string glb = "glTF";
+    auto u32 = [&](std::uint32_t v) { glb.append(reinterpret_cast<const char*>(&v), 4); };
+    u32(2), u32(std::uint32_t(20 + json.size())), u32(std::uint32_t(json.size())), glb += "JSON", glb += json;
+    std::ofstream(folder / "zero.glb", std::ios::binary) << glb;
+    expectOneLineError(run("render " + (folder / "zero.glb").string() + " -o " + out.string()),
+                       "byteLength must be at least 1");
+    EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(Cli, BadEnvironmentsAreOneLine) {
@@ -263,14 +325,6 @@ int signalAfter(pid_t pid, int signal, std::chrono::milliseconds delay) {
     int status = 0;
     waitpid(pid, &status, 0);
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::vector<std::string> temporariesIn(const fs::path& directory) {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(directory))
-        if (entry.path().filename().string().find(".tmp-") != std::string::npos)
-            names.push_back(entry.path().filename().string());
-    return names;
 }
 
 std::string fileText(const fs::path& path) {
