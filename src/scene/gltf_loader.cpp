@@ -35,12 +35,14 @@ std::string label(const char* kind, const std::string& name, std::size_t index) 
 bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 // The node's local matrix: `matrix` if given, else translation * rotation * scale.
-glm::dmat4 localTransform(const tinygltf::Node& node, const std::string& what) {
+// (`index` names the node in errors only: the label is not built on every visit.)
+glm::dmat4 localTransform(const tinygltf::Node& node, std::size_t index) {
+    auto what = [&] { return label("node", node.name, index); };
     auto requireFinite = [&](const std::vector<double>& values, std::size_t size, const char* property) {
         if (values.size() != size)
-            fail(what, std::string(property) + " must have " + std::to_string(size) + " numbers");
+            fail(what(), std::string(property) + " must have " + std::to_string(size) + " numbers");
         for (double v : values)
-            if (!std::isfinite(v)) fail(what, std::string(property) + " is not finite");
+            if (!std::isfinite(v)) fail(what(), std::string(property) + " is not finite");
     };
     if (!node.matrix.empty()) {
         requireFinite(node.matrix, 16, "matrix");
@@ -55,7 +57,7 @@ glm::dmat4 localTransform(const tinygltf::Node& node, const std::string& what) {
         requireFinite(node.rotation, 4, "rotation");
         const auto& r = node.rotation;  // glTF stores x, y, z, w
         glm::dquat q(r[3], r[0], r[1], r[2]);
-        if (glm::length(q) == 0.0) fail(what, "rotation is a zero quaternion");
+        if (glm::length(q) == 0.0) fail(what(), "rotation is a zero quaternion");
         transform *= glm::mat4_cast(glm::normalize(q));
     }
     if (!node.scale.empty()) {
@@ -86,7 +88,8 @@ void requireSupportedExtensions(const std::vector<std::string>& required) {
 
 class SceneBuilder {
 public:
-    SceneBuilder(const tinygltf::Model& model, Scene& scene) : model_(model), scene_(scene) {}
+    SceneBuilder(const tinygltf::Model& model, Scene& scene, std::uintmax_t hostByteBudget)
+        : model_(model), scene_(scene), hostByteBudget_(hostByteBudget) {}
 
     void build() {
         checkExtensions();
@@ -142,11 +145,15 @@ private:
                 continue;
             }
             const tinygltf::Node& node = model_.nodes[index];
-            const std::string what = label("node", node.name, index);
-            if (onPath[index]) throw InputError(what + " is its own ancestor (recursive node graph)");
+            if (onPath[index])
+                throw InputError(label("node", node.name, index) + " is its own ancestor (recursive node graph)");
+            if (++nodeInstances_ > kMaxNodeInstances)
+                throw InputError("the node graph expands to more than " + std::to_string(kMaxNodeInstances) +
+                                 " node instances (nodes shared by many parents)");
             onPath[index] = 1;
-            const glm::dmat4 world = step.parentWorld * localTransform(node, what);
-            addNodeContent(node, what, world);
+            const glm::dmat4 world = step.parentWorld * localTransform(node, index);
+            if (node.mesh >= 0 || node.camera >= 0 || !node.extensions.empty())
+                addNodeContent(node, label("node", node.name, index), world);
             stack.push_back({step.node, world, true});
             for (auto child = node.children.rbegin(); child != node.children.rend(); ++child)
                 stack.push_back({*child, world, false});
@@ -195,7 +202,24 @@ private:
             scene_.warnings.push_back(what + ": mode " + std::to_string(mode) + " not supported, skipped");
             return;
         }
+        reserveTriangles(primitive, mode);
         appendPrimitive(model_, primitive, mode, what, world, materialOf(primitive, what), scene_, tally_);
+    }
+
+    // Counts the primitive's triangles against the host budget before they are built.
+    void reserveTriangles(const tinygltf::Primitive& primitive, int mode) {
+        const auto position = primitive.attributes.find("POSITION");
+        const int accessor = primitive.indices >= 0                   ? primitive.indices
+                             : position != primitive.attributes.end() ? position->second
+                                                                      : -1;
+        if (accessor < 0 || std::size_t(accessor) >= model_.accessors.size()) return;  // appendPrimitive says why
+        const std::uintmax_t count = model_.accessors[std::size_t(accessor)].count;
+        plannedTriangles_ += mode == TINYGLTF_MODE_TRIANGLES ? count / 3 : (count > 2 ? count - 2 : 0);
+        if (plannedTriangles_ <= hostByteBudget_ / kHostBytesPerTriangle) return;
+        throw InputError("the scene has at least " + std::to_string(plannedTriangles_) +
+                         " triangles (mesh instances counted), about " +
+                         std::to_string((plannedTriangles_ * kHostBytesPerTriangle) >> 20) +
+                         " MiB to build; the host budget leaves " + std::to_string(hostByteBudget_ >> 20) + " MiB");
     }
 
     void addCamera(const tinygltf::Node& node, const std::string& what, const glm::dmat4& world) {
@@ -307,6 +331,9 @@ private:
     Scene& scene_;
     std::optional<std::uint32_t> defaultMaterial_;
     PrimitiveTally tally_;
+    std::uintmax_t hostByteBudget_;
+    std::uintmax_t plannedTriangles_ = 0;
+    std::uintmax_t nodeInstances_ = 0;
 };
 
 // ---- reading files --------------------------------------------------------------------
@@ -414,11 +441,11 @@ std::vector<std::string> splitLines(const std::string& text) {
 
 }  // namespace
 
-Scene sceneFromModel(const tinygltf::Model& model, const std::string& name) {
+Scene sceneFromModel(const tinygltf::Model& model, const std::string& name, std::uintmax_t hostByteBudget) {
     try {
         Scene scene;
         scene.name = name;
-        SceneBuilder(model, scene).build();
+        SceneBuilder(model, scene, hostByteBudget).build();
         if (scene.triangles.empty()) throw InputError("no triangle geometry");
         scene.finalize();
         return scene;
@@ -529,7 +556,7 @@ Scene Scene::parse(const std::vector<unsigned char>& bytes, const std::string& w
     if (!loaded || !detail::oneLine(err).empty())
         fail(detail::ownWords(err, files).empty() ? "the glTF data cannot be read" : detail::ownWords(err, files));
 
-    Scene scene = detail::sceneFromModel(model, where);
+    Scene scene = detail::sceneFromModel(model, where, files.bytesLeft);
     scene.name = std::filesystem::path(where).filename().string();
     std::vector<std::string> loaderWarnings;
     for (const std::string& line : detail::splitLines(warn))

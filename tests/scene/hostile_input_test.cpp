@@ -125,6 +125,31 @@ TEST_F(HostileInputTest, HugeDeclaredTexturesAreLeftOutBeforeDecoding) {
     EXPECT_TRUE(hasWarning(scene, "image 0 is 20000x10000, larger than the largest texture (16384 a side)"));
 }
 
+// A small file can share one mesh among millions of node instances (a graph that doubles
+// at every level): the triangles are counted against the host budget before they are
+// built, and the node visits are bounded.
+TEST_F(HostileInputTest, NodeGraphsThatExpandPastTheBudgetAreRefused) {
+    auto doubling = [&](const std::string& name, int levels, bool withMesh) {
+        return triangle(name, "tri.bin", [&](json& doc) {
+            doc["nodes"] = json::array();
+            for (int level = 0; level < levels; ++level)  // node i has node i + 1 twice as its child
+                doc["nodes"].push_back({{"children", {level + 1, level + 1}}});
+            doc["nodes"].push_back(withMesh ? json{{"mesh", 0}} : json::object());
+            doc["scenes"] = json::array({{{"nodes", {0}}}});
+        });
+    };
+    SceneLoadOptions budget;
+    budget.hostByteBudget = 64u << 20;
+    try {
+        Scene::load(doubling("mesh.gltf", 20, true), budget);  // 2^20 triangles
+        ADD_FAILURE() << "loaded";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("triangles (mesh instances counted)"), std::string::npos) << e.what();
+    }
+    expectLoadFails(doubling("empty.gltf", 40, false), "node graph expands to more than 1000000 node instances");
+    EXPECT_EQ(Scene::load(doubling("small.gltf", 4, true), budget).triangles.size(), 16u);  // 2^4 instances
+}
+
 TEST_F(HostileInputTest, DeepNestingIsRefusedWithoutRecursion) {
     std::ofstream(file("deep.gltf")) << R"({"asset": {"version": "2.0"}, "extras": )" << std::string(100000, '[')
                                      << std::string(100000, ']') << "}";
