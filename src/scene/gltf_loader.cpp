@@ -93,7 +93,7 @@ public:
 
     void build() {
         checkExtensions();
-        convertMaterials(model_, scene_);
+        convertMaterials(model_, scene_, hostByteBudget_);  // textures take their bytes from the budget
         for (int root : rootNodes()) addNodeTree(root);
         // Zero-area triangles are common (sphere poles), so one line for the scene.
         if (tally_.zeroAreaTriangles > 0)

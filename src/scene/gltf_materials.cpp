@@ -91,7 +91,8 @@ std::string toRgba8(const tinygltf::Image& image, Texture& texture) {
 // (as_is), so images that no material references are never decoded.
 class TextureTable {
 public:
-    TextureTable(const tinygltf::Model& model, Scene& scene) : model_(model), scene_(scene) {}
+    TextureTable(const tinygltf::Model& model, Scene& scene, std::uintmax_t& hostBytesLeft)
+        : model_(model), scene_(scene), hostBytesLeft_(hostBytesLeft) {}
 
     TextureRef reference(int textureIndex, int texCoord, const std::string& what) {
         TextureRef ref;
@@ -141,12 +142,22 @@ private:
         if (image.as_is) {
             // The header's size, before the decoder allocates width x height x 4 bytes.
             int width = 0, height = 0, channels = 0;
-            if (stbi_info_from_memory(image.image.data(), int(image.image.size()), &width, &height, &channels) &&
-                (width > kMaxTextureSide || height > kMaxTextureSide)) {
-                scene_.warnings.push_back(label + " is " + std::to_string(width) + "x" + std::to_string(height) +
-                                          ", larger than the largest texture (" + std::to_string(kMaxTextureSide) +
-                                          " a side), texture ignored");
-                return -1;
+            if (stbi_info_from_memory(image.image.data(), int(image.image.size()), &width, &height, &channels)) {
+                const std::string size = std::to_string(width) + "x" + std::to_string(height);
+                if (width > kMaxTextureSide || height > kMaxTextureSide) {
+                    scene_.warnings.push_back(label + " is " + size + ", larger than the largest texture (" +
+                                              std::to_string(kMaxTextureSide) + " a side), texture ignored");
+                    return -1;
+                }
+                // RGBA8 twice: decoded here, and packed for the device.
+                const std::uintmax_t bytes = std::uintmax_t(width) * std::uintmax_t(height) * 8;
+                if (bytes > hostBytesLeft_) {
+                    scene_.warnings.push_back(label + " (" + size + ") needs " + std::to_string(bytes >> 20) +
+                                              " MiB; the host budget leaves " + std::to_string(hostBytesLeft_ >> 20) +
+                                              " MiB, texture ignored");
+                    return -1;
+                }
+                hostBytesLeft_ -= bytes;
             }
             std::string err, warn;
             if (!tinygltf::LoadImageData(&decoded, imageIndex, &err, &warn, 0, 0, image.image.data(),
@@ -171,6 +182,7 @@ private:
 
     const tinygltf::Model& model_;
     Scene& scene_;
+    std::uintmax_t& hostBytesLeft_;
     std::map<int, int> sceneIndexOfImage_;  // glTF image -> Scene::textures index or -1
     std::size_t otherTexCoords_ = 0;
     std::string firstOtherTexCoord_;
@@ -387,8 +399,8 @@ Material defaultMaterial() {
     return material;
 }
 
-void convertMaterials(const tinygltf::Model& model, Scene& scene) {
-    TextureTable textures(model, scene);
+void convertMaterials(const tinygltf::Model& model, Scene& scene, std::uintmax_t& hostBytesLeft) {
+    TextureTable textures(model, scene, hostBytesLeft);
     for (std::size_t i = 0; i < model.materials.size(); ++i) {
         const std::string what = materialLabel(model.materials[i], i);
         Material material = convertMaterial(model.materials[i], what, textures);

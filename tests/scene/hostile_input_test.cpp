@@ -123,6 +123,26 @@ TEST_F(HostileInputTest, HugeDeclaredTexturesAreLeftOutBeforeDecoding) {
     }));
     EXPECT_TRUE(scene.textures.empty());
     EXPECT_TRUE(hasWarning(scene, "image 0 is 20000x10000, larger than the largest texture (16384 a side)"));
+
+    // Within the side limit, a texture still takes its decoded bytes from the host budget.
+    png.assign(png.begin(), png.begin() + 16);
+    for (int side : {4000, 4000})
+        for (int shift : {24, 16, 8, 0}) png.push_back(static_cast<unsigned char>((side >> shift) & 0xff));
+    png.insert(png.end(), {8, 6, 0, 0, 0, 0, 0, 0, 0});
+    SceneLoadOptions budget;
+    budget.hostByteBudget = 64u << 20;  // 4000 x 4000 x 8 B = 122 MiB
+    const Scene tight = Scene::load(
+        triangle(
+            "budget.gltf", "tri.bin",
+            [&](json& doc) {
+                doc["images"] = json::array({{{"uri", "data:image/png;base64," + base64(png)}}});
+                doc["textures"] = json::array({{{"source", 0}}});
+                doc["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
+                doc["meshes"][0]["primitives"][0]["material"] = 0;
+            }),
+        budget);
+    EXPECT_TRUE(tight.textures.empty());
+    EXPECT_TRUE(hasWarning(tight, "image 0 (4000x4000) needs 122 MiB; the host budget leaves"));
 }
 
 // A small file can share one mesh among millions of node instances (a graph that doubles
