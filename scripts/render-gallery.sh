@@ -39,7 +39,22 @@ for folder in "$models_dir"/*/; do
   [ -n "$file" ] || file=$(find "$folder" -name '*.gltf' | sort | head -n 1)
   [ -n "$file" ] && models+=("$file")
 done
-polarized=${POLARIZED:-$(basename "$(dirname "${models[0]}")")}
+# A model's name: its top-level folder in MODELS_DIR (above glTF/ or glTF-Binary/).
+model_folder() {
+  local folder
+  folder=$(basename "$(dirname "$1")")
+  if [ "$folder" = glTF ] || [ "$folder" = glTF-Binary ]; then folder=$(basename "$(dirname "$(dirname "$1")")"); fi
+  echo "$folder"
+}
+# A model's credit: the first paragraph of its SOURCE.md after the title; of a bullet
+# list, the origin, licence and author items.
+credit_of() {
+  awk '/^#/ && !started { next } NF == 0 { if (started) exit; next }
+       { started = 1 }
+       /^- / { if ($0 ~ /^- (Original|License|Licence|Authors)/) { sub(/^- /, ""); printf "%s. ", $0 }; next }
+       { printf "%s ", $0 }' "$1"
+}
+polarized=${POLARIZED:-$(model_folder "${models[0]}")}
 
 rows=()
 failures=()
@@ -63,8 +78,7 @@ render() {
 }
 
 for model in "${models[@]}"; do
-  folder=$(basename "$(dirname "$model")")
-  [ "$folder" = glTF ] || [ "$folder" = glTF-Binary ] && folder=$(basename "$(dirname "$(dirname "$model")")")
+  folder=$(model_folder "$model")
   for mode in plt spatiotemporal; do
     render "$folder-default-$mode" "$model" "default" "$mode"
     [ -n "$envmap" ] && render "$folder-env-$mode" "$model" "$(basename "$envmap")" "$mode" --env "$envmap"
@@ -85,7 +99,7 @@ for model in "${models[@]}"; do
   [ -f "$dir/SOURCE.md" ] || dir=$(dirname "$dir")
   name=$(basename "$dir")
   if [ -f "$dir/SOURCE.md" ]; then
-    credits+=("- **$name**: $(awk 'NF == 0 { exit } { printf "%s ", $0 }' "$dir/SOURCE.md")")
+    credits+=("- **$name**: $(credit_of "$dir/SOURCE.md")")
   else
     credits+=("- **$name**: no SOURCE.md beside it; see its folder for the author and licence.")
   fi
@@ -120,10 +134,10 @@ done
   echo
   printf '%s\n' "${credits[@]}"
   if [ -n "$envmap" ]; then
-    # The map's own line of the README beside it, and its licence line.
+    # The map's own line of the README beside it, and its licence paragraph.
     map=$(basename "$envmap")
     about=$(grep -m 1 -F -- "- \`$map\`:" "$envmaps_dir/README.md" 2>/dev/null | sed 's/^- //' || true)
-    licence=$(grep -m 1 '^Licence' "$envmaps_dir/README.md" 2>/dev/null || true)
+    licence=$(awk '/^Licence/ { p = 1 } p && NF == 0 { exit } p { printf "%s ", $0 }' "$envmaps_dir/README.md" 2>/dev/null || true)
     echo "- **$map**: ${about:-see the folder it came from} $licence"
   fi
 } >"$doc"
