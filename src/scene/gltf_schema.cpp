@@ -1,12 +1,13 @@
 #include "scene/gltf_schema.hpp"
 
 #include <algorithm>
-
 #include <cmath>
 #include <limits>
 #include <map>
 #include <string_view>
 #include <vector>
+
+#include "scene/gltf_files.hpp"
 
 namespace huygens::detail {
 namespace {
@@ -284,10 +285,9 @@ std::string checkVersion(const json& asset) {
         return dot == std::string::npos ? std::string() : version.substr(0, dot);
     };
     const std::string version = asset.at("version").get<std::string>();
-    const auto excerpt = [](const std::string& text) { return text.size() > 16 ? text.substr(0, 16) + "..." : text; };
-    if (major(version) != "2") return "asset.version '" + excerpt(version) + "': only glTF 2.x files are read";
+    if (major(version) != "2") return "asset.version '" + excerpt(version, 16) + "': only glTF 2.x files are read";
     if (auto min = asset.find("minVersion"); min != asset.end() && min->get<std::string>() != "2.0")
-        return "asset.minVersion '" + excerpt(min->get<std::string>()) + "': this loader reads glTF 2.0";
+        return "asset.minVersion '" + excerpt(min->get<std::string>(), 16) + "': this loader reads glTF 2.0";
     return {};
 }
 
