@@ -168,8 +168,8 @@ void checkImageFitsDevice(const vk::Context& context, const RenderOptions& o) {
                      std::to_string(bytes >> 20) + " MiB per-pixel buffers; this device binds at most " +
                      std::to_string(limit >> 20) + " MiB (" + std::to_string(limit / perPixel) + " pixels)");
 }
-std::string unlitReason(const Scene& scene) {
-    switch (ownLight(scene)) {
+std::string unlitReason(const Scene& scene, OwnLight own) {
+    switch (own) {
         case OwnLight::PunctualOnly:
             return " has only punctual lights (" + std::to_string(scene.lights.size()) +
                    " KHR_lights_punctual, no environment, no emitter meant as a light), which glTF viewers pair "
@@ -227,13 +227,14 @@ struct Renderer::Impl {
           timer(context) {
         const OwnLight own = ownLight(scene);
         if (defaultEnvironment)
-            warnings.push_back(scene.name + unlitReason(scene) +
+            warnings.push_back(scene.name + unlitReason(scene, own) +
                                (own == OwnLight::PunctualOnly ? ": lit by them and the default studio environment"
                                                               : ": lit by the default studio environment") +
                                " (choose one with --env FILE or Scene::environment; none with --env none or "
                                "RenderOptions::defaultLight = false)");
         else if (modePipeline->transportsLight() && (own == OwnLight::None || own == OwnLight::EmissiveDetailsOnly))
-            warnings.push_back(scene.name + unlitReason(scene) + " and the default light is off: the image is dark");
+            warnings.push_back(scene.name + unlitReason(scene, own) +
+                               " and the default light is off: the image is dark");
         randomIndex = opts.firstSample;
         initialWorldFromCamera = camera.worldFromCamera;
         orbitCentre = scene.bounds.empty() ? glm::vec3(0.0f) : scene.bounds.center();
