@@ -5,6 +5,7 @@
 #include <map>
 
 #include "huygens/huygens.hpp"
+#include "render_args.hpp"
 
 namespace huygens::cli {
 
@@ -53,7 +54,7 @@ std::map<std::string, double> timeFrame(Engine& engine, const Scene& scene, cons
 // Two plt 1-spp runs of the scene that differ in one option: both rows and their ratio.
 void benchPair(Engine& engine, const FrameBenchArgs& args, const char* what, const char* column, const Run (&runs)[2],
                const char* ratio) {
-    const Scene scene = benchScene(args.scene);
+    const Scene scene = loadSceneFile(args.scene);
     std::printf("%s: %s, %dx%d, plt 1 spp, device %s (GPU timestamps, ms)\n", what, scene.name.c_str(), args.width,
                 args.height, engine.device().name.c_str());
     double ms[2][2] = {};
@@ -80,7 +81,7 @@ void benchGratingConnections(Engine& engine, const FrameBenchArgs& args) {
 }
 
 void benchFrames(Engine& engine, const FrameBenchArgs& args) {
-    const Scene scene = benchScene(args.scene);
+    const Scene scene = loadSceneFile(args.scene);
     std::printf("frame benchmark: %s, %dx%d, device %s (GPU timestamps, ms)\n", scene.name.c_str(), args.width,
                 args.height, engine.device().name.c_str());
     const Run runs[] = {
@@ -119,12 +120,6 @@ void benchFrames(Engine& engine, const FrameBenchArgs& args) {
     std::printf("  bytes per stored beam (both reservoir buffers, K + 1 = %d)  %6.1f B (one buffer: %.1f B)\n",
                 defaults.resampling.beamsPerPixel + 1, double(reservoirBytes) / beams,
                 double(reservoirBytes) / beams / 2.0);
-}
-
-Scene benchScene(const std::string& scene) {
-    return scene.empty()                     ? Scene::builtin(Scene::defaultBuiltin())
-           : scene.rfind("builtin:", 0) == 0 ? Scene::builtin(scene.substr(8))
-                                             : Scene::load(scene);
 }
 
 }  // namespace huygens::cli

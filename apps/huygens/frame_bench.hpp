@@ -5,7 +5,6 @@
 #include <string>
 
 #include "huygens/engine.hpp"
-#include "huygens/scene.hpp"
 
 namespace huygens::cli {
 
@@ -17,8 +16,6 @@ struct FrameBenchArgs {
 };
 
 void benchFrames(Engine& engine, const FrameBenchArgs& args);
-// The scene a benchmark names: a file, builtin:NAME, or empty for the default scene.
-Scene benchScene(const std::string& scene);
 // `--soak FRAMES` (soak_bench.cpp): spatiotemporal frames with the camera orbiting; exit
 // status 4 if any frame had a non-finite pixel or an invalid beam.
 int benchSoak(Engine& engine, const FrameBenchArgs& args, int frames);

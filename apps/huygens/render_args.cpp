@@ -132,13 +132,14 @@ void checkOutputPath(const std::filesystem::path& path, const char* what, const 
                          "' is not writable");
 }
 
-namespace {
 Scene loadSceneFile(const std::string& argument, const SceneLoadOptions& options) {
     if (argument.empty()) return Scene::builtin(Scene::defaultBuiltin());
     const std::string prefix = "builtin:";
     if (argument.rfind(prefix, 0) == 0) return Scene::builtin(argument.substr(prefix.size()));
     return Scene::load(argument, options);
 }
+
+namespace {
 
 // --env constant:R,G,B (or constant:V for grey).
 Environment constantEnvironment(const std::string& spec) {

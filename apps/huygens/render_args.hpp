@@ -44,6 +44,9 @@ void prepareRenderOptions(RenderArgs& args);
 // Fails before a long render, not after it: the output must be a writable `extension` file.
 void checkOutputPath(const std::filesystem::path& path, const char* what, const char* extension);
 
+// A scene file, builtin:NAME, or (empty) the default built-in scene, as it is (bench).
+Scene loadSceneFile(const std::string& argument, const SceneLoadOptions& options = {});
+
 // A scene file, builtin:NAME, or (empty) the default built-in scene, with the lighting
 // of --env, --env-intensity and --env-rotation applied.
 Scene loadScene(const RenderArgs& args);
