@@ -3,12 +3,14 @@
 // frame, resident memory flat, mean luminance stable (docs/performance.md "Soak").
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
 #include "frame_bench.hpp"
 #include "huygens/huygens.hpp"
+#include "render_args.hpp"
 
 namespace huygens::cli {
 namespace {
@@ -25,7 +27,7 @@ double residentMiB() {
 }  // namespace
 
 int benchSoak(Engine& engine, const FrameBenchArgs& args, int frames) {
-    const Scene scene = benchScene(args.scene);
+    const Scene scene = loadSceneFile(args.scene);
     RenderOptions options;
     options.width = args.width;
     options.height = args.height;
@@ -39,7 +41,7 @@ int benchSoak(Engine& engine, const FrameBenchArgs& args, int frames) {
     // The camera turns 1 degree per frame: frames f, f + 360 and f + 720 see the same view,
     // so their mean luminance must agree (to the noise) if nothing drifts.
     constexpr int kTurn = 360, kWindow = 100;
-    std::vector<double> windows((frames - kWindow) / kTurn + 1, 0.0);
+    std::vector<double> windows((frames - kWindow) / kTurn + 1, 0.0), counts(windows.size(), 0.0);
     double rssStart = 0.0;
     std::uint64_t invalid = 0, nonFinite = 0;
     for (int f = 0; f < frames; ++f) {
@@ -56,18 +58,21 @@ int benchSoak(Engine& engine, const FrameBenchArgs& args, int frames) {
             luminance += 0.2126 * rgba[i] + 0.7152 * rgba[i + 1] + 0.0722 * rgba[i + 2];
         }
         luminance /= double(rgba.size() / 4);
-        if (f % kTurn < kWindow && std::size_t(f / kTurn) < windows.size()) windows[f / kTurn] += luminance / kWindow;
-        if (f == 9) rssStart = residentMiB();  // after the first frames' one-time allocations
+        if (f % kTurn < kWindow && std::size_t(f / kTurn) < windows.size())
+            windows[f / kTurn] += luminance, counts[f / kTurn] += 1.0;
+        if (f == std::min(9, frames - 1)) rssStart = residentMiB();  // after the first frames' one-time allocations
         if ((f + 1) % 100 == 0 || f + 1 == frames)
             std::printf("%8d %14.5f %12.1f %14llu %12llu\n", f + 1, luminance, residentMiB(),
                         (unsigned long long)invalid, (unsigned long long)nonFinite);
         std::fflush(stdout);
     }
-    std::printf("soak: RSS %.1f MiB after 10 frames, %.1f MiB after %d; %llu invalid beams, %llu non-finite pixels\n",
-                rssStart, residentMiB(), frames, (unsigned long long)invalid, (unsigned long long)nonFinite);
+    std::printf("soak: RSS %.1f MiB after %d frames, %.1f MiB after %d; %llu invalid beams, %llu non-finite pixels\n",
+                rssStart, std::min(10, frames), residentMiB(), frames, (unsigned long long)invalid,
+                (unsigned long long)nonFinite);
     for (std::size_t w = 0; w < windows.size(); ++w)
         std::printf("soak: mean luminance of frames %zu-%zu (turn %zu, the same views): %.5f\n", w * kTurn + 1,
-                    w * kTurn + kWindow, w + 1, windows[w]);
+                    std::min<std::size_t>(w * kTurn + kWindow, std::size_t(frames)), w + 1,
+                    windows[w] / std::max(counts[w], 1.0));
     return invalid == 0 && nonFinite == 0 ? 0 : 4;
 }
 
