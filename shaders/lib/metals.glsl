@@ -2,26 +2,43 @@
 // (shared/materials_constants.h) and the glTF metallic base-colour mapping.
 #ifndef HUYGENS_METALS_GLSL
 #define HUYGENS_METALS_GLSL
+#extension GL_EXT_control_flow_attributes : require
 
 #include "shared/materials_constants.h"
 #include "lib/complex.glsl"
 
 // n + iκ of a named metal (kMetalGold, …) at the vacuum wavelength lambda_nm, linear in λ
 // between table rows, held constant beyond the first and last row. An unknown id reads
-// as the last metal.
+// as the last metal. Every table entry is picked by a select over all rows, never by
+// indexing a table with a varying value (lavapipe would copy the table into scratch
+// memory at each such index: lib/spectrum.glsl illuminantD65).
 vec2 metalIndex(uint metal, float lambda_nm) {
     uint m = min(metal, kMetalCount - 1u);
-    uint first = kMetalTableFirst[m];
-    uint last = first + kMetalTableRows[m] - 1u;
-    float lambda = clamp(lambda_nm, kMetalTableLambda_nm[first], kMetalTableLambda_nm[last]);
-    // Row i with λ_i ≤ λ ≤ λ_{i+1}; a short linear scan (≤ kMetalTableMaxRows trips).
-    uint i = first;
-    for (uint trip = 0u; trip < kMetalTableMaxRows && i + 1u < last && lambda > kMetalTableLambda_nm[i + 1u]; ++trip)
-        ++i;
-    float l0 = kMetalTableLambda_nm[i];
-    float l1 = kMetalTableLambda_nm[i + 1u];
+    uint first = kMetalTableFirst[0], rows = kMetalTableRows[0];
+    [[unroll]] for (uint id = 1u; id < kMetalCount; ++id) {
+        first = m == id ? kMetalTableFirst[id] : first;
+        rows = m == id ? kMetalTableRows[id] : rows;
+    }
+    uint last = first + rows - 1u;
+    // The metal's first and last wavelengths, then row i: the last with λ_i < λ (first if
+    // none) before the last row, so that λ_i ≤ λ ≤ λ_{i+1}.
+    float lambdaFirst = 0.0, lambdaLast = 0.0;
+    [[unroll]] for (uint row = 0u; row < kMetalTableSize; ++row) {
+        lambdaFirst = row == first ? kMetalTableLambda_nm[row] : lambdaFirst;
+        lambdaLast = row == last ? kMetalTableLambda_nm[row] : lambdaLast;
+    }
+    float lambda = clamp(lambda_nm, lambdaFirst, lambdaLast);
+    float l0 = 0.0, l1 = 1.0;
+    vec2 below = vec2(0.0), above = vec2(0.0);
+    [[unroll]] for (uint row = 0u; row + 1u < kMetalTableSize; ++row) {
+        bool bracket = row == first || (row > first && row < last && lambda > kMetalTableLambda_nm[row]);
+        l0 = bracket ? kMetalTableLambda_nm[row] : l0;
+        l1 = bracket ? kMetalTableLambda_nm[row + 1u] : l1;
+        below = bracket ? vec2(kMetalTableN[row], kMetalTableK[row]) : below;
+        above = bracket ? vec2(kMetalTableN[row + 1u], kMetalTableK[row + 1u]) : above;
+    }
     float w = clamp((lambda - l0) / (l1 - l0), 0.0, 1.0);
-    return mix(vec2(kMetalTableN[i], kMetalTableK[i]), vec2(kMetalTableN[i + 1u], kMetalTableK[i + 1u]), w);
+    return mix(below, above, w);
 }
 
 // Normal-incidence reflectance of a conductor from vacuum/air (n1 = 1):

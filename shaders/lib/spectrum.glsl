@@ -3,6 +3,7 @@
 // wavelengths in one vec4, lanes i >= N dead.
 #ifndef HUYGENS_SPECTRUM_GLSL
 #define HUYGENS_SPECTRUM_GLSL
+#extension GL_EXT_control_flow_attributes : require
 
 #include "shared/spectral_constants.h"
 
@@ -134,11 +135,20 @@ const float kD65Relative[35] = float[35](
 const float kD65Scale = 0.01011588749;
 
 // The spectrum of a unit white emitter: D65, scaled to luminance 1 under our measurement.
+// Entries i and i + 1 are picked by one select per entry, not by indexing the array with
+// i: lavapipe copies a constant array into scratch memory wherever it is indexed by a
+// varying value, which made this lookup 70 % of a plt solve pass (docs/performance.md
+// "Constant tables on lavapipe").
 float illuminantD65(float lambda_nm) {
     const float position = clamp((lambda_nm - kLambdaMin_nm) / 10.0, 0.0, 34.0);
     const int i = min(int(position), 33);
     const float f = position - float(i);
-    return kD65Scale * mix(kD65Relative[i], kD65Relative[i + 1], f);
+    float below = kD65Relative[0], above = kD65Relative[1];
+    [[unroll]] for (int entry = 1; entry < 34; ++entry) {
+        below = i == entry ? kD65Relative[entry] : below;
+        above = i == entry ? kD65Relative[entry + 1] : above;
+    }
+    return kD65Scale * mix(below, above, f);
 }
 
 // ---- RGB → spectrum uplift (Jakob & Hanika 2019, coefficients solved on the host) -----
