@@ -10,6 +10,7 @@ add_executable(huygens_cli
   huygens/frame_bench.cpp
   huygens/interruption.cpp
   huygens/soak_bench.cpp
+  huygens/startup_bench.cpp
   huygens/progress.cpp
   common/traversal_scene.cpp)
 set_target_properties(huygens_cli PROPERTIES OUTPUT_NAME huygens)

@@ -15,6 +15,8 @@ packages=(
 if [ "${HUYGENS_WITH_SANITIZERS:-0}" = 1 ]; then packages+=(clang libclang-rt-14-dev); fi
 # Benchmark-only: Embree 3 is compared against in huygens-traversal-bench.
 if [ "${HUYGENS_WITH_EMBREE:-1}" = 1 ]; then packages+=(libembree-dev); fi
+# Benchmark-only: Blender's Cycles is compared against in scripts/bench-vs-cycles.sh.
+if [ "${HUYGENS_WITH_BLENDER:-0}" = 1 ]; then packages+=(blender python3-numpy); fi
 
 sudo=""
 if [ "$(id -u)" -ne 0 ]; then

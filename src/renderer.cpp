@@ -194,6 +194,23 @@ bool needsDefaultLight(const Scene& scene, const RenderOptions& options) {
     return options.defaultLight && frame::transportsLight(options.mode) && ownLight(scene) != OwnLight::Complete;
 }
 
+// Made first in the Renderer: when its construction began and how many pipelines the
+// context had made before (Renderer::startupStatistics).
+struct StartupMark {
+    explicit StartupMark(const vk::Context& context)
+        : began(std::chrono::steady_clock::now()), pipelinesBefore(context.pipelineCreations().size()) {}
+    StartupStatistics finish(const vk::Context& context) const {
+        StartupStatistics s;
+        s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+        const std::vector<vk::Context::PipelineCreation> made = context.pipelineCreations();
+        for (std::size_t i = pipelinesBefore; i < made.size(); ++i)
+            s.pipelines.push_back({made[i].shader, made[i].milliseconds});
+        return s;
+    }
+    std::chrono::steady_clock::time_point began;
+    std::size_t pipelinesBefore;
+};
+
 // The camera a render uses, checked: a library user may build any Camera.
 Camera usableCamera(Camera camera) {
     detail::checkCameraValues(camera, "camera '" + camera.name + "'");
@@ -205,6 +222,7 @@ Camera usableCamera(Camera camera) {
 struct Renderer::Impl {
     Impl(Engine& engine, const Scene& scene, const RenderOptions& opts)
         : context(contextOf(engine)),
+          startupMark(context),
           options((opts.validate(), checkImageFitsDevice(context, opts), opts)),
           sceneName(scene.name),
           camera(usableCamera(scene.selectCamera(opts.camera, float(opts.width) / float(opts.height)))),
@@ -242,6 +260,7 @@ struct Renderer::Impl {
         placeCamera();
         previousWorldToClip = worldToClip();
         uploadFrameConstants();
+        startup = startupMark.finish(context);
     }
 
     // What every mode's round shares; the mode pipeline sets its own fields.
@@ -392,6 +411,7 @@ struct Renderer::Impl {
     }
 
     vk::Context& context;
+    StartupMark startupMark;
     RenderOptions options;
     std::string sceneName;
     Camera camera;
@@ -414,6 +434,7 @@ struct Renderer::Impl {
     gpu::TileDispatch dispatch{};
     std::uint32_t frameIndex = 0;
     FrameStatistics statistics;
+    StartupStatistics startup;
     bool rendered = false;
 };
 
@@ -423,6 +444,7 @@ Renderer::~Renderer() = default;
 void Renderer::renderFrame(const Progress& progress) { impl_->renderFrame(progress); }
 Image Renderer::image() const { return impl_->image(); }
 const FrameStatistics& Renderer::statistics() const { return impl_->statistics; }
+const StartupStatistics& Renderer::startupStatistics() const { return impl_->startup; }
 const std::vector<std::string>& Renderer::warnings() const { return impl_->warnings; }
 const Camera& Renderer::camera() const { return impl_->camera; }
 

@@ -4,6 +4,7 @@
 // passes are specialized for the scene's features without changing the image.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -150,6 +151,37 @@ TEST_F(RendererTest, LitScenesAndPreviewsGetNoDefaultLight) {
 // Pipelines specialized for a scene's features (shared/scene_features.h) leave out code
 // the scene cannot reach: the image must be the one the every-feature pipelines render.
 // The two scenes leave out different code (grating: the film; thin film: the grating).
+// Σ|a − b| / Σ|b| over the beauty's channels (b must not be black).
+double relativeDifference(const Image& imageA, const Image& imageB) {
+    const std::vector<float>& a = imageA.layers[0].pixels;
+    const std::vector<float>& b = imageB.layers[0].pixels;
+    EXPECT_EQ(a.size(), b.size());
+    double difference = 0.0, total = 0.0;
+    for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+        difference += std::abs(double(a[i]) - double(b[i]));
+        total += std::abs(double(b[i]));
+    }
+    EXPECT_GT(total, 0.0);
+    return difference / total;
+}
+
+// Where a start-up's time goes (huygens bench --startup): every pipeline the Renderer
+// made, named, within the constructor's time.
+TEST_F(RendererTest, StartupStatisticsNameEveryPipelineMade) {
+    Renderer renderer(engine(), Scene::builtin("cornell-box"), smallPlt());
+    const StartupStatistics& startup = renderer.startupStatistics();
+    std::vector<std::string> shaders;
+    double pipelineSeconds = 0.0;
+    for (const PipelineTiming& p : startup.pipelines) {
+        shaders.push_back(p.shader);
+        EXPECT_GT(p.milliseconds, 0.0) << p.shader;
+        pipelineSeconds += p.milliseconds / 1000.0;
+    }
+    std::sort(shaders.begin(), shaders.end());
+    EXPECT_EQ(shaders, (std::vector<std::string>{"accumulate", "gbuffer", "sample", "solve"}));
+    EXPECT_GE(startup.seconds, pipelineSeconds);
+}
+
 TEST_F(RendererTest, SceneSpecializedPipelinesRenderTheEveryFeatureImage) {
     for (const char* name : {"grating", "thin-film-sphere-large-light"}) {
         const Scene scene = Scene::builtin(name);
@@ -163,18 +195,8 @@ TEST_F(RendererTest, SceneSpecializedPipelinesRenderTheEveryFeatureImage) {
         Renderer everyFeature(engine(), scene, options);
         specialized.renderFrame();
         everyFeature.renderFrame();
-        const Image imageA = specialized.image(), imageB = everyFeature.image();
-        const std::vector<float>& a = imageA.layers[0].pixels;
-        const std::vector<float>& b = imageB.layers[0].pixels;
-        ASSERT_EQ(a.size(), b.size());
-        double difference = 0.0, total = 0.0;
-        for (std::size_t i = 0; i < a.size(); ++i) {
-            difference += std::abs(double(a[i]) - double(b[i]));
-            total += std::abs(double(b[i]));
-        }
-        EXPECT_GT(total, 0.0) << name;
         // Same arithmetic in both; only the compiler's instruction choices may differ.
-        EXPECT_LE(difference, 1e-5 * total) << name;
+        EXPECT_LE(relativeDifference(specialized.image(), everyFeature.image()), 1e-5) << name;
     }
 }
 

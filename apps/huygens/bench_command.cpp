@@ -29,6 +29,7 @@ struct BenchArgs {
     bool specialization = false;
     bool gratingConnections = false;
     int soakFrames = 0;
+    bool startup = false;
     DeviceOptions device;
 };
 
@@ -67,14 +68,19 @@ void benchTiles(Engine& engine, const BenchArgs& args) {
 int runBench(const BenchArgs& args) {
     const bool pairs = args.specialization || args.gratingConnections;
     const bool soak = args.soakFrames > 0;
-    const bool frames = !pairs && !soak && (args.frame || !args.scene.empty());
-    if (!args.tiles && !frames && !pairs && !soak) {
+    const bool frames = !pairs && !soak && !args.startup && (args.frame || !args.scene.empty());
+    if (!args.tiles && !frames && !pairs && !soak && !args.startup) {
         std::fprintf(stderr,
                      "huygens: error: choose a benchmark: a scene (frame passes), --frame, --specialization, "
-                     "--grating-connections, --soak FRAMES or --tiles (BVH traversal: huygens-traversal-bench)\n");
+                     "--grating-connections, --soak FRAMES, --startup or --tiles (BVH traversal: "
+                     "huygens-traversal-bench)\n");
         return 1;
     }
+    const auto engineStart = std::chrono::steady_clock::now();
     Engine engine(args.device.engineOptions());
+    const double engineSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - engineStart).count();
+    if (args.startup) benchStartup(engine, {args.scene, args.width, args.height, 1}, engineSeconds);
     if (frames) benchFrames(engine, {args.scene, args.width, args.height, args.repeats});
     if (args.specialization) benchSpecialization(engine, {args.scene, args.width, args.height, args.repeats});
     if (args.gratingConnections) benchGratingConnections(engine, {args.scene, args.width, args.height, args.repeats});
@@ -97,6 +103,9 @@ Command addBenchCommand(CLI::App& app) {
                   "vs one with every feature");
     cmd->add_flag("--grating-connections", args->gratingConnections,
                   "plt frame of the scene (default: the default scene) with and without the grating connections");
+    cmd->add_flag("--startup", args->startup,
+                  "Start-up of a plt render of the scene (default: the default scene): engine, scene load, each "
+                  "pipeline, first frame (host wall time; use a small --width/--height)");
     cmd->add_flag("--tiles", args->tiles, "G-buffer time with scan-order vs interleaved workgroup tiles");
     cmd->add_option("--soak", args->soakFrames,
                     "Soak: this many spatiotemporal frames of the scene with the camera orbiting; reports NaN/Inf "

@@ -19,6 +19,9 @@ void benchFrames(Engine& engine, const FrameBenchArgs& args);
 // `--soak FRAMES` (soak_bench.cpp): spatiotemporal frames with the camera orbiting; exit
 // status 4 if any frame had a non-finite pixel or an invalid beam.
 int benchSoak(Engine& engine, const FrameBenchArgs& args, int frames);
+// `--startup` (startup_bench.cpp): the host time of the engine (made by the caller, in
+// engineSeconds), the scene's load, the Renderer and each pipeline, and the first plt frame.
+void benchStartup(Engine& engine, const FrameBenchArgs& args, double engineSeconds);
 // plt 1 spp with pipelines specialized for the scene's features vs with every feature
 // (RenderOptions::specializeShaders), per pass group and the ratio.
 void benchSpecialization(Engine& engine, const FrameBenchArgs& args);

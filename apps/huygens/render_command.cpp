@@ -87,7 +87,7 @@ int runRender(RenderArgs& args) {
         imageWritten = !pattern;
         if (!args.preview.empty()) writePngPreview(args.preview, image);
         if (!args.quiet) {
-            std::fprintf(stderr, "huygens: %s: %dx%d, %d frame(s) x %d spp (%s) on %s in %.2fs -> %s\n",
+            std::fprintf(stderr, "huygens: %s: %dx%d, %d frame(s) x %d spp (%s) on %s in %.3fs -> %s\n",
                          scene.name.c_str(), image.width, image.height, frames, spp, modeName(args.render.mode),
                          engine.device().name.c_str(), seconds, args.output.c_str());
             printPassTimes(renderer.statistics());

@@ -130,6 +130,17 @@ struct SceneStatistics {
     double bvhBuildSeconds = 0.0;  // host time of the BVH build
 };
 
+// What making the Renderer cost (Renderer::startupStatistics): on a driver that compiles
+// shaders when a pipeline is made (lavapipe) most of a small render's wall time.
+struct PipelineTiming {
+    std::string shader;
+    double milliseconds = 0.0;  // host wall time of making the pipeline
+};
+struct StartupStatistics {
+    double seconds = 0.0;                  // the Renderer's constructor: buffers, upload, pipelines
+    std::vector<PipelineTiming> pipelines;  // in the order they were made
+};
+
 struct FrameStatistics {
     std::uint32_t truncatedRays = 0;  // rays that ran out of their loop budget
     std::uint32_t invalidBeams = 0;   // PLT beams that measured NaN/Inf and were dropped
@@ -156,6 +167,7 @@ public:
     const FrameStatistics& statistics() const;
     std::vector<BufferInfo> buffers() const;
     SceneStatistics sceneStatistics() const;
+    const StartupStatistics& startupStatistics() const;
     const Camera& camera() const;
     // Things the user should know about this render, one line each (e.g. the default
     // key light of a scene without lights).

@@ -343,6 +343,16 @@ void Context::releaseDeviceBytes(std::uint32_t type, VkDeviceSize bytes) {
     held_[memory_.memoryTypes[type].heapIndex] -= bytes;
 }
 
+void Context::notePipelineCreation(PipelineCreation creation) {
+    std::lock_guard lock(pipelinesMutex_);
+    pipelines_.push_back(std::move(creation));
+}
+
+std::vector<Context::PipelineCreation> Context::pipelineCreations() const {
+    std::lock_guard lock(pipelinesMutex_);
+    return pipelines_;
+}
+
 std::vector<std::string> Context::validationMessages() const {
     std::lock_guard lock(messagesMutex_);
     return messages_;

@@ -49,6 +49,15 @@ public:
     void holdDeviceBytes(std::uint32_t type, VkDeviceSize bytes);
     void releaseDeviceBytes(std::uint32_t type, VkDeviceSize bytes);
 
+    // Every pipeline made on this context, in order (ComputePipeline notes each): on a
+    // driver that compiles at creation, what a start-up costs.
+    struct PipelineCreation {
+        std::string shader;
+        double milliseconds = 0.0;  // host wall time: interface check and vkCreateComputePipelines
+    };
+    void notePipelineCreation(PipelineCreation creation);
+    std::vector<PipelineCreation> pipelineCreations() const;
+
     std::vector<std::string> validationMessages() const;
     void recordValidationMessage(std::string message);
     bool printValidationMessages() const { return printValidation_; }
@@ -73,6 +82,8 @@ private:
     bool printValidation_ = true;
     mutable std::mutex messagesMutex_;
     std::vector<std::string> messages_;
+    mutable std::mutex pipelinesMutex_;
+    std::vector<PipelineCreation> pipelines_;
 };
 
 // Device memory an allocation holds, released with it; movable like the handles.

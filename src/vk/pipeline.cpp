@@ -1,6 +1,7 @@
 #include "vk/pipeline.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 #include "huygens/error.hpp"
 #include "vk/buffer.hpp"
@@ -73,6 +74,7 @@ ComputePipeline::ComputePipeline(Context& context, const PipelineDesc& desc)
       name_(desc.shader),
       layoutBindings_(desc.bindings),
       pushConstantBytes_(desc.pushConstantBytes) {
+    const auto start = std::chrono::steady_clock::now();
     std::sort(layoutBindings_.begin(), layoutBindings_.end(),
               [](const Binding& a, const Binding& b) { return a.id < b.id; });
     for (std::size_t i = 1; i < layoutBindings_.size(); ++i)
@@ -133,6 +135,8 @@ ComputePipeline::ComputePipeline(Context& context, const PipelineDesc& desc)
     VkPipeline pipeline = VK_NULL_HANDLE;
     HUYGENS_VK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline));
     pipeline_ = UniquePipeline(device, pipeline);
+    context.notePipelineCreation(
+        {name_, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count()});
 
     if (bindingCount > 0) {
         std::vector<VkDescriptorPoolSize> sizes;
