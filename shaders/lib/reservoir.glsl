@@ -96,7 +96,8 @@ Reservoir loadReservoir(uint64_t headers, uint64_t beams, uint pixel, uint beams
     r.heroMask = 0u;
     uint count = min(beamCount(r.h), beamsPerPixel);
     vec3 direction = sampleKind(r.h) == kSampleNone ? vec3(0.0, 0.0, 1.0) : sampleDirection(r.h);
-    for (uint k = 0u; k < count; ++k) {
+    [[unroll]] for (uint k = 0u; k < kMaxStoredBeams; ++k) {
+        if (k >= count) break;
         bool heroOnly;
         StoredBeam s = BeamRef(beams + (uint64_t(pixel) * beamsPerPixel + k) * kBeamBytes).stored;
         r.beams[k] = unpackBeam(s, direction, heroOnly);
@@ -108,8 +109,8 @@ Reservoir loadReservoir(uint64_t headers, uint64_t beams, uint pixel, uint beams
 void storeReservoir(uint64_t headers, uint64_t beams, uint pixel, uint beamsPerPixel, Reservoir r) {
     HeaderRef(headers + uint64_t(pixel) * kHeaderBytes).header = r.h;
     uint count = min(beamCount(r.h), beamsPerPixel);
-    for (uint k = 0u; k < count; ++k)
-        BeamRef(beams + (uint64_t(pixel) * beamsPerPixel + k) * kBeamBytes).stored =
+    [[unroll]] for (uint k = 0u; k < kMaxStoredBeams; ++k)
+        if (k < count) BeamRef(beams + (uint64_t(pixel) * beamsPerPixel + k) * kBeamBytes).stored =
             packBeam(r.beams[k], (r.heroMask & (1u << k)) != 0u);
 }
 
@@ -144,22 +145,31 @@ void storeTo(ReservoirStore s, uint pixel, Reservoir r) { storeReservoir(s.heade
 // into it: their Stokes vectors add (incoherent superposition, exact for intensity and
 // polarization) and the slot keeps the coherence of the stronger part (an approximation,
 // docs/resampling.md).
+// The slots are written and read at constant indices (unrolled selects): lavapipe keeps
+// an array indexed by a varying value in scratch memory (docs/performance.md "Constant
+// tables on lavapipe"), which made the beam loops most of the spatial pass.
 void addStoredBeam(inout Reservoir r, Beam b, bool heroOnly, uint beamsPerPixel) {
     uint count = beamCount(r.h);
     if (count < beamsPerPixel) {
-        r.beams[count] = b;
+        [[unroll]] for (uint k = 0u; k < kMaxStoredBeams; ++k)
+            if (k == count) r.beams[k] = b;
         if (heroOnly) r.heroMask |= 1u << count;
         r.h.info = (r.h.info & ~(15u << kSampleBeamCountShift)) | ((count + 1u) << kSampleBeamCountShift);
         return;
     }
     uint last = beamsPerPixel - 1u;
-    beamRotateTo(b, r.beams[last].frame.tangent);
-    vec4 before = beamIntensity(r.beams[last]);
+    Beam folded = r.beams[0];
+    [[unroll]] for (uint k = 1u; k < kMaxStoredBeams; ++k)
+        if (k == last) folded = r.beams[k];
+    beamRotateTo(b, folded.frame.tangent);
+    vec4 before = beamIntensity(folded);
     bool keepOld = dot(before, vec4(1.0)) >= dot(beamIntensity(b), vec4(1.0));
-    if (!keepOld) r.beams[last].coherence = b.coherence;
+    if (!keepOld) folded.coherence = b.coherence;
     // A hero-only beam folded with a full-spectrum one keeps only its hero lane alive.
     if (heroOnly && (r.heroMask & (1u << last)) == 0u) b.stokes[1] = b.stokes[2] = b.stokes[3] = vec4(0.0);
-    for (uint i = 0u; i < 4u; ++i) r.beams[last].stokes[i] += b.stokes[i];
+    for (uint i = 0u; i < 4u; ++i) folded.stokes[i] += b.stokes[i];
+    [[unroll]] for (uint k = 0u; k < kMaxStoredBeams; ++k)
+        if (k == last) r.beams[k] = folded;
 }
 
 // ---- the target function ----------------------------------------------------------------
@@ -218,7 +228,8 @@ float targetFunction(Reservoir r, Receiver rc, uint target) {
                                               : vec4(1.0);
     vec4 emission = light ? reservoirLightSpectrum(r.h, rc.position) : vec4(0.0);
     float sum = 0.0;
-    for (uint k = 0u; k < beamCount(r.h); ++k) {
+    [[unroll]] for (uint k = 0u; k < kMaxStoredBeams; ++k) {
+        if (k >= beamCount(r.h)) break;
         vec4 s0 = (light ? emissionSpectrum4(emission, wl.lambda_nm) : beamIntensity(r.beams[k])) * response;
         for (uint i = 0u; i < kWavelengthsPerPath; ++i)
             if (wavelengthLaneCounts(r.heroMask, k, i)) sum += max(s0[i], 0.0);

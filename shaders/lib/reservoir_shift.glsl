@@ -79,7 +79,8 @@ void repropagate(inout Reservoir r, vec3 x1, vec3 n1) {
         GpuPunctualLight l = punctualLights[r.h.n2];
         scale = punctualFalloff(l, x1) / max(punctualFalloff(l, r.h.x1), 1e-30);
     }
-    for (uint k = 0u; k < beamCount(r.h); ++k) {
+    [[unroll]] for (uint k = 0u; k < kMaxStoredBeams; ++k) {
+        if (k >= beamCount(r.h)) break;
         Beam b = r.beams[k];
         b.frame.tangent = transverseTangent(direction, b.frame.tangent);
         b.frame.direction = direction;
