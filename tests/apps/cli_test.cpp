@@ -117,6 +117,15 @@ TEST(Cli, VersionHelpAndDevices) {
     EXPECT_NE(devices.output.find("0: "), std::string::npos);
 }
 
+// `huygens bench --startup` names every pipeline of a plt render and sums the steps.
+TEST(Cli, StartupBenchmarkNamesEachPipeline) {
+    const Result r = run("bench --startup builtin:cornell-box --width 8 --height 8 --validation");
+    EXPECT_EQ(r.status, 0) << r.output;
+    for (const char* line : {"engine (instance, device)", "scene load", "pipeline solve", "pipeline sample",
+                             "pipeline gbuffer", "pipeline accumulate", "first frame", "total"})
+        EXPECT_NE(r.output.find(line), std::string::npos) << line << " missing in:\n" << r.output;
+}
+
 TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
     const std::string out = " -o " + scratch("bad.exr").string();
     expectOneLineError(run("render /no/such/scene.gltf" + out), "/no/such/scene.gltf");
