@@ -198,13 +198,12 @@ bool needsDefaultLight(const Scene& scene, const RenderOptions& options) {
 // context had made before (Renderer::startupStatistics).
 struct StartupMark {
     explicit StartupMark(const vk::Context& context)
-        : began(std::chrono::steady_clock::now()), pipelinesBefore(context.pipelineCreations().size()) {}
+        : began(std::chrono::steady_clock::now()), pipelinesBefore(context.pipelineCreationCount()) {}
     StartupStatistics finish(const vk::Context& context) const {
         StartupStatistics s;
         s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-        const std::vector<vk::Context::PipelineCreation> made = context.pipelineCreations();
-        for (std::size_t i = pipelinesBefore; i < made.size(); ++i)
-            s.pipelines.push_back({made[i].shader, made[i].milliseconds});
+        for (const vk::Context::PipelineCreation& made : context.pipelineCreationsSince(pipelinesBefore))
+            s.pipelines.push_back({made.shader, made.milliseconds});
         return s;
     }
     std::chrono::steady_clock::time_point began;

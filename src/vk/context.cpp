@@ -348,9 +348,14 @@ void Context::notePipelineCreation(PipelineCreation creation) {
     pipelines_.push_back(std::move(creation));
 }
 
-std::vector<Context::PipelineCreation> Context::pipelineCreations() const {
+std::size_t Context::pipelineCreationCount() const {
     std::lock_guard lock(pipelinesMutex_);
-    return pipelines_;
+    return pipelines_.size();
+}
+
+std::vector<Context::PipelineCreation> Context::pipelineCreationsSince(std::size_t first) const {
+    std::lock_guard lock(pipelinesMutex_);
+    return {pipelines_.begin() + std::ptrdiff_t(std::min(first, pipelines_.size())), pipelines_.end()};
 }
 
 std::vector<std::string> Context::validationMessages() const {

@@ -56,7 +56,8 @@ public:
         double milliseconds = 0.0;  // host wall time: interface check and vkCreateComputePipelines
     };
     void notePipelineCreation(PipelineCreation creation);
-    std::vector<PipelineCreation> pipelineCreations() const;
+    std::size_t pipelineCreationCount() const;
+    std::vector<PipelineCreation> pipelineCreationsSince(std::size_t first) const;
 
     std::vector<std::string> validationMessages() const;
     void recordValidationMessage(std::string message);
