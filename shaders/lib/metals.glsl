@@ -20,14 +20,10 @@ vec2 metalIndex(uint metal, float lambda_nm) {
         rows = m == id ? kMetalTableRows[id] : rows;
     }
     uint last = first + rows - 1u;
-    // The metal's first and last wavelengths, then row i: the last with λ_i < λ (first if
-    // none) before the last row, so that λ_i ≤ λ ≤ λ_{i+1}.
-    float lambdaFirst = 0.0, lambdaLast = 0.0;
-    [[unroll]] for (uint row = 0u; row < kMetalTableSize; ++row) {
-        lambdaFirst = row == first ? kMetalTableLambda_nm[row] : lambdaFirst;
-        lambdaLast = row == last ? kMetalTableLambda_nm[row] : lambdaLast;
-    }
-    float lambda = clamp(lambda_nm, lambdaFirst, lambdaLast);
+    // Row i: the last with λ_i < λ (first if none) before the last row, so that
+    // λ_i ≤ λ ≤ λ_{i+1} inside the table; beyond its ends the clamped weight holds the
+    // first or last row.
+    float lambda = lambda_nm;
     float l0 = 0.0, l1 = 1.0;
     vec2 below = vec2(0.0), above = vec2(0.0);
     [[unroll]] for (uint row = 0u; row + 1u < kMetalTableSize; ++row) {
