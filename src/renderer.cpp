@@ -54,7 +54,18 @@ const char* modeName(Mode mode) {
     return "?";
 }
 bool resamples(Mode mode) { return mode == Mode::Temporal || mode == Mode::Spatiotemporal; }
-const char* biasName(Bias bias) { return bias == Bias::Biased ? "biased" : "unbiased"; }
+const char* biasName(Bias bias) {
+    switch (bias) {
+        case Bias::Biased:
+            return "biased";
+        case Bias::Unbiased:
+            return "unbiased";
+        case Bias::Pairwise:
+            return "pairwise";
+    }
+    return "?";
+}
+const char* historyName(History history) { return history == History::Spatial ? "spatial" : "temporal"; }
 const char* targetName(Target target) { return target == Target::Incident ? "incident" : "response"; }
 
 std::string describe(const Polarizer& polarizer) {
@@ -72,8 +83,12 @@ std::optional<Mode> parseMode(const std::string& name) {
     return parseName(name, all, modeName);
 }
 std::optional<Bias> parseBias(const std::string& name) {
-    static const Bias all[] = {Bias::Biased, Bias::Unbiased};
+    static const Bias all[] = {Bias::Biased, Bias::Unbiased, Bias::Pairwise};
     return parseName(name, all, biasName);
+}
+std::optional<History> parseHistory(const std::string& name) {
+    static const History all[] = {History::Spatial, History::Temporal};
+    return parseName(name, all, historyName);
 }
 std::optional<Target> parseTarget(const std::string& name) {
     static const Target all[] = {Target::Incident, Target::Response};
@@ -128,8 +143,8 @@ void RenderOptions::validate() const {
     if (r.neighbours < 1 || r.neighbours > int(gpu::kMaxSpatialNeighbours))
         throw optionError("resampling.neighbours", std::to_string(r.neighbours) + " must be in 1.." +
                                                        std::to_string(gpu::kMaxSpatialNeighbours));
-    if (!(r.radius >= 1.0f && r.radius <= 512.0f))
-        throw optionError("resampling.radius", std::to_string(r.radius) + " must be in 1..512 pixels");
+    if (!(r.radius > 0.0f && r.radius <= 0.5f))
+        throw optionError("resampling.radius", std::to_string(r.radius) + " must be in (0, 0.5] of the image height");
     if (!(r.historyCap >= 0.0f && r.historyCap <= 1000.0f))
         throw optionError("resampling.historyCap", std::to_string(r.historyCap) + " must be in 0..1000");
     if (r.maxAge < 1 || r.maxAge > 255)
@@ -203,7 +218,7 @@ struct StartupMark {
         StartupStatistics s;
         s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
         for (const vk::Context::PipelineCreation& made : context.pipelineCreationsSince(pipelinesBefore))
-            s.pipelines.push_back({made.shader, made.milliseconds});
+            s.pipelines.push_back({made.shader, made.milliseconds, made.reused});
         return s;
     }
     std::chrono::steady_clock::time_point began;

@@ -182,6 +182,20 @@ TEST_F(RendererTest, StartupStatisticsNameEveryPipelineMade) {
     EXPECT_GE(startup.seconds, pipelineSeconds);
 }
 
+// A second Renderer of the same scene and options on the same Engine compiles nothing:
+// it reuses every pipeline the first made, and renders the same image.
+TEST_F(RendererTest, LaterRenderersReuseThePipelines) {
+    RenderOptions options = smallPlt();
+    options.seed = 3;
+    Renderer first(engine(), Scene::builtin("glossy-blocks"), options);
+    Renderer second(engine(), Scene::builtin("glossy-blocks"), options);
+    ASSERT_EQ(second.startupStatistics().pipelines.size(), first.startupStatistics().pipelines.size());
+    for (const PipelineTiming& p : second.startupStatistics().pipelines) EXPECT_TRUE(p.reused) << p.shader;
+    first.renderFrame();
+    second.renderFrame();
+    EXPECT_EQ(relativeDifference(first.image(), second.image()), 0.0);
+}
+
 TEST_F(RendererTest, SceneSpecializedPipelinesRenderTheEveryFeatureImage) {
     for (const char* name : {"grating", "thin-film-sphere-large-light"}) {
         const Scene scene = Scene::builtin(name);

@@ -20,12 +20,17 @@ void parseResamplingChoices(RenderArgs& args) {
     else
         throw InputError("unknown --jitter '" + args.jitter + "'; known: auto, on, off");
     const auto bias = parseBias(args.bias);
-    if (!bias) throw InputError("unknown --bias '" + args.bias + "'; known: biased, unbiased");
+    if (!bias) throw InputError("unknown --bias '" + args.bias + "'; known: biased, unbiased, pairwise");
     args.render.resampling.bias = *bias;
     if (!args.target.empty()) {
         const auto target = parseTarget(args.target);
         if (!target) throw InputError("unknown --target '" + args.target + "'; known: incident, response");
         args.render.resampling.target = *target;
+    }
+    if (!args.history.empty()) {
+        const auto history = parseHistory(args.history);
+        if (!history) throw InputError("unknown --history '" + args.history + "'; known: spatial, temporal");
+        args.render.resampling.history = *history;
     }
 }
 
@@ -39,12 +44,17 @@ void addResamplingOptions(CLI::App* cmd, RenderArgs& args) {
     cmd->add_option("--orbit-start", args.render.orbitStartDegrees, "Camera motion: the first frame's turn in degrees");
     cmd->add_option("--beams-per-pixel", r.beamsPerPixel, "Resampling: beams stored per pixel (K)")
         ->capture_default_str();
-    cmd->add_option("--bias", args.bias, "Resampling normalization: biased (1/M, the paper's) or unbiased (1/Z)")
+    cmd->add_option("--bias", args.bias, "Resampling normalization: biased (1/M, the paper's), unbiased (1/Z) or pairwise (pairwise MIS in "
+                    "spatial reuse)")
         ->capture_default_str();
     cmd->add_option("--target", args.target,
                     "Resampling target: incident (sum of S0 at x1) or response (after x1's scatter)");
     cmd->add_option("--neighbours", r.neighbours, "Spatial reuse: neighbours per pixel")->capture_default_str();
-    cmd->add_option("--radius", r.radius, "Spatial reuse: radius in pixels")->capture_default_str();
+    cmd->add_option("--radius", r.radius, "Spatial reuse: disc radius, a fraction of the image height (at least 1.5 px)")->capture_default_str();
+    cmd->add_option("--history", args.history,
+                    "Spatiotemporal: next frame's temporal reuse reads the spatial output (spatial) or the temporal "
+                    "output (temporal)")
+        ->capture_default_str();
     cmd->add_option("--history-cap", r.historyCap, "Temporal reuse: history M cap, x the current M")
         ->capture_default_str();
     cmd->add_option("--max-age", r.maxAge, "Temporal reuse: frames a sample may be reused")->capture_default_str();

@@ -22,9 +22,10 @@ struct RenderArgs {
     std::string camera;
     std::vector<std::string> aovs;
     std::string mode;  // default: plt for one frame, spatiotemporal for more
-    std::string bias = "unbiased";
+    std::string bias = "pairwise";
     std::string jitter = "auto";
     std::string target;
+    std::string history = "temporal";
     std::string environment;  // --env: a file, constant:R,G,B, none, or "" (the scene's / the default)
     std::optional<float> environmentIntensity;
     std::optional<float> environmentRotation;

@@ -33,7 +33,8 @@ void benchStartup(Engine& engine, const FrameBenchArgs& args, double engineSecon
     std::printf("  %-34s %10.3f s\n", "renderer", startup.seconds);
     double pipelineSeconds = 0.0;
     for (const PipelineTiming& p : startup.pipelines) {
-        std::printf("    pipeline %-25s %10.3f s\n", p.shader.c_str(), p.milliseconds / 1000.0);
+        std::printf("    pipeline %-25s %10.3f s%s\n", p.shader.c_str(), p.milliseconds / 1000.0,
+                    p.reused ? " (reused)" : "");
         pipelineSeconds += p.milliseconds / 1000.0;
     }
     std::printf("    %-32s %10.3f s\n", "everything else", startup.seconds - pipelineSeconds);

@@ -29,7 +29,9 @@ HUYGENS_API bool resamples(Mode mode);
 // How merged reservoirs are normalized (docs/resampling.md).
 //   Biased:   1/M, the paper's; darkens where neighbours cannot produce a sample.
 //   Unbiased: 1/Z over the sources that can produce it, with visibility rays.
-enum class Bias { Biased, Unbiased };
+//   Pairwise: spatial reuse weighs each neighbour against the pixel's own sample by
+//             pairwise MIS (Bitterli 2022); temporal reuse as Unbiased.
+enum class Bias { Biased, Unbiased, Pairwise };
 HUYGENS_API const char* biasName(Bias bias);
 HUYGENS_API std::optional<Bias> parseBias(const std::string& name);
 
@@ -40,14 +42,28 @@ enum class Target { Incident, Response };
 HUYGENS_API const char* targetName(Target target);
 HUYGENS_API std::optional<Target> parseTarget(const std::string& name);
 
+// Which reservoirs the next frame's temporal reuse reads in spatiotemporal mode
+// (docs/resampling.md "Decorrelation").
+//   Spatial:  the spatial output (the paper's): one sample spreads over a region.
+//   Temporal: the temporal output, before spatial reuse.
+enum class History { Spatial, Temporal };
+HUYGENS_API const char* historyName(History history);
+HUYGENS_API std::optional<History> parseHistory(const std::string& name);
+
+inline constexpr float kMinSpatialRadiusPixels = 1.5f;
+
 struct ResamplingOptions {
     int beamsPerPixel = 4;  // K: beams stored per pixel (1..4)
-    Bias bias = Bias::Unbiased;
+    Bias bias = Bias::Pairwise;  // measured better than 1/Z (docs/resampling.md)
     Target target = Target::Response;  // measured better (docs/resampling.md)
+    History history = History::Temporal;  // measured better (docs/resampling.md "Decorrelation")
     float historyCap = 20.0f;          // history M at most this x the current M
     int maxAge = 30;                   // frames a sample may be reused
     int neighbours = 4;                // spatial: k (1..6)
-    float radius = 30.0f;              // spatial: disc radius in pixels
+    // spatial: disc radius as a fraction of the image height, so that every resolution
+    // reuses the same part of the scene (docs/resampling.md "Reuse"); at least
+    // kMinSpatialRadiusPixels
+    float radius = 0.03f;
     float normalThreshold = 0.8f;      // reuse where n·n' >= this
     float depthThreshold = 0.1f;       // ... and |Δdepth| <= this x depth
 };
@@ -135,6 +151,7 @@ struct SceneStatistics {
 struct PipelineTiming {
     std::string shader;
     double milliseconds = 0.0;  // host wall time of making the pipeline
+    bool reused = false;        // an earlier Renderer on the same Engine made it
 };
 struct StartupStatistics {
     double seconds = 0.0;                  // the Renderer's constructor: buffers, upload, pipelines

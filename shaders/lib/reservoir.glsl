@@ -138,6 +138,9 @@ ReservoirStore historyStore(ResampleConstants rs, uint layer) {
 ReservoirStore spatialStore(ResampleConstants rs, uint layer) {
     return layerStore(rs.spatialHeaders, rs.spatialBeams, layer, rs.pixelCount, rs.beamsPerPixel);
 }
+ReservoirHeader loadHeaderFrom(ReservoirStore s, uint pixel) {
+    return HeaderRef(s.headers + uint64_t(pixel) * kHeaderBytes).header;
+}
 Reservoir loadFrom(ReservoirStore s, uint pixel) { return loadReservoir(s.headers, s.beams, pixel, s.beamsPerPixel); }
 void storeTo(ReservoirStore s, uint pixel, Reservoir r) { storeReservoir(s.headers, s.beams, pixel, s.beamsPerPixel, r); }
 

@@ -2,8 +2,8 @@
 // Spatial reuse (docs/resampling.md): the temporal pass's reservoir at this pixel merges
 // with those of k neighbours in a disc (a golden-angle spiral turned per pixel), each
 // validated on normal, depth and material, its sample moved here with the reconnection
-// Jacobian and a visibility ray. Writes the frame's final reservoirs (the next frame's
-// history) into the spatial buffer.
+// Jacobian and a visibility ray. Combined by pairwise MIS, 1/Z or 1/M (--bias, compiled
+// in as kSpatialBias). Writes the frame's final reservoirs into the spatial buffer.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
@@ -16,41 +16,19 @@
 #include "lib/resample_pass.glsl"
 
 layout(local_size_x = kTileSize, local_size_y = kTileSize) in;
+layout(constant_id = kSpatialBiasConstantId) const uint kSpatialBias = kBiasPairwise;
 
-// What the 1/Z normalization needs of each source after the merge.
-struct Source {
-    vec3 x1;
-    vec3 normal;
+// The neighbour pixels that pass validation, and Σ of their M (the confidence weights).
+struct Neighbourhood {
+    uint pixels[kMaxSpatialNeighbours];
+    uint count;
     float M;
 };
 
-void main() {
-    uvec2 pixel;
-    if (!tilePixel(frame.dispatch, pixel)) return;
-    uint index = pixel.y * frame.dispatch.imageSize.x + pixel.x;
-    uint layer = tile.resample;
-    Reservoir own = loadFrom(currentStore(resampling, layer), index);
-    GBufferTexel g = gbuffer[index];
-    Receiver rc;
-    bool resamples = g.material != kInvalidIndex;
-    if (resamples) {
-        rc = receiverAt(g, cameraPosition(g.position));
-        resamples = receiverResamples(rc);
-    }
-    if (!resamples) {
-        storeTo(spatialStore(resampling, layer), index, own);
-        return;
-    }
-
-    RandomStream rng = randomStream(pixel, frame.frameIndex, frame.seed ^ (0x7f4a7c15u + layer));
-    Merge merge = beginMerge();
-    streamSource(merge, 0, own.h.targetValue * own.h.W * own.h.M, 0.0);
-    Reservoir chosen = own;
-    float chosenTarget = own.h.targetValue;
-    float M = own.h.M;
-    Source sources[kMaxSpatialNeighbours];
-    uint sourceCount = 0u;
-    uint truncated = 0u;
+Neighbourhood findNeighbours(uvec2 pixel, GBufferTexel g, Receiver rc, ReservoirStore store, inout RandomStream rng) {
+    Neighbourhood nb;
+    nb.count = 0u;
+    nb.M = 0.0;
     uint neighbours = min(resampling.neighbours, kMaxSpatialNeighbours);
     float turn = nextRandom(rng);
     float shrink = nextRandom(rng);
@@ -66,32 +44,107 @@ void main() {
         if (gq.material == kInvalidIndex ||
             !similarReceivers(rc.normal, g.depth, rc.material, gq.shadingNormal, gq.depth, gq.material, resampling))
             continue;
-        Reservoir neighbour = loadFrom(currentStore(resampling, layer), qIndex);
-        if (neighbour.h.M <= 0.0) continue;
-        sources[sourceCount++] = Source(neighbour.h.x1, unpackDirection(neighbour.h.n1), neighbour.h.M);
-        M += neighbour.h.M;
+        float M = loadHeaderFrom(store, qIndex).M;
+        if (M <= 0.0) continue;
+        nb.pixels[nb.count++] = qIndex;
+        nb.M += M;
+    }
+    return nb;
+}
+
+// The sample of `source` moved to the receiver: its target there and the shift's |J|,
+// target 0 where it cannot move (geometry, visibility).
+float movedTarget(inout Reservoir source, Receiver rc, inout uint truncated, out float jacobian) {
+    if (!shiftGeometry(source.h, rc.position, rc.normal, jacobian) ||
+        !sampleVisible(source.h, rc.position, rc.side, truncated))
+        return 0.0;
+    repropagate(source, rc.position, rc.normal);
+    return targetFunction(source, rc, resampling.target);
+}
+
+// Balance weight of a technique of confidence `c` and density `p` against another's.
+float balance(float c, float p, float cOther, float pOther) {
+    float own = c * p, denominator = own + cOther * pOther;
+    return denominator > 0.0 ? own / denominator : 0.0;
+}
+
+void main() {
+    uvec2 pixel;
+    if (!tilePixel(frame.dispatch, pixel)) return;
+    uint index = pixel.y * frame.dispatch.imageSize.x + pixel.x;
+    uint layer = tile.resample;
+    ReservoirStore store = currentStore(resampling, layer);
+    Reservoir own = loadFrom(store, index);
+    GBufferTexel g = gbuffer[index];
+    Receiver rc;
+    bool resamples = g.material != kInvalidIndex;
+    if (resamples) {
+        rc = receiverAt(g, cameraPosition(g.position));
+        resamples = receiverResamples(rc);
+    }
+    if (!resamples) {
+        storeTo(spatialStore(resampling, layer), index, own);
+        return;
+    }
+
+    RandomStream rng = randomStream(pixel, frame.frameIndex, frame.seed ^ (0x7f4a7c15u + layer));
+    Neighbourhood nb = findNeighbours(pixel, g, rc, store, rng);
+    float ownM = own.h.M, ownTarget = own.h.targetValue;
+    float M = ownM + nb.M;
+    Merge merge = beginMerge();
+    Reservoir chosen = own;
+    float chosenTarget = ownTarget;
+    uint truncated = 0u;
+    // Pairwise MIS (Bitterli 2022, with confidence weights M): the receiver's own sample
+    // is paired with each neighbour's, each pair splitting its share M_i / ΣM by a balance
+    // heuristic in which the neighbour stands for all neighbours (ΣM − M_own). The own
+    // sample also keeps M_own / ΣM outright. The weights sum to one for every sample.
+    float ownMis = ownM / M;
+    if (kSpatialBias != kBiasPairwise) streamSource(merge, 0, ownTarget * own.h.W * ownM, 0.0);
+    for (uint s = 0u; s < nb.count; ++s) {
+        uint qIndex = nb.pixels[s];
+        Reservoir neighbour = loadFrom(store, qIndex);
         float jacobian;
-        if (!shiftGeometry(neighbour.h, rc.position, rc.normal, jacobian) ||
-            !sampleVisible(neighbour.h, rc.position, rc.side, truncated))
-            continue;
-        repropagate(neighbour, rc.position, rc.normal);
-        float target = targetFunction(neighbour, rc, resampling.target);
-        if (streamSource(merge, int(sourceCount), target * neighbour.h.W * neighbour.h.M * jacobian, nextRandom(rng))) {
-            chosen = neighbour;
+        Reservoir moved = neighbour;
+        float target = movedTarget(moved, rc, truncated, jacobian);
+        float w = target * neighbour.h.W * jacobian;
+        if (kSpatialBias == kBiasPairwise) {
+            // Densities in the receiver's domain: the neighbour's p̂ / |J| against ours.
+            float share = neighbour.h.M / M;
+            w *= share * balance(nb.M, neighbour.h.targetValue, ownM, target * jacobian);
+            // Our sample at the neighbour: its density there, for our own weight.
+            GBufferTexel gq = gbuffer[qIndex];
+            Receiver rq = receiverAt(gq, cameraPosition(gq.position));
+            Reservoir ownThere = own;
+            float ownJacobian;
+            float ownTargetThere = ownTarget > 0.0 ? movedTarget(ownThere, rq, truncated, ownJacobian) : 0.0;
+            ownMis += share * balance(ownM, ownTarget, nb.M, ownTargetThere * ownJacobian);
+        } else {
+            w *= neighbour.h.M;
+        }
+        if (streamSource(merge, int(s + 1u), w, nextRandom(rng))) {
+            chosen = moved;
             chosenTarget = target;
         }
     }
     float normalization = M;
-    if (resampling.bias == kBiasUnbiased && merge.chosen >= 0) {
+    if (kSpatialBias == kBiasPairwise) {
+        if (streamSource(merge, 0, ownMis * ownTarget * own.h.W, nextRandom(rng))) {
+            chosen = own;
+            chosenTarget = ownTarget;
+        }
+        normalization = 1.0;
+    } else if (kSpatialBias == kBiasUnbiased && merge.chosen >= 0) {
         // 1/Z over the sources that could have produced the chosen sample (the receiver
         // could: it just took it or drew it; the source it came from could).
-        normalization = own.h.M;
-        for (uint s = 0u; s < sourceCount; ++s) {
+        normalization = ownM;
+        for (uint s = 0u; s < nb.count; ++s) {
+            ReservoirHeader h = loadHeaderFrom(store, nb.pixels[s]);
+            vec3 n = unpackDirection(h.n1);
             float unused;
             bool produces = int(s + 1u) == merge.chosen ||
-                            (shiftGeometry(chosen.h, sources[s].x1, sources[s].normal, unused) &&
-                             sampleVisible(chosen.h, sources[s].x1, sources[s].normal, truncated));
-            if (produces) normalization += sources[s].M;
+                            (shiftGeometry(chosen.h, h.x1, n, unused) && sampleVisible(chosen.h, h.x1, n, truncated));
+            if (produces) normalization += h.M;
         }
     }
     if (truncated > 0u) atomicAdd(stats.truncatedRays, truncated);

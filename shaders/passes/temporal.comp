@@ -55,8 +55,10 @@ void main() {
     Reservoir chosen = merge.chosen == 1 ? moved : current;
     float chosenTarget = merge.chosen == 1 ? historyTarget : current.h.targetValue;
     float normalization = M;
-    if (resampling.bias == kBiasUnbiased && merge.chosen >= 0) {
-        // 1/Z: only the sources that could have produced the chosen sample count.
+    if (resampling.bias != kBiasBiased && merge.chosen >= 0) {
+        // 1/Z: only the sources that could have produced the chosen sample count. (Under
+        // pairwise MIS too: for a static camera both sources share the receiver and the
+        // target, where 1/Z is the balance heuristic.)
         normalization = current.h.M;
         bool historyProduces = merge.chosen == 1;
         if (!historyProduces) {

@@ -73,6 +73,11 @@ HD_CONST(uint, kBeamHeroOnly, 1u);  // a dispersive vertex collapsed the beam to
 // Which estimator normalizes a merged reservoir (--bias).
 HD_CONST(uint, kBiasBiased, 0u);    // 1/M, the paper's
 HD_CONST(uint, kBiasUnbiased, 1u);  // 1/Z with visibility (docs/resampling.md)
+HD_CONST(uint, kBiasPairwise, 2u);  // spatial: pairwise MIS; temporal: 1/Z
+
+// The spatial pass's combination is compiled in (specialization constant), not branched
+// on: lavapipe would run all three.
+HD_CONST(uint, kSpatialBiasConstantId, 0u);
 
 // Target function p̂ (--target).
 HD_CONST(uint, kTargetIncident, 0u);  // Σ S0 over beams and wavelengths arriving at x1 (the paper's)
@@ -101,7 +106,7 @@ struct ResampleConstants {
     uint64_t currentBeams;
     uint64_t historyHeaders;  // last frame's final reservoirs (temporal reads)
     uint64_t historyBeams;
-    uint64_t spatialHeaders;  // spatial pass output (the next frame's history)
+    uint64_t spatialHeaders;  // spatial pass output (the history's buffer, read by temporal before)
     uint64_t spatialBeams;
     uint beamsPerPixel;       // K
     uint bias;

@@ -1,5 +1,6 @@
 #include "frame/resampling_pipeline.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "frame/plt_stage.hpp"
@@ -8,6 +9,18 @@
 
 namespace huygens::frame {
 namespace {
+
+std::uint32_t biasConstant(Bias bias) {
+    switch (bias) {
+        case Bias::Biased:
+            return gpu::kBiasBiased;
+        case Bias::Unbiased:
+            return gpu::kBiasUnbiased;
+        case Bias::Pairwise:
+            return gpu::kBiasPairwise;
+    }
+    return gpu::kBiasUnbiased;
+}
 
 class ResamplingPipeline final : public FramePipeline {
 public:
@@ -32,7 +45,8 @@ public:
                                                            gpu::kTemporalSceneBinding, in.scene);
         if (spatial_)
             spatialPass_ = std::make_unique<passes::ResamplePass>(
-                in.context, "spatial", shared, std::vector<vk::Binding>{}, gpu::kSpatialSceneBinding, in.scene);
+                in.context, "spatial", shared, std::vector<vk::Binding>{}, gpu::kSpatialSceneBinding, in.scene,
+                std::vector<vk::SpecializationConstant>{{gpu::kSpatialBiasConstantId, biasConstant(options_.resampling.bias)}});
         final_ = std::make_unique<passes::ResamplePass>(
             in.context, "final", shared, std::vector<vk::Binding>{{gpu::kFinalRadianceBinding, &radiance_}},
             gpu::kFinalSceneBinding, in.scene);
@@ -43,7 +57,9 @@ public:
 
     // This round's reservoir roles (docs/resampling.md "Buffers"): the solve writes its
     // candidates into `current`, temporal merges `history` into it in place; spatial
-    // writes into `history`'s buffer, which stays the history. Temporal-only swaps.
+    // writes into `history`'s buffer once temporal has read it. With History::Spatial
+    // that output stays the history; otherwise (and in temporal mode) the roles swap, so
+    // that the temporal output is the next history.
     void beginRound(std::uint32_t sampleIndex) override {
         const ResamplingOptions& r = options_.resampling;
         gpu::ResampleConstants c{};
@@ -55,13 +71,13 @@ public:
         c.spatialHeaders = c.historyHeaders;
         c.spatialBeams = c.historyBeams;
         c.beamsPerPixel = std::uint32_t(r.beamsPerPixel);
-        c.bias = r.bias == Bias::Unbiased ? gpu::kBiasUnbiased : gpu::kBiasBiased;
+        c.bias = biasConstant(r.bias);
         c.target = r.target == Target::Response ? gpu::kTargetResponse : gpu::kTargetIncident;
         c.historyValid = historyValid_ ? 1u : 0u;
         c.historyCap = r.historyCap;
         c.maxAge = std::uint32_t(r.maxAge);
         c.neighbours = std::uint32_t(r.neighbours);
-        c.radius_px = r.radius;
+        c.radius_px = std::max(r.radius * float(options_.height), kMinSpatialRadiusPixels);
         c.normalThreshold = r.normalThreshold;
         c.depthThreshold = r.depthThreshold;
         c.frameIndex = sampleIndex;
@@ -89,10 +105,10 @@ public:
         vk::computeBarrier(rc.commands);
     }
 
-    // After a round: the final reservoirs become the history.
+    // After a round: the reservoirs the next temporal pass reads become the history.
     void endRound() override {
         historyValid_ = true;
-        if (!spatial_) current_ = 1 - current_;
+        if (!spatial_ || options_.resampling.history == History::Temporal) current_ = 1 - current_;
     }
 
     void listBuffers(std::vector<BufferInfo>& list) const override {
@@ -106,6 +122,7 @@ public:
         const ResamplingOptions& r = options_.resampling;
         m.extra["bias"] = biasName(r.bias);
         m.extra["target"] = targetName(r.target);
+        if (spatial_) m.extra["history"] = historyName(r.history);
         m.extra["beamsPerPixel"] = std::to_string(r.beamsPerPixel);
         m.extra["frame"] = std::to_string(frameIndex);
         PltStage::describe(options_, m);

@@ -11,14 +11,15 @@ static_assert(2 * gpu::kMaxSpatialNeighbours * 2 * gpu::kTraversalBudget + 8192 
               "spatial reuse's loop budget exceeds lavapipe's per-invocation loop cap");
 
 ResamplePass::ResamplePass(vk::Context& context, const char* shader, const ResampleBindings& b,
-                           std::vector<vk::Binding> extra, std::uint32_t sceneBinding, const GpuScene& scene)
+                           std::vector<vk::Binding> extra, std::uint32_t sceneBinding, const GpuScene& scene,
+                           std::vector<vk::SpecializationConstant> specialization)
     : name_(shader) {
     std::vector<vk::Binding> own{{gpu::kResampleFrameBinding, b.frame},
                                  {gpu::kResampleGBufferBinding, b.gbuffer},
                                  {gpu::kResampleConstantsBinding, b.constants},
                                  {gpu::kResampleStatsBinding, b.stats}};
     own.insert(own.end(), extra.begin(), extra.end());
-    pipeline_ = scenePipeline(context, shader, sizeof(gpu::TilePush), own, sceneBinding, scene);
+    pipeline_ = scenePipeline(context, shader, sizeof(gpu::TilePush), own, sceneBinding, scene, std::move(specialization));
 }
 
 void ResamplePass::record(const RecordContext& rc, const gpu::TileDispatch& dispatch, const gpu::TilePush& push) const {

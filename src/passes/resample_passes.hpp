@@ -22,7 +22,8 @@ struct ResampleBindings {
 class ResamplePass {
 public:
     ResamplePass(vk::Context& context, const char* shader, const ResampleBindings& bindings,
-                 std::vector<vk::Binding> extra, std::uint32_t sceneBinding, const GpuScene& scene);
+                 std::vector<vk::Binding> extra, std::uint32_t sceneBinding, const GpuScene& scene,
+                 std::vector<vk::SpecializationConstant> specialization = {});
     void record(const RecordContext& rc, const gpu::TileDispatch& dispatch, const gpu::TilePush& push) const;
 
 private:

@@ -1,5 +1,7 @@
 #include "vk/context.hpp"
 
+#include "vk/pipeline.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -10,6 +12,7 @@
 
 #include "huygens/error.hpp"
 #include "vk/check.hpp"
+#include "vk/pipeline.hpp"
 
 namespace huygens::vk {
 namespace {
@@ -262,6 +265,7 @@ void Context::release() {
     if (device_) {
         vkDeviceWaitIdle(device_);
         if (commandPool_) vkDestroyCommandPool(device_, commandPool_, nullptr);
+        kept_.clear();  // the pipelines no Renderer holds any more
         vkDestroyDevice(device_, nullptr);
         device_ = VK_NULL_HANDLE;
         commandPool_ = VK_NULL_HANDLE;
@@ -356,6 +360,23 @@ std::size_t Context::pipelineCreationCount() const {
 std::vector<Context::PipelineCreation> Context::pipelineCreationsSince(std::size_t first) const {
     std::lock_guard lock(pipelinesMutex_);
     return {pipelines_.begin() + std::ptrdiff_t(std::min(first, pipelines_.size())), pipelines_.end()};
+}
+
+std::shared_ptr<const CompiledPipeline> Context::findPipeline(const std::string& key) const {
+    std::lock_guard lock(keptMutex_);
+    for (const auto& [k, pipeline] : kept_)
+        if (k == key) return pipeline;
+    return nullptr;
+}
+
+std::shared_ptr<const CompiledPipeline> Context::keepPipeline(const std::string& key,
+                                                              std::shared_ptr<const CompiledPipeline> pipeline) {
+    std::lock_guard lock(keptMutex_);
+    for (const auto& [k, existing] : kept_)
+        if (k == key) return existing;  // another thread made it first
+    if (kept_.size() >= kKeptPipelines) kept_.erase(kept_.begin());
+    kept_.emplace_back(key, pipeline);
+    return pipeline;
 }
 
 std::vector<std::string> Context::validationMessages() const {

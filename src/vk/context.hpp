@@ -5,6 +5,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <utility>
@@ -14,6 +15,8 @@
 #include "vk/handle.hpp"
 
 namespace huygens::vk {
+
+struct CompiledPipeline;
 
 class Context {
 public:
@@ -54,10 +57,19 @@ public:
     struct PipelineCreation {
         std::string shader;
         double milliseconds = 0.0;  // host wall time: interface check and vkCreateComputePipelines
+        bool reused = false;        // found among the pipelines made before (findPipeline)
     };
     void notePipelineCreation(PipelineCreation creation);
     std::size_t pipelineCreationCount() const;
     std::vector<PipelineCreation> pipelineCreationsSince(std::size_t first) const;
+
+    // Pipelines made on this context, by ComputePipeline's key (shader, layout,
+    // specialization): a second Renderer of the same scene and options compiles nothing.
+    // Kept until the context goes, or until kKeptPipelines newer ones are kept.
+    static constexpr std::size_t kKeptPipelines = 64;
+    std::shared_ptr<const CompiledPipeline> findPipeline(const std::string& key) const;
+    std::shared_ptr<const CompiledPipeline> keepPipeline(const std::string& key,
+                                                         std::shared_ptr<const CompiledPipeline> pipeline);
 
     std::vector<std::string> validationMessages() const;
     void recordValidationMessage(std::string message);
@@ -85,6 +97,8 @@ private:
     std::vector<std::string> messages_;
     mutable std::mutex pipelinesMutex_;
     std::vector<PipelineCreation> pipelines_;
+    mutable std::mutex keptMutex_;
+    std::vector<std::pair<std::string, std::shared_ptr<const CompiledPipeline>>> kept_;  // oldest first
 };
 
 // Device memory an allocation holds, released with it; movable like the handles.

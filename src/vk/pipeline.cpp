@@ -67,6 +67,85 @@ void checkInterface(const std::string& shader, const std::vector<Binding>& host,
     if (!problems.empty()) throw std::logic_error(shader + ": host and kernel interfaces differ: " + problems);
 }
 
+// Everything that makes two pipelines the same: shader, bindings (ids and kinds), push
+// constants, specialization.
+std::string pipelineKey(const std::string& shader, const std::vector<Binding>& sortedBindings,
+                        std::uint32_t pushConstantBytes, const std::vector<SpecializationConstant>& specialization) {
+    std::string key = shader;
+    key += "|push ";
+    key += std::to_string(pushConstantBytes);
+    key += "|bindings";
+    for (const Binding& b : sortedBindings) {
+        key += ' ';
+        key += std::to_string(b.id);
+        key += b.kind == DescriptorKind::TexelBuffer ? 't' : 's';
+    }
+    key += "|specialization";
+    for (const SpecializationConstant& c : specialization) {
+        key += ' ';
+        key += std::to_string(c.id);
+        key += '=';
+        key += std::to_string(c.value);
+    }
+    return key;
+}
+
+std::shared_ptr<const CompiledPipeline> compile(Context& context, std::span<const std::uint32_t> code,
+                                                const std::vector<Binding>& bindings, std::uint32_t pushConstantBytes,
+                                                const std::vector<SpecializationConstant>& specialization) {
+    auto made = std::make_shared<CompiledPipeline>();
+    VkDevice device = context.device();
+    VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    moduleInfo.codeSize = code.size_bytes();
+    moduleInfo.pCode = code.data();
+    VkShaderModule module = VK_NULL_HANDLE;
+    HUYGENS_VK(vkCreateShaderModule(device, &moduleInfo, nullptr, &module));
+    made->module = UniqueShaderModule(device, module);
+
+    const auto bindingCount = static_cast<std::uint32_t>(bindings.size());
+    std::vector<VkDescriptorSetLayoutBinding> layoutBindings(bindingCount);
+    for (std::uint32_t i = 0; i < bindingCount; ++i)
+        layoutBindings[i] = {bindings[i].id, descriptorType(bindings[i].kind), 1, VK_SHADER_STAGE_COMPUTE_BIT,
+                             nullptr};
+    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    setInfo.bindingCount = bindingCount;
+    setInfo.pBindings = layoutBindings.data();
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    HUYGENS_VK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout));
+    made->setLayout = UniqueDescriptorSetLayout(device, setLayout);
+
+    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushConstantBytes};
+    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layoutInfo.setLayoutCount = 1;
+    layoutInfo.pSetLayouts = &setLayout;
+    layoutInfo.pushConstantRangeCount = pushConstantBytes ? 1 : 0;
+    layoutInfo.pPushConstantRanges = &range;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    HUYGENS_VK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
+    made->layout = UniquePipelineLayout(device, layout);
+
+    std::vector<VkSpecializationMapEntry> entries(specialization.size());
+    std::vector<std::uint32_t> values(specialization.size());
+    for (std::uint32_t i = 0; i < entries.size(); ++i) {
+        entries[i] = {specialization[i].id, static_cast<std::uint32_t>(i * sizeof(std::uint32_t)),
+                      sizeof(std::uint32_t)};
+        values[i] = specialization[i].value;
+    }
+    VkSpecializationInfo specInfo{static_cast<std::uint32_t>(entries.size()), entries.data(),
+                                  values.size() * sizeof(std::uint32_t), values.data()};
+    VkComputePipelineCreateInfo pipelineInfo{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    pipelineInfo.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+    pipelineInfo.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    pipelineInfo.stage.module = made->module;
+    pipelineInfo.stage.pName = "main";
+    pipelineInfo.stage.pSpecializationInfo = entries.empty() ? nullptr : &specInfo;
+    pipelineInfo.layout = made->layout;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    HUYGENS_VK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline));
+    made->pipeline = UniquePipeline(device, pipeline);
+    return made;
+}
+
 }  // namespace
 
 ComputePipeline::ComputePipeline(Context& context, const PipelineDesc& desc)
@@ -83,61 +162,20 @@ ComputePipeline::ComputePipeline(Context& context, const PipelineDesc& desc)
     const auto code = embeddedSpirv(desc.shader);
     checkInterface(name_, layoutBindings_, pushConstantBytes_, reflectShader(name_, code));
 
-    VkDevice device = context.device();
-    VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-    moduleInfo.codeSize = code.size_bytes();
-    moduleInfo.pCode = code.data();
-    VkShaderModule module = VK_NULL_HANDLE;
-    HUYGENS_VK(vkCreateShaderModule(device, &moduleInfo, nullptr, &module));
-    module_ = UniqueShaderModule(device, module);
-
     const auto bindingCount = static_cast<std::uint32_t>(layoutBindings_.size());
-    std::vector<VkDescriptorSetLayoutBinding> layoutBindings(bindingCount);
     std::uint32_t texelCount = 0;
-    for (std::uint32_t i = 0; i < bindingCount; ++i) {
-        const Binding& b = layoutBindings_[i];
-        layoutBindings[i] = {b.id, descriptorType(b.kind), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+    for (const Binding& b : layoutBindings_)
         if (b.kind == DescriptorKind::TexelBuffer) ++texelCount;
-    }
-    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.bindingCount = bindingCount;
-    setInfo.pBindings = layoutBindings.data();
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    HUYGENS_VK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout));
-    setLayout_ = UniqueDescriptorSetLayout(device, setLayout);
-
-    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushConstantBytes_};
-    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layoutInfo.setLayoutCount = 1;
-    layoutInfo.pSetLayouts = &setLayout;
-    layoutInfo.pushConstantRangeCount = pushConstantBytes_ ? 1 : 0;
-    layoutInfo.pPushConstantRanges = &range;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    HUYGENS_VK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
-    layout_ = UniquePipelineLayout(device, layout);
-
-    std::vector<VkSpecializationMapEntry> entries(desc.specialization.size());
-    std::vector<std::uint32_t> values(desc.specialization.size());
-    for (std::uint32_t i = 0; i < entries.size(); ++i) {
-        entries[i] = {desc.specialization[i].id, static_cast<std::uint32_t>(i * sizeof(std::uint32_t)),
-                      sizeof(std::uint32_t)};
-        values[i] = desc.specialization[i].value;
-    }
-    VkSpecializationInfo specInfo{static_cast<std::uint32_t>(entries.size()), entries.data(),
-                                  values.size() * sizeof(std::uint32_t), values.data()};
-    VkComputePipelineCreateInfo pipelineInfo{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-    pipelineInfo.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-    pipelineInfo.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-    pipelineInfo.stage.module = module_;
-    pipelineInfo.stage.pName = "main";
-    pipelineInfo.stage.pSpecializationInfo = entries.empty() ? nullptr : &specInfo;
-    pipelineInfo.layout = layout_;
-    VkPipeline pipeline = VK_NULL_HANDLE;
-    HUYGENS_VK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline));
-    pipeline_ = UniquePipeline(device, pipeline);
+    const std::string key = pipelineKey(name_, layoutBindings_, pushConstantBytes_, desc.specialization);
+    compiled_ = context.findPipeline(key);
+    const bool reused = compiled_ != nullptr;
+    if (!reused) compiled_ = context.keepPipeline(key, compile(context, code, layoutBindings_, pushConstantBytes_,
+                                                                 desc.specialization));
     context.notePipelineCreation(
-        {name_, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count()});
+        {name_, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(), reused});
 
+    VkDevice device = context.device();
+    VkDescriptorSetLayout setLayout = compiled_->setLayout;
     if (bindingCount > 0) {
         std::vector<VkDescriptorPoolSize> sizes;
         if (bindingCount > texelCount) sizes.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, bindingCount - texelCount});
@@ -225,11 +263,12 @@ void ComputePipeline::dispatch(VkCommandBuffer commands, std::uint32_t groupsX, 
     if (groupsX > maxCount[0] || groupsY > maxCount[1] || groupsZ > maxCount[2])
         throw DeviceError(name_ + ": dispatch of " + std::to_string(groupsX) + "x" + std::to_string(groupsY) +
                           " workgroups exceeds the device limit");
-    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
-    if (set_) vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set_, 0, nullptr);
+    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, compiled_->pipeline);
+    if (set_)
+        vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, compiled_->layout, 0, 1, &set_, 0, nullptr);
     if (pushConstantBytes_) {
         if (!pushConstants) throw std::logic_error(name_ + ": push constants missing");
-        vkCmdPushConstants(commands, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushConstantBytes_, pushConstants);
+        vkCmdPushConstants(commands, compiled_->layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushConstantBytes_, pushConstants);
     }
     vkCmdDispatch(commands, groupsX, groupsY, groupsZ);
 }

@@ -6,6 +6,7 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -54,12 +55,23 @@ struct PipelineDesc {
     std::vector<SpecializationConstant> specialization;
 };
 
+// What vkCreateComputePipelines made for one shader, layout and specialization: shared
+// by every ComputePipeline of the same key (Context::findPipeline), each with its own
+// descriptor set.
+struct CompiledPipeline {
+    UniqueShaderModule module;
+    UniqueDescriptorSetLayout setLayout;
+    UniquePipelineLayout layout;
+    UniquePipeline pipeline;
+};
+
 class ComputePipeline {
 public:
     ComputePipeline() = default;
     // Throws std::logic_error naming the binding when desc and the kernel's SPIR-V differ
     // in a binding's id or kind, in the number of bindings, or in the push-constant size.
-    // Binds desc's buffers when it names every one.
+    // Binds desc's buffers when it names every one. A pipeline of the same shader, layout
+    // and specialization made earlier on the context is reused, not compiled again.
     ComputePipeline(Context& context, const PipelineDesc& desc);
 
     // Points each binding id at its buffer (whole buffer). Every binding of the layout
@@ -79,10 +91,7 @@ private:
     std::vector<Binding> layoutBindings_;  // ids and kinds, sorted by id
     std::vector<UniqueBufferView> views_;
     std::uint32_t pushConstantBytes_ = 0;
-    UniqueShaderModule module_;
-    UniqueDescriptorSetLayout setLayout_;
-    UniquePipelineLayout layout_;
-    UniquePipeline pipeline_;
+    std::shared_ptr<const CompiledPipeline> compiled_;
     UniqueDescriptorPool pool_;
     VkDescriptorSet set_ = VK_NULL_HANDLE;
 };

@@ -219,6 +219,8 @@ TEST(Cli, AbsurdResamplingOptionsAreOneLine) {
     expectOneLineError(run("render --neighbours 40" + out), "--neighbours");
     expectOneLineError(run("render --bias maybe" + out), "maybe");
     expectOneLineError(run("render --target light" + out), "light");
+    expectOneLineError(run("render --history forever" + out), "forever");
+    expectOneLineError(run("render --radius 30" + out), "--radius");
     expectOneLineError(run("render --jitter sometimes" + out), "sometimes");
     expectOneLineError(run("render --orbit 1000" + out), "--orbit");
     expectOneLineError(run("render --frames 2 -o " + scratch("f_%d_%d.exr").string()), "%d");

@@ -223,7 +223,7 @@ TEST_F(TexturedLightTest, ResampledLightSamplesKeepTheirTexels) {
     // what a reused sample contributes, not of how far it travels. 256 frames: at 64 one
     // band strays by up to 5% (measured).
     options.resampling.historyCap = 1.0f;
-    options.resampling.radius = 3.0f;
+    options.resampling.radius = 3.0f / kSize;  // 3 px
     Renderer renderer(engine(), s, options);
     for (int f = 0; f < options.frames; ++f) renderer.renderFrame();
     EXPECT_EQ(renderer.statistics().invalidBeams, 0u);

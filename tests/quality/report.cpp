@@ -100,7 +100,7 @@ void plotConvergence(const fs::path& file, const std::string& scene,
 void SceneReport::write(const fs::path& dir) const {
     writePngPreview(dir / (scene_ + "-panel.png"), sideBySide(panels_));
     std::ofstream table(dir / (scene_ + ".md"));
-    table << "# " << scene_ << " (128x128, last of 16 frames at 1 spp unless named)\n\n";
+    table << "# " << scene_ << " (" << title_ << ")\n\n";
     table << "Panel left to right:";
     for (const auto& [name, image] : panels_) table << " " << name << ";";
     table << "\n\n| run | PSNR (dB) | SSIM | RMAE | mean ratio |\n|---|---|---|---|---|\n";

@@ -16,8 +16,11 @@ void appendLine(const std::filesystem::path& file, const std::string& line);
 
 class SceneReport {
 public:
-    explicit SceneReport(std::string scene) : scene_(std::move(scene)) {}
+    // `title`: what the table's rows are (size, frames, seeds).
+    SceneReport(std::string scene, std::string title) : scene_(std::move(scene)), title_(std::move(title)) {}
     void add(const std::string& name, Image image, const Image& reference);
+    void addRow(const std::string& name, const metrics::Scores& scores) { rows_.emplace_back(name, scores); }
+    void addPanel(const std::string& name, Image image) { panels_.emplace_back(name, std::move(image)); }
     void addReference(Image reference) { panels_.emplace_back("reference", std::move(reference)); }
     void addConvergence(int spp, const metrics::Scores& scores) { convergence_.emplace_back(spp, scores); }
     metrics::Scores scores(const std::string& name) const;
@@ -26,7 +29,7 @@ public:
     void write(const std::filesystem::path& dir) const;
 
 private:
-    std::string scene_;
+    std::string scene_, title_;
     std::vector<std::pair<std::string, Image>> panels_;
     std::vector<std::pair<std::string, metrics::Scores>> rows_;
     std::vector<std::pair<int, metrics::Scores>> convergence_;

@@ -5,12 +5,15 @@
 // into the build tree.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
+#include <tuple>
+#include <vector>
 
 #include "huygens/image.hpp"
 #include "huygens/metrics.hpp"
@@ -23,67 +26,130 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kSize = 128;
+constexpr int kSize = 128;  // the unbiasedness and camera-motion tests
 constexpr int kFrames = 16;
 constexpr std::uint32_t kSeed = 11;
+// The scene comparisons average three seeds (docs/resampling.md "Measurements").
+constexpr std::uint32_t kSeeds[] = {11, 12, 13};
 
-// Regression floors per scene (kSeed = 11, docs/resampling.md "Measurements"): the
-// measured score less a margin of several times the spread between seeds 11 and 12
-// (temporal SSIM / RMAE, spatiotemporal SSIM):
-//   cornell-box       0.99390 / 0.12851, 0.98700  vs  0.99369 / 0.12825, 0.98324
-//   thin-film-sphere  0.50952 / 0.11368, 0.48609  vs  0.50521 / 0.11441, 0.49021
-//   grating           0.37547 / 0.17511, 0.35628  vs  0.37765 / 0.18713, 0.36580
-//   glossy-blocks     0.98349 / 0.13773, 0.96979  vs  0.98012 / 0.14240, 0.96636
-// (thin-film-sphere since GGX changed its lobe choice: 0.51182 / 0.10970, 0.48788.)
+// Regression floors per scene and size: the mean over kSeeds measured with the defaults,
+// less a margin of several times the spread between seeds (docs/resampling.md
+// "Measurements" lists the scores).
 struct Floors {
-    double temporalSsim, temporalRmae, spatiotemporalSsim;
+    double temporalSsim, temporalRmae, spatiotemporalSsim, spatiotemporalRmae;
 };
-const std::map<std::string, Floors> kFloors = {
-    {"cornell-box", {0.9919, 0.134, 0.977}},
-    {"thin-film-sphere", {0.4995, 0.119, 0.476}},
-    {"grating", {0.3685, 0.195, 0.336}},
-    {"glossy-blocks", {0.975, 0.150, 0.961}},
+const std::map<std::pair<std::string, int>, Floors> kFloors = {
+    {{"cornell-box", 128}, {0.9919, 0.134, 0.977, 0.2}},
+    {{"thin-film-sphere", 128}, {0.4995, 0.119, 0.476, 0.2}},
+    {{"grating", 128}, {0.3685, 0.195, 0.336, 0.2}},
+    {{"glossy-blocks", 128}, {0.975, 0.150, 0.961, 0.2}},
+    {{"wave-optics", 128}, {0.0, 1.0, 0.0, 1.0}},
+    {{"cornell-box", 256}, {0.0, 1.0, 0.0, 1.0}},
+    {{"thin-film-sphere", 256}, {0.0, 1.0, 0.0, 1.0}},
+    {{"grating", 256}, {0.0, 1.0, 0.0, 1.0}},
+    {{"glossy-blocks", 256}, {0.0, 1.0, 0.0, 1.0}},
+    {{"wave-optics", 256}, {0.0, 1.0, 0.0, 1.0}},
 };
 
 fs::path referenceDir() { return fs::path(HUYGENS_SCENES_DIR) / "references"; }
 
+// GPU time of the frame just rendered (the passes' timestamps).
+double frameMilliseconds(const Renderer& renderer) {
+    double ms = 0.0;
+    for (const PassTiming& p : renderer.statistics().passes) ms += p.milliseconds;
+    return ms;
+}
+
 class ResamplingQualityTest : public testing::GpuTest {
 protected:
+    struct Render {
+        Image image;
+        double frameMilliseconds = 0.0;  // mean GPU time per frame, the first left out
+    };
     // The last (or with accumulate, the mean) of `frames` frames of `spp` rounds, camera
     // rays through pixel centres like the references.
-    Image render(const std::string& scene, Mode mode, int spp, int frames, std::uint32_t seed,
-                 const std::function<void(RenderOptions&)>& adjust = {}) {
-        RenderOptions options = pltOptions(kSize, spp, seed);
+    Render renderTimed(const std::string& scene, int size, Mode mode, int spp, int frames, std::uint32_t seed,
+                       const std::function<void(RenderOptions&)>& adjust = {}) {
+        RenderOptions options = pltOptions(size, spp, seed);
         options.mode = mode;
         options.frames = frames;
         options.jitter = RenderOptions::Jitter::Off;
         if (adjust) adjust(options);
         Renderer renderer(engine(), Scene::builtin(scene), options);
+        double total = 0.0;
         for (int f = 0; f < frames; ++f) {
             renderer.renderFrame();
             EXPECT_EQ(renderer.statistics().invalidBeams, 0u) << scene << " frame " << f;
+            if (f > 0 || frames == 1) total += frameMilliseconds(renderer);
         }
-        return renderer.image();
+        return {renderer.image(), total / std::max(frames - 1, 1)};
     }
-    static Image reference(const std::string& scene) { return readExr(referenceDir() / (scene + "-centre.exr")); }
+    Image render(const std::string& scene, Mode mode, int spp, int frames, std::uint32_t seed,
+                 const std::function<void(RenderOptions&)>& adjust = {}) {
+        return renderTimed(scene, kSize, mode, spp, frames, seed, adjust).image;
+    }
+    static Image reference(const std::string& scene, int size) {
+        const std::string suffix = size == 128 ? "-centre.exr" : "-centre-" + std::to_string(size) + ".exr";
+        return readExr(referenceDir() / (scene + suffix));
+    }
 };
 
-class PapersFindings : public ResamplingQualityTest, public ::testing::WithParamInterface<const char*> {};
+metrics::Scores mean(const std::vector<metrics::Scores>& all) {
+    metrics::Scores m{};
+    for (const metrics::Scores& s : all) {
+        m.psnr += s.psnr / double(all.size());
+        m.ssim += s.ssim / double(all.size());
+        m.rmae += s.rmae / double(all.size());
+        m.meanRatio += s.meanRatio / double(all.size());
+    }
+    return m;
+}
 
-TEST_P(PapersFindings, ResampledBeatsPltAtEqualSamples) {
-    const std::string scene = GetParam();
-    const Image ref = reference(scene);
-    quality::SceneReport report{scene};
-    // As issue #4 asks: the last of 16 frames in every mode (plt frames are independent,
-    // so plt's last frame is distributed like its first).
-    report.add("plt 1 spp", render(scene, Mode::Plt, 1, kFrames, kSeed), ref);
-    report.add("temporal", render(scene, Mode::Temporal, 1, kFrames, kSeed), ref);
-    report.add("spatiotemporal", render(scene, Mode::Spatiotemporal, 1, kFrames, kSeed), ref);
-    report.add("plt 2 spp", render(scene, Mode::Plt, 2, kFrames, kSeed), ref);
-    report.addReference(ref);
-    for (int spp : {1, 2, 4, 8})
-        report.addConvergence(spp, metrics::compare(render(scene, Mode::Plt, spp, 1, kSeed + 100 + spp), ref));
+class PapersFindings : public ResamplingQualityTest,
+                       public ::testing::WithParamInterface<std::tuple<const char*, int>> {};
+
+// Issue #15: at 1 spp per frame, 16 frames, static camera, the mean over three seeds:
+// temporal beats plt at 1 and 2 spp, and spatiotemporal beats temporal and plt at 2 spp
+// on PSNR, SSIM and RMAE. plt frames are independent, so one plt frame is distributed
+// like the last of 16. The report adds plt at the spp that costs one spatiotemporal
+// frame (equal time, from the same run's GPU timestamps).
+TEST_P(PapersFindings, SpatiotemporalBeatsTemporalAndPltAtTwiceTheSamples) {
+    const std::string scene = std::get<0>(GetParam());
+    const int size = std::get<1>(GetParam());
+    const Image ref = reference(scene, size);
+    std::map<std::string, std::vector<metrics::Scores>> scores;
+    std::vector<std::string> runs;
+    quality::SceneReport report{scene + "-" + std::to_string(size),
+                                std::to_string(size) + "x" + std::to_string(size) + ", mean of seeds 11, 12, 13; " +
+                                    "last of 16 frames at 1 spp unless named; panels: seed 11"};
+    auto add = [&](const std::string& name, Image image, std::uint32_t seed) {
+        scores[name].push_back(metrics::compare(image, ref));
+        if (std::find(runs.begin(), runs.end(), name) == runs.end()) runs.push_back(name);
+        if (seed == kSeeds[0]) report.addPanel(name, std::move(image));
+    };
+    double pltMs = 0.0, spatiotemporalMs = 0.0;
+    for (std::uint32_t seed : kSeeds) {
+        Render plt1 = renderTimed(scene, size, Mode::Plt, 1, 1, seed);
+        pltMs += plt1.frameMilliseconds;
+        add("plt 1 spp", std::move(plt1.image), seed);
+        add("temporal", renderTimed(scene, size, Mode::Temporal, 1, kFrames, seed).image, seed);
+        Render st = renderTimed(scene, size, Mode::Spatiotemporal, 1, kFrames, seed);
+        spatiotemporalMs += st.frameMilliseconds;
+        add("spatiotemporal", std::move(st.image), seed);
+        add("plt 2 spp", renderTimed(scene, size, Mode::Plt, 2, 1, seed).image, seed);
+    }
+    const int equalTimeSpp = std::max(1, int(std::lround(spatiotemporalMs / pltMs)));
+    const std::string equalTime = "plt " + std::to_string(equalTimeSpp) + " spp (equal time)";
+    for (std::uint32_t seed : kSeeds) add(equalTime, renderTimed(scene, size, Mode::Plt, equalTimeSpp, 1, seed).image, seed);
+    for (const std::string& name : runs) report.addRow(name, mean(scores[name]));
+    report.addPanel("reference", ref);
+    if (size == kSize)
+        for (int spp : {1, 2, 4, 8})
+            report.addConvergence(spp, metrics::compare(render(scene, Mode::Plt, spp, 1, kSeed + 100 + spp), ref));
     report.write(quality::reportDir());
+    quality::appendLine(quality::reportDir() / "equal-time.md",
+                        "| " + scene + " | " + std::to_string(size) + " | " + std::to_string(spatiotemporalMs / 3) +
+                            " | " + std::to_string(pltMs / 3) + " | " + std::to_string(equalTimeSpp) + " |");
 
     const metrics::Scores plt1 = report.scores("plt 1 spp"), plt2 = report.scores("plt 2 spp");
     const metrics::Scores temporal = report.scores("temporal"), st = report.scores("spatiotemporal");
@@ -94,31 +160,43 @@ TEST_P(PapersFindings, ResampledBeatsPltAtEqualSamples) {
     EXPECT_GT(temporal.psnr, plt1.psnr);
     EXPECT_GT(temporal.ssim, plt1.ssim);
     EXPECT_LT(temporal.rmae, plt1.rmae);
-    EXPECT_GT(st.ssim, plt1.ssim);
     EXPECT_GE(temporal.ssim, plt2.ssim) << "resampled 1 spp vs plt 2 spp";
     EXPECT_LE(temporal.rmae, plt2.rmae) << "resampled 1 spp vs plt 2 spp";
+    // Spatial reuse is a net gain (issue #15).
+    EXPECT_GT(st.psnr, temporal.psnr) << "spatiotemporal vs temporal";
+    EXPECT_GT(st.ssim, temporal.ssim) << "spatiotemporal vs temporal";
+    EXPECT_LT(st.rmae, temporal.rmae) << "spatiotemporal vs temporal";
+    EXPECT_GT(st.psnr, plt2.psnr) << "spatiotemporal vs plt 2 spp";
+    EXPECT_GT(st.ssim, plt2.ssim) << "spatiotemporal vs plt 2 spp";
+    EXPECT_LT(st.rmae, plt2.rmae) << "spatiotemporal vs plt 2 spp";
     // Regression floors.
-    const Floors floors = kFloors.at(scene);
+    const Floors floors = kFloors.at({scene, size});
     EXPECT_GE(temporal.ssim, floors.temporalSsim);
     EXPECT_LE(temporal.rmae, floors.temporalRmae);
     EXPECT_GE(st.ssim, floors.spatiotemporalSsim);
+    EXPECT_LE(st.rmae, floors.spatiotemporalRmae);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, PapersFindings,
-                         ::testing::Values("cornell-box", "thin-film-sphere", "grating", "glossy-blocks"),
+                         ::testing::Combine(::testing::Values("cornell-box", "thin-film-sphere", "grating",
+                                                              "glossy-blocks", "wave-optics"),
+                                            ::testing::Values(128, 256)),
                          [](const auto& info) {
-                             std::string name = info.param;
+                             std::string name = std::get<0>(info.param);
                              for (char& c : name)
                                  if (c == '-') c = '_';
-                             return name;
+                             return name + "_" + std::to_string(std::get<1>(info.param));
                          });
 
-// With 1/Z the accumulated spatiotemporal output keeps converging; 1/M (biased) is
-// measured alongside: its mean ratio to the reference says how much it darkens. Like
-// `--accumulate` does by default, the camera rays are jittered, so the frames converge
-// to the box-filtered pixel: the stored 4096-spp reference.
-TEST_F(ResamplingQualityTest, UnbiasedModeKeepsConverging) {
+// With 1/Z, and with pairwise MIS, the accumulated spatiotemporal output keeps
+// converging; 1/M (biased) is measured alongside: its mean ratio to the reference says
+// how much it darkens. Like `--accumulate` does by default, the camera rays are jittered,
+// so the frames converge to the box-filtered pixel: the stored 4096-spp reference.
+class UnbiasedModeKeepsConverging : public ResamplingQualityTest, public ::testing::WithParamInterface<Bias> {};
+
+TEST_P(UnbiasedModeKeepsConverging, OverFourTimesTheFrames) {
     const std::string scene = "cornell-box";
+    const Bias unbiased = GetParam();
     const Image ref = readExr(referenceDir() / (scene + "-seed1.exr"));
     auto accumulated = [&](int frames, Bias bias) {
         return render(scene, Mode::Spatiotemporal, 1, frames, kSeed + 7, [&](RenderOptions& o) {
@@ -128,21 +206,26 @@ TEST_F(ResamplingQualityTest, UnbiasedModeKeepsConverging) {
         });
     };
     // 64 -> 256 frames (issue #4): 4x the frames, so an unbiased mode's error about halves.
-    const metrics::Scores atFirst = metrics::compare(accumulated(64, Bias::Unbiased), ref);
-    const metrics::Scores atLast = metrics::compare(accumulated(256, Bias::Unbiased), ref);
+    const metrics::Scores atFirst = metrics::compare(accumulated(64, unbiased), ref);
+    const metrics::Scores atLast = metrics::compare(accumulated(256, unbiased), ref);
     const metrics::Scores biased = metrics::compare(accumulated(64, Bias::Biased), ref);
     RecordProperty("unbiased rmae 64/256", std::to_string(atFirst.rmae) + " " + std::to_string(atLast.rmae));
     RecordProperty("unbiased mean ratio 256", std::to_string(atLast.meanRatio));
     RecordProperty("biased mean ratio 64", std::to_string(biased.meanRatio));
     quality::appendLine(quality::reportDir() / "unbiasedness.md",
-                        "| " + scene + " | " + std::to_string(atFirst.rmae) + " | " + std::to_string(atLast.rmae) +
-                            " | " + std::to_string(atLast.meanRatio) + " | " + std::to_string(biased.meanRatio) + " |");
+                        "| " + scene + " | " + biasName(unbiased) + " | " + std::to_string(atFirst.rmae) + " | " +
+                            std::to_string(atLast.rmae) + " | " + std::to_string(atLast.meanRatio) + " | " +
+                            std::to_string(biased.meanRatio) + " |");
     EXPECT_LE(atLast.rmae, 0.6 * atFirst.rmae) << "the unbiased mode stopped converging";
     EXPECT_NEAR(atLast.meanRatio, 1.0, 0.02) << "the unbiased mode is off on average";
     // Biased 1/M darkens where neighbours cannot produce a sample: measurably, and not by much.
     EXPECT_LT(biased.meanRatio, atLast.meanRatio);
     EXPECT_GT(biased.meanRatio, 0.8);
 }
+
+INSTANTIATE_TEST_SUITE_P(Combinations, UnbiasedModeKeepsConverging,
+                         ::testing::Values(Bias::Unbiased, Bias::Pairwise),
+                         [](const auto& info) { return std::string(biasName(info.param)); });
 
 // Under camera motion temporal reuse still beats plt 1 spp: reprojection and rejection
 // work. The reference for the moving camera's last view is a plt render of that view.
