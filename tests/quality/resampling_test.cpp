@@ -38,12 +38,19 @@ constexpr std::uint32_t kSeeds[] = {11, 12, 13};
 struct Floors {
     double temporalSsim, temporalRmae, spatiotemporalSsim, spatiotemporalRmae;
 };
+// Measured means ± the range between seeds (temporal SSIM / RMAE; spatiotemporal):
+//   cornell-box 128       0.9935±0.0009 / 0.1290±0.0021; 0.9956±0.0005 / 0.1114±0.0017
+//   thin-film-sphere 128  0.5068±0.0084 / 0.1121±0.0040; 0.5273±0.0095 / 0.1065±0.0040
+//   grating 128           0.3744±0.0077 / 0.1788±0.0128; 0.3911±0.0097 / 0.1724±0.0157
+//   glossy-blocks 128     0.9810±0.0040 / 0.1404±0.0047; 0.9839±0.0042 / 0.1385±0.0057
+//   wave-optics 128       0.4488±0.0055 / 0.1243±0.0157; 0.4695±0.0089 / 0.1171±0.0110
+// The floors: the mean less twice the range (at least 0.2 % of SSIM, 2 % of RMAE).
 const std::map<std::pair<std::string, int>, Floors> kFloors = {
-    {{"cornell-box", 128}, {0.9919, 0.134, 0.977, 0.2}},
-    {{"thin-film-sphere", 128}, {0.4995, 0.119, 0.476, 0.2}},
-    {{"grating", 128}, {0.3685, 0.195, 0.336, 0.2}},
-    {{"glossy-blocks", 128}, {0.975, 0.150, 0.961, 0.2}},
-    {{"wave-optics", 128}, {0.0, 1.0, 0.0, 1.0}},
+    {{"cornell-box", 128}, {0.9915, 0.1332, 0.9936, 0.1148}},
+    {{"thin-film-sphere", 128}, {0.4899, 0.1201, 0.5083, 0.1146}},
+    {{"grating", 128}, {0.3589, 0.2045, 0.3717, 0.2038}},
+    {{"glossy-blocks", 128}, {0.9731, 0.1497, 0.9756, 0.1499}},
+    {{"wave-optics", 128}, {0.4379, 0.1557, 0.4516, 0.1390}},
     {{"cornell-box", 256}, {0.0, 1.0, 0.0, 1.0}},
     {{"thin-film-sphere", 256}, {0.0, 1.0, 0.0, 1.0}},
     {{"grating", 256}, {0.0, 1.0, 0.0, 1.0}},
@@ -138,10 +145,15 @@ TEST_P(PapersFindings, SpatiotemporalBeatsTemporalAndPltAtTwiceTheSamples) {
         add("spatiotemporal", std::move(st.image), seed);
         add("plt 2 spp", renderTimed(scene, size, Mode::Plt, 2, 1, seed).image, seed);
     }
+    // plt 1 and 2 spp are rendered already; only a higher count needs new renders.
     const int equalTimeSpp = std::max(1, int(std::lround(spatiotemporalMs / pltMs)));
     const std::string equalTime = "plt " + std::to_string(equalTimeSpp) + " spp (equal time)";
-    for (std::uint32_t seed : kSeeds) add(equalTime, renderTimed(scene, size, Mode::Plt, equalTimeSpp, 1, seed).image, seed);
+    if (equalTimeSpp > 2)
+        for (std::uint32_t seed : kSeeds)
+            add(equalTime, renderTimed(scene, size, Mode::Plt, equalTimeSpp, 1, seed).image, seed);
     for (const std::string& name : runs) report.addRow(name, mean(scores[name]));
+    if (equalTimeSpp <= 2)
+        report.addRow(equalTime, mean(scores[equalTimeSpp == 1 ? "plt 1 spp" : "plt 2 spp"]));
     report.addPanel("reference", ref);
     if (size == kSize)
         for (int spp : {1, 2, 4, 8})
