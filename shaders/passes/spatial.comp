@@ -103,15 +103,16 @@ void main() {
     if (kSpatialBias != kBiasPairwise) streamSource(merge, 0, ownTarget * own.h.W * ownM, 0.0);
     for (uint s = 0u; s < nb.count; ++s) {
         uint qIndex = nb.pixels[s];
-        Reservoir neighbour = loadFrom(store, qIndex);
+        // Moved here in place: the move changes x1 and the beams, not W, M or the target
+        // cached at the neighbour.
+        Reservoir moved = loadFrom(store, qIndex);
         float jacobian;
-        Reservoir moved = neighbour;
         float target = movedTarget(moved, rc, truncated, jacobian);
-        float w = target * neighbour.h.W * jacobian;
+        float w = target * moved.h.W * jacobian;
         if (kSpatialBias == kBiasPairwise) {
             // Densities in the receiver's domain: the neighbour's p̂ / |J| against ours.
-            float share = neighbour.h.M / M;
-            w *= share * balance(nb.M, neighbour.h.targetValue, ownM, target * jacobian);
+            float share = moved.h.M / M;
+            w *= share * balance(nb.M, moved.h.targetValue, ownM, target * jacobian);
             // Our sample at the neighbour: its density there, for our own weight.
             GBufferTexel gq = gbuffer[qIndex];
             Receiver rq = receiverAt(gq, cameraPosition(gq.position));
@@ -120,7 +121,7 @@ void main() {
             float ownTargetThere = ownTarget > 0.0 ? movedTarget(ownThere, rq, truncated, ownJacobian) : 0.0;
             ownMis += share * balance(ownM, ownTarget, nb.M, ownTargetThere * ownJacobian);
         } else {
-            w *= neighbour.h.M;
+            w *= moved.h.M;
         }
         if (streamSource(merge, int(s + 1u), w, nextRandom(rng))) {
             chosen = moved;

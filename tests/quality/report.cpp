@@ -110,12 +110,21 @@ void SceneReport::write(const fs::path& dir) const {
                       s.meanRatio);
         table << line;
     }
+    if (!seeds_.empty()) {
+        table << "\n## per seed\n\n| run | seed | PSNR (dB) | SSIM | RMAE |\n|---|---|---|---|---|\n";
+        for (const SeedRow& r : seeds_) {
+            std::snprintf(line, sizeof(line), "| %s | %u | %.3f | %.5f | %.4f |\n", r.name.c_str(), r.seed,
+                          r.scores.psnr, r.scores.ssim, r.scores.rmae);
+            table << line;
+        }
+    }
+    if (convergence_.empty()) return;
     table << "\n## plt convergence\n\n| spp | PSNR | SSIM | RMAE |\n|---|---|---|---|\n";
     for (const auto& [spp, s] : convergence_) {
         std::snprintf(line, sizeof(line), "| %d | %.3f | %.5f | %.4f |\n", spp, s.psnr, s.ssim, s.rmae);
         table << line;
     }
-    if (!convergence_.empty()) plotConvergence(dir / (scene_ + "-convergence.png"), scene_, convergence_);
+    plotConvergence(dir / (scene_ + "-convergence.png"), scene_, convergence_);
 }
 
 }  // namespace huygens::quality

@@ -131,6 +131,7 @@ TEST_P(PapersFindings, SpatiotemporalBeatsTemporalAndPltAtTwiceTheSamples) {
                                     "last of 16 frames at 1 spp unless named; panels: seed 11"};
     auto add = [&](const std::string& name, Image image, std::uint32_t seed) {
         scores[name].push_back(metrics::compare(image, ref));
+        report.addSeed(name, seed, scores[name].back());
         if (std::find(runs.begin(), runs.end(), name) == runs.end()) runs.push_back(name);
         if (seed == kSeeds[0]) report.addPanel(name, std::move(image));
     };
