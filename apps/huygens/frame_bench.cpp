@@ -17,6 +17,7 @@ struct Run {
     int spp;
     bool specialize = true;  // RenderOptions::specializeShaders
     bool gratingConnections = true;
+    Bias bias = ResamplingOptions{}.bias;
 };
 
 // GPU milliseconds per pass group of the last frame (best of the repeats), after a
@@ -33,6 +34,7 @@ std::map<std::string, double> timeFrame(Engine& engine, const Scene& scene, cons
     options.jitter = RenderOptions::Jitter::Off;
     options.specializeShaders = run.specialize;
     options.gratingConnections = run.gratingConnections;
+    options.resampling.bias = run.bias;
     Renderer renderer(engine, scene, options);
     renderer.renderFrame();
     std::map<std::string, double> best;
@@ -84,16 +86,19 @@ void benchFrames(Engine& engine, const FrameBenchArgs& args) {
     const Scene scene = loadSceneFile(args.scene);
     std::printf("frame benchmark: %s, %dx%d, device %s (GPU timestamps, ms)\n", scene.name.c_str(), args.width,
                 args.height, engine.device().name.c_str());
-    const Run runs[] = {
-        {"plt 1 spp", Mode::Plt, 1}, {"plt 2 spp", Mode::Plt, 2}, {"spatiotemporal 1 spp", Mode::Spatiotemporal, 1}};
+    // The last row: the same spatiotemporal frame combined by 1/Z instead of pairwise MIS.
+    const Run runs[] = {{"plt 1 spp", Mode::Plt, 1},
+                        {"plt 2 spp", Mode::Plt, 2},
+                        {"spatiotemporal 1 spp", Mode::Spatiotemporal, 1},
+                        {"  ... with 1/Z", Mode::Spatiotemporal, 1, true, true, Bias::Unbiased}};
     const char* groups[] = {"gbuffer", "sample+solve", "temporal", "spatial", "final", "accumulate", "frame"};
     std::printf("%-22s", "run");
     for (const char* g : groups) std::printf(" %12s", g);
     std::printf("\n");
     std::vector<BufferInfo> buffers;
     SceneStatistics sceneStatistics;
-    double frame[3] = {0, 0, 0};
-    for (int i = 0; i < 3; ++i) {
+    double frame[4] = {0, 0, 0, 0};
+    for (int i = 0; i < 4; ++i) {
         auto times = timeFrame(engine, scene, args, runs[i], i == 2 ? &buffers : nullptr, &sceneStatistics);
         std::printf("%-22s", runs[i].name);
         for (const char* g : groups) std::printf(" %12.2f", times.count(g) ? times[g] : 0.0);
@@ -117,6 +122,7 @@ void benchFrames(Engine& engine, const FrameBenchArgs& args) {
     std::printf("\nratios (paper: 1.35x, 0.70x, ~90 B):\n");
     std::printf("  spatiotemporal 1 spp / plt 1 spp   %6.2fx\n", frame[2] / frame[0]);
     std::printf("  spatiotemporal 1 spp / plt 2 spp   %6.2fx\n", frame[2] / frame[1]);
+    std::printf("  the same with 1/Z                  %6.2fx, %.2fx\n", frame[3] / frame[0], frame[3] / frame[1]);
     std::printf("  bytes per stored beam (both reservoir buffers, K + 1 = %d)  %6.1f B (one buffer: %.1f B)\n",
                 defaults.resampling.beamsPerPixel + 1, double(reservoirBytes) / beams,
                 double(reservoirBytes) / beams / 2.0);

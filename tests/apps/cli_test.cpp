@@ -126,6 +126,17 @@ TEST(Cli, StartupBenchmarkNamesEachPipeline) {
         EXPECT_NE(r.output.find(line), std::string::npos) << line << " missing in:\n" << r.output;
 }
 
+// `huygens bench SCENE` prints the paper's Table 1: a row per run and pass group, the
+// buffers, and the ratios, for pairwise MIS and for 1/Z.
+TEST(Cli, FrameBenchmarkPrintsTheRatios) {
+    const Result r = run("bench builtin:cornell-box --width 16 --height 16 --repeats 1 --validation");
+    EXPECT_EQ(r.status, 0) << r.output;
+    for (const char* line : {"plt 1 spp", "plt 2 spp", "spatiotemporal 1 spp", "... with 1/Z", "spatial",
+                             "reservoirs A beams", "spatiotemporal 1 spp / plt 1 spp",
+                             "spatiotemporal 1 spp / plt 2 spp", "the same with 1/Z", "bytes per stored beam"})
+        EXPECT_NE(r.output.find(line), std::string::npos) << line << " missing in:\n" << r.output;
+}
+
 TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
     const std::string out = " -o " + scratch("bad.exr").string();
     expectOneLineError(run("render /no/such/scene.gltf" + out), "/no/such/scene.gltf");
