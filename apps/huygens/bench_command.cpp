@@ -96,7 +96,7 @@ Command addBenchCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("bench", "Benchmarks (GPU timestamps); see docs/performance.md");
     cmd->add_option("scene", args->scene,
                     "Frame benchmark of this scene (file or builtin:NAME): per-pass times of plt "
-                    "1 and 2 spp and spatiotemporal 1 spp, buffer bytes, ratios");
+                    "1 and 2 spp and spatiotemporal 1 spp (pairwise MIS, and 1/Z), buffer bytes, ratios");
     cmd->add_flag("--frame", args->frame, "Frame benchmark of the default scene");
     cmd->add_flag("--specialization", args->specialization,
                   "plt frame of the scene (default: the default scene) with pipelines specialized for its features "
