@@ -141,6 +141,9 @@ ReservoirStore spatialStore(ResampleConstants rs, uint layer) {
 ReservoirHeader loadHeaderFrom(ReservoirStore s, uint pixel) {
     return HeaderRef(s.headers + uint64_t(pixel) * kHeaderBytes).header;
 }
+void storeHeaderTo(ReservoirStore s, uint pixel, ReservoirHeader h) {
+    HeaderRef(s.headers + uint64_t(pixel) * kHeaderBytes).header = h;
+}
 Reservoir loadFrom(ReservoirStore s, uint pixel) { return loadReservoir(s.headers, s.beams, pixel, s.beamsPerPixel); }
 void storeTo(ReservoirStore s, uint pixel, Reservoir r) { storeReservoir(s.headers, s.beams, pixel, s.beamsPerPixel, r); }
 

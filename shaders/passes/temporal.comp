@@ -23,9 +23,19 @@ void main() {
     uint layer = tile.resample;
     Reservoir current = loadFrom(currentStore(resampling, layer), index);
     GBufferTexel g = gbuffer[index];
-    if (g.material == kInvalidIndex || resampling.historyValid == 0u) return;
+    if (g.material == kInvalidIndex) return;
     Receiver rc = receiverAt(g, cameraPosition(g.position));
     if (!receiverResamples(rc)) return;
+    // The candidate was drawn at the sample pass's x1, whose barycentrics the path buffer
+    // keeps at 16 bits: it is the g-buffer's x1 to that precision. Every later pass (and
+    // the next frame, as history) compares receivers by position, and a sample that may
+    // only stay (x2 not rough) would look moved by the rounding: 1/Z would then leave the
+    // history out of Z and brighten (+9 % after 16 frames on a glTF Cornell box whose
+    // walls are glossy). So the candidate's receiver is the g-buffer's.
+    current.h.x1 = rc.position;
+    current.h.n1 = packDirection(rc.normal);
+    storeHeaderTo(currentStore(resampling, layer), index, current.h);
+    if (resampling.historyValid == 0u) return;
 
     ivec2 previous = ivec2(floor(g.prevPixel));
     if (any(lessThan(previous, ivec2(0))) || any(greaterThanEqual(previous, ivec2(frame.dispatch.imageSize)))) return;

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "huygens/renderer.hpp"
 #include "support/gpu_test.hpp"
@@ -100,6 +102,41 @@ TEST_P(RealScenesTest, RendersInTheResamplingModesCleanlyAndLit) {
         const double lit = objectLuminance(image);
         RecordProperty(std::string(modeName(mode)) + "_object_luminance", std::to_string(lit));
         EXPECT_GE(lit, kLitFloor) << "the object is dark in " << modeName(mode) << ": " << path;
+    }
+}
+
+// The mean of the image after 16 frames of temporal and spatiotemporal reuse is plt's
+// (static camera, pixel-centre rays), on a Cornell box made elsewhere whose walls are
+// glossy: their samples may only stay at their receiver, which 1/Z once undercounted
+// (+9 %, docs/resampling.md "Known problems").
+class RealSceneMeanTest : public testing::GpuTest {};
+
+TEST_F(RealSceneMeanTest, ResamplingKeepsTheMeanOnAGlossyCornellBox) {
+    const std::filesystem::path path = resolve("shared:CornellBox_bevy/CornellBox.glb");
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present (../shared missing)";
+    const Scene scene = Scene::load(path);
+    auto meanOf = [&](Mode mode, int spp, int frames) {
+        RenderOptions options;
+        options.width = options.height = 64;
+        options.mode = mode;
+        options.samplesPerPixel = spp;
+        options.frames = frames;
+        options.seed = 21;
+        options.jitter = RenderOptions::Jitter::Off;
+        Renderer renderer(engine(), scene, options);
+        for (int f = 0; f < frames; ++f) renderer.renderFrame();
+        const Image image = renderer.image();
+        double sum = 0.0;
+        const std::vector<float>& rgba = image.layers[0].pixels;
+        for (std::size_t i = 0; i + 3 < rgba.size(); i += 4) sum += double(rgba[i]) + rgba[i + 1] + rgba[i + 2];
+        return sum;
+    };
+    const double plt = meanOf(Mode::Plt, 16, 1);
+    ASSERT_GT(plt, 0.0);
+    for (Mode mode : {Mode::Temporal, Mode::Spatiotemporal}) {
+        const double ratio = meanOf(mode, 1, 16) / plt;
+        RecordProperty(std::string(modeName(mode)) + "_mean_ratio", std::to_string(ratio));
+        EXPECT_NEAR(ratio, 1.0, 0.03) << modeName(mode);
     }
 }
 
