@@ -50,6 +50,9 @@ struct Floors {
 //   glossy-blocks 256     0.9833±0.0029 / 0.1354±0.0032; 0.9857±0.0031 / 0.1341±0.0034
 //   wave-optics 256       0.3662±0.0006 / 0.1552±0.0066; 0.3826±0.0015 / 0.1484±0.0089
 // The floors: the mean less twice the range (at least 0.2 % of SSIM, 2 % of RMAE).
+// Measured before the candidate's x1 came from the g-buffer (temporal.comp), which made
+// glossy-blocks better (128²: temporal RMAE 0.1362, spatiotemporal 0.1343; 256²: 0.1335,
+// 0.1321) and moved the others by at most 0.0002: the floors stand.
 const std::map<std::pair<std::string, int>, Floors> kFloors = {
     {{"cornell-box", 128}, {0.9915, 0.1332, 0.9936, 0.1148}},
     {{"thin-film-sphere", 128}, {0.4899, 0.1201, 0.5083, 0.1146}},
