@@ -66,6 +66,7 @@ const char* biasName(Bias bias) {
     return "?";
 }
 const char* historyName(History history) { return history == History::Spatial ? "spatial" : "temporal"; }
+const char* beamStorageName(BeamStorage storage) { return storage == BeamStorage::Full ? "full" : "compact"; }
 const char* targetName(Target target) { return target == Target::Incident ? "incident" : "response"; }
 
 std::string describe(const Polarizer& polarizer) {
@@ -89,6 +90,10 @@ std::optional<Bias> parseBias(const std::string& name) {
 std::optional<History> parseHistory(const std::string& name) {
     static const History all[] = {History::Spatial, History::Temporal};
     return parseName(name, all, historyName);
+}
+std::optional<BeamStorage> parseBeamStorage(const std::string& name) {
+    static const BeamStorage all[] = {BeamStorage::Full, BeamStorage::Compact};
+    return parseName(name, all, beamStorageName);
 }
 std::optional<Target> parseTarget(const std::string& name) {
     static const Target all[] = {Target::Incident, Target::Response};

@@ -196,6 +196,31 @@ TEST_F(RendererTest, LaterRenderersReuseThePipelines) {
     EXPECT_EQ(relativeDifference(first.image(), second.image()), 0.0);
 }
 
+// Issue #15: at 1920x1080 with K = 4 the reservoirs (both buffer pairs) fit the paper's
+// +750 MB in compact storage, at most 48 B per stored beam; full storage is the old
+// 85.6 B per beam of one pair (K + 1 = 5 beams per pixel and pair).
+TEST_F(RendererTest, CompactReservoirsFitThePapersMemoryAt1080p) {
+    auto reservoirBytes = [&](BeamStorage storage) {
+        RenderOptions options = smallPlt();
+        options.width = 1920;
+        options.height = 1080;
+        options.mode = Mode::Temporal;
+        options.frames = 2;
+        options.resampling.beamStorage = storage;
+        Renderer renderer(engine(), Scene::builtin("cornell-box"), options);
+        std::uint64_t bytes = 0;
+        for (const BufferInfo& b : renderer.buffers())
+            if (b.name.rfind("reservoirs", 0) == 0) bytes += b.bytes;
+        return double(bytes);
+    };
+    const double pixels = 1920.0 * 1080.0, beamsPerPixelAndPair = 4 + 1;
+    const double compact = reservoirBytes(BeamStorage::Compact), full = reservoirBytes(BeamStorage::Full);
+    RecordProperty("compact MB", std::to_string(compact / 1e6));
+    EXPECT_LE(compact, 750e6);
+    EXPECT_LE(compact / (2 * pixels * 4), 48.0) << "bytes per stored beam (K = 4 stored per pixel and pair)";
+    EXPECT_NEAR(full / (2 * pixels * beamsPerPixelAndPair), 85.6, 0.05);
+}
+
 TEST_F(RendererTest, SceneSpecializedPipelinesRenderTheEveryFeatureImage) {
     for (const char* name : {"grating", "thin-film-sphere-large-light"}) {
         const Scene scene = Scene::builtin(name);

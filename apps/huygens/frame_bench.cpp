@@ -116,16 +116,20 @@ void benchFrames(Engine& engine, const FrameBenchArgs& args) {
         if (b.name.rfind("reservoirs", 0) == 0) reservoirBytes += b.bytes;
     }
     const RenderOptions defaults;
-    // Stored beams per pixel: K in the indirect layer, one in the direct layer.
-    const double beams = double(args.width) * args.height * (defaults.resampling.beamsPerPixel + 1);
+    const int K = defaults.resampling.beamsPerPixel;
+    // Per pixel and buffer pair: K beams in the indirect layer, one in the direct layer
+    // (compact storage rebuilds that one instead of storing it).
+    const double pairBytesPerPixel = double(reservoirBytes) / (double(args.width) * args.height) / 2.0;
+    const int stored = defaults.resampling.beamStorage == BeamStorage::Compact ? K : K + 1;
     std::printf("  %-34s %12.2f MiB\n", "total", double(total) / (1 << 20));
     std::printf("\nratios (paper: 1.35x, 0.70x, ~90 B):\n");
     std::printf("  spatiotemporal 1 spp / plt 1 spp   %6.2fx\n", frame[2] / frame[0]);
     std::printf("  spatiotemporal 1 spp / plt 2 spp   %6.2fx\n", frame[2] / frame[1]);
     std::printf("  the same with 1/Z                  %6.2fx, %.2fx\n", frame[3] / frame[0], frame[3] / frame[1]);
-    std::printf("  bytes per stored beam (both reservoir buffers, K + 1 = %d)  %6.1f B (one buffer: %.1f B)\n",
-                defaults.resampling.beamsPerPixel + 1, double(reservoirBytes) / beams,
-                double(reservoirBytes) / beams / 2.0);
+    std::printf("  reservoirs (%s storage): %.1f B per pixel and buffer pair = %.1f B per beam (K + 1 = %d), "
+                "%.1f B per stored beam (%d stored); both pairs %.1f MB\n",
+                beamStorageName(defaults.resampling.beamStorage), pairBytesPerPixel, pairBytesPerPixel / (K + 1), K + 1,
+                pairBytesPerPixel / stored, stored, double(reservoirBytes) / 1e6);
 }
 
 }  // namespace huygens::cli

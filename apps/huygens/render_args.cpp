@@ -32,6 +32,9 @@ void parseResamplingChoices(RenderArgs& args) {
         if (!history) throw InputError("unknown --history '" + args.history + "'; known: spatial, temporal");
         args.render.resampling.history = *history;
     }
+    const auto storage = parseBeamStorage(args.beamStorage);
+    if (!storage) throw InputError("unknown --beam-storage '" + args.beamStorage + "'; known: full, compact");
+    args.render.resampling.beamStorage = *storage;
 }
 
 void addResamplingOptions(CLI::App* cmd, RenderArgs& args) {
@@ -54,6 +57,9 @@ void addResamplingOptions(CLI::App* cmd, RenderArgs& args) {
     cmd->add_option("--history", args.history,
                     "Spatiotemporal: next frame's temporal reuse reads the spatial output (spatial) or the temporal "
                     "output (temporal)")
+        ->capture_default_str();
+    cmd->add_option("--beam-storage", args.beamStorage,
+                    "Resampling: reservoir layout, compact (36 B per beam) or full (85.6 B; for comparisons)")
         ->capture_default_str();
     cmd->add_option("--history-cap", r.historyCap, "Temporal reuse: history M cap, x the current M")
         ->capture_default_str();

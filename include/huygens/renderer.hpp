@@ -50,6 +50,15 @@ enum class History { Spatial, Temporal };
 HUYGENS_API const char* historyName(History history);
 HUYGENS_API std::optional<History> parseHistory(const std::string& name);
 
+// How the reservoir buffers store beams (docs/resampling.md "Beam storage").
+//   Full:    32-bit S0, half-float S1..S3, the beam frame's angle, 32-bit coherence,
+//            a 64-byte header per layer: 85.6 B per beam.
+//   Compact: shared-exponent S0, S1..S3 as 8-bit fractions of S0, 16-bit coherence, one
+//            receiver for both layers, light samples' beams rebuilt: 36 B per beam.
+enum class BeamStorage { Full, Compact };
+HUYGENS_API const char* beamStorageName(BeamStorage storage);
+HUYGENS_API std::optional<BeamStorage> parseBeamStorage(const std::string& name);
+
 inline constexpr float kMinSpatialRadiusPixels = 1.5f;
 
 struct ResamplingOptions {
@@ -57,6 +66,7 @@ struct ResamplingOptions {
     Bias bias = Bias::Pairwise;  // measured better than 1/Z (docs/resampling.md)
     Target target = Target::Response;  // measured better (docs/resampling.md)
     History history = History::Temporal;  // measured better (docs/resampling.md "Decorrelation")
+    BeamStorage beamStorage = BeamStorage::Compact;  // scores within 1 % of full (docs/resampling.md)
     float historyCap = 20.0f;          // history M at most this x the current M
     int maxAge = 30;                   // frames a sample may be reused
     int neighbours = 4;                // spatial: k (1..6)

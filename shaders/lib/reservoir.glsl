@@ -1,5 +1,5 @@
-// Reservoirs of stored PLT beams (docs/resampling.md): storage through
-// device addresses, packing of beams, the target function, weighted streaming.
+// Reservoirs of stored PLT beams (docs/resampling.md): the reservoir in registers, the
+// target function, weighted streaming; their storage is lib/reservoir_storage.glsl.
 #ifndef HUYGENS_RESERVOIR_GLSL
 #define HUYGENS_RESERVOIR_GLSL
 #extension GL_EXT_buffer_reference : require
@@ -12,12 +12,6 @@
 #include "lib/materials/materials.glsl"
 #include "lib/punctual_lights.glsl"
 #include "lib/spectrum.glsl"
-
-layout(buffer_reference, scalar, buffer_reference_align = 4) buffer HeaderRef { ReservoirHeader header; };
-layout(buffer_reference, scalar, buffer_reference_align = 4) buffer BeamRef { StoredBeam stored; };
-
-const uint kHeaderBytes = 64u;
-const uint kBeamBytes = 60u;
 
 struct Reservoir {
     ReservoirHeader h;
@@ -47,7 +41,7 @@ Reservoir emptyReservoir() {
     r.h.material = kInvalidIndex;
     r.h.targetValue = 0.0;
     r.h.depth = 0.0;
-    r.h.emitter = kInvalidIndex;
+    r.h.x2Triangle = kInvalidIndex;
     r.heroMask = 0u;
     return r;
 }
@@ -57,95 +51,7 @@ vec3 sampleDirection(ReservoirHeader h) {
     return sampleKind(h) == kSampleDirectional ? -h.x2 : normalize(h.x1 - h.x2);
 }
 
-// ---- storage -----------------------------------------------------------------------------
-
-StoredBeam packBeam(Beam b, bool heroOnly) {
-    StoredBeam s;
-    s.s0 = beamIntensity(b);
-    float h[12];
-    for (uint i = 0u; i < 4u; ++i) {
-        h[3u * i] = b.stokes[i].y;
-        h[3u * i + 1u] = b.stokes[i].z;
-        h[3u * i + 2u] = b.stokes[i].w;
-    }
-    for (uint j = 0u; j < 6u; ++j) s.s123[j] = packHalf2x16(vec2(h[2u * j], h[2u * j + 1u]));
-    float angle = frameRotationAngle(b.frame.direction, perpendicularTangent(b.frame.direction), b.frame.tangent);
-    s.frameFlags = (packHalf2x16(vec2(angle, 0.0)) & 0xffffu) | ((heroOnly ? kBeamHeroOnly : 0u) << 16);
-    s.coherence = b.coherence;
-    return s;
-}
-
-Beam unpackBeam(StoredBeam s, vec3 direction, out bool heroOnly) {
-    float h[12];
-    for (uint j = 0u; j < 6u; ++j) {
-        vec2 pair = unpackHalf2x16(s.s123[j]);
-        h[2u * j] = pair.x;
-        h[2u * j + 1u] = pair.y;
-    }
-    Beam b;
-    for (uint i = 0u; i < 4u; ++i) b.stokes[i] = vec4(s.s0[i], h[3u * i], h[3u * i + 1u], h[3u * i + 2u]);
-    b.frame = rotateBeamFrame(beamFrame(direction), unpackHalf2x16(s.frameFlags & 0xffffu).x);
-    b.coherence = s.coherence;
-    heroOnly = ((s.frameFlags >> 16) & kBeamHeroOnly) != 0u;
-    return b;
-}
-
-Reservoir loadReservoir(uint64_t headers, uint64_t beams, uint pixel, uint beamsPerPixel) {
-    Reservoir r;
-    r.h = HeaderRef(headers + uint64_t(pixel) * kHeaderBytes).header;
-    r.heroMask = 0u;
-    uint count = min(beamCount(r.h), beamsPerPixel);
-    vec3 direction = sampleKind(r.h) == kSampleNone ? vec3(0.0, 0.0, 1.0) : sampleDirection(r.h);
-    [[unroll]] for (uint k = 0u; k < kMaxStoredBeams; ++k) {
-        if (k >= count) break;
-        bool heroOnly;
-        StoredBeam s = BeamRef(beams + (uint64_t(pixel) * beamsPerPixel + k) * kBeamBytes).stored;
-        r.beams[k] = unpackBeam(s, direction, heroOnly);
-        if (heroOnly) r.heroMask |= 1u << k;
-    }
-    return r;
-}
-
-void storeReservoir(uint64_t headers, uint64_t beams, uint pixel, uint beamsPerPixel, Reservoir r) {
-    HeaderRef(headers + uint64_t(pixel) * kHeaderBytes).header = r.h;
-    uint count = min(beamCount(r.h), beamsPerPixel);
-    [[unroll]] for (uint k = 0u; k < kMaxStoredBeams; ++k)
-        if (k < count) BeamRef(beams + (uint64_t(pixel) * beamsPerPixel + k) * kBeamBytes).stored =
-            packBeam(r.beams[k], (r.heroMask & (1u << k)) != 0u);
-}
-
-// One layer of a reservoir buffer pair (shared/resample_layout.h "Two reservoirs").
-struct ReservoirStore {
-    uint64_t headers;
-    uint64_t beams;
-    uint beamsPerPixel;
-};
-
-ReservoirStore layerStore(uint64_t headers, uint64_t beams, uint layer, uint pixelCount, uint K) {
-    ReservoirStore s;
-    s.headers = headers + uint64_t(layer) * uint64_t(pixelCount) * kHeaderBytes;
-    s.beams = layer == kLayerDirect ? beams + uint64_t(pixelCount) * uint64_t(K) * kBeamBytes : beams;
-    s.beamsPerPixel = layer == kLayerDirect ? 1u : K;
-    return s;
-}
-// The three buffer pairs of shared/resample_layout.h, one layer each.
-ReservoirStore currentStore(ResampleConstants rs, uint layer) {
-    return layerStore(rs.currentHeaders, rs.currentBeams, layer, rs.pixelCount, rs.beamsPerPixel);
-}
-ReservoirStore historyStore(ResampleConstants rs, uint layer) {
-    return layerStore(rs.historyHeaders, rs.historyBeams, layer, rs.pixelCount, rs.beamsPerPixel);
-}
-ReservoirStore spatialStore(ResampleConstants rs, uint layer) {
-    return layerStore(rs.spatialHeaders, rs.spatialBeams, layer, rs.pixelCount, rs.beamsPerPixel);
-}
-ReservoirHeader loadHeaderFrom(ReservoirStore s, uint pixel) {
-    return HeaderRef(s.headers + uint64_t(pixel) * kHeaderBytes).header;
-}
-void storeHeaderTo(ReservoirStore s, uint pixel, ReservoirHeader h) {
-    HeaderRef(s.headers + uint64_t(pixel) * kHeaderBytes).header = h;
-}
-Reservoir loadFrom(ReservoirStore s, uint pixel) { return loadReservoir(s.headers, s.beams, pixel, s.beamsPerPixel); }
-void storeTo(ReservoirStore s, uint pixel, Reservoir r) { storeReservoir(s.headers, s.beams, pixel, s.beamsPerPixel, r); }
+#include "lib/reservoir_storage.glsl"
 
 // Adds a beam arriving along the sample's direction. Past the last slot beams are folded
 // into it: their Stokes vectors add (incoherent superposition, exact for intensity and
@@ -200,7 +106,7 @@ vec4 lightSampleSpectrum(uint kind, uint emitter, uint light, vec3 x2, vec3 x1) 
     return vec4(l.spectrum, l.spectrumScale * falloff);
 }
 vec4 reservoirLightSpectrum(ReservoirHeader h, vec3 x1) {
-    return lightSampleSpectrum(sampleKind(h), h.emitter, h.n2, h.x2, x1);
+    return lightSampleSpectrum(sampleKind(h), h.x2Triangle, h.n2, h.x2, x1);
 }
 
 

@@ -217,7 +217,7 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
         if (l.type == kPunctualDirectional) {  // irradiance, from infinitely far
             ls.toLight = -normalize(l.direction);
             lightDistance = 1e30;
-            coherence = coherenceFromDistantSource(6.8e-5);  // the sun's solid angle
+            coherence = coherenceFromDistantSource(kSunSolidAngle_sr);
             ls.point = ls.toLight;
             ls.kind = kSampleDirectional;
         } else {
@@ -485,7 +485,7 @@ Reservoir candidateFromLight(LightSample ls, vec3 x1) {
     r.h.x2 = ls.point;
     r.h.n2 = ls.kind == kSampleSurface ? packDirection(ls.normal) : ls.light;
     r.h.info = sampleInfo(ls.kind, true, 0u, 0u) | kSampleLight;
-    r.h.emitter = ls.kind == kSampleSurface ? ls.emitter : kInvalidIndex;
+    r.h.x2Triangle = ls.kind == kSampleSurface ? ls.emitter : kInvalidIndex;
     addStoredBeam(r, ls.beam, false, 1u);
     return r;
 }
@@ -498,6 +498,7 @@ Reservoir indirectCandidate() {
     r.h.x1 = path[0].position;
     r.h.x2 = path[1].position;
     r.h.n2 = packDirection(path[1].surface.geometricNormal);
+    r.h.x2Triangle = path[1].surface.triangle;
     bool rough = path[1].material.kind == kMaterialDiffuse;
     r.h.info = sampleInfo(kSampleSurface, rough, 0u, 0u);
     return r;

@@ -23,6 +23,8 @@ HD_CONST(float, kMinSourceArea_m2, 1.0e-10f);
 // distance R, so D is an area like for every other source: 100 km, far beyond any scene,
 // so that the r a beam adds inside the scene changes its coherence area by < 2 % per km.
 HD_CONST(float, kDistantSourceDistance_m, 1.0e5f);
+// A directional light (KHR_lights_punctual) is the sun: its solid angle, sr.
+HD_CONST(float, kSunSolidAngle_sr, 6.8e-5f);
 // Lower clamp of a distant light's solid angle (sr), for the same reason.
 HD_CONST(float, kMinSolidAngle_sr, 1.0e-12f);
 

@@ -52,7 +52,7 @@ struct ReservoirHeader {
     uint material;      // x1's material, for reuse validation
     float targetValue;  // p̂ at x1 (cached for the merge)
     float depth;        // x1's view depth when it was stored, for reuse validation
-    uint emitter;       // light samples on an area light: the emissive triangle (GPU order)
+    uint x2Triangle;    // surface samples: x2's triangle (GPU order; an area light's: the emitter)
 };
 HD_CHECK_SIZE(ReservoirHeader, 64);
 HD_CHECK_OFFSET(ReservoirHeader, W, 32);
@@ -69,6 +69,55 @@ HD_CHECK_OFFSET(StoredBeam, coherence, 44);
 
 // StoredBeam flags (frameFlags >> 16).
 HD_CONST(uint, kBeamHeroOnly, 1u);  // a dispersive vertex collapsed the beam to the hero
+
+// How a buffer pair lays its reservoirs out (--beam-storage, docs/resampling.md "Beam
+// storage"); compiled into every pass that reads or writes them (kBeamStorageConstantId).
+//   Full:    per layer a ReservoirHeader, K StoredBeams (indirect) or one (direct).
+//   Compact: per pixel one CompactReceiver (both layers share x1), per layer a
+//            CompactHeader, K CompactBeams (indirect); a light sample's one beam is
+//            rebuilt from the light instead of stored (only its direction and coherence
+//            are read).
+HD_CONST(uint, kBeamStorageFull, 0u);
+HD_CONST(uint, kBeamStorageCompact, 1u);
+HD_CONST(uint, kBeamStorageConstantId, 9u);
+
+// The receiver x1 both layers of a pixel share (compact storage). 20 B.
+struct CompactReceiver {
+    vec3 x1;
+    uint n1;        // shading normal, octahedral
+    uint material;
+};
+HD_CHECK_SIZE(CompactReceiver, 20);
+
+// A reservoir's sample and state (compact storage). 24 B. x2 is rebuilt: surface samples
+// from their triangle and 16-bit barycentrics (the path buffer's own precision), point
+// lights from the light, directions from 16-bit octahedral coordinates; n2 from x2's
+// triangle.
+struct CompactHeader {
+    uint primitive;     // surface: x2's triangle; punctual and environment samples: the light
+    uint location;      // surface: packUnorm2x16 barycentrics; directional: packDirection(x2)
+    float W;
+    float targetValue;
+    uint confidenceInfo;  // M as a half (bits 0..15) | ReservoirHeader.info (bits 16..31)
+    float heroU;
+};
+HD_CHECK_SIZE(CompactHeader, 24);
+HD_CHECK_OFFSET(CompactHeader, W, 8);
+
+// One beam in the frame of perpendicularTangent(direction) (so no angle is stored). 28 B.
+struct CompactBeam {
+    uvec2 s0;         // S0 per wavelength: 14-bit mantissas, a shared 7-bit exponent, the hero-only flag
+    uint s123[3];     // (S1, S2, S3) / S0 of wavelengths 0..3 in order, snorm8
+    uvec2 coherence;  // D11, D22, r as 16-bit log2 (kCoherenceLogSteps); D12 / sqrt(D11 D22) snorm16
+};
+HD_CHECK_SIZE(CompactBeam, 28);
+HD_CHECK_OFFSET(CompactBeam, coherence, 20);
+
+// Compact beams' encodings: mantissa bits of S0; log2 steps per octave and the smallest
+// octave of D and r (16 bits: 2^-64 .. 2^64 in steps of 0.14 %).
+HD_CONST(uint, kCompactMantissaBits, 14u);
+HD_CONST(float, kCoherenceLogSteps, 512.0f);
+HD_CONST(float, kCoherenceLogMin, -64.0f);
 
 // Which estimator normalizes a merged reservoir (--bias).
 HD_CONST(uint, kBiasBiased, 0u);    // 1/M, the paper's

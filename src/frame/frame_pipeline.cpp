@@ -38,7 +38,7 @@ public:
           radiance_(in.context, "plt radiance", in.pixelCount * sizeof(glm::vec4)),
           // The solve binds ResampleConstants in every variant; the plt one never reads it.
           resampleConstants_(in.context, "resample constants", sizeof(gpu::ResampleConstants), vk::MemoryUse::Upload),
-          plt_(in, radiance_, resampleConstants_, /*resampling=*/false) {}
+          plt_(in, radiance_, resampleConstants_, std::nullopt) {}
     const vk::Buffer& radiance() const override { return radiance_; }
     bool transportsLight() const override { return true; }
     void record(const passes::RecordContext& rc, const gpu::TileDispatch&, gpu::TilePush tile) override {

@@ -13,13 +13,13 @@ std::size_t tilePixels(const FrameInputs& in) {
 }  // namespace
 
 PltStage::PltStage(const FrameInputs& in, const vk::Buffer& radiance, const vk::Buffer& resampleConstants,
-                   bool resampling)
+                   std::optional<std::uint32_t> beamStorage)
     : options_(in.options),
       vertices_(in.context, "plt path vertices", tilePixels(in) * gpu::kPathSlots * sizeof(gpu::PathVertex)),
       counts_(in.context, "plt path vertex counts", tilePixels(in) * sizeof(std::uint32_t)),
       sample_(in.context, &in.frame, &in.gbuffer, {&vertices_, &counts_}, &in.stats, in.scene),
       solve_(in.context, &in.frame, &in.gbuffer, {&vertices_, &counts_}, &in.stats, &radiance, &resampleConstants,
-             in.scene, resampling) {}
+             in.scene, beamStorage) {}
 
 void PltStage::record(const passes::RecordContext& rc, gpu::TilePush tile) const {
     const auto side = std::uint32_t(options_.tileSize);

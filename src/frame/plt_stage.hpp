@@ -10,9 +10,11 @@ namespace huygens::frame {
 
 class PltStage {
 public:
-    // resampling: the solve stores candidate reservoirs (ResampleConstants in
-    // `resampleConstants`) instead of finishing x1's scatter; it is bound either way.
-    PltStage(const FrameInputs& in, const vk::Buffer& radiance, const vk::Buffer& resampleConstants, bool resampling);
+    // beamStorage (resampling modes: the reservoirs' layout constant): the solve stores
+    // candidate reservoirs (ResampleConstants in `resampleConstants`) instead of
+    // finishing x1's scatter; `resampleConstants` is bound either way.
+    PltStage(const FrameInputs& in, const vk::Buffer& radiance, const vk::Buffer& resampleConstants,
+             std::optional<std::uint32_t> beamStorage);
     // One round of sample + solve over every tile.
     void record(const passes::RecordContext& rc, gpu::TilePush tile) const;
     void listBuffers(std::vector<BufferInfo>& list) const;

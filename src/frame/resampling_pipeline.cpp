@@ -22,6 +22,22 @@ std::uint32_t biasConstant(Bias bias) {
     return gpu::kBiasUnbiased;
 }
 
+std::uint32_t beamStorageConstant(BeamStorage storage) {
+    return storage == BeamStorage::Full ? gpu::kBeamStorageFull : gpu::kBeamStorageCompact;
+}
+
+// Bytes of one buffer pair's two parts (shared/resample_layout.h, lib/reservoir_storage.glsl).
+struct PairBytes {
+    std::size_t headers, beams;
+};
+PairBytes pairBytes(BeamStorage storage, std::size_t pixels, std::size_t K) {
+    if (storage == BeamStorage::Full)
+        return {pixels * gpu::kReservoirLayers * sizeof(gpu::ReservoirHeader), pixels * (K + 1) * sizeof(gpu::StoredBeam)};
+    // One receiver per pixel, a header per layer, K beams (light samples' beams are rebuilt).
+    return {pixels * (sizeof(gpu::CompactReceiver) + gpu::kReservoirLayers * sizeof(gpu::CompactHeader)),
+            pixels * K * sizeof(gpu::CompactBeam)};
+}
+
 class ResamplingPipeline final : public FramePipeline {
 public:
     explicit ResamplingPipeline(const FrameInputs& in)
@@ -30,26 +46,30 @@ public:
           pixelCount_(in.pixelCount),
           radiance_(in.context, "plt radiance", in.pixelCount * sizeof(glm::vec4)),
           constants_(in.context, "resample constants", sizeof(gpu::ResampleConstants), vk::MemoryUse::Upload),
-          plt_(in, radiance_, constants_, /*resampling=*/true) {
+          plt_(in, radiance_, constants_, beamStorageConstant(in.options.resampling.beamStorage)) {
         // Two buffer pairs, current and history, whose roles swap; both layers
         // (shared/resample_layout.h): direct (one beam) and indirect (K beams).
-        const std::size_t K = std::size_t(options_.resampling.beamsPerPixel);
+        const PairBytes bytes = pairBytes(options_.resampling.beamStorage, in.pixelCount,
+                                          std::size_t(options_.resampling.beamsPerPixel));
         for (int i = 0; i < 2; ++i) {
             const std::string name = "reservoirs " + std::string(i == 0 ? "A" : "B");
-            headers_[i] = vk::Buffer(in.context, name + " headers",
-                                     gpu::kReservoirLayers * in.pixelCount * sizeof(gpu::ReservoirHeader));
-            beams_[i] = vk::Buffer(in.context, name + " beams", in.pixelCount * (K + 1) * sizeof(gpu::StoredBeam));
+            headers_[i] = vk::Buffer(in.context, name + " headers", bytes.headers);
+            beams_[i] = vk::Buffer(in.context, name + " beams", bytes.beams);
         }
+        const vk::SpecializationConstant storage{gpu::kBeamStorageConstantId,
+                                                 beamStorageConstant(options_.resampling.beamStorage)};
         const passes::ResampleBindings shared{&in.frame, &in.gbuffer, &constants_, &in.stats};
         temporal_ = std::make_unique<passes::ResamplePass>(in.context, "temporal", shared, std::vector<vk::Binding>{},
-                                                           gpu::kTemporalSceneBinding, in.scene);
+                                                           gpu::kTemporalSceneBinding, in.scene,
+                                                           std::vector<vk::SpecializationConstant>{storage});
         if (spatial_)
             spatialPass_ = std::make_unique<passes::ResamplePass>(
                 in.context, "spatial", shared, std::vector<vk::Binding>{}, gpu::kSpatialSceneBinding, in.scene,
-                std::vector<vk::SpecializationConstant>{{gpu::kSpatialBiasConstantId, biasConstant(options_.resampling.bias)}});
+                std::vector<vk::SpecializationConstant>{
+                    {gpu::kSpatialBiasConstantId, biasConstant(options_.resampling.bias)}, storage});
         final_ = std::make_unique<passes::ResamplePass>(
             in.context, "final", shared, std::vector<vk::Binding>{{gpu::kFinalRadianceBinding, &radiance_}},
-            gpu::kFinalSceneBinding, in.scene);
+            gpu::kFinalSceneBinding, in.scene, std::vector<vk::SpecializationConstant>{storage});
     }
 
     const vk::Buffer& radiance() const override { return radiance_; }
@@ -91,14 +111,19 @@ public:
         tile.resample = 1;
         tile.gratingPlanes = 0;
         plt_.record(rc, tile);
+        // Temporal and spatial reuse work on one layer at a time, every temporal pass
+        // first: spatial writes into the history's buffer, whose receivers (compact
+        // storage) both layers' temporal passes read.
         for (std::uint32_t layer = 0; layer < gpu::kReservoirLayers; ++layer) {
-            tile.resample = layer;  // temporal and spatial reuse work on one layer at a time
+            tile.resample = layer;
             temporal_->record(rc, dispatch, tile);
-            if (spatial_) {
-                vk::computeBarrier(rc.commands);
+        }
+        vk::computeBarrier(rc.commands);
+        if (spatial_)
+            for (std::uint32_t layer = 0; layer < gpu::kReservoirLayers; ++layer) {
+                tile.resample = layer;
                 spatialPass_->record(rc, dispatch, tile);
             }
-        }
         vk::computeBarrier(rc.commands);
         tile.resample = spatial_ ? gpu::kFinalFromSpatial : gpu::kFinalFromCurrent;
         final_->record(rc, dispatch, tile);
@@ -124,6 +149,7 @@ public:
         m.extra["target"] = targetName(r.target);
         if (spatial_) m.extra["history"] = historyName(r.history);
         m.extra["beamsPerPixel"] = std::to_string(r.beamsPerPixel);
+        m.extra["beamStorage"] = beamStorageName(r.beamStorage);
         m.extra["frame"] = std::to_string(frameIndex);
         PltStage::describe(options_, m);
     }

@@ -1,6 +1,7 @@
 #include "passes/plt_passes.hpp"
 
 #include "scene/gpu_scene.hpp"
+#include "shared/resample_layout.h"
 
 namespace huygens::passes {
 
@@ -29,9 +30,16 @@ void SamplePass::record(const RecordContext& rc, const gpu::TilePush& tile) cons
     timed(rc, "sample", [&] { pipeline_.dispatch(rc.commands, tileWorkgroups(tile), 1, 1, &tile); });
 }
 
+namespace {
+std::vector<vk::SpecializationConstant> solveSpecialization(std::optional<std::uint32_t> beamStorage) {
+    if (!beamStorage) return {{gpu::kSolveResamplingConstantId, 0u}};
+    return {{gpu::kSolveResamplingConstantId, 1u}, {gpu::kBeamStorageConstantId, *beamStorage}};
+}
+}  // namespace
+
 SolvePass::SolvePass(vk::Context& context, const vk::Buffer* frame, const vk::Buffer* gbuffer, const PathBuffers& paths,
                      const vk::Buffer* stats, const vk::Buffer* radiance, const vk::Buffer* resampleConstants,
-                     const GpuScene& scene, bool resamples)
+                     const GpuScene& scene, std::optional<std::uint32_t> beamStorage)
     : pipeline_(scenePipeline(context, "solve", sizeof(gpu::TilePush),
                               {{gpu::kSolveFrameBinding, frame},
                                {gpu::kSolveGBufferBinding, gbuffer},
@@ -40,8 +48,7 @@ SolvePass::SolvePass(vk::Context& context, const vk::Buffer* frame, const vk::Bu
                                {gpu::kSolveStatsBinding, stats},
                                {gpu::kSolveRadianceBinding, radiance},
                                {gpu::kSolveResampleBinding, resampleConstants}},
-                              gpu::kSolveSceneBinding, scene,
-                              {{gpu::kSolveResamplingConstantId, resamples ? 1u : 0u}})) {}
+                              gpu::kSolveSceneBinding, scene, solveSpecialization(beamStorage))) {}
 
 void SolvePass::record(const RecordContext& rc, const gpu::TilePush& tile) const {
     timed(rc, "solve", [&] { pipeline_.dispatch(rc.commands, tileWorkgroups(tile), 1, 1, &tile); });

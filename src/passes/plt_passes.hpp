@@ -5,6 +5,8 @@
 //          records to the detector (NEE at every vertex + emitter hits, MIS), writing
 //          this round's RGB per pixel.
 #pragma once
+#include <optional>
+
 #include "passes/pass_context.hpp"
 #include "shared/frame_layout.h"
 #include "shared/plt_layout.h"
@@ -36,12 +38,13 @@ private:
 class SolvePass {
 public:
     // resampleConstants: ResampleConstants (where the candidate reservoirs go when
-    // TilePush.resample is set; bound in every mode). resamples = false builds the plt-only
-    // variant: lavapipe runs both sides of every branch, so leaving the reservoir code
-    // out makes the pass faster (docs/performance.md "Branches on lavapipe").
+    // TilePush.resample is set; bound in every mode). beamStorage: the reservoirs' layout
+    // (kBeamStorageFull or kBeamStorageCompact); none builds the plt-only variant:
+    // lavapipe runs both sides of every branch, so leaving the reservoir code out makes
+    // the pass faster (docs/performance.md "Branches on lavapipe").
     SolvePass(vk::Context& context, const vk::Buffer* frame, const vk::Buffer* gbuffer, const PathBuffers& paths,
               const vk::Buffer* stats, const vk::Buffer* radiance, const vk::Buffer* resampleConstants,
-              const GpuScene& scene, bool resamples);
+              const GpuScene& scene, std::optional<std::uint32_t> beamStorage);
     void record(const RecordContext& rc, const gpu::TilePush& tile) const;
 
 private:

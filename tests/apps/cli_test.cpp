@@ -133,7 +133,7 @@ TEST(Cli, FrameBenchmarkPrintsTheRatios) {
     EXPECT_EQ(r.status, 0) << r.output;
     for (const char* line : {"plt 1 spp", "plt 2 spp", "spatiotemporal 1 spp", "... with 1/Z", "spatial",
                              "reservoirs A beams", "spatiotemporal 1 spp / plt 1 spp",
-                             "spatiotemporal 1 spp / plt 2 spp", "the same with 1/Z", "bytes per stored beam"})
+                             "spatiotemporal 1 spp / plt 2 spp", "the same with 1/Z", "per stored beam"})
         EXPECT_NE(r.output.find(line), std::string::npos) << line << " missing in:\n" << r.output;
 }
 
@@ -231,6 +231,7 @@ TEST(Cli, AbsurdResamplingOptionsAreOneLine) {
     expectOneLineError(run("render --bias maybe" + out), "maybe");
     expectOneLineError(run("render --target light" + out), "light");
     expectOneLineError(run("render --history forever" + out), "forever");
+    expectOneLineError(run("render --beam-storage tiny" + out), "tiny");
     expectOneLineError(run("render --radius 30" + out), "--radius");
     expectOneLineError(run("render --jitter sometimes" + out), "sometimes");
     expectOneLineError(run("render --orbit 1000" + out), "--orbit");

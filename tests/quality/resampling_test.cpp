@@ -248,6 +248,42 @@ INSTANTIATE_TEST_SUITE_P(Combinations, UnbiasedModeKeepsConverging,
                          ::testing::Values(Bias::Unbiased, Bias::Pairwise),
                          [](const auto& info) { return std::string(biasName(info.param)); });
 
+// Issue #15: compact beam storage (docs/resampling.md "Beam storage") keeps every score
+// within 1 % of the full layout's, on the scenes whose beams carry the most polarization
+// (glossy-blocks: Fresnel at x1) and coherence (wave-optics: film and grating, area
+// lights whose beams compact storage rebuilds). The two images themselves differ by
+// about 1e-5 (RMAE of one against the other).
+class CompactStorageKeepsTheScores : public ResamplingQualityTest, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(CompactStorageKeepsTheScores, WithinOnePercentOfFullStorage) {
+    const std::string scene = GetParam();
+    const Image ref = reference(scene, kSize);
+    auto rendered = [&](BeamStorage storage) {
+        return render(scene, Mode::Spatiotemporal, 1, kFrames, kSeed,
+                      [&](RenderOptions& o) { o.resampling.beamStorage = storage; });
+    };
+    const Image fullImage = rendered(BeamStorage::Full), compactImage = rendered(BeamStorage::Compact);
+    const metrics::Scores full = metrics::compare(fullImage, ref), compact = metrics::compare(compactImage, ref);
+    const metrics::Scores between = metrics::compare(compactImage, fullImage);
+    RecordProperty("full psnr ssim rmae", std::to_string(full.psnr) + " " + std::to_string(full.ssim) + " " +
+                                              std::to_string(full.rmae));
+    RecordProperty("compact psnr ssim rmae", std::to_string(compact.psnr) + " " + std::to_string(compact.ssim) + " " +
+                                                 std::to_string(compact.rmae));
+    RecordProperty("compact against full rmae", std::to_string(between.rmae));
+    EXPECT_NEAR(compact.psnr, full.psnr, 0.01 * full.psnr);
+    EXPECT_NEAR(compact.ssim, full.ssim, 0.01 * full.ssim);
+    EXPECT_NEAR(compact.rmae, full.rmae, 0.01 * full.rmae);
+    EXPECT_LT(between.rmae, 1e-3) << "compact storage changed the image itself";
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, CompactStorageKeepsTheScores, ::testing::Values("glossy-blocks", "wave-optics"),
+                         [](const auto& info) {
+                             std::string name = info.param;
+                             for (char& c : name)
+                                 if (c == '-') c = '_';
+                             return name;
+                         });
+
 // Under camera motion temporal reuse still beats plt 1 spp: reprojection and rejection
 // work. The reference for the moving camera's last view is a plt render of that view.
 TEST_F(ResamplingQualityTest, TemporalReuseSurvivesCameraMotion) {
