@@ -34,6 +34,9 @@ bool similarReceivers(vec3 nA, float depthA, uint materialA, vec3 nB, float dept
            abs(depthA - depthB) <= rs.depthThreshold * max(depthA, 1e-6);
 }
 
+// Whether x1 is the receiver the sample already has (to rounding).
+bool staysAt(ReservoirHeader h, vec3 x1) { return distance(x1, h.x1) <= 1e-5 * (1.0 + length(x1)); }
+
 // Whether a receiver at (x1, n1) may take the sample at all, and with which Jacobian
 // |J| = (|cos φ2ʳ| / |cos φ2ᑫ|) · (‖x1ᑫ − x2‖² / ‖x1ʳ − x2‖²) for surface samples (1 for
 // lights, whose measure is discrete). Samples whose x2 is not rough may only stay where
@@ -42,8 +45,7 @@ bool shiftGeometry(ReservoirHeader h, vec3 x1, vec3 n1, out float jacobian) {
     jacobian = 0.0;
     uint kind = sampleKind(h);
     if (kind == kSampleNone) return false;
-    float moved = distance(x1, h.x1);
-    bool stays = moved <= 1e-5 * (1.0 + length(x1));
+    bool stays = staysAt(h, x1);
     if (!sampleRough(h) && !stays) return false;
     vec3 toSample = kind == kSampleDirectional ? h.x2 : h.x2 - x1;
     if (dot(toSample, n1) <= 0.0) return false;
@@ -116,5 +118,20 @@ bool sampleVisible(ReservoirHeader h, vec3 x1, vec3 side, inout uint truncatedRa
     bool blocked = traceAny(ray, length_m, truncated);
     if (truncated) ++truncatedRays;
     return !blocked && !truncated;
+}
+// Whether the receiver at (x1, n1, side) can take the sample: geometry and visibility.
+// A sample that stays where it is needs no ray: every reservoir's sample is visible from
+// its receiver (drawn so — the path's ray, the light's shadow ray — or moved there
+// through this check), and that pair of points was traced already.
+bool canTake(ReservoirHeader h, vec3 x1, vec3 n1, vec3 side, inout uint truncatedRays, out float jacobian) {
+    return shiftGeometry(h, x1, n1, jacobian) && (staysAt(h, x1) || sampleVisible(h, x1, side, truncatedRays));
+}
+
+// The sample of `source` moved to the receiver: its target there (kind `target`) and the
+// shift's |J|; target 0 where it cannot move.
+float movedTarget(inout Reservoir source, Receiver rc, uint target, inout uint truncatedRays, out float jacobian) {
+    if (!canTake(source.h, rc.position, rc.normal, rc.side, truncatedRays, jacobian)) return 0.0;
+    repropagate(source, rc.position, rc.normal);
+    return targetFunction(source, rc, target);
 }
 #endif

@@ -52,16 +52,6 @@ Neighbourhood findNeighbours(uvec2 pixel, GBufferTexel g, Receiver rc, Reservoir
     return nb;
 }
 
-// The sample of `source` moved to the receiver: its target there and the shift's |J|,
-// target 0 where it cannot move (geometry, visibility).
-float movedTarget(inout Reservoir source, Receiver rc, inout uint truncated, out float jacobian) {
-    if (!shiftGeometry(source.h, rc.position, rc.normal, jacobian) ||
-        !sampleVisible(source.h, rc.position, rc.side, truncated))
-        return 0.0;
-    repropagate(source, rc.position, rc.normal);
-    return targetFunction(source, rc, resampling.target);
-}
-
 // Balance weight of a technique of confidence `c` and density `p` against another's.
 float balance(float c, float p, float cOther, float pOther) {
     float own = c * p, denominator = own + cOther * pOther;
@@ -107,7 +97,7 @@ void main() {
         // cached at the neighbour.
         Reservoir moved = loadFrom(store, qIndex);
         float jacobian;
-        float target = movedTarget(moved, rc, truncated, jacobian);
+        float target = movedTarget(moved, rc, resampling.target, truncated, jacobian);
         float w = target * moved.h.W * jacobian;
         if (kSpatialBias == kBiasPairwise) {
             // Densities in the receiver's domain: the neighbour's p̂ / |J| against ours.
@@ -118,7 +108,7 @@ void main() {
             Receiver rq = receiverAt(gq, cameraPosition(gq.position));
             Reservoir ownThere = own;
             float ownJacobian;
-            float ownTargetThere = ownTarget > 0.0 ? movedTarget(ownThere, rq, truncated, ownJacobian) : 0.0;
+            float ownTargetThere = ownTarget > 0.0 ? movedTarget(ownThere, rq, resampling.target, truncated, ownJacobian) : 0.0;
             ownMis += share * balance(ownM, ownTarget, nb.M, ownTargetThere * ownJacobian);
         } else {
             w *= moved.h.M;
@@ -143,8 +133,7 @@ void main() {
             ReservoirHeader h = loadHeaderFrom(store, nb.pixels[s]);
             vec3 n = unpackDirection(h.n1);
             float unused;
-            bool produces = int(s + 1u) == merge.chosen ||
-                            (shiftGeometry(chosen.h, h.x1, n, unused) && sampleVisible(chosen.h, h.x1, n, truncated));
+            bool produces = int(s + 1u) == merge.chosen || canTake(chosen.h, h.x1, n, n, truncated, unused);
             if (produces) normalization += h.M;
         }
     }

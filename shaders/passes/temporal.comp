@@ -51,16 +51,11 @@ void main() {
     RandomStream rng = randomStream(pixel, frame.frameIndex, frame.seed ^ (0x2c1b3c6du + layer));
     Merge merge = beginMerge();
     streamSource(merge, 0, current.h.targetValue * current.h.W * current.h.M, 0.0);
-    float historyTarget = 0.0;
     Reservoir moved = history;
     float jacobian;
     uint truncated = 0u;
-    if (shiftGeometry(history.h, rc.position, rc.normal, jacobian) &&
-        sampleVisible(history.h, rc.position, rc.side, truncated)) {
-        repropagate(moved, rc.position, rc.normal);
-        historyTarget = targetFunction(moved, rc, resampling.target);
-        streamSource(merge, 1, historyTarget * history.h.W * history.h.M * jacobian, nextRandom(rng));
-    }
+    float historyTarget = movedTarget(moved, rc, resampling.target, truncated, jacobian);
+    streamSource(merge, 1, historyTarget * history.h.W * history.h.M * jacobian, nextRandom(rng));
     float M = current.h.M + history.h.M;
     Reservoir chosen = merge.chosen == 1 ? moved : current;
     float chosenTarget = merge.chosen == 1 ? historyTarget : current.h.targetValue;
@@ -73,8 +68,7 @@ void main() {
         bool historyProduces = merge.chosen == 1;
         if (!historyProduces) {
             float unused;
-            historyProduces = shiftGeometry(chosen.h, history.h.x1, historyNormal, unused) &&
-                              sampleVisible(chosen.h, history.h.x1, historyNormal, truncated);
+            historyProduces = canTake(chosen.h, history.h.x1, historyNormal, historyNormal, truncated, unused);
         }
         if (historyProduces) normalization += history.h.M;
     }
