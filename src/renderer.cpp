@@ -145,6 +145,9 @@ void RenderOptions::validate() const {
     if (r.beamsPerPixel < 1 || r.beamsPerPixel > int(gpu::kMaxStoredBeams))
         throw optionError("resampling.beamsPerPixel",
                           std::to_string(r.beamsPerPixel) + " must be in 1.." + std::to_string(gpu::kMaxStoredBeams));
+    if (r.directNeighbours < 0 || r.directNeighbours > int(gpu::kMaxSpatialNeighbours))
+        throw optionError("resampling.directNeighbours", std::to_string(r.directNeighbours) + " must be in 0.." +
+                                                             std::to_string(gpu::kMaxSpatialNeighbours));
     if (r.neighbours < 1 || r.neighbours > int(gpu::kMaxSpatialNeighbours))
         throw optionError("resampling.neighbours", std::to_string(r.neighbours) + " must be in 1.." +
                                                        std::to_string(gpu::kMaxSpatialNeighbours));

@@ -52,7 +52,11 @@ void addResamplingOptions(CLI::App* cmd, RenderArgs& args) {
         ->capture_default_str();
     cmd->add_option("--target", args.target,
                     "Resampling target: incident (sum of S0 at x1) or response (after x1's scatter)");
-    cmd->add_option("--neighbours", r.neighbours, "Spatial reuse: neighbours per pixel")->capture_default_str();
+    cmd->add_option("--neighbours", r.neighbours, "Spatial reuse: neighbours per pixel (the indirect layer)")
+        ->capture_default_str();
+    cmd->add_option("--direct-neighbours", r.directNeighbours,
+                    "Spatial reuse: neighbours per pixel of the direct layer (light samples; 0: none)")
+        ->capture_default_str();
     cmd->add_option("--radius", r.radius, "Spatial reuse: disc radius, a fraction of the image height (at least 1.5 px)")->capture_default_str();
     cmd->add_option("--history", args.history,
                     "Spatiotemporal: next frame's temporal reuse reads the spatial output (spatial) or the temporal "
@@ -226,6 +230,7 @@ std::string describeWithFlags(const OptionError& error) {
         {"orbitDegreesPerFrame", "--orbit"},
         {"resampling.beamsPerPixel", "--beams-per-pixel"},
         {"resampling.neighbours", "--neighbours"},
+        {"resampling.directNeighbours", "--direct-neighbours"},
         {"resampling.radius", "--radius"},
         {"resampling.historyCap", "--history-cap"},
         {"resampling.maxAge", "--max-age"},

@@ -69,7 +69,9 @@ struct ResamplingOptions {
     BeamStorage beamStorage = BeamStorage::Compact;  // scores within 1 % of full (docs/resampling.md)
     float historyCap = 20.0f;          // history M at most this x the current M
     int maxAge = 30;                   // frames a sample may be reused
-    int neighbours = 4;                // spatial: k (1..6)
+    int neighbours = 4;                // spatial: k of the indirect layer (1..6)
+    // spatial: k of the direct layer (0..6; 0: no spatial reuse of light samples)
+    int directNeighbours = 4;
     // spatial: disc radius as a fraction of the image height, so that every resolution
     // reuses the same part of the scene (docs/resampling.md "Reuse"); at least
     // kMinSpatialRadiusPixels

@@ -29,7 +29,8 @@ Neighbourhood findNeighbours(uvec2 pixel, GBufferTexel g, Receiver rc, Reservoir
     Neighbourhood nb;
     nb.count = 0u;
     nb.M = 0.0;
-    uint neighbours = min(resampling.neighbours, kMaxSpatialNeighbours);
+    uint layerNeighbours = tile.resample == kLayerDirect ? resampling.directNeighbours : resampling.neighbours;
+    uint neighbours = min(layerNeighbours, kMaxSpatialNeighbours);
     float turn = nextRandom(rng);
     float shrink = nextRandom(rng);
     for (uint k = 0u; k < neighbours; ++k) {

@@ -163,14 +163,16 @@ struct ResampleConstants {
     uint historyValid;        // 0 on the first frame or after a reset
     float historyCap;         // M cap of the history, in multiples of the current M
     uint maxAge;              // frames a sample may be reused
-    uint neighbours;          // spatial: k
+    uint neighbours;          // spatial: k of the indirect layer
     float radius_px;          // spatial: disc radius
     float normalThreshold;    // reuse only where n·n' >= this
     float depthThreshold;     // ... and |depth − depth'| <= this × depth
     uint frameIndex;
     uint pixelCount;
+    uint directNeighbours;    // spatial: k of the direct layer
+    uint pad0;
 };
-HD_CHECK_SIZE(ResampleConstants, 96);
+HD_CHECK_SIZE(ResampleConstants, 104);
 HD_CHECK_OFFSET(ResampleConstants, beamsPerPixel, 48);
 
 HD_END_NAMESPACE

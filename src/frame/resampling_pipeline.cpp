@@ -97,6 +97,7 @@ public:
         c.historyCap = r.historyCap;
         c.maxAge = std::uint32_t(r.maxAge);
         c.neighbours = std::uint32_t(r.neighbours);
+        c.directNeighbours = std::uint32_t(r.directNeighbours);
         c.radius_px = std::max(r.radius * float(options_.height), kMinSpatialRadiusPixels);
         c.normalThreshold = r.normalThreshold;
         c.depthThreshold = r.depthThreshold;

@@ -228,6 +228,7 @@ TEST(Cli, AbsurdResamplingOptionsAreOneLine) {
     expectOneLineError(run("render --mode restir" + out), "spatiotemporal");
     expectOneLineError(run("render --beams-per-pixel 9" + out), "--beams-per-pixel");
     expectOneLineError(run("render --neighbours 40" + out), "--neighbours");
+    expectOneLineError(run("render --direct-neighbours -1" + out), "--direct-neighbours");
     expectOneLineError(run("render --bias maybe" + out), "maybe");
     expectOneLineError(run("render --target light" + out), "light");
     expectOneLineError(run("render --history forever" + out), "forever");
