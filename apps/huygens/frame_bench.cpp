@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <iterator>
 #include <map>
 
 #include "huygens/huygens.hpp"
@@ -18,6 +19,7 @@ struct Run {
     bool specialize = true;  // RenderOptions::specializeShaders
     bool gratingConnections = true;
     Bias bias = ResamplingOptions{}.bias;
+    BeamStorage storage = ResamplingOptions{}.beamStorage;
 };
 
 // GPU milliseconds per pass group of the last frame (best of the repeats), after a
@@ -35,6 +37,7 @@ std::map<std::string, double> timeFrame(Engine& engine, const Scene& scene, cons
     options.specializeShaders = run.specialize;
     options.gratingConnections = run.gratingConnections;
     options.resampling.bias = run.bias;
+    options.resampling.beamStorage = run.storage;
     Renderer renderer(engine, scene, options);
     renderer.renderFrame();
     std::map<std::string, double> best;
@@ -86,19 +89,23 @@ void benchFrames(Engine& engine, const FrameBenchArgs& args) {
     const Scene scene = loadSceneFile(args.scene);
     std::printf("frame benchmark: %s, %dx%d, device %s (GPU timestamps, ms)\n", scene.name.c_str(), args.width,
                 args.height, engine.device().name.c_str());
-    // The last row: the same spatiotemporal frame combined by 1/Z instead of pairwise MIS.
+    // The last rows: the same spatiotemporal frame combined by 1/Z instead of pairwise MIS,
+    // and with the full beam storage.
+    const Bias pairwise = Bias::Pairwise;
     const Run runs[] = {{"plt 1 spp", Mode::Plt, 1},
                         {"plt 2 spp", Mode::Plt, 2},
                         {"spatiotemporal 1 spp", Mode::Spatiotemporal, 1},
-                        {"  ... with 1/Z", Mode::Spatiotemporal, 1, true, true, Bias::Unbiased}};
+                        {"  ... with 1/Z", Mode::Spatiotemporal, 1, true, true, Bias::Unbiased},
+                        {"  ... full storage", Mode::Spatiotemporal, 1, true, true, pairwise, BeamStorage::Full}};
+    constexpr int kRuns = int(std::size(runs));
     const char* groups[] = {"gbuffer", "sample+solve", "temporal", "spatial", "final", "accumulate", "frame"};
     std::printf("%-22s", "run");
     for (const char* g : groups) std::printf(" %12s", g);
     std::printf("\n");
     std::vector<BufferInfo> buffers;
     SceneStatistics sceneStatistics;
-    double frame[4] = {0, 0, 0, 0};
-    for (int i = 0; i < 4; ++i) {
+    double frame[kRuns] = {};
+    for (int i = 0; i < kRuns; ++i) {
         auto times = timeFrame(engine, scene, args, runs[i], i == 2 ? &buffers : nullptr, &sceneStatistics);
         std::printf("%-22s", runs[i].name);
         for (const char* g : groups) std::printf(" %12.2f", times.count(g) ? times[g] : 0.0);
@@ -126,6 +133,7 @@ void benchFrames(Engine& engine, const FrameBenchArgs& args) {
     std::printf("  spatiotemporal 1 spp / plt 1 spp   %6.2fx\n", frame[2] / frame[0]);
     std::printf("  spatiotemporal 1 spp / plt 2 spp   %6.2fx\n", frame[2] / frame[1]);
     std::printf("  the same with 1/Z                  %6.2fx, %.2fx\n", frame[3] / frame[0], frame[3] / frame[1]);
+    std::printf("  the same with full storage         %6.2fx, %.2fx\n", frame[4] / frame[0], frame[4] / frame[1]);
     std::printf("  reservoirs (%s storage): %.1f B per pixel and buffer pair = %.1f B per beam (K + 1 = %d), "
                 "%.1f B per stored beam (%d stored); both pairs %.1f MB\n",
                 beamStorageName(defaults.resampling.beamStorage), pairBytesPerPixel, pairBytesPerPixel / (K + 1), K + 1,

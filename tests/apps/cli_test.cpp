@@ -133,7 +133,8 @@ TEST(Cli, FrameBenchmarkPrintsTheRatios) {
     EXPECT_EQ(r.status, 0) << r.output;
     for (const char* line : {"plt 1 spp", "plt 2 spp", "spatiotemporal 1 spp", "... with 1/Z", "spatial",
                              "reservoirs A beams", "spatiotemporal 1 spp / plt 1 spp",
-                             "spatiotemporal 1 spp / plt 2 spp", "the same with 1/Z", "per stored beam"})
+                             "spatiotemporal 1 spp / plt 2 spp", "the same with 1/Z", "... full storage",
+                             "the same with full storage", "per stored beam"})
         EXPECT_NE(r.output.find(line), std::string::npos) << line << " missing in:\n" << r.output;
 }
 
