@@ -32,6 +32,9 @@ void parseResamplingChoices(RenderArgs& args) {
         if (!history) throw InputError("unknown --history '" + args.history + "'; known: spatial, temporal");
         args.render.resampling.history = *history;
     }
+    if (args.glossyX2 != "split" && args.glossyX2 != "whole")
+        throw InputError("unknown --glossy-x2 '" + args.glossyX2 + "'; known: split, whole");
+    args.render.resampling.splitGlossyX2 = args.glossyX2 == "split";
     const auto storage = parseBeamStorage(args.beamStorage);
     if (!storage) throw InputError("unknown --beam-storage '" + args.beamStorage + "'; known: full, compact");
     args.render.resampling.beamStorage = *storage;
@@ -61,6 +64,10 @@ void addResamplingOptions(CLI::App* cmd, RenderArgs& args) {
     cmd->add_option("--history", args.history,
                     "Spatiotemporal: next frame's temporal reuse reads the spatial output (spatial) or the temporal "
                     "output (temporal)")
+        ->capture_default_str();
+    cmd->add_option("--glossy-x2", args.glossyX2,
+                    "Spatiotemporal: path samples through a glossy x2 keep its diffuse base, movable (split), or the "
+                    "whole scatter, which cannot move (whole)")
         ->capture_default_str();
     cmd->add_option("--beam-storage", args.beamStorage,
                     "Resampling: reservoir layout, compact (36 B per beam) or full (85.6 B; for comparisons)")

@@ -76,6 +76,10 @@ struct ResamplingOptions {
     // reuses the same part of the scene (docs/resampling.md "Reuse"); at least
     // kMinSpatialRadiusPixels
     float radius = 0.03f;
+    // spatiotemporal: a path sample whose x2 has a diffuse base under a glossy interface
+    // keeps the base's light only, so that spatial reuse can move it; the interface's is
+    // measured per pixel (docs/resampling.md "Glossy x2"). false: the whole scatter at x2.
+    bool splitGlossyX2 = true;
     float normalThreshold = 0.8f;      // reuse where n·n' >= this
     float depthThreshold = 0.1f;       // ... and |Δdepth| <= this x depth
 };

@@ -113,10 +113,11 @@ void propagateSegment(inout Beam beam, uint near, uint far) {
 // Carries a beam arriving at vertex `from` (unscattered) down the path: it scatters at
 // every vertex from `from` down to `lastScatter` — at `from` through the non-delta lobes
 // with pdf 1 for NEE (the light sample's pdf is in its weight), else with the lobe each
-// vertex recorded — and propagates to the receiver: the camera for lastScatter = 0, x1
-// (unscattered) for lastScatter = 1. This is the pass's only scatter site: each inlined
-// copy of the material operators costs llvmpipe compile time (docs/performance.md).
-void carry(inout Beam beam, uint from, uint lastScatter, bool nee, inout bool heroOnly) {
+// vertex recorded — and propagates to the receiver: the camera for lastScatter = 0, the
+// vertex lastScatter − 1 (unscattered) otherwise. x2's non-delta scatter applies
+// `partAtX2` of its lobes. This is the pass's only scatter site: each inlined copy of the
+// material operators costs llvmpipe compile time (docs/performance.md).
+void carry(inout Beam beam, uint from, uint lastScatter, bool nee, inout bool heroOnly, uint partAtX2) {
     for (int v = int(from); v >= int(lastScatter); --v) {
         if (v < int(from)) propagateSegment(beam, uint(v), uint(v + 1));
         VertexData d = path[v];
@@ -126,7 +127,8 @@ void carry(inout Beam beam, uint from, uint lastScatter, bool nee, inout bool he
                           d.pdf);
             heroOnly = heroOnly || dispersive(uint(v));
         } else {
-            materialApplyScatter(beam, d.material, d.normal, d.toViewer, wavelengths.lambda_nm, neeScatter ? 1.0 : d.pdf);
+            materialApplyScatter(beam, d.material, d.normal, d.toViewer, wavelengths.lambda_nm, neeScatter ? 1.0 : d.pdf,
+                                 v == 1 ? partAtX2 : kScatterAll);
         }
     }
     if (lastScatter > 0u) propagateSegment(beam, lastScatter - 1u, lastScatter);
@@ -453,13 +455,26 @@ bool eventBeam(uint i, bool nee, uint count, inout RandomStream rng, out Beam be
     return emitterHitAt(i, count) && emitterBeam(i, beam);
 }
 
+// Whether the path sample is split at x2 (docs/resampling.md "Glossy x2"; spatiotemporal
+// frames): x2 has a diffuse base under a glossy or mirror interface. The base's beams
+// leave x2 the same way toward every receiver (up to the interface's transmittance toward
+// it), so a sample of them may move; the interface's may not.
+bool splitsAtX2(uint count) {
+    if (resampling.splitGlossyX2 == 0u || count < 2u) return false;
+    PltMaterial m = path[1].material;
+    return m.kind != kMaterialDiffuse && hasDiffuseBase(m) && !isGlass(m) && !isGrating(m);
+}
+
 // Every light path through vertices first.. of the pixel, per vertex NEE, the emitter hit
 // and the grating connection, in path order (the order the light stream is drawn in),
 // except NEE at x1 (measured by directLightAtX1 in plt, the direct candidate when
 // resampling). lastScatter = 0: carried to the camera and measured; 1: stopped before
-// x1's scatter and added to `r`.
-vec3 solvePaths(uint first, uint lastScatter, uint count, inout RandomStream rng, inout Reservoir r) {
+// x1's scatter and added to `r` — all of it, or with `split` x2's base part to `r` and
+// its interface part to `interfacePart`. The phases keep carry's one call.
+vec3 solvePaths(uint first, uint lastScatter, uint count, bool split, inout RandomStream rng, inout Reservoir r,
+                inout Reservoir interfacePart) {
     vec3 rgb = vec3(0.0);
+    uint phases = split ? 3u : 1u;  // split: down to x2; then its base; then its interface
     for (uint event = 3u * first; event < 3u * count; ++event) {
         uint i = event / 3u;
         uint kind = event % 3u;  // 0: NEE, 1: emitter hit, 2: grating connection
@@ -468,9 +483,29 @@ vec3 solvePaths(uint first, uint lastScatter, uint count, inout RandomStream rng
         bool found = kind == 2u ? connectsAt(i) && gratingConnectionBeam(i, rng, beam, heroOnly)
                                 : !(kind == 0u && i == 0u) && eventBeam(i, kind == 0u, count, rng, beam);
         if (!found) continue;
-        carry(beam, i, lastScatter, kind != 1u, heroOnly);
-        if (lastScatter == 0u) rgb += measure(beam, heroOnly);
-        else addStoredBeam(r, beam, heroOnly, resampling.beamsPerPixel);
+        // A delta lobe at x2 (not NEE's scatter there) is all interface.
+        bool deltaAtX2 = (path[1].lobe & kVertexDelta) != 0u && !(i == 1u && kind != 1u);
+        Beam atX2 = beam;
+        bool heroAtX2 = heroOnly;
+        [[dont_unroll]] for (uint phase = 0u; phase < phases; ++phase) {
+            if (split && ((phase == 0u && i == 1u) || (phase == 1u && deltaAtX2))) continue;
+            uint from = phase == 0u ? i : 1u;
+            uint last = split && phase == 0u ? 2u : lastScatter;
+            uint part = !split ? kScatterAll : phase == 1u ? kScatterBase : kScatterInterface;
+            Beam b = phase == 0u ? beam : atX2;
+            bool hero = phase == 0u ? heroOnly : heroAtX2;
+            carry(b, from, last, kind != 1u && from == i, hero, part);
+            if (split && phase == 0u) {
+                atX2 = b;
+                heroAtX2 = hero;
+            } else if (last == 0u) {
+                rgb += measure(b, hero);
+            } else if (phase == 2u) {
+                addStoredBeam(interfacePart, b, hero, resampling.beamsPerPixel);
+            } else {
+                addStoredBeam(r, b, hero, resampling.beamsPerPixel);
+            }
+        }
     }
     return rgb;
 }
@@ -492,14 +527,15 @@ Reservoir candidateFromLight(LightSample ls, vec3 x1) {
 
 // The indirect layer's candidate before its beams: x2 = vertex 1. solvePaths adds the
 // beams that arrive at x1 through x2 — NEE at x2 and beyond, emitter hits beyond (not
-// x2's own emission: the direct layer has it) — stopped before the scatter at x1.
-Reservoir indirectCandidate() {
+// x2's own emission: the direct layer has it) — stopped before the scatter at x1; with
+// `split`, only what x2's diffuse base sends, so that the sample is rough.
+Reservoir indirectCandidate(bool split) {
     Reservoir r = emptyReservoir();
     r.h.x1 = path[0].position;
     r.h.x2 = path[1].position;
     r.h.n2 = packDirection(path[1].surface.geometricNormal);
     r.h.x2Triangle = path[1].surface.triangle;
-    bool rough = path[1].material.kind == kMaterialDiffuse;
+    bool rough = path[1].material.kind == kMaterialDiffuse || split;
     r.h.info = sampleInfo(kSampleSurface, rough, 0u, 0u);
     return r;
 }
@@ -516,6 +552,20 @@ void finishCandidate(inout Reservoir r, float pdf, Receiver rc) {
     r.h.material = rc.material;
     r.h.M = 1.0;
     if (!kept) r.h.info = kSampleNone;
+}
+
+// The indirect candidate of a split path: its base part or its interface part, by RIS
+// between the two (docs/resampling.md "Glossy x2"). They are samples of disjoint parts
+// of the integrand (x2's two lobes), drawn with the same pdf, so each is its own
+// technique and the pair is one candidate: M = 1, W = (w_base + w_interface) / p̂.
+Reservoir pickPart(Reservoir base, Reservoir interfacePart, inout RandomStream rng) {
+    Merge merge = beginMerge();
+    streamSource(merge, 0, base.h.targetValue * base.h.W, 0.0);
+    streamSource(merge, 1, interfacePart.h.targetValue * interfacePart.h.W, nextRandom(rng));
+    Reservoir chosen = merge.chosen == 1 ? interfacePart : base;
+    chosen.h.W = contributionWeight(merge, 1.0, chosen.h.targetValue);
+    if (merge.chosen < 0) chosen.h.info = kSampleNone;
+    return chosen;
 }
 
 // The environment where the camera ray left the scene (the g-buffer keeps its direction),
@@ -585,12 +635,19 @@ void main() {
         }
     }
     bool storesPath = candidates && (path[0].lobe & kVertexDelta) == 0u;
-    if (storesPath && count > 1u) indirect = indirectCandidate();
+    bool split = storesPath && splitsAtX2(count);
+    if (storesPath && count > 1u) indirect = indirectCandidate(split);
+    Reservoir interfacePart = indirect;
+    interfacePart.h.info = sampleKind(indirect.h);  // not rough: it may only stay
     uint first = storesPath ? 1u : 0u;
-    rgb += solvePaths(first, first, count, rng, indirect);
+    rgb += solvePaths(first, first, count, split, rng, indirect, interfacePart);
     if (candidates) {
         finishCandidate(direct, lightPdf, rc);
         finishCandidate(indirect, vertices[slotBase].pdf, rc);
+        if (split) {
+            finishCandidate(interfacePart, vertices[slotBase].pdf, rc);
+            indirect = pickPart(indirect, interfacePart, rng);
+        }
         direct.h.depth = indirect.h.depth = gbuffer[pixelIndex].depth;
         storeTo(currentStore(resampling, kLayerDirect), pixelIndex, direct);
         storeTo(currentStore(resampling, kLayerIndirect), pixelIndex, indirect);

@@ -170,7 +170,7 @@ struct ResampleConstants {
     uint frameIndex;
     uint pixelCount;
     uint directNeighbours;    // spatial: k of the direct layer
-    uint pad0;
+    uint splitGlossyX2;       // 1: a path sample keeps x2's diffuse base only (solve.comp splitsAtX2)
 };
 HD_CHECK_SIZE(ResampleConstants, 104);
 HD_CHECK_OFFSET(ResampleConstants, beamsPerPixel, 48);

@@ -98,6 +98,7 @@ public:
         c.maxAge = std::uint32_t(r.maxAge);
         c.neighbours = std::uint32_t(r.neighbours);
         c.directNeighbours = std::uint32_t(r.directNeighbours);
+        c.splitGlossyX2 = spatial_ && r.splitGlossyX2 ? 1u : 0u;
         c.radius_px = std::max(r.radius * float(options_.height), kMinSpatialRadiusPixels);
         c.normalThreshold = r.normalThreshold;
         c.depthThreshold = r.depthThreshold;
@@ -151,6 +152,7 @@ public:
         if (spatial_) m.extra["history"] = historyName(r.history);
         m.extra["beamsPerPixel"] = std::to_string(r.beamsPerPixel);
         m.extra["beamStorage"] = beamStorageName(r.beamStorage);
+        if (spatial_) m.extra["glossyX2"] = r.splitGlossyX2 ? "split" : "whole";
         m.extra["frame"] = std::to_string(frameIndex);
         PltStage::describe(options_, m);
     }

@@ -234,6 +234,7 @@ TEST(Cli, AbsurdResamplingOptionsAreOneLine) {
     expectOneLineError(run("render --target light" + out), "light");
     expectOneLineError(run("render --history forever" + out), "forever");
     expectOneLineError(run("render --beam-storage tiny" + out), "tiny");
+    expectOneLineError(run("render --glossy-x2 shiny" + out), "shiny");
     expectOneLineError(run("render --radius 30" + out), "--radius");
     expectOneLineError(run("render --jitter sometimes" + out), "sometimes");
     expectOneLineError(run("render --orbit 1000" + out), "--orbit");

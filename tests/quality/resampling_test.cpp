@@ -284,6 +284,30 @@ INSTANTIATE_TEST_SUITE_P(Scenes, CompactStorageKeepsTheScores, ::testing::Values
                              return name;
                          });
 
+// Path samples through a glossy x2 split into its base (movable) and interface parts
+// (docs/resampling.md "Glossy x2"): on glossy-blocks, whose floor and blocks are glossy
+// with a diffuse base, spatial reuse can then move most path samples, and the
+// spatiotemporal frame beats the one that keeps x2's whole scatter on every metric
+// (seed 11, 128²: RMAE 0.1315 against 0.1344), with the same mean.
+TEST_F(ResamplingQualityTest, SplitGlossyX2BeatsTheWholeScatter) {
+    const std::string scene = "glossy-blocks";
+    const Image ref = reference(scene, kSize);
+    auto scores = [&](bool split) {
+        return metrics::compare(render(scene, Mode::Spatiotemporal, 1, kFrames, kSeed,
+                                       [&](RenderOptions& o) { o.resampling.splitGlossyX2 = split; }),
+                                ref);
+    };
+    const metrics::Scores split = scores(true), whole = scores(false);
+    RecordProperty("split psnr ssim rmae", std::to_string(split.psnr) + " " + std::to_string(split.ssim) + " " +
+                                               std::to_string(split.rmae));
+    RecordProperty("whole psnr ssim rmae", std::to_string(whole.psnr) + " " + std::to_string(whole.ssim) + " " +
+                                               std::to_string(whole.rmae));
+    EXPECT_GT(split.psnr, whole.psnr);
+    EXPECT_GT(split.ssim, whole.ssim);
+    EXPECT_LT(split.rmae, whole.rmae);
+    EXPECT_NEAR(split.meanRatio, whole.meanRatio, 0.005);
+}
+
 // Under camera motion temporal reuse still beats plt 1 spp: reprojection and rejection
 // work. The reference for the moving camera's last view is a plt render of that view.
 TEST_F(ResamplingQualityTest, TemporalReuseSurvivesCameraMotion) {
