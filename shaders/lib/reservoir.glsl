@@ -162,7 +162,8 @@ vec3 measureSourceSets(vec4 emission, float weight, vec3 direction, Coherence co
     [[dont_unroll]] for (uint set = 0u; set < sets; ++set) {
         WavelengthSample wl = sourceWavelengths(heroU, set, sets);
         Beam beam = sourceBeam(emissionSpectrum4(emission, wl.lambda_nm) * weight, direction, coherence);
-        if (scatter) materialApplyScatter(beam, rc.bsdf, rc.normal, rc.toCamera, wl.lambda_nm, 1.0, kScatterAll);
+        vec4 base;
+        if (scatter) materialApplyScatter(beam, rc.bsdf, rc.normal, rc.toCamera, wl.lambda_nm, 1.0, base);
         beamPropagate(beam, toCamera);
         bool valid;
         rgb += measureBeam(beam, wl, false, cameraRight, tile, valid) / float(sets);

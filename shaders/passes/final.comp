@@ -39,7 +39,8 @@ vec3 resolve(Reservoir r, Receiver rc, uvec2 pixel, inout uint invalid) {
     WavelengthSample wavelengths = sampleWavelengths(r.h.heroU);
     for (uint k = 0u; k < beamCount(r.h); ++k) {
         Beam beam = r.beams[k];
-        materialApplyScatter(beam, rc.bsdf, rc.normal, rc.toCamera, wavelengths.lambda_nm, 1.0, kScatterAll);
+        vec4 base;
+        materialApplyScatter(beam, rc.bsdf, rc.normal, rc.toCamera, wavelengths.lambda_nm, 1.0, base);
         beamPropagate(beam, toCamera);
         bool valid;
         rgb += measureBeam(beam, wavelengths, (r.heroMask & (1u << k)) != 0u, cameraRight, tile, valid);

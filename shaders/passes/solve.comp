@@ -114,10 +114,12 @@ void propagateSegment(inout Beam beam, uint near, uint far) {
 // every vertex from `from` down to `lastScatter` — at `from` through the non-delta lobes
 // with pdf 1 for NEE (the light sample's pdf is in its weight), else with the lobe each
 // vertex recorded — and propagates to the receiver: the camera for lastScatter = 0, the
-// vertex lastScatter − 1 (unscattered) otherwise. x2's non-delta scatter applies
-// `partAtX2` of its lobes. This is the pass's only scatter site: each inlined copy of the
-// material operators costs llvmpipe compile time (docs/performance.md).
-void carry(inout Beam beam, uint from, uint lastScatter, bool nee, inout bool heroOnly, uint partAtX2) {
+// vertex lastScatter − 1 (unscattered) otherwise. With `split` (lastScatter = 1) the
+// result at x1 is x2's interface part and `basePart` its base part (docs/resampling.md
+// "Glossy x2"). This is the pass's only scatter site: each inlined copy of the material
+// operators costs llvmpipe compile time (docs/performance.md).
+void carry(inout Beam beam, uint from, uint lastScatter, bool nee, inout bool heroOnly, bool split, out Beam basePart) {
+    basePart = sourceBeam(vec4(0.0), beam.frame.direction, beam.coherence);
     for (int v = int(from); v >= int(lastScatter); --v) {
         if (v < int(from)) propagateSegment(beam, uint(v), uint(v + 1));
         VertexData d = path[v];
@@ -127,10 +129,13 @@ void carry(inout Beam beam, uint from, uint lastScatter, bool nee, inout bool he
                           d.pdf);
             heroOnly = heroOnly || dispersive(uint(v));
         } else {
+            vec4 base;
             materialApplyScatter(beam, d.material, d.normal, d.toViewer, wavelengths.lambda_nm, neeScatter ? 1.0 : d.pdf,
-                                 v == 1 ? partAtX2 : kScatterAll);
+                                 base);
+            if (split && v == 1) basePart = materialBasePart(beam, d.normal, d.toViewer, base);
         }
     }
+    if (split) propagateSegment(basePart, 0u, 1u);
     if (lastScatter > 0u) propagateSegment(beam, lastScatter - 1u, lastScatter);
     else beamPropagate(beam, distance(path[0].position, cameraPosition()));
 }
@@ -470,11 +475,10 @@ bool splitsAtX2(uint count) {
 // except NEE at x1 (measured by directLightAtX1 in plt, the direct candidate when
 // resampling). lastScatter = 0: carried to the camera and measured; 1: stopped before
 // x1's scatter and added to `r` — all of it, or with `split` x2's base part to `r` and
-// its interface part to `interfacePart`. The phases keep carry's one call.
+// its interface part to `interfacePart`.
 vec3 solvePaths(uint first, uint lastScatter, uint count, bool split, inout RandomStream rng, inout Reservoir r,
                 inout Reservoir interfacePart) {
     vec3 rgb = vec3(0.0);
-    uint phases = split ? 3u : 1u;  // split: down to x2; then its base; then its interface
     for (uint event = 3u * first; event < 3u * count; ++event) {
         uint i = event / 3u;
         uint kind = event % 3u;  // 0: NEE, 1: emitter hit, 2: grating connection
@@ -483,28 +487,18 @@ vec3 solvePaths(uint first, uint lastScatter, uint count, bool split, inout Rand
         bool found = kind == 2u ? connectsAt(i) && gratingConnectionBeam(i, rng, beam, heroOnly)
                                 : !(kind == 0u && i == 0u) && eventBeam(i, kind == 0u, count, rng, beam);
         if (!found) continue;
-        // A delta lobe at x2 (not NEE's scatter there) is all interface.
-        bool deltaAtX2 = (path[1].lobe & kVertexDelta) != 0u && !(i == 1u && kind != 1u);
-        Beam atX2 = beam;
-        bool heroAtX2 = heroOnly;
-        [[dont_unroll]] for (uint phase = 0u; phase < phases; ++phase) {
-            if (split && ((phase == 0u && i == 1u) || (phase == 1u && deltaAtX2))) continue;
-            uint from = phase == 0u ? i : 1u;
-            uint last = split && phase == 0u ? 2u : lastScatter;
-            uint part = !split ? kScatterAll : phase == 1u ? kScatterBase : kScatterInterface;
-            Beam b = phase == 0u ? beam : atX2;
-            bool hero = phase == 0u ? heroOnly : heroAtX2;
-            carry(b, from, last, kind != 1u && from == i, hero, part);
-            if (split && phase == 0u) {
-                atX2 = b;
-                heroAtX2 = hero;
-            } else if (last == 0u) {
-                rgb += measure(b, hero);
-            } else if (phase == 2u) {
-                addStoredBeam(interfacePart, b, hero, resampling.beamsPerPixel);
-            } else {
-                addStoredBeam(r, b, hero, resampling.beamsPerPixel);
-            }
+        Beam basePart;
+        carry(beam, i, lastScatter, kind != 1u, heroOnly, split, basePart);
+        if (lastScatter == 0u) {
+            rgb += measure(beam, heroOnly);
+        } else if (split) {
+            // A part that is dark (a delta lobe at x2 has no base) takes no beam slot.
+            if (any(greaterThan(beamIntensity(basePart), vec4(0.0))))
+                addStoredBeam(r, basePart, heroOnly, resampling.beamsPerPixel);
+            if (any(greaterThan(beamIntensity(beam), vec4(0.0))))
+                addStoredBeam(interfacePart, beam, heroOnly, resampling.beamsPerPixel);
+        } else {
+            addStoredBeam(r, beam, heroOnly, resampling.beamsPerPixel);
         }
     }
     return rgb;

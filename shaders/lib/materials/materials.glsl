@@ -68,33 +68,27 @@ LobeSample materialSample(PltMaterial m, vec3 n, vec3 toViewer, bool viewerInFro
     return s;
 }
 
-// Which of the non-delta lobes materialApplyScatter applies: both, or one part of them
-// (the resampling solve stores a path sample's base part and measures its interface part,
-// docs/resampling.md "Glossy x2").
-const uint kScatterAll = 0u;
-const uint kScatterBase = 1u;       // the diffuse base alone
-const uint kScatterInterface = 2u;  // the glossy interface alone
-
-// The non-delta lobes (the base and the glossy interface, or the `part` of them) applied
-// to a beam arriving along beam.frame.direction and leaving along toViewer:
-// f · |cos θ_light| per wavelength, divided by `pdf` (the density the path chose this
-// direction with, or the light's for NEE). The base's part leaves unpolarized, the glossy
-// part polarized; the coherence is deformed by the rough scatter in the s/p frame of the
-// scattering plane (lib/coherence.glsl roughScatter).
+// The non-delta lobes (the base and the glossy interface) applied to a beam arriving
+// along beam.frame.direction and leaving along toViewer: f · |cos θ_light| per
+// wavelength, divided by `pdf` (the density the path chose this direction with, or the
+// light's for NEE). The base's part leaves unpolarized, the glossy part polarized; the
+// coherence is deformed by the rough scatter in the s/p frame of the scattering plane
+// (lib/coherence.glsl roughScatter). baseIntensity: the base's part of the result's S0
+// (materialBasePart splits the result in two).
 void materialApplyScatter(inout Beam beam, PltMaterial m, vec3 n, vec3 toViewer, vec4 lambda_nm, float pdf,
-                          uint part) {
+                          out vec4 baseIntensity) {
     vec3 toLight = -beam.frame.direction;
     float cosLight = max(dot(n, toLight), 0.0);
     float cosView = max(dot(n, toViewer), 0.0);
     float invPdf = 1.0 / max(pdf, 1e-20);
-    vec4 diffuse = hasDiffuseBase(m) && part != kScatterInterface
-                       ? beamIntensity(beam) * diffuseFactor(m, cosLight, cosView, lambda_nm) * invPdf
-                       : vec4(0.0);
+    vec4 diffuse = hasDiffuseBase(m) ? beamIntensity(beam) * diffuseFactor(m, cosLight, cosView, lambda_nm) * invPdf
+                                     : vec4(0.0);
+    baseIntensity = diffuse;
     vec3 s = fresnelSDirection(n, toViewer);
     beamRotateTo(beam, s);  // old direction; only D needs the s axis here
     Coherence c = roughScatter(beam.coherence, cosView);
     bool glassGlossy = hasGlassGlossy(m);
-    if (part != kScatterBase && (glassGlossy || (hasGlossyLobe(m) && cosLight > 0.0))) {
+    if (glassGlossy || (hasGlossyLobe(m) && cosLight > 0.0)) {
         if (glassGlossy) glassApplyGlossy(beam, m, n, toViewer, lambda_nm, invPdf, s);
         else coatedApplyGlossy(beam, m, n, toViewer, lambda_nm, invPdf, s);
         for (uint i = 0u; i < 4u; ++i) beam.stokes[i].x += diffuse[i];
@@ -103,6 +97,16 @@ void materialApplyScatter(inout Beam beam, PltMaterial m, vec3 n, vec3 toViewer,
         beam = sourceBeam(diffuse, toViewer, c);
         beam.frame.tangent = transverseTangent(toViewer, s);
     }
+}
+
+// Splits what materialApplyScatter made of a beam into the base's part (returned:
+// unpolarized, in the frame the base alone would leave with) and the interface's (left in
+// `beam`), for the resampling solve (docs/resampling.md "Glossy x2").
+Beam materialBasePart(inout Beam beam, vec3 n, vec3 toViewer, vec4 baseIntensity) {
+    Beam base = sourceBeam(baseIntensity, toViewer, beam.coherence);
+    base.frame.tangent = transverseTangent(toViewer, fresnelSDirection(n, toViewer));
+    for (uint i = 0u; i < 4u; ++i) beam.stokes[i].x -= baseIntensity[i];
+    return base;
 }
 
 // A delta lobe (mirror reflection, refraction or grating order) with selection
