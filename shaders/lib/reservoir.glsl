@@ -51,6 +51,17 @@ vec3 sampleDirection(ReservoirHeader h) {
     return sampleKind(h) == kSampleDirectional ? -h.x2 : normalize(h.x1 - h.x2);
 }
 
+// A light sample's coherence where it leaves its source (kind: kSampleSurface,
+// kSamplePointLight or kSampleDirectional; light: the punctual light or
+// kEnvironmentLight; emitter: the emissive triangle; environmentPdf: the environment
+// sampler's density toward a directional sample of it).
+Coherence lightSourceCoherence(uint kind, uint light, uint emitter, float environmentPdf) {
+    if (kind == kSampleSurface) return coherenceFromAreaSource(triangleArea(emitter));
+    if (kind == kSamplePointLight) return coherenceFromPointSource();
+    if (light == kEnvironmentLight) return environmentCoherence(environmentPdf);
+    return coherenceFromDistantSource(kSunSolidAngle_sr);  // a directional light: the sun
+}
+
 #include "lib/reservoir_storage.glsl"
 
 // Adds a beam arriving along the sample's direction. Past the last slot beams are folded

@@ -187,11 +187,9 @@ ReservoirHeader unpackCompactHeader(CompactReceiver receiver, CompactHeader c) {
 // the target take the light's spectrum).
 Beam rebuiltLightBeam(ReservoirHeader h) {
     uint kind = sampleKind(h);
-    Coherence c;
-    if (kind == kSampleSurface) c = propagate(coherenceFromAreaSource(triangleArea(h.x2Triangle)), distance(h.x1, h.x2));
-    else if (kind == kSamplePointLight) c = propagate(coherenceFromPointSource(), distance(h.x1, h.x2));
-    else if (h.n2 == kEnvironmentLight) c = environmentCoherence(environmentPdf(h.x2));
-    else c = coherenceFromDistantSource(kSunSolidAngle_sr);
+    bool environment = kind == kSampleDirectional && h.n2 == kEnvironmentLight;
+    Coherence c = lightSourceCoherence(kind, h.n2, h.x2Triangle, environment ? environmentPdf(h.x2) : 0.0);
+    if (kind != kSampleDirectional) c = propagate(c, distance(h.x1, h.x2));
     return sourceBeam(vec4(0.0), sampleDirection(h), c);
 }
 

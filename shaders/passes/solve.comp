@@ -186,18 +186,16 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
     vec3 side = path[i].side;
     uint choice = min(uint(nextRandom(rng) * float(choices)), choices - 1u);
     float lightDistance;
-    Coherence coherence;
+    float pdfDirection = 0.0;  // the environment's
     // Without punctual lights the choice is always the area lights or the environment
     // (the other side of the branch compiles out).
     if (hasEnvironment() && choice == choices - 1u) {
-        float pdfDirection;
         vec4 u = vec4(nextRandom(rng), nextRandom(rng), nextRandom(rng), nextRandom(rng));
         ls.toLight = sampleEnvironment(u, pdfDirection);
         if (!(pdfDirection > 0.0) || !lightSideReachable(i, ls.toLight)) return false;
         ls.pdf = environmentShare() * pdfDirection;
         ls.emission = environmentEmission(ls.toLight);
         lightDistance = 1e30;
-        coherence = environmentCoherence(pdfDirection);
         ls.point = ls.toLight;
         ls.normal = vec3(0.0);
         ls.kind = kSampleDirectional;
@@ -212,7 +210,6 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
         if (cosLight <= 0.0 || !lightSideReachable(i, ls.toLight)) return false;
         ls.pdf = areaLightShare() * areaToSolidAnglePdf(pdfArea, lightDistance, cosLight);
         ls.emission = surfaceEmission(light.material, light.texCoords);  // front face: cosLight > 0
-        coherence = coherenceFromAreaSource(triangleArea(light.triangle));
         ls.point = light.position;
         ls.normal = light.geometricNormal;
         ls.emitter = light.triangle;
@@ -224,14 +221,12 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
         if (l.type == kPunctualDirectional) {  // irradiance, from infinitely far
             ls.toLight = -normalize(l.direction);
             lightDistance = 1e30;
-            coherence = coherenceFromDistantSource(kSunSolidAngle_sr);
             ls.point = ls.toLight;
             ls.kind = kSampleDirectional;
         } else {
             ls.toLight = normalize(l.position - position);
             lightDistance = distance(l.position, position);
             intensity = punctualFalloff(l, position);
-            coherence = coherenceFromPointSource();
             ls.point = l.position;
             ls.kind = kSamplePointLight;
         }
@@ -259,7 +254,7 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
     bool blocked = traceAny(shadow, shadowLength, truncated);
     if (truncated) atomicAdd(stats.truncatedRays, 1u);
     if (blocked) return false;
-    ls.beam = sourceBeam(value, -ls.toLight, coherence);
+    ls.beam = sourceBeam(value, -ls.toLight, lightSourceCoherence(ls.kind, ls.light, ls.emitter, pdfDirection));
     beamPropagate(ls.beam, lightDistance < 1e29 ? lightDistance : 0.0);
     return true;
 }
