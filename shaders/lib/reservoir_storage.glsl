@@ -170,9 +170,8 @@ ReservoirHeader unpackCompactHeader(CompactReceiver receiver, CompactHeader c) {
     if (kind == kSampleSurface && c.primitive != kInvalidIndex) {
         // As surfaceAt rebuilds a path vertex: bit-identical to the solve pass's x2.
         GpuTriangle tri = loadTriangle(c.primitive);
-        vec2 b = unpackUnorm2x16(c.location);
-        h.x2 = tri.v0 + b.x * tri.edge1 + b.y * tri.edge2;
-        h.n2 = packDirection(normalize(cross(tri.edge1, tri.edge2)));
+        h.x2 = trianglePoint(tri, unpackUnorm2x16(c.location));
+        h.n2 = packDirection(triangleNormal(tri));
         h.x2Triangle = c.primitive;
     } else if (kind == kSamplePointLight) {
         h.x2 = punctualLights[c.primitive].position;

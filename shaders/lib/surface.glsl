@@ -83,14 +83,21 @@ vec3 normalMapped(vec3 n, vec3 geometricNormal, bool normalFlipped, GpuTriangle 
 
 vec3 unpackColor(uint rg, uint ba) { return vec3(unpackHalf2x16(rg), unpackHalf2x16(ba).x); }
 
+// The point of a triangle at barycentrics (u, v) of vertices 1 and 2, and its normal
+// from the winding: what surfaceAt and the reservoirs' stored x2 rebuild alike.
+vec3 trianglePoint(GpuTriangle tri, vec2 barycentrics) {
+    return tri.v0 + barycentrics.x * tri.edge1 + barycentrics.y * tri.edge2;
+}
+vec3 triangleNormal(GpuTriangle tri) { return normalize(cross(tri.edge1, tri.edge2)); }
+
 // u, v: the barycentric weights of vertices 1 and 2.
 SurfacePoint surfaceAt(uint triangleIndex, vec2 barycentrics) {
     GpuTriangle tri = loadTriangle(triangleIndex);
     GpuTriangleShading sh = triangleShading[triangleIndex];
     float w0 = 1.0 - barycentrics.x - barycentrics.y;
     SurfacePoint p;
-    p.position = tri.v0 + barycentrics.x * tri.edge1 + barycentrics.y * tri.edge2;
-    p.geometricNormal = normalize(cross(tri.edge1, tri.edge2));
+    p.position = trianglePoint(tri, barycentrics);
+    p.geometricNormal = triangleNormal(tri);
     vec3 weights = vec3(w0, barycentrics);
     vec3 shading = w0 * sh.normalU0.xyz + barycentrics.x * sh.normalU1.xyz + barycentrics.y * sh.normalU2.xyz;
     shading = dot(shading, shading) > 0.0 ? normalize(shading) : p.geometricNormal;
