@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "huygens/error.hpp"
@@ -17,6 +18,7 @@ struct CompareArgs {
     std::string image;
     std::string reference;
     bool json = false;
+    std::vector<int> region;  // x, y, width, height; empty: the whole image
 };
 
 // JSON has no infinity: identical images give "psnr": null.
@@ -27,9 +29,22 @@ std::string jsonNumber(double value) {
     return text;
 }
 
+// `region` of `image`, the file named in the error where it does not fit.
+Image cropped(const Image& image, const std::vector<int>& region, const std::string& name) {
+    try {
+        return cropImage(image, region[0], region[1], region[2], region[3]);
+    } catch (const InputError& e) {
+        throw InputError(name + ": " + e.what() + " (--region)");
+    }
+}
+
 int runCompare(const CompareArgs& args) {
-    const Image image = readExr(args.image);
-    const Image reference = readExr(args.reference);
+    Image image = readExr(args.image);
+    Image reference = readExr(args.reference);
+    if (!args.region.empty()) {
+        image = cropped(image, args.region, args.image);
+        reference = cropped(reference, args.region, args.reference);
+    }
     metrics::Scores scores{};
     double scale = 1.0;
     try {
@@ -45,6 +60,7 @@ int runCompare(const CompareArgs& args) {
                     jsonNumber(scores.meanRatio).c_str());
         return 0;
     }
+    if (!args.region.empty()) std::printf("region at %d,%d: ", args.region[0], args.region[1]);
     std::printf("%s vs %s (%dx%d, PSNR/SSIM on RGB / %.6g clamped to [0, 1])\n", args.image.c_str(),
                 args.reference.c_str(), image.width, image.height, scale);
     std::printf("  PSNR  %.3f dB\n  SSIM  %.6f\n  RMAE  %.6g\n  mean ratio  %.6g\n", scores.psnr, scores.ssim,
@@ -59,6 +75,10 @@ Command addCompareCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("compare", "PSNR, SSIM and RMAE of an EXR against a reference EXR");
     cmd->add_option("image", args->image, "EXR to score (first layer's R, G, B)")->required();
     cmd->add_option("reference", args->reference, "Reference EXR of the same size")->required();
+    cmd->add_option("--region", args->region,
+                    "Score only this rectangle of both images: X,Y,WIDTH,HEIGHT in pixels from the top left")
+        ->delimiter(',')
+        ->expected(4);
     cmd->add_flag("--json", args->json, "Print {\"psnr\":..,\"ssim\":..,\"rmae\":..} instead of a table");
     return [cmd, args]() -> int { return cmd->parsed() ? runCompare(*args) : 0; };
 }

@@ -35,6 +35,9 @@ void parseResamplingChoices(RenderArgs& args) {
     if (args.glossyX2 != "split" && args.glossyX2 != "whole")
         throw InputError("unknown --glossy-x2 '" + args.glossyX2 + "'; known: split, whole");
     args.render.resampling.splitGlossyX2 = args.glossyX2 == "split";
+    if (args.mirrorReceivers != "on" && args.mirrorReceivers != "off")
+        throw InputError("unknown --mirror-receivers '" + args.mirrorReceivers + "'; known: on, off");
+    args.render.resampling.mirrorReceivers = args.mirrorReceivers == "on";
     const auto storage = parseBeamStorage(args.beamStorage);
     if (!storage) throw InputError("unknown --beam-storage '" + args.beamStorage + "'; known: full, compact");
     args.render.resampling.beamStorage = *storage;
@@ -68,6 +71,10 @@ void addResamplingOptions(CLI::App* cmd, RenderArgs& args) {
     cmd->add_option("--glossy-x2", args.glossyX2,
                     "Spatiotemporal: path samples through a glossy x2 keep its diffuse base, movable (split), or the "
                     "whole scatter, which cannot move (whole)")
+        ->capture_default_str();
+    cmd->add_option("--mirror-receivers", args.mirrorReceivers,
+                    "Resampling: pixels that see a smooth mirror brighter than its base keep their reservoirs where the "
+                    "mirror looks (on), or resample the base alone (off)")
         ->capture_default_str();
     cmd->add_option("--beam-storage", args.beamStorage,
                     "Resampling: reservoir layout, compact (36 B per beam) or full (85.6 B; for comparisons)")

@@ -28,6 +28,7 @@ struct RenderArgs {
     std::string history = "temporal";
     std::string beamStorage = "compact";
     std::string glossyX2 = "split";
+    std::string mirrorReceivers = "on";
     std::string environment;  // --env: a file, constant:R,G,B, none, or "" (the scene's / the default)
     std::optional<float> environmentIntensity;
     std::optional<float> environmentRotation;

@@ -52,6 +52,10 @@ HUYGENS_API void writeExr(const std::filesystem::path& path, const Image& image,
 // Reads an EXR back (all channels, as float), for tests and tools. Throws InputError.
 HUYGENS_API Image readExr(const std::filesystem::path& path, ImageMetadata* metadata = nullptr);
 
+// The pixels of the rectangle at (x, y) (from the top left) of width x height, every
+// layer: to score one region of an image. Throws InputError where it is not inside.
+HUYGENS_API Image cropImage(const Image& image, int x, int y, int width, int height);
+
 // Tone-mapped 8-bit PNG of the first three channels of `layer` (exposure in stops,
 // then a filmic-free simple Reinhard on luminance, then sRGB). Same temp+rename rule.
 HUYGENS_API void writePngPreview(const std::filesystem::path& path, const Image& image, std::size_t layer = 0,

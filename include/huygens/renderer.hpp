@@ -80,6 +80,10 @@ struct ResamplingOptions {
     // keeps the base's light only, so that spatial reuse can move it; the interface's is
     // measured per pixel (docs/resampling.md "Glossy x2"). false: the whole scatter at x2.
     bool splitGlossyX2 = true;
+    // where x1 is a smooth mirror that outweighs its base, the pixel's reservoirs live at
+    // the point the mirror sees (docs/resampling.md "Mirror receivers"); false: such
+    // pixels are resampled at x1's base only, their mirror solved per pixel
+    bool mirrorReceivers = true;
     float normalThreshold = 0.8f;      // reuse where n·n' >= this
     float depthThreshold = 0.1f;       // ... and |Δdepth| <= this x depth
 };

@@ -5,7 +5,9 @@
 #include "shared/plt_layout.h"
 #include "shared/resample_layout.h"
 #include "lib/camera.glsl"
+#include "lib/mirror_receiver.glsl"
 #include "lib/reservoir.glsl"
+#include "lib/reservoir_shift.glsl"
 
 layout(set = 0, binding = kResampleFrameBinding, scalar) readonly buffer FrameBuffer { FrameConstants frame; };
 layout(set = 0, binding = kResampleGBufferBinding, scalar) readonly buffer GBuffer { GBufferTexel gbuffer[]; };
@@ -19,4 +21,43 @@ layout(push_constant, scalar) uniform Push { TilePush tile; };
 vec3 cameraPosition(vec3 x) { return cameraEye(frame, x); }
 // View-space distance along the camera's forward axis, as the g-buffer stores depth.
 float viewDepth(vec3 x) { return dot(x - frame.worldFromCamera[3].xyz, -normalize(frame.worldFromCamera[2].xyz)); }
+
+// A stored receiver's depth as reuse compares it (lib/mirror_receiver.glsl).
+float storedReceiverDepth(ReservoirHeader h) {
+    return receiverDepth(h.x1, h.material, frame.worldFromCamera[3].xyz, viewDepth(h.x1));
+}
+
+// The pixel's receiver — x1, or its mirror receiver (lib/mirror_receiver.glsl) — and its
+// depth for reuse validation; false where the pixel holds no reservoir.
+bool pixelReceiver(uint index, out Receiver rc, out float depth) {
+    GBufferTexel g = gbuffer[index];
+    if (g.material == kInvalidIndex) return false;
+    MirrorTexel mirror = loadMirrorTexel(resampling, index);
+    bool mirrored = mirror.triangle != kInvalidIndex;
+    // One receiverOn for both cases: lavapipe would run two.
+    rc = receiverOn(mirrored ? mirror.triangle : g.triangle,
+                    mirrored ? unpackUnorm2x16(mirror.barycentrics) : g.barycentrics,
+                    mirrored ? g.position : cameraPosition(g.position));
+    if (mirrored) rc.material |= kMirrorReceiverFlag;
+    depth = receiverDepth(rc.position, rc.material, frame.worldFromCamera[3].xyz, g.depth);
+    return mirrored || receiverResamples(rc);
+}
+
+// What reuse validation compares of a pixel's receiver, without its material's
+// parameters; false where nothing was hit.
+bool receiverOutline(uint index, out vec3 normal, out float depth, out uint material) {
+    GBufferTexel g = gbuffer[index];
+    normal = g.shadingNormal;
+    depth = g.depth;
+    material = g.material;
+    if (g.material == kInvalidIndex) return false;
+    MirrorTexel mirror = loadMirrorTexel(resampling, index);
+    if (mirror.triangle != kInvalidIndex) {
+        SurfacePoint p = surfaceAt(mirror.triangle, unpackUnorm2x16(mirror.barycentrics));
+        normal = dot(p.geometricNormal, g.position - p.position) > 0.0 ? p.shadingNormal : -p.shadingNormal;
+        material = p.material | kMirrorReceiverFlag;
+        depth = receiverDepth(p.position, material, frame.worldFromCamera[3].xyz, 0.0);
+    }
+    return true;
+}
 #endif

@@ -120,16 +120,60 @@ vec4 reservoirLightSpectrum(ReservoirHeader h, vec3 x1) {
     return lightSampleSpectrum(sampleKind(h), h.x2Triangle, h.n2, h.x2, x1);
 }
 
-
 // What the reservoir's receiver x1 looks like (for the target and the final scatter).
+// "Camera" is where its light goes: the eye, or x1 for a mirror receiver
+// (lib/mirror_receiver.glsl).
 struct Receiver {
     vec3 position;
     vec3 normal;    // shading normal toward the camera
     vec3 side;      // geometric normal toward the camera
     vec3 toCamera;
-    uint material;
+    uint material;  // | kMirrorReceiverFlag for a mirror receiver
     PltMaterial bsdf;
 };
+
+// The receiver at a point of a triangle, seen from `viewer`.
+Receiver receiverOn(uint triangle, vec2 barycentrics, vec3 viewer) {
+    SurfacePoint p = surfaceAt(triangle, barycentrics);
+    Receiver rc;
+    rc.position = p.position;
+    rc.toCamera = normalize(viewer - p.position);
+    bool front = dot(p.geometricNormal, rc.toCamera) > 0.0;
+    rc.normal = front ? p.shadingNormal : -p.shadingNormal;
+    rc.side = front ? p.geometricNormal : -p.geometricNormal;
+    rc.material = p.material;
+    rc.bsdf = pltMaterial(p);
+    return rc;
+}
+
+// The way from the receiver to the eye: straight, or (a mirror receiver's) through x1's
+// mirror, whose Mueller operator depends on the beam's coherence and so is applied to
+// each resolved beam. Only the final pass resolves mirror receivers
+// (HUYGENS_RESOLVES_MIRROR_RECEIVERS): every other pass compiles the straight way alone.
+struct ViewPath {
+    vec3 eye;
+    bool throughMirror;
+    Receiver mirror;  // x1, seen from the eye
+};
+
+ViewPath straightView(vec3 eye) {
+    ViewPath v;
+    v.eye = eye;
+    v.throughMirror = false;
+    return v;
+}
+
+// A beam leaving the receiver at `from` toward its camera, carried to the eye.
+void propagateToEye(inout Beam beam, vec3 from, ViewPath view, vec4 lambda_nm) {
+#ifdef HUYGENS_RESOLVES_MIRROR_RECEIVERS
+    if (view.throughMirror) {
+        beamPropagate(beam, distance(from, view.mirror.position));
+        interfaceMirrorApply(beam, view.mirror.bsdf, view.mirror.normal, view.mirror.toCamera, lambda_nm);
+        from = view.mirror.position;
+    }
+#endif
+    beamPropagate(beam, distance(from, view.eye));
+}
 
 bool wavelengthLaneCounts(uint heroMask, uint k, uint i) { return i == 0u || (heroMask & (1u << k)) == 0u; }
 
@@ -166,16 +210,14 @@ float targetFunction(Reservoir r, Receiver rc, uint target) {
 // the receiver's non-delta lobes when `scatter` (else leaving rc.position as it is), to
 // the camera.
 vec3 measureSourceSets(vec4 emission, float weight, vec3 direction, Coherence coherence, bool scatter, uint sets,
-                       Receiver rc, float heroU, vec3 cameraPosition, vec3 cameraRight, TilePush tile,
-                       inout uint invalid) {
-    float toCamera = distance(rc.position, cameraPosition);
+                       Receiver rc, float heroU, ViewPath view, vec3 cameraRight, TilePush tile, inout uint invalid) {
     vec3 rgb = vec3(0.0);
     [[dont_unroll]] for (uint set = 0u; set < sets; ++set) {
         WavelengthSample wl = sourceWavelengths(heroU, set, sets);
         Beam beam = sourceBeam(emissionSpectrum4(emission, wl.lambda_nm) * weight, direction, coherence);
         vec4 base;
         if (scatter) materialApplyScatter(beam, rc.bsdf, rc.normal, rc.toCamera, wl.lambda_nm, 1.0, base);
-        beamPropagate(beam, toCamera);
+        propagateToEye(beam, rc.position, view, wl.lambda_nm);
         bool valid;
         rgb += measureBeam(beam, wl, false, cameraRight, tile, valid) / float(sets);
         if (!valid) ++invalid;
@@ -186,10 +228,10 @@ vec3 measureSourceSets(vec4 emission, float weight, vec3 direction, Coherence co
 // A light sample arriving at the receiver (`arriving`: its direction and coherence at x1),
 // through x1's non-delta lobes to the camera, at kLightSampleSpectra wavelength sets.
 // Shared by plt's NEE at x1 (solve) and the direct layer's resolve (final).
-vec3 measureLightSample(vec4 emission, Beam arriving, float weight, Receiver rc, float heroU,
-                        vec3 cameraPosition, vec3 cameraRight, TilePush tile, inout uint invalid) {
+vec3 measureLightSample(vec4 emission, Beam arriving, float weight, Receiver rc, float heroU, ViewPath view,
+                        vec3 cameraRight, TilePush tile, inout uint invalid) {
     return measureSourceSets(emission, weight, arriving.frame.direction, arriving.coherence, true, kLightSampleSpectra,
-                             rc, heroU, cameraPosition, cameraRight, tile, invalid);
+                             rc, heroU, view, cameraRight, tile, invalid);
 }
 
 // ---- streaming ----------------------------------------------------------------------------

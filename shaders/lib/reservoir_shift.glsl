@@ -9,18 +9,7 @@
 const float kMaxJacobian = 10.0;
 
 // The receiver of a g-buffer texel, as the solve pass sees x1.
-Receiver receiverAt(GBufferTexel g, vec3 cameraPosition) {
-    SurfacePoint p = surfaceAt(g.triangle, g.barycentrics);
-    Receiver rc;
-    rc.position = p.position;
-    rc.toCamera = normalize(cameraPosition - p.position);
-    bool front = dot(p.geometricNormal, rc.toCamera) > 0.0;
-    rc.normal = front ? p.shadingNormal : -p.shadingNormal;
-    rc.side = front ? p.geometricNormal : -p.geometricNormal;
-    rc.material = p.material;
-    rc.bsdf = pltMaterial(p);
-    return rc;
-}
+Receiver receiverAt(GBufferTexel g, vec3 cameraPosition) { return receiverOn(g.triangle, g.barycentrics, cameraPosition); }
 
 // A receiver may hold a reservoir only where its scatter has a non-delta lobe (delta lobes
 // at x1 are solved directly, docs/resampling.md).

@@ -2,13 +2,16 @@
 // Final pass (docs/resampling.md): each layer's selected sample's beams go through the
 // non-delta scatter at x1 toward the detector, are measured and weighted by the reservoir's
 // contribution weight W, and are added to what the solve pass measured directly
-// (emission at x1 and the paths through x1's delta lobes).
+// (emission at x1 and the paths through x1's delta lobes). A mirror receiver's beams
+// scatter toward x1 and reach the detector through x1's mirror, with the receiver's own
+// emission (docs/resampling.md "Mirror receivers").
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 #extension GL_EXT_control_flow_attributes : require
 
 #define SCENE_BINDING kFinalSceneBinding
+#define HUYGENS_RESOLVES_MIRROR_RECEIVERS
 #include "shared/frame_layout.h"
 #include "shared/resample_layout.h"
 #include "shared/plt_layout.h"
@@ -22,10 +25,8 @@ layout(local_size_x = kTileSize, local_size_y = kTileSize) in;
 layout(set = 0, binding = kFinalRadianceBinding, scalar) buffer RadianceBuffer { vec4 radiance[]; };
 
 // The contribution of one reservoir's sample, measured at the camera (W not applied).
-vec3 resolve(Reservoir r, Receiver rc, uvec2 pixel, inout uint invalid) {
+vec3 resolve(Reservoir r, Receiver rc, ViewPath view, uvec2 pixel, inout uint invalid) {
     vec3 rgb = vec3(0.0);
-    vec3 eye = cameraPosition(rc.position);
-    float toCamera = distance(rc.position, eye);
     vec3 cameraRight = frame.worldFromCamera[0].xyz;
     if (isLightSample(r.h)) {
         // Measured at this pixel's own wavelengths (the solve pass's stream) and more
@@ -34,14 +35,14 @@ vec3 resolve(Reservoir r, Receiver rc, uvec2 pixel, inout uint invalid) {
         // reused sample.
         RandomStream pathRng = pathStream(pixel, tile.sampleIndex, frame.seed);
         return measureLightSample(reservoirLightSpectrum(r.h, rc.position), r.beams[0], 1.0, rc, nextRandom(pathRng),
-                                  eye, cameraRight, tile, invalid);
+                                  view, cameraRight, tile, invalid);
     }
     WavelengthSample wavelengths = sampleWavelengths(r.h.heroU);
     for (uint k = 0u; k < beamCount(r.h); ++k) {
         Beam beam = r.beams[k];
         vec4 base;
         materialApplyScatter(beam, rc.bsdf, rc.normal, rc.toCamera, wavelengths.lambda_nm, 1.0, base);
-        beamPropagate(beam, toCamera);
+        propagateToEye(beam, rc.position, view, wavelengths.lambda_nm);
         bool valid;
         rgb += measureBeam(beam, wavelengths, (r.heroMask & (1u << k)) != 0u, cameraRight, tile, valid);
         if (!valid) ++invalid;
@@ -53,16 +54,33 @@ void main() {
     uvec2 pixel;
     if (!tilePixel(frame.dispatch, pixel)) return;
     uint index = pixel.y * frame.dispatch.imageSize.x + pixel.x;
-    GBufferTexel g = gbuffer[index];
-    if (g.material == kInvalidIndex) return;
-    Receiver rc = receiverAt(g, cameraPosition(g.position));
+    Receiver rc;
+    float unusedDepth;
+    if (!pixelReceiver(index, rc, unusedDepth)) return;
     vec3 rgb = vec3(0.0);
     uint invalid = 0u;
+    ViewPath view = straightView(cameraPosition(rc.position));
+    MirrorTexel mirror = loadMirrorTexel(resampling, index);
+    if (mirror.triangle != kInvalidIndex) {
+        GBufferTexel g = gbuffer[index];
+        view.eye = cameraPosition(g.position);
+        view.throughMirror = true;
+        view.mirror = receiverAt(g, view.eye);
+        // The receiver's own emission toward x1, seen through the mirror in every frame
+        // (the solve leaves the path's hit of it out), as the solve measures x1's.
+        SurfacePoint p = surfaceAt(mirror.triangle, unpackUnorm2x16(mirror.barycentrics));
+        if (rc.bsdf.emission.w > 0.0 && dot(p.geometricNormal, rc.toCamera) > 0.0) {
+            RandomStream pathRng = pathStream(pixel, tile.sampleIndex, frame.seed);
+            rgb += measureSourceSets(rc.bsdf.emission, 1.0, rc.toCamera, coherenceFromAreaSource(triangleArea(p.triangle)),
+                                     false, kEmissionSpectra, rc, nextRandom(pathRng), view, frame.worldFromCamera[0].xyz,
+                                     tile, invalid);
+        }
+    }
     for (uint layer = 0u; layer < kReservoirLayers; ++layer) {
         ReservoirStore store = tile.resample == kFinalFromSpatial ? spatialStore(resampling, layer)
                                                                   : currentStore(resampling, layer);
         Reservoir r = loadFrom(store, index);
-        if (sampleKind(r.h) != kSampleNone && r.h.W > 0.0) rgb += resolve(r, rc, pixel, invalid) * r.h.W;
+        if (sampleKind(r.h) != kSampleNone && r.h.W > 0.0) rgb += resolve(r, rc, view, pixel, invalid) * r.h.W;
     }
     if (invalid > 0u) atomicAdd(stats.invalidBeams, invalid);
     radiance[index].rgb += rgb;

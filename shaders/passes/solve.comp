@@ -6,7 +6,9 @@
 // summed before it): S0 per wavelength → spectral MIS → linear Rec.709.
 // With tile.resample the carry stops before the non-delta scatter at the visible point x1:
 // the beams arriving there become this frame's reservoir candidates (docs/resampling.md),
-// and only what goes through x1's delta lobes is measured here.
+// and only what goes through x1's delta lobes is measured here — or, where x1 is a
+// mirror receiver's mirror, the carry stops before the scatter at the point the mirror
+// sees, and what x1's other lobes bring is measured here.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
@@ -20,6 +22,7 @@
 #include "lib/grating_connection.glsl"
 #include "lib/plt_path.glsl"
 #include "lib/punctual_lights.glsl"
+#include "lib/mirror_receiver.glsl"
 #include "lib/reservoir.glsl"
 #include "lib/materials/volume.glsl"
 
@@ -114,9 +117,9 @@ void propagateSegment(inout Beam beam, uint near, uint far) {
 // every vertex from `from` down to `lastScatter` — at `from` through the non-delta lobes
 // with pdf 1 for NEE (the light sample's pdf is in its weight), else with the lobe each
 // vertex recorded — and propagates to the receiver: the camera for lastScatter = 0, the
-// vertex lastScatter − 1 (unscattered) otherwise. With `split` (lastScatter = 1) the
-// result at x1 is x2's interface part and `basePart` its base part (docs/resampling.md
-// "Glossy x2"). This is the pass's only scatter site: each inlined copy of the material
+// vertex lastScatter − 1 (unscattered) otherwise. With `split` the result at the
+// receiver is the interface part of vertex lastScatter and `basePart` its base part
+// (docs/resampling.md "Glossy x2"). This is the pass's only scatter site: each inlined copy of the material
 // operators costs llvmpipe compile time (docs/performance.md).
 void carry(inout Beam beam, uint from, uint lastScatter, bool nee, inout bool heroOnly, bool split, out Beam basePart) {
     basePart = sourceBeam(vec4(0.0), beam.frame.direction, beam.coherence);
@@ -132,10 +135,10 @@ void carry(inout Beam beam, uint from, uint lastScatter, bool nee, inout bool he
             vec4 base;
             materialApplyScatter(beam, d.material, d.normal, d.toViewer, wavelengths.lambda_nm, neeScatter ? 1.0 : d.pdf,
                                  base);
-            if (split && v == 1) basePart = materialBasePart(beam, d.normal, d.toViewer, base);
+            if (split && v == int(lastScatter)) basePart = materialBasePart(beam, d.normal, d.toViewer, base);
         }
     }
-    if (split) propagateSegment(basePart, 0u, 1u);
+    if (split) propagateSegment(basePart, lastScatter - 1u, lastScatter);
     if (lastScatter > 0u) propagateSegment(beam, lastScatter - 1u, lastScatter);
     else beamPropagate(beam, distance(path[0].position, cameraPosition()));
 }
@@ -288,8 +291,8 @@ Receiver pathReceiver() {
 vec3 directLightAtX1(LightSample ls) {
     uint invalid = 0u;
     Receiver rc = pathReceiver();
-    vec3 rgb = measureLightSample(ls.emission, ls.beam, nextEventWeight(0u, ls), rc, sampleWavelengthsU, cameraPosition(),
-                                  frame.worldFromCamera[0].xyz, tile, invalid);
+    vec3 rgb = measureLightSample(ls.emission, ls.beam, nextEventWeight(0u, ls), rc, sampleWavelengthsU,
+                                  straightView(cameraPosition()), frame.worldFromCamera[0].xyz, tile, invalid);
     if (invalid > 0u) atomicAdd(stats.invalidBeams, invalid);
     return rgb;
 }
@@ -455,32 +458,35 @@ bool eventBeam(uint i, bool nee, uint count, inout RandomStream rng, out Beam be
     return emitterHitAt(i, count) && emitterBeam(i, beam);
 }
 
-// Whether the path sample is split at x2 (docs/resampling.md "Glossy x2"; spatiotemporal
-// frames): x2 has a diffuse base under a glossy or mirror interface. The base's beams
-// leave x2 the same way toward every receiver (up to the interface's transmittance toward
-// it), so a sample of them may move; the interface's may not.
-bool splitsAtX2(uint count) {
-    if (resampling.splitGlossyX2 == 0u || count < 2u) return false;
-    PltMaterial m = path[1].material;
+// Whether the path sample is split at its x2, vertex i (docs/resampling.md "Glossy x2";
+// spatiotemporal frames): x2 has a diffuse base under a glossy or mirror interface. The
+// base's beams leave x2 the same way toward every receiver (up to the interface's
+// transmittance toward it), so a sample of them may move; the interface's may not.
+bool splitsAt(uint i, uint count) {
+    if (resampling.splitGlossyX2 == 0u || count <= i) return false;
+    PltMaterial m = path[i].material;
     return m.kind != kMaterialDiffuse && hasDiffuseBase(m) && !isGlass(m) && !isGrating(m);
 }
 
 // Every light path through vertices first.. of the pixel, per vertex NEE, the emitter hit
 // and the grating connection, in path order (the order the light stream is drawn in),
-// except NEE at x1 (measured by directLightAtX1 in plt, the direct candidate when
-// resampling). lastScatter = 0: carried to the camera and measured; 1: stopped before
-// x1's scatter and added to `r` — all of it, or with `split` x2's base part to `r` and
-// its interface part to `interfacePart`.
-vec3 solvePaths(uint first, uint lastScatter, uint count, bool split, inout RandomStream rng, inout Reservoir r,
-                inout Reservoir interfacePart) {
+// except NEE at the vertices up to the receiver (x1, or a mirror receiver: measured by
+// directLightAtX1 in plt, the direct candidate when resampling) and the emitters seen
+// through a mirror receiver's mirror (the final pass measures those). lastScatter = 0:
+// carried to the camera and measured; receiver + 1: stopped before the receiver's
+// scatter and added to `r` — all of it, or with `split` x2's base part to `r` and its
+// interface part to `interfacePart`.
+vec3 solvePaths(uint first, uint lastScatter, uint receiver, uint count, bool split, inout RandomStream rng,
+                inout Reservoir r, inout Reservoir interfacePart) {
     vec3 rgb = vec3(0.0);
     for (uint event = 3u * first; event < 3u * count; ++event) {
         uint i = event / 3u;
         uint kind = event % 3u;  // 0: NEE, 1: emitter hit, 2: grating connection
         Beam beam;
         bool heroOnly = false;
+        bool solvedElsewhere = (kind == 0u && i <= receiver) || (kind == 1u && i < receiver);
         bool found = kind == 2u ? connectsAt(i) && gratingConnectionBeam(i, rng, beam, heroOnly)
-                                : !(kind == 0u && i == 0u) && eventBeam(i, kind == 0u, count, rng, beam);
+                                : !solvedElsewhere && eventBeam(i, kind == 0u, count, rng, beam);
         if (!found) continue;
         Beam basePart;
         carry(beam, i, lastScatter, kind != 1u, heroOnly, split, basePart);
@@ -514,17 +520,19 @@ Reservoir candidateFromLight(LightSample ls, vec3 x1) {
     return r;
 }
 
-// The indirect layer's candidate before its beams: x2 = vertex 1. solvePaths adds the
-// beams that arrive at x1 through x2 — NEE at x2 and beyond, emitter hits beyond (not
-// x2's own emission: the direct layer has it) — stopped before the scatter at x1; with
-// `split`, only what x2's diffuse base sends, so that the sample is rough.
-Reservoir indirectCandidate(bool split) {
+// The indirect layer's candidate before its beams: x2 = the vertex after the receiver
+// (vertex `receiver`). solvePaths adds the beams that arrive at the receiver through x2 —
+// NEE at x2 and beyond, emitter hits beyond (not x2's own emission: the direct layer has
+// it) — stopped before the receiver's scatter; with `split`, only what x2's diffuse base
+// sends, so that the sample is rough.
+Reservoir indirectCandidate(uint receiver, bool split) {
+    VertexData x2 = path[receiver + 1u];
     Reservoir r = emptyReservoir();
-    r.h.x1 = path[0].position;
-    r.h.x2 = path[1].position;
-    r.h.n2 = packDirection(path[1].surface.geometricNormal);
-    r.h.x2Triangle = path[1].surface.triangle;
-    bool rough = path[1].material.kind == kMaterialDiffuse || split;
+    r.h.x1 = path[receiver].position;
+    r.h.x2 = x2.position;
+    r.h.n2 = packDirection(x2.surface.geometricNormal);
+    r.h.x2Triangle = x2.surface.triangle;
+    bool rough = x2.material.kind == kMaterialDiffuse || split;
     r.h.info = sampleInfo(kSampleSurface, rough, 0u, 0u);
     return r;
 }
@@ -566,10 +574,33 @@ vec3 environmentSeen(uvec2 pixel, uint pixelIndex) {
     camera.position = frame.worldFromCamera[3].xyz;  // the sky is as far from every eye
     uint invalid = 0u;
     vec3 rgb = measureSourceSets(environmentEmission(toLight), 1.0, -toLight, environmentCoherence(environmentPdf(toLight)),
-                                 false, kEmissionSpectra, camera, nextRandom(pathRng), camera.position,
+                                 false, kEmissionSpectra, camera, nextRandom(pathRng), straightView(camera.position),
                                  frame.worldFromCamera[0].xyz, tile, invalid);
     if (invalid > 0u) atomicAdd(stats.invalidBeams, invalid);
     return rgb;
+}
+
+// Where x1's mirror looks, traced as the sample pass traces the mirror lobe, so that a
+// path that took the mirror reached the same point, bit for bit: the pixel's mirror
+// receiver where that point is a receiver (docs/resampling.md "Mirror receivers").
+MirrorTexel traceMirror(uint pixelIndex, out Receiver receiver) {
+    MirrorTexel none = MirrorTexel(kInvalidIndex, 0u);
+    GBufferTexel g = gbuffer[pixelIndex];
+    SurfacePoint p = surfaceAt(g.triangle, g.barycentrics);
+    vec3 toViewer = normalize(cameraEye(frame, p.position) - p.position);
+    bool viewerInFront = dot(p.geometricNormal, toViewer) > 0.0;
+    vec3 side = viewerInFront ? p.geometricNormal : -p.geometricNormal;
+    Ray ray;
+    ray.direction = reflect(-toViewer, viewerInFront ? p.shadingNormal : -p.shadingNormal);
+    if (dot(ray.direction, side) <= 0.0) return none;
+    ray.origin = offsetRayOrigin(p.position, side);
+    Hit hit = traceClosest(ray, 1.0 / 0.0);
+    if (hit.truncated) atomicAdd(stats.truncatedRays, 1u);
+    if (hit.triangle == kInvalidIndex) return none;
+    MirrorTexel texel = MirrorTexel(hit.triangle,
+                                    packUnorm2x16(surfaceBarycentrics(surfaceAt(hit.triangle, vec2(hit.u, hit.v)))));
+    receiver = mirrorReceiver(texel, p.position);
+    return resamplesAt(receiver.bsdf) ? texel : none;
 }
 
 void storeEmpty(uint pixelIndex) {
@@ -585,7 +616,10 @@ void main() {
     bool resample = kResamplingPipeline != 0u && tile.resample != 0u;
     if (count == 0u) {
         radiance[pixelIndex] = vec4(hasEnvironment() ? environmentSeen(pixel, pixelIndex) : vec3(0.0), 0.0);
-        if (resample) storeEmpty(pixelIndex);
+        if (resample) {
+            storeEmpty(pixelIndex);
+            storeMirrorTexel(resampling, pixelIndex, MirrorTexel(kInvalidIndex, 0u));
+        }
         return;
     }
     slotBase = slot * kPathSlots;
@@ -603,45 +637,64 @@ void main() {
         uint invalid = 0u;
         rgb = measureSourceSets(path[0].material.emission, 1.0, rc.toCamera,
                                 coherenceFromAreaSource(triangleArea(x1.triangle)), false, kEmissionSpectra, rc,
-                                sampleWavelengthsU, cameraPosition(), frame.worldFromCamera[0].xyz, tile, invalid);
+                                sampleWavelengthsU, straightView(cameraPosition()), frame.worldFromCamera[0].xyz, tile,
+                                invalid);
         if (invalid > 0u) atomicAdd(stats.invalidBeams, invalid);
     }
     // plt: every path is measured here, NEE at x1 by directLightAtX1. Resampling, where
     // x1 has non-delta lobes: NEE at x1 is the direct candidate; the BSDF path is the
     // indirect candidate when x1 sampled a non-delta lobe, and is measured here through
-    // x1's delta lobe otherwise (no other receiver can reach the same x2).
-    bool candidates = resample && resamplesAt(rc.bsdf);
+    // x1's delta lobe otherwise (no other receiver can reach the same x2). Where x1 is a
+    // mirror receiver's mirror, the receiver is vertex 1 when the path took the mirror —
+    // the candidates are drawn there, with the mirror's selection probability in their
+    // pdf — and x1's other lobes are measured here; a path that took another lobe leaves
+    // empty candidates (docs/resampling.md "Mirror receivers").
+    Receiver receiver = rc;
+    MirrorTexel mirror = MirrorTexel(kInvalidIndex, 0u);
+    bool mirrorCandidate =
+        resample && mirrorReceiversOn(resampling) && mirrorReceives(path[0].material, path[0].normal, path[0].toViewer);
+    if (mirrorCandidate) mirror = traceMirror(pixelIndex, receiver);
+    bool mirrored = mirror.triangle != kInvalidIndex;
+    bool candidates = resample && (mirrored || resamplesAt(rc.bsdf));
+    bool reached = !mirrored || (count > 1u && lobeKind(path[0].lobe) == kLobeSpecularReflection);
+    uint r = mirrored && reached ? 1u : 0u;  // the receiver's vertex
+    float reachPdf = r == 1u ? vertices[slotBase].pdf : 1.0;
+    if (!mirrored) receiver = rc;
     Reservoir direct = emptyReservoir();
     Reservoir indirect = emptyReservoir();
-    LightSample ls;
     float lightPdf = 0.0;
-    if (sampleLight(0u, rng, ls)) {
-        if (candidates) {
-            direct = candidateFromLight(ls, path[0].position);
-            lightPdf = ls.pdf;
+    for (uint v = 0u; v <= r; ++v) {
+        LightSample ls;
+        if (!sampleLight(v, rng, ls)) continue;
+        if (candidates && reached && v == r) {
+            direct = candidateFromLight(ls, path[v].position);
+            lightPdf = ls.pdf * reachPdf;
         } else {
             rgb += directLightAtX1(ls);
         }
     }
-    bool storesPath = candidates && (path[0].lobe & kVertexDelta) == 0u;
-    bool split = storesPath && splitsAtX2(count);
-    if (storesPath && count > 1u) indirect = indirectCandidate(split);
+    bool storesPath = candidates && reached && (path[r].lobe & kVertexDelta) == 0u;
+    bool split = storesPath && splitsAt(r + 1u, count);
+    if (storesPath && count > r + 1u) indirect = indirectCandidate(r, split);
     Reservoir interfacePart = indirect;
     interfacePart.h.info = sampleKind(indirect.h);  // not rough: it may only stay
-    uint first = storesPath ? 1u : 0u;
-    rgb += solvePaths(first, first, count, split, rng, indirect, interfacePart);
+    uint first = storesPath ? r + 1u : r;
+    rgb += solvePaths(first, storesPath ? first : 0u, r, count, split, rng, indirect, interfacePart);
     if (candidates) {
-        finishCandidate(direct, lightPdf, rc);
-        finishCandidate(indirect, vertices[slotBase].pdf, rc);
+        float pathPdf = reachPdf * vertices[slotBase + r].pdf;
+        finishCandidate(direct, lightPdf, receiver);
+        finishCandidate(indirect, pathPdf, receiver);
         if (split) {
-            finishCandidate(interfacePart, vertices[slotBase].pdf, rc);
+            finishCandidate(interfacePart, pathPdf, receiver);
             indirect = pickPart(indirect, interfacePart, rng);
         }
-        direct.h.depth = indirect.h.depth = gbuffer[pixelIndex].depth;
+        direct.h.depth = indirect.h.depth =
+            receiverDepth(receiver.position, receiver.material, frame.worldFromCamera[3].xyz, gbuffer[pixelIndex].depth);
         storeTo(currentStore(resampling, kLayerDirect), pixelIndex, direct);
         storeTo(currentStore(resampling, kLayerIndirect), pixelIndex, indirect);
     } else if (resample) {
         storeEmpty(pixelIndex);
     }
+    if (resample) storeMirrorTexel(resampling, pixelIndex, mirror);
     radiance[pixelIndex] = vec4(rgb, 1.0);
 }

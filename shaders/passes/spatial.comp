@@ -25,7 +25,7 @@ struct Neighbourhood {
     float M;
 };
 
-Neighbourhood findNeighbours(uvec2 pixel, GBufferTexel g, Receiver rc, ReservoirStore store, inout RandomStream rng) {
+Neighbourhood findNeighbours(uvec2 pixel, float depth, Receiver rc, ReservoirStore store, inout RandomStream rng) {
     Neighbourhood nb;
     nb.count = 0u;
     nb.M = 0.0;
@@ -41,9 +41,11 @@ Neighbourhood findNeighbours(uvec2 pixel, GBufferTexel g, Receiver rc, Reservoir
             all(equal(uvec2(q), pixel)))
             continue;
         uint qIndex = uint(q.y) * frame.dispatch.imageSize.x + uint(q.x);
-        GBufferTexel gq = gbuffer[qIndex];
-        if (gq.material == kInvalidIndex ||
-            !similarReceivers(rc.normal, g.depth, rc.material, gq.shadingNormal, gq.depth, gq.material, resampling))
+        vec3 nq;
+        float depthQ;
+        uint materialQ;
+        if (!receiverOutline(qIndex, nq, depthQ, materialQ) ||
+            !similarReceivers(rc.normal, depth, rc.material, nq, depthQ, materialQ, resampling))
             continue;
         float M = loadHeaderFrom(store, qIndex).M;
         if (M <= 0.0) continue;
@@ -66,20 +68,15 @@ void main() {
     uint layer = tile.resample;
     ReservoirStore store = currentStore(resampling, layer);
     Reservoir own = loadFrom(store, index);
-    GBufferTexel g = gbuffer[index];
     Receiver rc;
-    bool resamples = g.material != kInvalidIndex;
-    if (resamples) {
-        rc = receiverAt(g, cameraPosition(g.position));
-        resamples = receiverResamples(rc);
-    }
-    if (!resamples) {
+    float depth;
+    if (!pixelReceiver(index, rc, depth)) {
         storeTo(spatialStore(resampling, layer), index, own);
         return;
     }
 
     RandomStream rng = randomStream(pixel, frame.frameIndex, frame.seed ^ (0x7f4a7c15u + layer));
-    Neighbourhood nb = findNeighbours(pixel, g, rc, store, rng);
+    Neighbourhood nb = findNeighbours(pixel, depth, rc, store, rng);
     float ownM = own.h.M, ownTarget = own.h.targetValue;
     float M = ownM + nb.M;
     Merge merge = beginMerge();
@@ -105,8 +102,9 @@ void main() {
             float share = moved.h.M / M;
             w *= share * balance(nb.M, moved.h.targetValue, ownM, target * jacobian);
             // Our sample at the neighbour: its density there, for our own weight.
-            GBufferTexel gq = gbuffer[qIndex];
-            Receiver rq = receiverAt(gq, cameraPosition(gq.position));
+            Receiver rq;
+            float unusedDepth;
+            pixelReceiver(qIndex, rq, unusedDepth);
             Reservoir ownThere = own;
             float ownJacobian;
             float ownTargetThere = ownTarget > 0.0 ? movedTarget(ownThere, rq, resampling.target, truncated, ownJacobian) : 0.0;
@@ -145,7 +143,7 @@ void main() {
     chosen.h.x1 = rc.position;
     chosen.h.n1 = packDirection(rc.normal);
     chosen.h.material = rc.material;
-    chosen.h.depth = g.depth;
+    chosen.h.depth = depth;
     if (merge.chosen < 0) chosen.h.info = kSampleNone;
     storeTo(spatialStore(resampling, layer), index, chosen);
 }

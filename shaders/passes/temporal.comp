@@ -23,9 +23,9 @@ void main() {
     uint layer = tile.resample;
     Reservoir current = loadFrom(currentStore(resampling, layer), index);
     GBufferTexel g = gbuffer[index];
-    if (g.material == kInvalidIndex) return;
-    Receiver rc = receiverAt(g, cameraPosition(g.position));
-    if (!receiverResamples(rc)) return;
+    Receiver rc;
+    float depth;
+    if (!pixelReceiver(index, rc, depth)) return;
     // The candidate was drawn at the sample pass's x1, whose barycentrics the path buffer
     // keeps at 16 bits: it is the g-buffer's x1 to that precision. Every later pass (and
     // the next frame, as history) compares receivers by position, and a sample that may
@@ -43,7 +43,7 @@ void main() {
     Reservoir history = loadFrom(historyStore(resampling, layer), previousIndex);
     vec3 historyNormal = unpackDirection(history.h.n1);
     if (history.h.M <= 0.0 || sampleAge(history.h) >= resampling.maxAge ||
-        !similarReceivers(rc.normal, g.depth, rc.material, historyNormal, viewDepth(history.h.x1),
+        !similarReceivers(rc.normal, depth, rc.material, historyNormal, storedReceiverDepth(history.h),
                           history.h.material, resampling))
         return;
     history.h.M = min(history.h.M, resampling.historyCap * max(current.h.M, 1.0));
@@ -79,7 +79,7 @@ void main() {
     chosen.h.x1 = rc.position;
     chosen.h.n1 = packDirection(rc.normal);
     chosen.h.material = rc.material;
-    chosen.h.depth = g.depth;
+    chosen.h.depth = depth;
     uint age = merge.chosen == 1 ? sampleAge(history.h) + 1u : 0u;
     chosen.h.info = (chosen.h.info & ~(255u << kSampleAgeShift)) | (min(age, 255u) << kSampleAgeShift);
     if (merge.chosen < 0) chosen.h.info = kSampleNone;

@@ -119,6 +119,19 @@ HD_CONST(uint, kCompactMantissaBits, 14u);
 HD_CONST(float, kCoherenceLogSteps, 512.0f);
 HD_CONST(float, kCoherenceLogMin, -64.0f);
 
+// Mirror receivers (docs/resampling.md "Mirror receivers"): where x1 is a smooth mirror
+// whose reflection outweighs its base, the pixel's receiver is the point x1's mirror sees,
+// and x1's own non-delta light is solved per pixel. The solve writes, per pixel, where
+// the mirror looks (triangle kInvalidIndex: x1 is the receiver); every later pass reads it.
+struct MirrorTexel {
+    uint triangle;      // the receiver's triangle (GPU order), or kInvalidIndex
+    uint barycentrics;  // packUnorm2x16, as the path buffer keeps a vertex
+};
+HD_CHECK_SIZE(MirrorTexel, 8);
+// Receiver.material and ReservoirHeader.material of a mirror receiver carry this bit, so
+// that reuse never mixes it with a visible point of the same material.
+HD_CONST(uint, kMirrorReceiverFlag, 1u << 31);
+
 // Which estimator normalizes a merged reservoir (--bias).
 HD_CONST(uint, kBiasBiased, 0u);    // 1/M, the paper's
 HD_CONST(uint, kBiasUnbiased, 1u);  // 1/Z with visibility (docs/resampling.md)
@@ -171,8 +184,9 @@ struct ResampleConstants {
     uint pixelCount;
     uint directNeighbours;    // spatial: k of the direct layer
     uint splitGlossyX2;       // 1: a path sample keeps x2's diffuse base only (solve.comp splitsAtX2)
+    uint64_t mirrorTexels;    // MirrorTexel per pixel (solve writes); 0: no mirror receivers
 };
-HD_CHECK_SIZE(ResampleConstants, 104);
+HD_CHECK_SIZE(ResampleConstants, 112);
 HD_CHECK_OFFSET(ResampleConstants, beamsPerPixel, 48);
 
 HD_END_NAMESPACE

@@ -45,6 +45,7 @@ public:
           spatial_(in.options.mode == Mode::Spatiotemporal),
           pixelCount_(in.pixelCount),
           radiance_(in.context, "plt radiance", in.pixelCount * sizeof(glm::vec4)),
+          mirrors_(in.context, "mirror receivers", in.pixelCount * sizeof(gpu::MirrorTexel)),
           constants_(in.context, "resample constants", sizeof(gpu::ResampleConstants), vk::MemoryUse::Upload),
           plt_(in, radiance_, constants_, beamStorageConstant(in.options.resampling.beamStorage)) {
         // Two buffer pairs, current and history, whose roles swap; both layers
@@ -99,6 +100,7 @@ public:
         c.neighbours = std::uint32_t(r.neighbours);
         c.directNeighbours = std::uint32_t(r.directNeighbours);
         c.splitGlossyX2 = spatial_ && r.splitGlossyX2 ? 1u : 0u;
+        c.mirrorTexels = r.mirrorReceivers ? mirrors_.address() : 0u;
         c.radius_px = std::max(r.radius * float(options_.height), kMinSpatialRadiusPixels);
         c.normalThreshold = r.normalThreshold;
         c.depthThreshold = r.depthThreshold;
@@ -139,7 +141,7 @@ public:
     }
 
     void listBuffers(std::vector<BufferInfo>& list) const override {
-        for (const vk::Buffer* b : {&radiance_, &constants_}) list.push_back({b->name(), b->size()});
+        for (const vk::Buffer* b : {&radiance_, &constants_, &mirrors_}) list.push_back({b->name(), b->size()});
         plt_.listBuffers(list);
         for (const vk::Buffer* b : {&headers_[0], &beams_[0], &headers_[1], &beams_[1]})
             list.push_back({b->name(), b->size()});
@@ -153,6 +155,7 @@ public:
         m.extra["beamsPerPixel"] = std::to_string(r.beamsPerPixel);
         m.extra["beamStorage"] = beamStorageName(r.beamStorage);
         if (spatial_) m.extra["glossyX2"] = r.splitGlossyX2 ? "split" : "whole";
+        m.extra["mirrorReceivers"] = r.mirrorReceivers ? "on" : "off";
         m.extra["frame"] = std::to_string(frameIndex);
         PltStage::describe(options_, m);
     }
@@ -161,7 +164,7 @@ private:
     const RenderOptions& options_;
     bool spatial_;
     std::size_t pixelCount_;
-    vk::Buffer radiance_, constants_;
+    vk::Buffer radiance_, mirrors_, constants_;
     PltStage plt_;
     vk::Buffer headers_[2], beams_[2];
     std::unique_ptr<passes::ResamplePass> temporal_, spatialPass_, final_;

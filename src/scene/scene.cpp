@@ -1,5 +1,5 @@
-// Scene::finalize (bounds, emissive triangles and their alias table), the cameras a
-// scene offers, and Image::find.
+// Scene::finalize (bounds, emissive triangles and their alias table) and the cameras a
+// scene offers.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -148,12 +148,6 @@ Camera Scene::selectCamera(const std::optional<std::string>& which, float aspect
         available += camera.name;
     }
     throw InputError("unknown camera '" + *which + "'; the scene has: " + available);
-}
-
-const ImageLayer* Image::find(const std::string& firstChannel) const {
-    for (const ImageLayer& layer : layers)
-        if (!layer.channelNames.empty() && layer.channelNames.front() == firstChannel) return &layer;
-    return nullptr;
 }
 
 }  // namespace huygens

@@ -39,8 +39,12 @@ std::uint32_t materialFeatures(const gpu::GpuMaterial& m, const gpu::GpuGrating&
         // material is what it would be without transmission.
         if (!hasTextures || m.transmissionTexture == gpu::kInvalidIndex) return features;
     }
+    const bool interface = canConduct || (canBeDielectric && (m.specular > 0.0f || m.filmFactor > 0.0f));
     if (canConduct) features |= gpu::kSceneFeatureConductor | glossy;
     if (canBeDielectric && (m.specular > 0.0f || m.filmFactor > 0.0f)) features |= gpu::kSceneFeatureCoated | glossy;
+    // A roughness texture scales the roughness by texels in [0, 1]: smooth where one is 0.
+    const bool canBeSmooth = !glossy || scaled;
+    if (interface && canBeSmooth && m.clearcoat <= 0.0f) features |= gpu::kSceneFeatureMirrors;
     return features;
 }
 

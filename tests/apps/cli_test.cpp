@@ -235,6 +235,7 @@ TEST(Cli, AbsurdResamplingOptionsAreOneLine) {
     expectOneLineError(run("render --history forever" + out), "forever");
     expectOneLineError(run("render --beam-storage tiny" + out), "tiny");
     expectOneLineError(run("render --glossy-x2 shiny" + out), "shiny");
+    expectOneLineError(run("render --mirror-receivers sometimes" + out), "--mirror-receivers");
     expectOneLineError(run("render --radius 30" + out), "--radius");
     expectOneLineError(run("render --jitter sometimes" + out), "sometimes");
     expectOneLineError(run("render --orbit 1000" + out), "--orbit");
@@ -468,6 +469,21 @@ TEST(Cli, CompareJson) {
     EXPECT_GT(ssim, 0.0);
     EXPECT_LT(ssim, 1.0);
     EXPECT_GT(rmae, 0.0);
+}
+
+TEST(Cli, CompareRegionScoresOnlyItsPixels) {
+    // RMAE's sums run over the region's pixels only: the region scores differently.
+    const std::string a = writeTestExr("cmp-a.exr", 4, 0.0f).string();
+    const std::string b = writeTestExr("cmp-b.exr", 4, 0.05f).string();
+    const Result whole = run("compare --json " + a + " " + b);
+    const Result region = run("compare --json --region 1,0,2,3 " + a + " " + b);
+    ASSERT_EQ(region.status, 0) << region.output;
+    EXPECT_NE(whole.output, region.output);
+    const Result same = run("compare --json --region 1,1,3,2 " + a + " " + a);
+    EXPECT_EQ(same.output, "{\"psnr\": null, \"ssim\": 1, \"rmae\": 0, \"mean_ratio\": 1}\n");
+    expectOneLineError(run("compare --region 2,0,3,3 " + a + " " + b), "not inside the image's 4x3 pixels");
+    expectOneLineError(run("compare --region 0,0,0,3 " + a + " " + b), "--region");
+    expectOneLineError(run("compare --region 1,2 " + a + " " + b), "--region");
 }
 
 TEST(Cli, CompareBadInputIsOneLine) {

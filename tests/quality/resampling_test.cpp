@@ -308,6 +308,33 @@ TEST_F(ResamplingQualityTest, SplitGlossyX2BeatsTheWholeScatter) {
     EXPECT_NEAR(split.meanRatio, whole.meanRatio, 0.005);
 }
 
+// Mirror receivers (docs/resampling.md "Mirror receivers"): the thin-film sphere is a
+// smooth film over a 0.02 base, so its mirror outweighs its base and its pixels keep
+// their reservoirs where the mirror looks. On the sphere's pixels (a square inside its
+// outline at 128²) the spatiotemporal frame beats the one that solves the mirror per
+// pixel by far (seed 11: RMAE 0.114 against 0.402, SSIM 0.907 against 0.888) and is
+// right on average: the light's image in the film is measured in every frame.
+TEST_F(ResamplingQualityTest, MirrorReceiversResampleTheFilmSphere) {
+    const std::string scene = "thin-film-sphere";
+    auto sphere = [](const Image& image) { return cropImage(image, 50, 72, 30, 30); };
+    const Image ref = sphere(reference(scene, kSize));
+    auto scores = [&](bool mirrors) {
+        return metrics::compare(sphere(render(scene, Mode::Spatiotemporal, 1, kFrames, kSeed,
+                                              [&](RenderOptions& o) { o.resampling.mirrorReceivers = mirrors; })),
+                                ref);
+    };
+    const metrics::Scores on = scores(true), off = scores(false);
+    RecordProperty("on psnr ssim rmae mean",
+                   std::to_string(on.psnr) + " " + std::to_string(on.ssim) + " " + std::to_string(on.rmae) + " " +
+                       std::to_string(on.meanRatio));
+    RecordProperty("off psnr ssim rmae mean",
+                   std::to_string(off.psnr) + " " + std::to_string(off.ssim) + " " + std::to_string(off.rmae) + " " +
+                       std::to_string(off.meanRatio));
+    EXPECT_LT(on.rmae, 0.5 * off.rmae);
+    EXPECT_GT(on.ssim, off.ssim);
+    EXPECT_NEAR(on.meanRatio, 1.0, 0.05);
+}
+
 // Under camera motion temporal reuse still beats plt 1 spp: reprojection and rejection
 // work. The reference for the moving camera's last view is a plt render of that view.
 TEST_F(ResamplingQualityTest, TemporalReuseSurvivesCameraMotion) {

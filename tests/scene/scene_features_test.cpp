@@ -46,7 +46,7 @@ TEST(SceneFeatures, LambertianOnlyNeedsNoMaterialCode) {
 TEST(SceneFeatures, DielectricInterfaceIsCoatedAndGlossyWhenRough) {
     EXPECT_EQ(sceneFeatures(withMaterial(dielectric(1.0f, 1.0f))), kSceneFeatureCoated | kSceneFeatureGlossy);
     // roughness 0.05: α = 0.0025 < kGlossyMinAlpha, a mirror.
-    EXPECT_EQ(sceneFeatures(withMaterial(dielectric(1.0f, 0.05f))), kSceneFeatureCoated);
+    EXPECT_EQ(sceneFeatures(withMaterial(dielectric(1.0f, 0.05f))), kSceneFeatureCoated | kSceneFeatureMirrors);
     EXPECT_EQ(sceneFeatures(withMaterial(dielectric(1.0f, 0.1f))), kSceneFeatureCoated | kSceneFeatureGlossy);
 }
 
@@ -59,8 +59,9 @@ TEST(SceneFeatures, MetalIsAConductorAndATextureCanMakeItADielectric) {
     PackedScene textured = withMaterial(metal);
     textured.textures.push_back({0, 1, 1, 0});
     textured.texels.push_back(0xffffffffu);
-    EXPECT_EQ(sceneFeatures(textured),
-              kSceneFeatureConductor | kSceneFeatureCoated | kSceneFeatureGlossy | kSceneFeatureTextures);
+    // ... and roughness by one: either smooth or rough.
+    EXPECT_EQ(sceneFeatures(textured), kSceneFeatureConductor | kSceneFeatureCoated | kSceneFeatureGlossy |
+                                           kSceneFeatureTextures | kSceneFeatureMirrors);
 }
 
 TEST(SceneFeatures, GlassTransmitsAndIsGlossyWhenRough) {
@@ -79,13 +80,26 @@ TEST(SceneFeatures, TransmissionTextureKeepsTheOpaqueKind) {
     glass.transmissionTexture = 0;
     PackedScene textured = withMaterial(glass);
     textured.textures.push_back({0, 1, 1, 0});
-    EXPECT_EQ(sceneFeatures(textured), kSceneFeatureTextures | kSceneFeatureTransmission | kSceneFeatureCoated);
+    EXPECT_EQ(sceneFeatures(textured),
+              kSceneFeatureTextures | kSceneFeatureTransmission | kSceneFeatureCoated | kSceneFeatureMirrors);
 }
 
 TEST(SceneFeatures, FilmMakesACoatingEvenWithoutSpecular) {
     gpu::GpuMaterial film = dielectric(0.0f, 0.02f);
     film.filmFactor = 1.0f;
-    EXPECT_EQ(sceneFeatures(withMaterial(film)), kSceneFeatureFilm | kSceneFeatureCoated);
+    EXPECT_EQ(sceneFeatures(withMaterial(film)), kSceneFeatureFilm | kSceneFeatureCoated | kSceneFeatureMirrors);
+}
+
+// Mirror receivers need a smooth interface without a clear coat (lib/mirror_receiver.glsl).
+TEST(SceneFeatures, MirrorsAreSmoothUncoatedInterfaces) {
+    gpu::GpuMaterial metal = dielectric(1.0f, 0.0f);
+    metal.metallic = 1.0f;
+    EXPECT_EQ(sceneFeatures(withMaterial(metal)), kSceneFeatureConductor | kSceneFeatureMirrors);
+    metal.clearcoat = 1.0f;
+    EXPECT_EQ(sceneFeatures(withMaterial(metal)) & kSceneFeatureMirrors, 0u);
+    EXPECT_EQ(sceneFeatures(withMaterial(dielectric(0.0f, 0.0f))) & kSceneFeatureMirrors, 0u)
+        << "Lambertian: no interface";
+    EXPECT_EQ(sceneFeatures(withMaterial(dielectric(1.0f, 0.5f))) & kSceneFeatureMirrors, 0u) << "rough";
 }
 
 TEST(SceneFeatures, GratingKeepsItsBaseInterface) {

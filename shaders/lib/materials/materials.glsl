@@ -111,29 +111,30 @@ Beam materialBasePart(inout Beam beam, vec3 n, vec3 toViewer, vec4 baseIntensity
 
 // A delta lobe (mirror reflection, refraction or grating order) with selection
 // probability `probability`. n faces the viewer (the outgoing side); viewerInFront as
-// for materialSample.
-void materialApplyDelta(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint lobe, bool viewerInFront,
-                        vec4 lambda_nm, float probability) {
+// for materialSample. interfaceMirror (a constant at each call): the lobe is the mirror
+// of a coated or conductor interface, so refraction and grating orders compile out.
+void applyDeltaLobe(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint lobe, bool viewerInFront,
+                    vec4 lambda_nm, float probability, bool interfaceMirror) {
     vec3 incoming = beam.frame.direction;
     // The light arrives from the viewer's side for reflection, from the far side for
     // refraction; the Fresnel normal faces the light.
-    bool transmits = lobeTransmits(lobe);
-    bool coatMirror = sceneHas(kSceneFeatureClearcoat) && lobeKind(lobe) == kLobeCoatReflection;
+    bool transmits = !interfaceMirror && lobeTransmits(lobe);
+    bool coatMirror = !interfaceMirror && sceneHas(kSceneFeatureClearcoat) && lobeKind(lobe) == kLobeCoatReflection;
     vec3 nLight = transmits ? -n : coatMirror ? coatNormalFor(m, n) : n;
     float cosIn = max(dot(nLight, -incoming), 1e-4);
     vec3 s = fresnelSDirection(nLight, incoming);
     BeamFrame inFrame = BeamFrame(incoming, fresnelPDirection(s, incoming));
     beamRotateTo(beam, inFrame.tangent);
     BeamFrame outFrame = BeamFrame(outgoing, fresnelPDirection(s, outgoing));
-    bool gratingOrder = isGratingLobe(lobe);
+    bool gratingOrder = !interfaceMirror && isGratingLobe(lobe);
     int order = lobeOrder(lobe);
     mat4 mm[4];
     [[dont_unroll]] for (uint i = 0u; i < 4u; ++i) {
-        vec2 media = glassMedia(m, viewerInFront, lambda_nm[i]);  // (viewer side, far side)
+        vec2 media = interfaceMirror ? vec2(1.0) : glassMedia(m, viewerInFront, lambda_nm[i]);  // (viewer side, far side)
         float orderWeight = gratingOrder ? gratingOrderWeight(m, beam.coherence, inFrame, n, media, transmits, order,
                                                               lambda_nm[i])
                                          : 1.0;
-        if (transmits || isGlass(m) || m.gratingTransmits)
+        if (!interfaceMirror && (transmits || isGlass(m) || m.gratingTransmits))
             mm[i] = glassDeltaMueller(m, media, cosIn, dot(n, outgoing), transmits, lambda_nm[i], orderWeight);
         else mm[i] = coatedDeltaMueller(m, beam, cosIn, lambda_nm[i], orderWeight, lobe);
     }
@@ -141,5 +142,14 @@ void materialApplyDelta(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, u
     beamScale(beam, vec4(1.0 / max(probability, 1e-20)));
     beam.coherence = transferCoherence(beam.coherence, inFrame, outFrame, nLight);
     beam.frame = outFrame;
+}
+void materialApplyDelta(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint lobe, bool viewerInFront,
+                        vec4 lambda_nm, float probability) {
+    applyDeltaLobe(beam, m, n, outgoing, lobe, viewerInFront, lambda_nm, probability, false);
+}
+// The mirror of a coated or conductor interface, x1 seen from the front (mirror
+// receivers' final pass), with probability 1.
+void interfaceMirrorApply(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, vec4 lambda_nm) {
+    applyDeltaLobe(beam, m, n, outgoing, kLobeSpecularReflection | kVertexDelta, true, lambda_nm, 1.0, true);
 }
 #endif

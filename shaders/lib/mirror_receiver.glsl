@@ -1,0 +1,59 @@
+// Mirror receivers (docs/resampling.md "Mirror receivers"): where the visible point x1 is
+// a smooth mirror whose reflection outweighs its base, the pixel's reservoirs live at the
+// point x1's mirror sees, x_m; the final pass carries what they resolve back through the
+// mirror to the camera. The solve pass decides and writes a MirrorTexel per pixel; the
+// temporal, spatial and final passes read it.
+#ifndef HUYGENS_MIRROR_RECEIVER_GLSL
+#define HUYGENS_MIRROR_RECEIVER_GLSL
+#include "shared/resample_layout.h"
+#include "lib/reservoir.glsl"
+
+layout(buffer_reference, scalar, buffer_reference_align = 4) buffer MirrorTexelRef { MirrorTexel texel; };
+
+bool mirrorReceiversOn(ResampleConstants rs) {
+    return sceneHas(kSceneFeatureMirrors) && rs.mirrorTexels != 0ul;
+}
+
+MirrorTexel loadMirrorTexel(ResampleConstants rs, uint pixel) {
+    if (!mirrorReceiversOn(rs)) return MirrorTexel(kInvalidIndex, 0u);
+    return MirrorTexelRef(rs.mirrorTexels + uint64_t(pixel) * 8ul).texel;
+}
+
+void storeMirrorTexel(ResampleConstants rs, uint pixel, MirrorTexel texel) {
+    if (mirrorReceiversOn(rs)) MirrorTexelRef(rs.mirrorTexels + uint64_t(pixel) * 8ul).texel = texel;
+}
+
+// Whether x1's light is resampled behind its mirror: a smooth interface (no glossy lobe,
+// no clear coat, no refraction or grating) that reflects at least as much as its base
+// diffuses, at three wavelengths across the visible (the film taken as incoherent: the
+// rule must not flicker with the frame's wavelengths). Deterministic per pixel, so that
+// the receiver stays put from frame to frame.
+bool mirrorReceives(PltMaterial m, vec3 n, vec3 toViewer) {
+    if (!(isCoated(m) || isConductor(m)) || !hasBaseInterface(m) || m.alpha > 0.0 || m.coat > 0.0) return false;
+    float cosView = max(dot(n, toViewer), 1e-4);
+    float mirror = 0.0, base = 0.0;
+    for (uint i = 0u; i < 3u; ++i) {
+        float lambda_nm = 450.0 + 100.0 * float(i);
+        float specular = interfaceReflectance(m, cosView, lambda_nm);
+        mirror += specular;
+        if (hasDiffuseBase(m)) base += (1.0 - specular) * sigmoidPolynomial(m.reflectance, lambda_nm);
+    }
+    return mirror >= base;
+}
+
+// The lobe the mirror is (PathVertex.lobe): what the sample pass records for it.
+const uint kMirrorLobe = kLobeSpecularReflection | kVertexDelta;
+
+// The receiver a mirror texel names, seen from x1.
+Receiver mirrorReceiver(MirrorTexel texel, vec3 x1) {
+    Receiver rc = receiverOn(texel.triangle, unpackUnorm2x16(texel.barycentrics), x1);
+    rc.material |= kMirrorReceiverFlag;
+    return rc;
+}
+
+// Reuse compares receivers' depths: a visible point's view depth, a mirror receiver's
+// distance from the camera's origin (its view depth may be behind the camera).
+float receiverDepth(vec3 position, uint material, vec3 cameraOrigin, float viewDepth) {
+    return (material & kMirrorReceiverFlag) != 0u ? distance(position, cameraOrigin) : viewDepth;
+}
+#endif
