@@ -204,6 +204,20 @@ float targetFunction(Reservoir r, Receiver rc, uint target) {
     return (isnan(sum) || isinf(sum)) ? 0.0 : sum;
 }
 
+// One beam at the receiver: through its non-delta lobes when `scatter` (else leaving it
+// as it is), to the eye, measured. Each inlined copy is a scatter's code: the final pass
+// resolves light samples and path samples through one.
+vec3 measureFromReceiver(Beam beam, WavelengthSample wl, bool heroOnly, bool scatter, Receiver rc, ViewPath view,
+                         vec3 cameraRight, TilePush tile, inout uint invalid) {
+    vec4 base;
+    if (scatter) materialApplyScatter(beam, rc.bsdf, rc.normal, rc.toCamera, wl.lambda_nm, 1.0, base);
+    propagateToEye(beam, rc.position, view, wl.lambda_nm);
+    bool valid;
+    vec3 rgb = measureBeam(beam, wl, heroOnly, cameraRight, tile, valid);
+    if (!valid) ++invalid;
+    return rgb;
+}
+
 // A source of known spectrum (`emission`, as lightSampleSpectrum gives it) × `weight`,
 // measured at `sets` stratified wavelength sets of the pixel's hero number heroU
 // (docs/resampling.md "Wavelengths"): a beam along `direction` with `coherence`, through
@@ -215,12 +229,7 @@ vec3 measureSourceSets(vec4 emission, float weight, vec3 direction, Coherence co
     [[dont_unroll]] for (uint set = 0u; set < sets; ++set) {
         WavelengthSample wl = sourceWavelengths(heroU, set, sets);
         Beam beam = sourceBeam(emissionSpectrum4(emission, wl.lambda_nm) * weight, direction, coherence);
-        vec4 base;
-        if (scatter) materialApplyScatter(beam, rc.bsdf, rc.normal, rc.toCamera, wl.lambda_nm, 1.0, base);
-        propagateToEye(beam, rc.position, view, wl.lambda_nm);
-        bool valid;
-        rgb += measureBeam(beam, wl, false, cameraRight, tile, valid) / float(sets);
-        if (!valid) ++invalid;
+        rgb += measureFromReceiver(beam, wl, false, scatter, rc, view, cameraRight, tile, invalid) / float(sets);
     }
     return rgb;
 }

@@ -25,27 +25,26 @@ layout(local_size_x = kTileSize, local_size_y = kTileSize) in;
 layout(set = 0, binding = kFinalRadianceBinding, scalar) buffer RadianceBuffer { vec4 radiance[]; };
 
 // The contribution of one reservoir's sample, measured at the camera (W not applied).
+// Light samples are measured at this pixel's own wavelengths (the solve pass's stream)
+// and more stratified sets, as measureLightSample does for plt's NEE: the reservoir
+// resamples only where on the lights, and the colour noise of direct light falls like
+// plt's instead of being frozen into the reused sample. Path samples' beams keep their
+// wavelengths. Both go through one loop: one inlined scatter, one way to the eye.
 vec3 resolve(Reservoir r, Receiver rc, ViewPath view, uvec2 pixel, inout uint invalid) {
+    bool light = isLightSample(r.h);
+    RandomStream pathRng = pathStream(pixel, tile.sampleIndex, frame.seed);
+    float heroU = nextRandom(pathRng);
+    vec4 emission = light ? reservoirLightSpectrum(r.h, rc.position) : vec4(0.0);
+    uint count = light ? kLightSampleSpectra : beamCount(r.h);
     vec3 rgb = vec3(0.0);
-    vec3 cameraRight = frame.worldFromCamera[0].xyz;
-    if (isLightSample(r.h)) {
-        // Measured at this pixel's own wavelengths (the solve pass's stream) and more
-        // stratified sets: the reservoir resamples only where on the lights, and the
-        // colour noise of direct light falls like plt's instead of being frozen into the
-        // reused sample.
-        RandomStream pathRng = pathStream(pixel, tile.sampleIndex, frame.seed);
-        return measureLightSample(reservoirLightSpectrum(r.h, rc.position), r.beams[0], 1.0, rc, nextRandom(pathRng),
-                                  view, cameraRight, tile, invalid);
-    }
-    WavelengthSample wavelengths = sampleWavelengths(r.h.heroU);
-    for (uint k = 0u; k < beamCount(r.h); ++k) {
-        Beam beam = r.beams[k];
-        vec4 base;
-        materialApplyScatter(beam, rc.bsdf, rc.normal, rc.toCamera, wavelengths.lambda_nm, 1.0, base);
-        propagateToEye(beam, rc.position, view, wavelengths.lambda_nm);
-        bool valid;
-        rgb += measureBeam(beam, wavelengths, (r.heroMask & (1u << k)) != 0u, cameraRight, tile, valid);
-        if (!valid) ++invalid;
+    for (uint k = 0u; k < count; ++k) {
+        WavelengthSample wavelengths = light ? sourceWavelengths(heroU, k, count) : sampleWavelengths(r.h.heroU);
+        Beam beam = r.beams[light ? 0u : k];
+        if (light) beam = sourceBeam(emissionSpectrum4(emission, wavelengths.lambda_nm), beam.frame.direction, beam.coherence);
+        bool heroOnly = !light && (r.heroMask & (1u << k)) != 0u;
+        rgb += measureFromReceiver(beam, wavelengths, heroOnly, true, rc, view, frame.worldFromCamera[0].xyz, tile,
+                                   invalid) /
+               float(light ? count : 1u);
     }
     return rgb;
 }
