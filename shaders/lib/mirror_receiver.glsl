@@ -41,15 +41,17 @@ bool mirrorReceives(PltMaterial m, vec3 n, vec3 toViewer) {
     return mirror >= base;
 }
 
+// Whether a point of this material can be a mirror receiver: not glass (a receiver would
+// need the media of both sides) and no grating. A mirror seen in a mirror can: the paths
+// through both are measured per pixel. Decided per material so that it stays put.
+bool mirrorReceiverMaterial(uint material) {
+    bool glass = sceneHas(kSceneFeatureTransmission) && materials[material].transmission > 0.0;
+    bool grating = sceneHas(kSceneFeatureGrating) && materialGratings[material].profile != kGratingProfileNone;
+    return !glass && !grating;
+}
+
 // The lobe the mirror is (PathVertex.lobe): what the sample pass records for it.
 const uint kMirrorLobe = kLobeSpecularReflection | kVertexDelta;
-
-// The receiver a mirror texel names, seen from x1.
-Receiver mirrorReceiver(MirrorTexel texel, vec3 x1) {
-    Receiver rc = receiverOn(texel.triangle, unpackUnorm2x16(texel.barycentrics), x1);
-    rc.material |= kMirrorReceiverFlag;
-    return rc;
-}
 
 // Reuse compares receivers' depths: a visible point's view depth, a mirror receiver's
 // distance from the camera's origin (its view depth may be behind the camera).

@@ -132,9 +132,8 @@ struct Receiver {
     PltMaterial bsdf;
 };
 
-// The receiver at a point of a triangle, seen from `viewer`.
-Receiver receiverOn(uint triangle, vec2 barycentrics, vec3 viewer) {
-    SurfacePoint p = surfaceAt(triangle, barycentrics);
+// The receiver at a surface point of material `bsdf`, seen from `viewer`.
+Receiver receiverFrom(SurfacePoint p, PltMaterial bsdf, vec3 viewer) {
     Receiver rc;
     rc.position = p.position;
     rc.toCamera = normalize(viewer - p.position);
@@ -142,8 +141,14 @@ Receiver receiverOn(uint triangle, vec2 barycentrics, vec3 viewer) {
     rc.normal = front ? p.shadingNormal : -p.shadingNormal;
     rc.side = front ? p.geometricNormal : -p.geometricNormal;
     rc.material = p.material;
-    rc.bsdf = pltMaterial(p);
+    rc.bsdf = bsdf;
     return rc;
+}
+
+// The receiver at a point of a triangle, seen from `viewer`.
+Receiver receiverOn(uint triangle, vec2 barycentrics, vec3 viewer) {
+    SurfacePoint p = surfaceAt(triangle, barycentrics);
+    return receiverFrom(p, pltMaterial(p), viewer);
 }
 
 // The way from the receiver to the eye: straight, or (a mirror receiver's) through x1's

@@ -582,10 +582,10 @@ vec3 environmentSeen(uvec2 pixel, uint pixelIndex) {
 
 // Where x1's mirror looks, traced as the sample pass traces the mirror lobe, so that a
 // path that took the mirror reached the same point, bit for bit: the pixel's mirror
-// receiver where that point is a receiver (docs/resampling.md "Mirror receivers").
-MirrorTexel traceMirror(uint pixelIndex, out Receiver receiver) {
+// receiver where mirrorReceiverMaterial accepts that point (docs/resampling.md "Mirror
+// receivers"), and the point as every later pass rebuilds it from the texel.
+MirrorTexel traceMirror(GBufferTexel g, out SurfacePoint seen) {
     MirrorTexel none = MirrorTexel(kInvalidIndex, 0u);
-    GBufferTexel g = gbuffer[pixelIndex];
     SurfacePoint p = surfaceAt(g.triangle, g.barycentrics);
     vec3 toViewer = normalize(cameraEye(frame, p.position) - p.position);
     bool viewerInFront = dot(p.geometricNormal, toViewer) > 0.0;
@@ -599,8 +599,8 @@ MirrorTexel traceMirror(uint pixelIndex, out Receiver receiver) {
     if (hit.triangle == kInvalidIndex) return none;
     MirrorTexel texel = MirrorTexel(hit.triangle,
                                     packUnorm2x16(surfaceBarycentrics(surfaceAt(hit.triangle, vec2(hit.u, hit.v)))));
-    receiver = mirrorReceiver(texel, p.position);
-    return resamplesAt(receiver.bsdf) ? texel : none;
+    seen = surfaceAt(texel.triangle, unpackUnorm2x16(texel.barycentrics));
+    return mirrorReceiverMaterial(seen.material) ? texel : none;
 }
 
 void storeEmpty(uint pixelIndex) {
@@ -649,17 +649,24 @@ void main() {
     // the candidates are drawn there, with the mirror's selection probability in their
     // pdf — and x1's other lobes are measured here; a path that took another lobe leaves
     // empty candidates (docs/resampling.md "Mirror receivers").
-    Receiver receiver = rc;
     MirrorTexel mirror = MirrorTexel(kInvalidIndex, 0u);
-    bool mirrorCandidate =
-        resample && mirrorReceiversOn(resampling) && mirrorReceives(path[0].material, path[0].normal, path[0].toViewer);
-    if (mirrorCandidate) mirror = traceMirror(pixelIndex, receiver);
+    SurfacePoint seen;
+    GBufferTexel g = gbuffer[pixelIndex];
+    if (resample && mirrorReceiversOn(resampling) && mirrorReceives(path[0].material, path[0].normal, path[0].toViewer))
+        mirror = traceMirror(g, seen);
     bool mirrored = mirror.triangle != kInvalidIndex;
     bool candidates = resample && (mirrored || resamplesAt(rc.bsdf));
-    bool reached = !mirrored || (count > 1u && lobeKind(path[0].lobe) == kLobeSpecularReflection);
+    bool reached = !mirrored || (count > 1u && lobeKind(path[0].lobe) == kLobeSpecularReflection &&
+                                 path[1].surface.triangle == mirror.triangle);
     uint r = mirrored && reached ? 1u : 0u;  // the receiver's vertex
     float reachPdf = r == 1u ? vertices[slotBase].pdf : 1.0;
-    if (!mirrored) receiver = rc;
+    // A mirror receiver's material is vertex 1's where the path reached it (a path that
+    // did not leaves empty candidates, whose target is never evaluated).
+    Receiver receiver = rc;
+    if (mirrored) {
+        receiver = receiverFrom(seen, path[1].material, g.position);
+        receiver.material |= kMirrorReceiverFlag;
+    }
     Reservoir direct = emptyReservoir();
     Reservoir indirect = emptyReservoir();
     float lightPdf = 0.0;
@@ -689,7 +696,7 @@ void main() {
             indirect = pickPart(indirect, interfacePart, rng);
         }
         direct.h.depth = indirect.h.depth =
-            receiverDepth(receiver.position, receiver.material, frame.worldFromCamera[3].xyz, gbuffer[pixelIndex].depth);
+            receiverDepth(receiver.position, receiver.material, frame.worldFromCamera[3].xyz, g.depth);
         storeTo(currentStore(resampling, kLayerDirect), pixelIndex, direct);
         storeTo(currentStore(resampling, kLayerIndirect), pixelIndex, indirect);
     } else if (resample) {
