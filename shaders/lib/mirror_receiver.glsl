@@ -50,9 +50,6 @@ bool mirrorReceiverMaterial(uint material) {
     return !glass && !grating;
 }
 
-// The lobe the mirror is (PathVertex.lobe): what the sample pass records for it.
-const uint kMirrorLobe = kLobeSpecularReflection | kVertexDelta;
-
 // Reuse compares receivers' depths: a visible point's view depth, a mirror receiver's
 // distance from the camera's origin (its view depth may be behind the camera).
 float receiverDepth(vec3 position, uint material, vec3 cameraOrigin, float viewDepth) {
