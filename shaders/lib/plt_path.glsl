@@ -1,5 +1,7 @@
 // What the PLT sample and solve passes share: the tile mapping, the random streams they
-// must agree on, and ray offsets.
+// must agree on, and how a path's next vertex is traced and recorded (the solve traces a
+// mirror receiver's ray as the sample pass traces the mirror lobe: the same point, bit
+// for bit, docs/resampling.md "Mirror receivers").
 #ifndef HUYGENS_PLT_PATH_GLSL
 #define HUYGENS_PLT_PATH_GLSL
 #include "shared/plt_layout.h"
@@ -30,11 +32,27 @@ RandomStream lightStream(uvec2 pixel, uint sampleIndex, uint seed) {
 }
 
 vec2 surfaceBarycentrics(SurfacePoint p) { return p.barycentrics; }
+// A vertex's barycentrics as the path buffer keeps them (PathVertex.barycentrics).
+uint packedBarycentrics(SurfacePoint p) { return packUnorm2x16(surfaceBarycentrics(p)); }
 
 // Lifts a ray origin off the surface to the side it leaves by, scaled to the position's
 // magnitude so large scenes do not self-intersect.
 vec3 offsetRayOrigin(vec3 position, vec3 sideNormal) {
     float scale = 1e-4 * (1.0 + max(max(abs(position.x), abs(position.y)), abs(position.z)));
     return position + scale * sideNormal;
+}
+
+// The geometric normal on the side a direction leaves p by: the viewer's side, or the far
+// side for a lobe that transmits.
+vec3 leavingSide(SurfacePoint p, bool viewerInFront, bool transmits) {
+    return viewerInFront == !transmits ? p.geometricNormal : -p.geometricNormal;
+}
+
+// The closest surface from p along `direction`, leaving by `side`: a path's next vertex.
+Hit traceNext(vec3 position, vec3 side, vec3 direction) {
+    Ray ray;
+    ray.origin = offsetRayOrigin(position, side);
+    ray.direction = direction;
+    return traceClosest(ray, 1.0 / 0.0);
 }
 #endif

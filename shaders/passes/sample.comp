@@ -40,7 +40,7 @@ void main() {
     for (uint depth = 0u; depth <= tile.maxDepth; ++depth) {
         PathVertex v;
         v.triangle = p.triangle;
-        v.barycentrics = packUnorm2x16(surfaceBarycentrics(p));
+        v.barycentrics = packedBarycentrics(p);
         v.direction = 0u;
         v.pdf = 0.0;
         v.lobe = kVertexLast;
@@ -58,7 +58,7 @@ void main() {
         // Russian roulette from the third vertex on, on the hero's throughput estimate.
         float survival = depth >= 2u ? clamp(throughput * ls.weight, 0.05, 1.0) : 1.0;
         bool transmits = lobeTransmits(ls.lobe);
-        vec3 side = viewerInFront == !transmits ? p.geometricNormal : -p.geometricNormal;
+        vec3 side = leavingSide(p, viewerInFront, transmits);
         if (ls.pdf <= 0.0 || dot(ls.direction, side) <= 0.0 || nextRandom(rng) >= survival) {
             vertices[slot * kPathSlots + depth] = v;  // absorbed: the path ends here
             break;
@@ -67,10 +67,7 @@ void main() {
         v.pdf = ls.pdf;
         v.lobe = ls.lobe;
         v.survival = survival;
-        Ray ray;
-        ray.origin = offsetRayOrigin(p.position, side);
-        ray.direction = ls.direction;
-        Hit hit = traceClosest(ray, 1.0 / 0.0);
+        Hit hit = traceNext(p.position, side, ls.direction);
         if (hit.truncated) atomicAdd(stats.truncatedRays, 1u);
         if (hit.triangle == kInvalidIndex) {
             v.lobe |= kVertexLast | (hasEnvironment() ? kVertexNextIsEnvironment : 0u);  // escaped

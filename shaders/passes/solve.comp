@@ -589,16 +589,13 @@ MirrorTexel traceMirror(GBufferTexel g, out SurfacePoint seen) {
     SurfacePoint p = surfaceAt(g.triangle, g.barycentrics);
     vec3 toViewer = normalize(cameraEye(frame, p.position) - p.position);
     bool viewerInFront = dot(p.geometricNormal, toViewer) > 0.0;
-    vec3 side = viewerInFront ? p.geometricNormal : -p.geometricNormal;
-    Ray ray;
-    ray.direction = reflect(-toViewer, viewerInFront ? p.shadingNormal : -p.shadingNormal);
-    if (dot(ray.direction, side) <= 0.0) return none;
-    ray.origin = offsetRayOrigin(p.position, side);
-    Hit hit = traceClosest(ray, 1.0 / 0.0);
+    vec3 side = leavingSide(p, viewerInFront, false);
+    vec3 direction = reflect(-toViewer, viewerInFront ? p.shadingNormal : -p.shadingNormal);
+    if (dot(direction, side) <= 0.0) return none;
+    Hit hit = traceNext(p.position, side, direction);
     if (hit.truncated) atomicAdd(stats.truncatedRays, 1u);
     if (hit.triangle == kInvalidIndex) return none;
-    MirrorTexel texel = MirrorTexel(hit.triangle,
-                                    packUnorm2x16(surfaceBarycentrics(surfaceAt(hit.triangle, vec2(hit.u, hit.v)))));
+    MirrorTexel texel = MirrorTexel(hit.triangle, packedBarycentrics(surfaceAt(hit.triangle, vec2(hit.u, hit.v))));
     seen = surfaceAt(texel.triangle, unpackUnorm2x16(texel.barycentrics));
     return mirrorReceiverMaterial(seen.material) ? texel : none;
 }
