@@ -14,7 +14,8 @@ layout(set = 0, binding = kResampleGBufferBinding, scalar) readonly buffer GBuff
 layout(set = 0, binding = kResampleConstantsBinding, scalar) readonly buffer ResampleBuffer { ResampleConstants resampling; };
 layout(set = 0, binding = kResampleStatsBinding, scalar) buffer StatsBuffer { FrameStats stats; };
 
-// tile.resample: the layer (temporal, spatial) or which reservoirs to resolve (final).
+// tile.resample: which reservoirs the final pass resolves (temporal and spatial passes
+// have their layer compiled in: lib/reservoir.glsl kReservoirLayer).
 layout(push_constant, scalar) uniform Push { TilePush tile; };
 
 // Where the camera ray seeing x starts (lib/camera.glsl cameraEye).

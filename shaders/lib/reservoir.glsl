@@ -19,11 +19,21 @@ struct Reservoir {
     uint heroMask;  // bit k: beam k lives on the hero wavelength only
 };
 
+// The layer this pass handles (shared/resample_layout.h), or kLayersBoth.
+layout(constant_id = kReservoirLayerConstantId) const uint kReservoirLayer = kLayersBoth;
+
 uint sampleKind(ReservoirHeader h) { return h.info & 3u; }
 uint beamCount(ReservoirHeader h) { return (h.info >> kSampleBeamCountShift) & 15u; }
 uint sampleAge(ReservoirHeader h) { return (h.info >> kSampleAgeShift) & 255u; }
 bool sampleRough(ReservoirHeader h) { return (h.info & kSampleRough) != 0u; }
 bool isLightSample(ReservoirHeader h) { return (h.info & kSampleLight) != 0u; }
+// Whether the reservoir's sample, if it has one, is a light sample: known at compile time
+// in a pass of one layer (the direct layer holds light samples alone, the indirect none).
+bool holdsLightSample(ReservoirHeader h) {
+    return kReservoirLayer == kLayersBoth ? isLightSample(h) : kReservoirLayer == kLayerDirect;
+}
+// Beam slots a reservoir of this pass's layer may fill: 1 in the direct layer.
+uint beamSlots() { return kReservoirLayer == kLayerDirect ? 1u : kMaxStoredBeams; }
 uint sampleInfo(uint kind, bool rough, uint beams, uint age) {
     return kind | (rough ? kSampleRough : 0u) | (beams << kSampleBeamCountShift) | (min(age, 255u) << kSampleAgeShift);
 }
@@ -192,7 +202,7 @@ float targetFunction(Reservoir r, Receiver rc, uint target) {
     WavelengthSample wl = sampleWavelengths(r.h.heroU);
     // Light samples are measured at the receiver's wavelengths (final.comp), so their
     // target must not depend on the wavelengths they were drawn with: fixed ones.
-    bool light = isLightSample(r.h);
+    bool light = holdsLightSample(r.h);
     if (light) wl = sampleWavelengths(0.5);
     // The response is x1's f · cos for unpolarized light (an approximation is enough for
     // a target: any positive function that all passes agree on keeps the estimate unbiased).
@@ -201,7 +211,7 @@ float targetFunction(Reservoir r, Receiver rc, uint target) {
     vec4 emission = light ? reservoirLightSpectrum(r.h, rc.position) : vec4(0.0);
     float sum = 0.0;
     [[unroll]] for (uint k = 0u; k < kMaxStoredBeams; ++k) {
-        if (k >= beamCount(r.h)) break;
+        if (k >= beamSlots() || k >= beamCount(r.h)) break;
         vec4 s0 = (light ? emissionSpectrum4(emission, wl.lambda_nm) : beamIntensity(r.beams[k])) * response;
         for (uint i = 0u; i < kWavelengthsPerPath; ++i)
             if (wavelengthLaneCounts(r.heroMask, k, i)) sum += max(s0[i], 0.0);

@@ -71,7 +71,7 @@ void repropagate(inout Reservoir r, vec3 x1, vec3 n1) {
         scale = punctualFalloff(l, x1) / max(punctualFalloff(l, r.h.x1), 1e-30);
     }
     [[unroll]] for (uint k = 0u; k < kMaxStoredBeams; ++k) {
-        if (k >= beamCount(r.h)) break;
+        if (k >= beamSlots() || k >= beamCount(r.h)) break;
         Beam b = r.beams[k];
         b.frame.tangent = transverseTangent(direction, b.frame.tangent);
         b.frame.direction = direction;

@@ -259,11 +259,11 @@ Reservoir loadFrom(ReservoirStore s, uint pixel) {
     r.h = loadHeaderFrom(s, pixel);
     r.heroMask = 0u;
     uint count = min(beamCount(r.h), s.beamsPerPixel);
-    bool rebuilt = kBeamStorage == kBeamStorageCompact && isLightSample(r.h);
+    bool rebuilt = kBeamStorage == kBeamStorageCompact && holdsLightSample(r.h);
     if (rebuilt && count > 0u) r.beams[0] = rebuiltLightBeam(r.h);
     vec3 direction = sampleKind(r.h) == kSampleNone ? vec3(0.0, 0.0, 1.0) : sampleDirection(r.h);
     [[unroll]] for (uint k = 0u; k < kMaxStoredBeams; ++k) {
-        if (k >= count || rebuilt) break;
+        if (k >= beamSlots() || k >= count || rebuilt) break;
         bool heroOnly;
         if (kBeamStorage == kBeamStorageCompact)
             r.beams[k] = unpackCompactBeam(CompactBeamRef(beamAddress(s, pixel, k)).stored, direction, heroOnly);
@@ -277,9 +277,9 @@ Reservoir loadFrom(ReservoirStore s, uint pixel) {
 void storeTo(ReservoirStore s, uint pixel, Reservoir r) {
     storeHeaderTo(s, pixel, r.h);
     uint count = min(beamCount(r.h), s.beamsPerPixel);
-    if (kBeamStorage == kBeamStorageCompact && isLightSample(r.h)) return;
+    if (kBeamStorage == kBeamStorageCompact && holdsLightSample(r.h)) return;
     [[unroll]] for (uint k = 0u; k < kMaxStoredBeams; ++k) {
-        if (k >= count) break;
+        if (k >= beamSlots() || k >= count) break;
         bool heroOnly = (r.heroMask & (1u << k)) != 0u;
         if (kBeamStorage == kBeamStorageCompact)
             CompactBeamRef(beamAddress(s, pixel, k)).stored = packCompactBeam(r.beams[k], heroOnly);

@@ -29,7 +29,7 @@ Neighbourhood findNeighbours(uvec2 pixel, float depth, Receiver rc, ReservoirSto
     Neighbourhood nb;
     nb.count = 0u;
     nb.M = 0.0;
-    uint layerNeighbours = tile.resample == kLayerDirect ? resampling.directNeighbours : resampling.neighbours;
+    uint layerNeighbours = kReservoirLayer == kLayerDirect ? resampling.directNeighbours : resampling.neighbours;
     uint neighbours = min(layerNeighbours, kMaxSpatialNeighbours);
     float turn = nextRandom(rng);
     float shrink = nextRandom(rng);
@@ -65,7 +65,7 @@ void main() {
     uvec2 pixel;
     if (!tilePixel(frame.dispatch, pixel)) return;
     uint index = pixel.y * frame.dispatch.imageSize.x + pixel.x;
-    uint layer = tile.resample;
+    uint layer = kReservoirLayer;
     ReservoirStore store = currentStore(resampling, layer);
     Reservoir own = loadFrom(store, index);
     Receiver rc;

@@ -20,7 +20,7 @@ void main() {
     uvec2 pixel;
     if (!tilePixel(frame.dispatch, pixel)) return;
     uint index = pixel.y * frame.dispatch.imageSize.x + pixel.x;
-    uint layer = tile.resample;
+    uint layer = kReservoirLayer;
     Reservoir current = loadFrom(currentStore(resampling, layer), index);
     GBufferTexel g = gbuffer[index];
     Receiver rc;

@@ -24,6 +24,12 @@ HD_CONST(uint, kMaxSpatialNeighbours, 6u);
 HD_CONST(uint, kLayerDirect, 0u);
 HD_CONST(uint, kLayerIndirect, 1u);
 HD_CONST(uint, kReservoirLayers, 2u);
+// The temporal and spatial passes have a pipeline per layer, the layer compiled in
+// (kReservoirLayerConstantId): a pass of the direct layer compiles out the K-beam code,
+// one of the indirect layer the light samples' code, which lavapipe would otherwise run
+// masked for every pixel. The solve and final passes handle both layers (kLayersBoth).
+HD_CONST(uint, kLayersBoth, 2u);
+HD_CONST(uint, kReservoirLayerConstantId, 10u);
 
 // What the sample's second vertex x2 is (ReservoirHeader.info bits 0..1).
 HD_CONST(uint, kSampleNone, 0u);         // empty reservoir

@@ -60,14 +60,20 @@ public:
         const vk::SpecializationConstant storage{gpu::kBeamStorageConstantId,
                                                  beamStorageConstant(options_.resampling.beamStorage)};
         const passes::ResampleBindings shared{&in.frame, &in.gbuffer, &constants_, &in.stats};
-        temporal_ = std::make_unique<passes::ResamplePass>(in.context, "temporal", shared, std::vector<vk::Binding>{},
-                                                           gpu::kTemporalSceneBinding, in.scene,
-                                                           std::vector<vk::SpecializationConstant>{storage});
-        if (spatial_)
-            spatialPass_ = std::make_unique<passes::ResamplePass>(
-                in.context, "spatial", shared, std::vector<vk::Binding>{}, gpu::kSpatialSceneBinding, in.scene,
-                std::vector<vk::SpecializationConstant>{
-                    {gpu::kSpatialBiasConstantId, biasConstant(options_.resampling.bias)}, storage});
+        // Temporal and spatial reuse: a pipeline per layer, the layer compiled in
+        // (shared/resample_layout.h kReservoirLayerConstantId).
+        for (std::uint32_t layer = 0; layer < gpu::kReservoirLayers; ++layer) {
+            const vk::SpecializationConstant layerConstant{gpu::kReservoirLayerConstantId, layer};
+            temporal_[layer] = std::make_unique<passes::ResamplePass>(
+                in.context, "temporal", shared, std::vector<vk::Binding>{}, gpu::kTemporalSceneBinding, in.scene,
+                std::vector<vk::SpecializationConstant>{storage, layerConstant});
+            if (spatial_)
+                spatialPass_[layer] = std::make_unique<passes::ResamplePass>(
+                    in.context, "spatial", shared, std::vector<vk::Binding>{}, gpu::kSpatialSceneBinding, in.scene,
+                    std::vector<vk::SpecializationConstant>{
+                        {gpu::kSpatialBiasConstantId, biasConstant(options_.resampling.bias)}, storage,
+                        layerConstant});
+        }
         final_ = std::make_unique<passes::ResamplePass>(
             in.context, "final", shared, std::vector<vk::Binding>{{gpu::kFinalRadianceBinding, &radiance_}},
             gpu::kFinalSceneBinding, in.scene, std::vector<vk::SpecializationConstant>{storage});
@@ -118,16 +124,11 @@ public:
         // Temporal and spatial reuse work on one layer at a time, every temporal pass
         // first: spatial writes into the history's buffer, whose receivers (compact
         // storage) both layers' temporal passes read.
-        for (std::uint32_t layer = 0; layer < gpu::kReservoirLayers; ++layer) {
-            tile.resample = layer;
-            temporal_->record(rc, dispatch, tile);
-        }
+        for (std::uint32_t layer = 0; layer < gpu::kReservoirLayers; ++layer) temporal_[layer]->record(rc, dispatch, tile);
         vk::computeBarrier(rc.commands);
         if (spatial_)
-            for (std::uint32_t layer = 0; layer < gpu::kReservoirLayers; ++layer) {
-                tile.resample = layer;
-                spatialPass_->record(rc, dispatch, tile);
-            }
+            for (std::uint32_t layer = 0; layer < gpu::kReservoirLayers; ++layer)
+                spatialPass_[layer]->record(rc, dispatch, tile);
         vk::computeBarrier(rc.commands);
         tile.resample = spatial_ ? gpu::kFinalFromSpatial : gpu::kFinalFromCurrent;
         final_->record(rc, dispatch, tile);
@@ -167,7 +168,7 @@ private:
     vk::Buffer radiance_, mirrors_, constants_;
     PltStage plt_;
     vk::Buffer headers_[2], beams_[2];
-    std::unique_ptr<passes::ResamplePass> temporal_, spatialPass_, final_;
+    std::unique_ptr<passes::ResamplePass> temporal_[gpu::kReservoirLayers], spatialPass_[gpu::kReservoirLayers], final_;
     int current_ = 0;
     bool historyValid_ = false;
 };
