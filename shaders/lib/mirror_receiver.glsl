@@ -5,6 +5,7 @@
 // temporal, spatial and final passes read it.
 #ifndef HUYGENS_MIRROR_RECEIVER_GLSL
 #define HUYGENS_MIRROR_RECEIVER_GLSL
+#include "shared/dispatch.h"
 #include "shared/resample_layout.h"
 #include "lib/reservoir.glsl"
 
@@ -21,6 +22,27 @@ MirrorTexel loadMirrorTexel(ResampleConstants rs, uint pixel) {
 
 void storeMirrorTexel(ResampleConstants rs, uint pixel, MirrorTexel texel) {
     if (mirrorReceiversOn(rs)) MirrorTexelRef(rs.mirrorTexels + uint64_t(pixel) * 8ul).texel = texel;
+}
+
+// The mirror tiles (shared/resample_layout.h MirrorTilesHeader): the header, a mark per
+// tile, then the listed tiles.
+layout(buffer_reference, scalar, buffer_reference_align = 4) buffer MirrorTilesRef {
+    MirrorTilesHeader header;
+    uint words[];
+};
+
+// Lists the scan-order tile of `pixel` for the final pass's mirror dispatch, once.
+void markMirrorTile(ResampleConstants rs, TileDispatch d, uvec2 pixel) {
+    MirrorTilesRef t = MirrorTilesRef(rs.mirrorTiles);
+    uint tile = (pixel.y / kTileSize) * d.tilesX + pixel.x / kTileSize;
+    if (atomicOr(t.words[tile], 1u) == 0u) t.words[d.tileCount + atomicAdd(t.header.groupsX, 1u)] = tile;
+}
+
+// The pixel of this invocation in the mirror dispatch: workgroup w renders listed tile w.
+bool mirrorTilePixel(ResampleConstants rs, TileDispatch d, out uvec2 pixel) {
+    uint tile = MirrorTilesRef(rs.mirrorTiles).words[d.tileCount + gl_WorkGroupID.x];
+    pixel = uvec2(tile % d.tilesX, tile / d.tilesX) * kTileSize + gl_LocalInvocationID.xy;
+    return all(lessThan(pixel, d.imageSize));
 }
 
 // Whether x1's light is resampled behind its mirror: a smooth interface (no glossy lobe,

@@ -28,12 +28,12 @@ float storedReceiverDepth(ReservoirHeader h) {
     return receiverDepth(h.x1, h.material, frame.worldFromCamera[3].xyz, viewDepth(h.x1));
 }
 
-// The pixel's receiver — x1, or its mirror receiver (lib/mirror_receiver.glsl) — and its
-// depth for reuse validation; false where the pixel holds no reservoir.
-bool pixelReceiver(uint index, out Receiver rc, out float depth) {
+// The pixel's receiver — x1, or the mirror receiver of its `mirror` texel
+// (lib/mirror_receiver.glsl) — and its depth for reuse validation; false where the pixel
+// holds no reservoir.
+bool pixelReceiverAt(uint index, MirrorTexel mirror, out Receiver rc, out float depth) {
     GBufferTexel g = gbuffer[index];
     if (g.material == kInvalidIndex) return false;
-    MirrorTexel mirror = loadMirrorTexel(resampling, index);
     bool mirrored = mirror.triangle != kInvalidIndex;
     // One receiverOn for both cases: lavapipe would run two.
     rc = receiverOn(mirrored ? mirror.triangle : g.triangle,
@@ -42,6 +42,9 @@ bool pixelReceiver(uint index, out Receiver rc, out float depth) {
     if (mirrored) rc.material |= kMirrorReceiverFlag;
     depth = receiverDepth(rc.position, rc.material, frame.worldFromCamera[3].xyz, g.depth);
     return mirrored || receiverResamples(rc);
+}
+bool pixelReceiver(uint index, out Receiver rc, out float depth) {
+    return pixelReceiverAt(index, loadMirrorTexel(resampling, index), rc, depth);
 }
 
 // What reuse validation compares of a pixel's receiver, without its material's

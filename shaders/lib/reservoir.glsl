@@ -194,15 +194,15 @@ bool wavelengthLaneCounts(uint heroMask, uint k, uint i) { return i == 0u || (he
 
 // p̂ of the reservoir's sample at its receiver: Σ S0 of the arriving beams over beams and
 // live wavelengths (kTargetIncident), or of the beams after x1's non-delta scatter toward
-// the camera (kTargetResponse). 0 when x2 is below x1's surface.
-float targetFunction(Reservoir r, Receiver rc, uint target) {
+// the camera (kTargetResponse). 0 when x2 is below x1's surface. `light`: whether the
+// sample is a light sample, for callers that know it at compile time.
+float targetOf(Reservoir r, Receiver rc, uint target, bool light) {
     if (sampleKind(r.h) == kSampleNone) return 0.0;
     vec3 toSample = -sampleDirection(r.h);
     if (dot(toSample, rc.side) <= 0.0 || dot(toSample, rc.normal) <= 0.0) return 0.0;
     WavelengthSample wl = sampleWavelengths(r.h.heroU);
     // Light samples are measured at the receiver's wavelengths (final.comp), so their
     // target must not depend on the wavelengths they were drawn with: fixed ones.
-    bool light = holdsLightSample(r.h);
     if (light) wl = sampleWavelengths(0.5);
     // The response is x1's f · cos for unpolarized light (an approximation is enough for
     // a target: any positive function that all passes agree on keeps the estimate unbiased).
@@ -211,13 +211,14 @@ float targetFunction(Reservoir r, Receiver rc, uint target) {
     vec4 emission = light ? reservoirLightSpectrum(r.h, rc.position) : vec4(0.0);
     float sum = 0.0;
     [[unroll]] for (uint k = 0u; k < kMaxStoredBeams; ++k) {
-        if (k >= beamSlots() || k >= beamCount(r.h)) break;
+        if (k >= (light ? 1u : beamSlots()) || k >= beamCount(r.h)) break;
         vec4 s0 = (light ? emissionSpectrum4(emission, wl.lambda_nm) : beamIntensity(r.beams[k])) * response;
         for (uint i = 0u; i < kWavelengthsPerPath; ++i)
             if (wavelengthLaneCounts(r.heroMask, k, i)) sum += max(s0[i], 0.0);
     }
     return (isnan(sum) || isinf(sum)) ? 0.0 : sum;
 }
+float targetFunction(Reservoir r, Receiver rc, uint target) { return targetOf(r, rc, target, holdsLightSample(r.h)); }
 
 // One beam at the receiver: through its non-delta lobes when `scatter` (else leaving it
 // as it is), to the eye, measured. Each inlined copy is a scatter's code: the final pass

@@ -193,6 +193,8 @@ Beam rebuiltLightBeam(ReservoirHeader h) {
 }
 
 // ---- one layer of a buffer pair ----------------------------------------------------------
+// Where the layer is known at compile time (a pass of one layer, the solve's stores), the
+// store's layer compiles the other layer's code out of loading and storing.
 
 // Full: headers = both layers' ReservoirHeaders, beams = indirect (K per pixel) then
 // direct (one per pixel). Compact: headers = the CompactReceivers, then both layers'
@@ -203,11 +205,13 @@ struct ReservoirStore {
     uint64_t headers;
     uint64_t beams;
     uint beamsPerPixel;
+    bool lightSamples;  // the direct layer's: light samples alone
 };
 
 ReservoirStore layerStore(uint64_t headers, uint64_t beams, uint layer, uint pixelCount, uint K) {
     ReservoirStore s;
     s.beamsPerPixel = layer == kLayerDirect ? 1u : K;
+    s.lightSamples = layer == kLayerDirect;
     if (kBeamStorage == kBeamStorageCompact) {
         s.receivers = headers;
         s.headers = headers + uint64_t(pixelCount) * (kCompactReceiverBytes + uint64_t(layer) * kCompactHeaderBytes);
@@ -259,11 +263,11 @@ Reservoir loadFrom(ReservoirStore s, uint pixel) {
     r.h = loadHeaderFrom(s, pixel);
     r.heroMask = 0u;
     uint count = min(beamCount(r.h), s.beamsPerPixel);
-    bool rebuilt = kBeamStorage == kBeamStorageCompact && holdsLightSample(r.h);
+    bool rebuilt = kBeamStorage == kBeamStorageCompact && s.lightSamples;
     if (rebuilt && count > 0u) r.beams[0] = rebuiltLightBeam(r.h);
     vec3 direction = sampleKind(r.h) == kSampleNone ? vec3(0.0, 0.0, 1.0) : sampleDirection(r.h);
     [[unroll]] for (uint k = 0u; k < kMaxStoredBeams; ++k) {
-        if (k >= beamSlots() || k >= count || rebuilt) break;
+        if (k >= s.beamsPerPixel || k >= count || rebuilt) break;
         bool heroOnly;
         if (kBeamStorage == kBeamStorageCompact)
             r.beams[k] = unpackCompactBeam(CompactBeamRef(beamAddress(s, pixel, k)).stored, direction, heroOnly);
@@ -277,9 +281,9 @@ Reservoir loadFrom(ReservoirStore s, uint pixel) {
 void storeTo(ReservoirStore s, uint pixel, Reservoir r) {
     storeHeaderTo(s, pixel, r.h);
     uint count = min(beamCount(r.h), s.beamsPerPixel);
-    if (kBeamStorage == kBeamStorageCompact && holdsLightSample(r.h)) return;
+    if (kBeamStorage == kBeamStorageCompact && s.lightSamples) return;
     [[unroll]] for (uint k = 0u; k < kMaxStoredBeams; ++k) {
-        if (k >= beamSlots() || k >= count) break;
+        if (k >= s.beamsPerPixel || k >= count) break;
         bool heroOnly = (r.heroMask & (1u << k)) != 0u;
         if (kBeamStorage == kBeamStorageCompact)
             CompactBeamRef(beamAddress(s, pixel, k)).stored = packCompactBeam(r.beams[k], heroOnly);

@@ -24,6 +24,11 @@ layout(local_size_x = kTileSize, local_size_y = kTileSize) in;
 
 layout(set = 0, binding = kFinalRadianceBinding, scalar) buffer RadianceBuffer { vec4 radiance[]; };
 
+// Which pixels this pipeline resolves (shared/resample_layout.h): the plain one compiles
+// the mirror code out and leaves mirror pixels to the mirror one, dispatched over the
+// tiles that hold them.
+layout(constant_id = kFinalPixelsConstantId) const uint kFinalPixels = kFinalPlainPixels;
+
 // The contribution of one reservoir's sample, measured at the camera (W not applied).
 // Light samples are measured at this pixel's own wavelengths (the solve pass's stream)
 // and more stratified sets, as measureLightSample does for plt's NEE: the reservoir
@@ -51,15 +56,18 @@ vec3 resolve(Reservoir r, Receiver rc, ViewPath view, uvec2 pixel, inout uint in
 
 void main() {
     uvec2 pixel;
-    if (!tilePixel(frame.dispatch, pixel)) return;
+    bool mirrorDispatch = kFinalPixels == kFinalMirrorPixels;
+    if (!(mirrorDispatch ? mirrorTilePixel(resampling, frame.dispatch, pixel) : tilePixel(frame.dispatch, pixel))) return;
     uint index = pixel.y * frame.dispatch.imageSize.x + pixel.x;
+    MirrorTexel mirror = loadMirrorTexel(resampling, index);
+    if ((mirror.triangle != kInvalidIndex) != mirrorDispatch) return;  // the other pipeline's pixel
+    if (!mirrorDispatch) mirror = MirrorTexel(kInvalidIndex, 0u);      // compiles the mirror code out
     Receiver rc;
     float unusedDepth;
-    if (!pixelReceiver(index, rc, unusedDepth)) return;
+    if (!pixelReceiverAt(index, mirror, rc, unusedDepth)) return;
     vec3 rgb = vec3(0.0);
     uint invalid = 0u;
     ViewPath view = straightView(cameraPosition(rc.position));
-    MirrorTexel mirror = loadMirrorTexel(resampling, index);
     if (mirror.triangle != kInvalidIndex) {
         GBufferTexel g = gbuffer[index];
         view.eye = cameraPosition(g.position);

@@ -538,9 +538,10 @@ Reservoir indirectCandidate(uint receiver, bool split) {
 }
 
 // A one-candidate reservoir (RIS with M = 1): W = (p̂/pdf) / p̂ = 1/pdf where p̂ > 0.
-void finishCandidate(inout Reservoir r, float pdf, Receiver rc) {
+// light: a light sample (the direct layer's).
+void finishCandidate(inout Reservoir r, float pdf, Receiver rc, bool light) {
     r.h.heroU = sampleWavelengthsU;
-    float target = targetFunction(r, rc, resampling.target);
+    float target = targetOf(r, rc, resampling.target, light);
     bool kept = sampleKind(r.h) != kSampleNone && target > 0.0 && pdf > 0.0 && !isinf(1.0 / pdf);
     r.h.W = kept ? 1.0 / pdf : 0.0;
     r.h.targetValue = kept ? target : 0.0;
@@ -686,10 +687,10 @@ void main() {
     rgb += solvePaths(first, storesPath ? first : 0u, r, count, split, rng, indirect, interfacePart);
     if (candidates) {
         float pathPdf = reachPdf * vertices[slotBase + r].pdf;
-        finishCandidate(direct, lightPdf, receiver);
-        finishCandidate(indirect, pathPdf, receiver);
+        finishCandidate(direct, lightPdf, receiver, true);
+        finishCandidate(indirect, pathPdf, receiver, false);
         if (split) {
-            finishCandidate(interfacePart, pathPdf, receiver);
+            finishCandidate(interfacePart, pathPdf, receiver, false);
             indirect = pickPart(indirect, interfacePart, rng);
         }
         direct.h.depth = indirect.h.depth =
@@ -699,6 +700,9 @@ void main() {
     } else if (resample) {
         storeEmpty(pixelIndex);
     }
-    if (resample) storeMirrorTexel(resampling, pixelIndex, mirror);
+    if (resample) {
+        storeMirrorTexel(resampling, pixelIndex, mirror);
+        if (mirror.triangle != kInvalidIndex) markMirrorTile(resampling, frame.dispatch, pixel);
+    }
     radiance[pixelIndex] = vec4(rgb, 1.0);
 }

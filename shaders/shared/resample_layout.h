@@ -138,6 +138,24 @@ HD_CHECK_SIZE(MirrorTexel, 8);
 // that reuse never mixes it with a visible point of the same material.
 HD_CONST(uint, kMirrorReceiverFlag, 1u << 31);
 
+// The final pass resolves mirror pixels in a dispatch of their own: lavapipe would run
+// the mirror code masked for every pixel of the image. The solve pass lists each 8×8
+// tile (scan order) that holds a mirror pixel once, in a buffer that starts with the
+// mirror dispatch's VkDispatchIndirectCommand, then one mark per tile, then the list.
+struct MirrorTilesHeader {
+    uint groupsX;  // tiles listed
+    uint groupsY;  // 1
+    uint groupsZ;  // 1
+    uint pad0;
+};
+HD_CHECK_SIZE(MirrorTilesHeader, 16);
+// Which pixels a final pipeline resolves (kFinalPixelsConstantId): every pixel but the
+// mirror pixels, with the mirror code compiled out; or the mirror pixels of listed tiles.
+HD_CONST(uint, kFinalPlainPixels, 0u);
+HD_CONST(uint, kFinalMirrorPixels, 1u);
+HD_CONST(uint, kFinalPixelKinds, 2u);
+HD_CONST(uint, kFinalPixelsConstantId, 11u);
+
 // Which estimator normalizes a merged reservoir (--bias).
 HD_CONST(uint, kBiasBiased, 0u);    // 1/M, the paper's
 HD_CONST(uint, kBiasUnbiased, 1u);  // 1/Z with visibility (docs/resampling.md)
@@ -191,8 +209,9 @@ struct ResampleConstants {
     uint directNeighbours;    // spatial: k of the direct layer
     uint splitGlossyX2;       // 1: a path sample keeps x2's diffuse base only (solve.comp splitsAtX2)
     uint64_t mirrorTexels;    // MirrorTexel per pixel (solve writes); 0: no mirror receivers
+    uint64_t mirrorTiles;     // MirrorTilesHeader, marks, list (solve writes); 0 with mirrorTexels
 };
-HD_CHECK_SIZE(ResampleConstants, 112);
+HD_CHECK_SIZE(ResampleConstants, 120);
 HD_CHECK_OFFSET(ResampleConstants, beamsPerPixel, 48);
 
 HD_END_NAMESPACE

@@ -1,11 +1,14 @@
 #include "frame/resampling_pipeline.hpp"
 
 #include <algorithm>
+#include <cstddef>
 #include <string>
 
 #include "frame/plt_stage.hpp"
 #include "passes/resample_passes.hpp"
+#include "scene/gpu_scene.hpp"
 #include "shared/resample_layout.h"
+#include "shared/scene_features.h"
 
 namespace huygens::frame {
 namespace {
@@ -38,6 +41,19 @@ PairBytes pairBytes(BeamStorage storage, std::size_t pixels, std::size_t K) {
             pixels * K * sizeof(gpu::CompactBeam)};
 }
 
+// The mirror tiles' buffer (shared/resample_layout.h MirrorTilesHeader): header, a mark
+// and a list entry per 8×8 tile.
+std::size_t mirrorTileBytes(const RenderOptions& o) {
+    const std::size_t tiles = std::size_t((o.width + gpu::kTileSize - 1) / gpu::kTileSize) *
+                              std::size_t((o.height + gpu::kTileSize - 1) / gpu::kTileSize);
+    return sizeof(gpu::MirrorTilesHeader) + 2 * tiles * sizeof(std::uint32_t);
+}
+
+// Mirror receivers can appear: the option is on and the scene has a smooth mirror.
+bool mirrorPixelsPossible(const FrameInputs& in) {
+    return in.options.resampling.mirrorReceivers && (in.scene.features() & gpu::kSceneFeatureMirrors) != 0;
+}
+
 class ResamplingPipeline final : public FramePipeline {
 public:
     explicit ResamplingPipeline(const FrameInputs& in)
@@ -46,6 +62,9 @@ public:
           pixelCount_(in.pixelCount),
           radiance_(in.context, "plt radiance", in.pixelCount * sizeof(glm::vec4)),
           mirrors_(in.context, "mirror receivers", in.pixelCount * sizeof(gpu::MirrorTexel)),
+          mirrorTiles_(in.context, "mirror tiles", mirrorTileBytes(in.options), vk::MemoryUse::Device,
+                       VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT),
+          mirrorPixels_(mirrorPixelsPossible(in)),
           constants_(in.context, "resample constants", sizeof(gpu::ResampleConstants), vk::MemoryUse::Upload),
           plt_(in, radiance_, constants_, beamStorageConstant(in.options.resampling.beamStorage)) {
         // Two buffer pairs, current and history, whose roles swap; both layers
@@ -74,9 +93,15 @@ public:
                         {gpu::kSpatialBiasConstantId, biasConstant(options_.resampling.bias)}, storage,
                         layerConstant});
         }
-        final_ = std::make_unique<passes::ResamplePass>(
-            in.context, "final", shared, std::vector<vk::Binding>{{gpu::kFinalRadianceBinding, &radiance_}},
-            gpu::kFinalSceneBinding, in.scene, std::vector<vk::SpecializationConstant>{storage});
+        // The final pass: every pixel but mirror pixels, and, where the scene can have
+        // them, a pipeline of their own over the tiles that hold them.
+        for (std::uint32_t pixels : {gpu::kFinalPlainPixels, gpu::kFinalMirrorPixels}) {
+            if (pixels == gpu::kFinalMirrorPixels && !mirrorPixels_) continue;
+            final_[pixels] = std::make_unique<passes::ResamplePass>(
+                in.context, "final", shared, std::vector<vk::Binding>{{gpu::kFinalRadianceBinding, &radiance_}},
+                gpu::kFinalSceneBinding, in.scene,
+                std::vector<vk::SpecializationConstant>{storage, {gpu::kFinalPixelsConstantId, pixels}});
+        }
     }
 
     const vk::Buffer& radiance() const override { return radiance_; }
@@ -107,6 +132,7 @@ public:
         c.directNeighbours = std::uint32_t(r.directNeighbours);
         c.splitGlossyX2 = spatial_ && r.splitGlossyX2 ? 1u : 0u;
         c.mirrorTexels = r.mirrorReceivers ? mirrors_.address() : 0u;
+        c.mirrorTiles = r.mirrorReceivers ? mirrorTiles_.address() : 0u;
         c.radius_px = std::max(r.radius * float(options_.height), kMinSpatialRadiusPixels);
         c.normalThreshold = r.normalThreshold;
         c.depthThreshold = r.depthThreshold;
@@ -120,6 +146,14 @@ public:
         // (docs/resampling.md "Grating connections").
         tile.resample = 1;
         tile.gratingPlanes = 0;
+        if (mirrorPixels_) {
+            // No tile listed yet; the mirror dispatch is (listed, 1, 1) workgroups.
+            vkCmdFillBuffer(rc.commands, mirrorTiles_.handle(), 0, VK_WHOLE_SIZE, 0);
+            const std::uint32_t unitGroups[2] = {1, 1};
+            vkCmdUpdateBuffer(rc.commands, mirrorTiles_.handle(), offsetof(gpu::MirrorTilesHeader, groupsY),
+                              sizeof(unitGroups), unitGroups);
+            vk::computeBarrier(rc.commands);
+        }
         plt_.record(rc, tile);
         // Temporal and spatial reuse work on one layer at a time, every temporal pass
         // first: spatial writes into the history's buffer, whose receivers (compact
@@ -131,7 +165,8 @@ public:
                 spatialPass_[layer]->record(rc, dispatch, tile);
         vk::computeBarrier(rc.commands);
         tile.resample = spatial_ ? gpu::kFinalFromSpatial : gpu::kFinalFromCurrent;
-        final_->record(rc, dispatch, tile);
+        final_[gpu::kFinalPlainPixels]->record(rc, dispatch, tile);
+        if (mirrorPixels_) final_[gpu::kFinalMirrorPixels]->recordIndirect(rc, mirrorTiles_, tile);
         vk::computeBarrier(rc.commands);
     }
 
@@ -142,7 +177,7 @@ public:
     }
 
     void listBuffers(std::vector<BufferInfo>& list) const override {
-        for (const vk::Buffer* b : {&radiance_, &constants_, &mirrors_}) list.push_back({b->name(), b->size()});
+        for (const vk::Buffer* b : {&radiance_, &constants_, &mirrors_, &mirrorTiles_}) list.push_back({b->name(), b->size()});
         plt_.listBuffers(list);
         for (const vk::Buffer* b : {&headers_[0], &beams_[0], &headers_[1], &beams_[1]})
             list.push_back({b->name(), b->size()});
@@ -165,10 +200,12 @@ private:
     const RenderOptions& options_;
     bool spatial_;
     std::size_t pixelCount_;
-    vk::Buffer radiance_, mirrors_, constants_;
+    vk::Buffer radiance_, mirrors_, mirrorTiles_;
+    bool mirrorPixels_;
+    vk::Buffer constants_;
     PltStage plt_;
     vk::Buffer headers_[2], beams_[2];
-    std::unique_ptr<passes::ResamplePass> temporal_[gpu::kReservoirLayers], spatialPass_[gpu::kReservoirLayers], final_;
+    std::unique_ptr<passes::ResamplePass> temporal_[gpu::kReservoirLayers], spatialPass_[gpu::kReservoirLayers], final_[gpu::kFinalPixelKinds];
     int current_ = 0;
     bool historyValid_ = false;
 };

@@ -26,4 +26,8 @@ void ResamplePass::record(const RecordContext& rc, const gpu::TileDispatch& disp
     timed(rc, name_, [&] { pipeline_.dispatch(rc.commands, dispatch.tileCount, 1, 1, &push); });
 }
 
+void ResamplePass::recordIndirect(const RecordContext& rc, const vk::Buffer& groups, const gpu::TilePush& push) const {
+    timed(rc, name_, [&] { pipeline_.dispatchIndirect(rc.commands, groups.handle(), 0, &push); });
+}
+
 }  // namespace huygens::passes

@@ -25,6 +25,9 @@ public:
                  std::vector<vk::Binding> extra, std::uint32_t sceneBinding, const GpuScene& scene,
                  std::vector<vk::SpecializationConstant> specialization = {});
     void record(const RecordContext& rc, const gpu::TileDispatch& dispatch, const gpu::TilePush& push) const;
+    // One workgroup per tile that an earlier pass counted into `groups` (a
+    // VkDispatchIndirectCommand at offset 0).
+    void recordIndirect(const RecordContext& rc, const vk::Buffer& groups, const gpu::TilePush& push) const;
 
 private:
     const char* name_;

@@ -263,6 +263,17 @@ void ComputePipeline::dispatch(VkCommandBuffer commands, std::uint32_t groupsX, 
     if (groupsX > maxCount[0] || groupsY > maxCount[1] || groupsZ > maxCount[2])
         throw DeviceError(name_ + ": dispatch of " + std::to_string(groupsX) + "x" + std::to_string(groupsY) +
                           " workgroups exceeds the device limit");
+    bindForDispatch(commands, pushConstants);
+    vkCmdDispatch(commands, groupsX, groupsY, groupsZ);
+}
+
+void ComputePipeline::dispatchIndirect(VkCommandBuffer commands, VkBuffer groups, VkDeviceSize offset,
+                                       const void* pushConstants) const {
+    bindForDispatch(commands, pushConstants);
+    vkCmdDispatchIndirect(commands, groups, offset);
+}
+
+void ComputePipeline::bindForDispatch(VkCommandBuffer commands, const void* pushConstants) const {
     vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, compiled_->pipeline);
     if (set_)
         vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, compiled_->layout, 0, 1, &set_, 0, nullptr);
@@ -270,18 +281,17 @@ void ComputePipeline::dispatch(VkCommandBuffer commands, std::uint32_t groupsX, 
         if (!pushConstants) throw std::logic_error(name_ + ": push constants missing");
         vkCmdPushConstants(commands, compiled_->layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushConstantBytes_, pushConstants);
     }
-    vkCmdDispatch(commands, groupsX, groupsY, groupsZ);
 }
 
 void computeBarrier(VkCommandBuffer commands) {
     VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
     barrier.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
-    barrier.dstAccessMask =
-        VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_HOST_READ_BIT;
-    vkCmdPipelineBarrier(
-        commands, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-        VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_HOST_BIT, 0, 1,
-        &barrier, 0, nullptr, 0, nullptr);
+    barrier.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT |
+                            VK_ACCESS_HOST_READ_BIT | VK_ACCESS_INDIRECT_COMMAND_READ_BIT;
+    vkCmdPipelineBarrier(commands, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT |
+                             VK_PIPELINE_STAGE_HOST_BIT | VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT,
+                         0, 1, &barrier, 0, nullptr, 0, nullptr);
 }
 
 }  // namespace huygens::vk

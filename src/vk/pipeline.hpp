@@ -83,9 +83,15 @@ public:
     // Binds the pipeline and set, pushes constants, dispatches.
     void dispatch(VkCommandBuffer commands, std::uint32_t groupsX, std::uint32_t groupsY = 1, std::uint32_t groupsZ = 1,
                   const void* pushConstants = nullptr) const;
+    // The same, with the workgroup counts read from `groups` at `offset` (a
+    // VkDispatchIndirectCommand written by an earlier pass).
+    void dispatchIndirect(VkCommandBuffer commands, VkBuffer groups, VkDeviceSize offset,
+                          const void* pushConstants = nullptr) const;
     const std::string& name() const { return name_; }
 
 private:
+    void bindForDispatch(VkCommandBuffer commands, const void* pushConstants) const;
+
     Context* context_ = nullptr;
     std::string name_;
     std::vector<Binding> layoutBindings_;  // ids and kinds, sorted by id
@@ -96,8 +102,9 @@ private:
     VkDescriptorSet set_ = VK_NULL_HANDLE;
 };
 
-// A full compute→compute (and compute→host) memory barrier: passes state theirs once,
-// just before the dispatch that reads what the previous one wrote.
+// A full compute→compute (and compute→host, compute→indirect command) memory barrier:
+// passes state theirs once, just before the dispatch that reads what the previous one
+// wrote.
 void computeBarrier(VkCommandBuffer commands);
 
 }  // namespace huygens::vk
