@@ -200,13 +200,17 @@ void glassApplyGlossy(inout Beam beam, PltMaterial m, vec3 n, vec3 toViewer, vec
         vec2 media = glassMedia(m, m.viewerInFront, lambda_nm[i]);
         vec3 h;
         bool transmits;
-        mm[i] = mat4(0.0);
-        if (!glassHalfVector(n, toViewer, toLight, media, h, transmits)) continue;
-        float cosH = abs(dot(toLight, h));  // on the light's side
-        float factor = glassGlossyFactor(m, n, toViewer, toLight, h, transmits, media) * scale *
-                       glassGlossyShare(m, media, transmits, cosView, cosLight, lambda_nm[i]);
-        if (transmits) mm[i] = fresnelTransmissionMueller(cosH, media.y, vec2(media.x, 0.0)) * factor;
-        else mm[i] = fresnelReflectionMueller(cosH, media.x, vec2(media.y, 0.0)) * factor;
+        mat4 value = mat4(0.0);
+        if (glassHalfVector(n, toViewer, toLight, media, h, transmits)) {
+            float cosH = abs(dot(toLight, h));  // on the light's side
+            float factor = glassGlossyFactor(m, n, toViewer, toLight, h, transmits, media) * scale *
+                           glassGlossyShare(m, media, transmits, cosView, cosLight, lambda_nm[i]);
+            value = (transmits ? fresnelTransmissionMueller(cosH, media.y, vec2(media.x, 0.0))
+                               : fresnelReflectionMueller(cosH, media.x, vec2(media.y, 0.0))) *
+                    factor;
+        }
+        [[unroll]] for (uint j = 0u; j < 4u; ++j)
+            if (j == i) mm[j] = value;  // by selects: a loop index puts mm in scratch memory
     }
     beamApply(beam, mm[0], mm[1], mm[2], mm[3]);
     beam.frame = BeamFrame(toViewer, fresnelPDirection(s, toViewer));

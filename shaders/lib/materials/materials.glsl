@@ -134,9 +134,12 @@ void applyDeltaLobe(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint 
         float orderWeight = gratingOrder ? gratingOrderWeight(m, beam.coherence, inFrame, n, media, transmits, order,
                                                               lambda_nm[i])
                                          : 1.0;
+        mat4 value;
         if (!interfaceMirror && (transmits || isGlass(m) || m.gratingTransmits))
-            mm[i] = glassDeltaMueller(m, media, cosIn, dot(n, outgoing), transmits, lambda_nm[i], orderWeight);
-        else mm[i] = coatedDeltaMueller(m, beam, cosIn, lambda_nm[i], orderWeight, lobe);
+            value = glassDeltaMueller(m, media, cosIn, dot(n, outgoing), transmits, lambda_nm[i], orderWeight);
+        else value = coatedDeltaMueller(m, beam, cosIn, lambda_nm[i], orderWeight, lobe);
+        [[unroll]] for (uint j = 0u; j < 4u; ++j)
+            if (j == i) mm[j] = value;  // by selects: a loop index puts mm in scratch memory
     }
     beamApply(beam, mm[0], mm[1], mm[2], mm[3]);
     beamScale(beam, vec4(1.0 / max(probability, 1e-20)));
