@@ -39,6 +39,14 @@ void beamRotateTo(inout Beam b, vec3 tangent) {
     b.frame.tangent = t;
 }
 
+// Sets wavelength i's Mueller matrix of a scatter's mm[4] by selects: written at a loop
+// index, lavapipe would keep the array in scratch memory (docs/performance.md "Constant
+// tables on lavapipe").
+void setWavelengthMueller(inout mat4 mm[4], uint i, mat4 value) {
+    [[unroll]] for (uint j = 0u; j < 4u; ++j)
+        if (j == i) mm[j] = value;
+}
+
 // Applies one Mueller matrix per wavelength (the beam must be in the matrices' frame).
 void beamApply(inout Beam b, mat4 m0, mat4 m1, mat4 m2, mat4 m3) {
     b.stokes[0] = m0 * b.stokes[0];

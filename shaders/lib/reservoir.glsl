@@ -74,6 +74,16 @@ Coherence lightSourceCoherence(uint kind, uint light, uint emitter, float enviro
 
 #include "lib/reservoir_storage.glsl"
 
+// Beam k of the reservoir, read by selects over the slots: read at an index that is not a
+// constant, lavapipe would keep the reservoir's beams in scratch memory
+// (docs/performance.md "Constant tables on lavapipe").
+Beam storedBeam(Reservoir r, uint k) {
+    Beam b = r.beams[0];
+    [[unroll]] for (uint slot = 1u; slot < kMaxStoredBeams; ++slot)
+        if (slot == k) b = r.beams[slot];
+    return b;
+}
+
 // Adds a beam arriving along the sample's direction. Past the last slot beams are folded
 // into it: their Stokes vectors add (incoherent superposition, exact for intensity and
 // polarization) and the slot keeps the coherence of the stronger part (an approximation,
@@ -91,9 +101,7 @@ void addStoredBeam(inout Reservoir r, Beam b, bool heroOnly, uint beamsPerPixel)
         return;
     }
     uint last = beamsPerPixel - 1u;
-    Beam folded = r.beams[0];
-    [[unroll]] for (uint k = 1u; k < kMaxStoredBeams; ++k)
-        if (k == last) folded = r.beams[k];
+    Beam folded = storedBeam(r, last);
     beamRotateTo(b, folded.frame.tangent);
     vec4 before = beamIntensity(folded);
     bool keepOld = dot(before, vec4(1.0)) >= dot(beamIntensity(b), vec4(1.0));

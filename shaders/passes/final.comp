@@ -44,11 +44,7 @@ vec3 resolve(Reservoir r, Receiver rc, ViewPath view, uvec2 pixel, inout uint in
     vec3 rgb = vec3(0.0);
     for (uint k = 0u; k < count; ++k) {
         WavelengthSample wavelengths = light ? sourceWavelengths(heroU, k, count) : sampleWavelengths(r.h.heroU);
-        // Beam k by selects, not by a varying index: lavapipe would copy the reservoir's
-        // beams to scratch memory at every such read (docs/performance.md).
-        Beam beam = r.beams[0];
-        [[unroll]] for (uint slot = 1u; slot < kMaxStoredBeams; ++slot)
-            if (!light && slot == k) beam = r.beams[slot];
+        Beam beam = storedBeam(r, light ? 0u : k);
         if (light) beam = sourceBeam(emissionSpectrum4(emission, wavelengths.lambda_nm), beam.frame.direction, beam.coherence);
         bool heroOnly = !light && (r.heroMask & (1u << k)) != 0u;
         rgb += measureFromReceiver(beam, wavelengths, heroOnly, true, rc, view, frame.worldFromCamera[0].xyz, tile,

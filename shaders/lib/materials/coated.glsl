@@ -208,8 +208,7 @@ void coatedApplyGlossy(inout Beam beam, PltMaterial m, vec3 n, vec3 toViewer, ve
         mat4 value = interfaceReflection(m, cosH, lambda_nm[i], mu) *
                          (lobe.x * (1.0 - mirrorFraction(m, cosLight, cosView, lambda_nm[i]))) +
                      coat * (1.0 - coatMirrorFraction(m, coatCosLight, coatCosView, lambda_nm[i]));
-        [[unroll]] for (uint j = 0u; j < 4u; ++j)
-            if (j == i) mm[j] = value;  // by selects: a loop index puts mm in scratch memory
+        setWavelengthMueller(mm, i, value);
     }
     beamApply(beam, mm[0], mm[1], mm[2], mm[3]);
     beam.frame = BeamFrame(toViewer, fresnelPDirection(s, toViewer));

@@ -209,8 +209,7 @@ void glassApplyGlossy(inout Beam beam, PltMaterial m, vec3 n, vec3 toViewer, vec
                                : fresnelReflectionMueller(cosH, media.x, vec2(media.y, 0.0))) *
                     factor;
         }
-        [[unroll]] for (uint j = 0u; j < 4u; ++j)
-            if (j == i) mm[j] = value;  // by selects: a loop index puts mm in scratch memory
+        setWavelengthMueller(mm, i, value);
     }
     beamApply(beam, mm[0], mm[1], mm[2], mm[3]);
     beam.frame = BeamFrame(toViewer, fresnelPDirection(s, toViewer));

@@ -138,8 +138,7 @@ void applyDeltaLobe(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint 
         if (!interfaceMirror && (transmits || isGlass(m) || m.gratingTransmits))
             value = glassDeltaMueller(m, media, cosIn, dot(n, outgoing), transmits, lambda_nm[i], orderWeight);
         else value = coatedDeltaMueller(m, beam, cosIn, lambda_nm[i], orderWeight, lobe);
-        [[unroll]] for (uint j = 0u; j < 4u; ++j)
-            if (j == i) mm[j] = value;  // by selects: a loop index puts mm in scratch memory
+        setWavelengthMueller(mm, i, value);
     }
     beamApply(beam, mm[0], mm[1], mm[2], mm[3]);
     beamScale(beam, vec4(1.0 / max(probability, 1e-20)));
