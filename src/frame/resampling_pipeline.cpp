@@ -9,6 +9,7 @@
 #include "scene/gpu_scene.hpp"
 #include "shared/resample_layout.h"
 #include "shared/scene_features.h"
+#include "vk/workgroups.hpp"
 
 namespace huygens::frame {
 namespace {
@@ -44,8 +45,7 @@ PairBytes pairBytes(BeamStorage storage, std::size_t pixels, std::size_t K) {
 // The mirror tiles' buffer (shared/resample_layout.h MirrorTilesHeader): header, a mark
 // and a list entry per 8×8 tile.
 std::size_t mirrorTileBytes(const RenderOptions& o) {
-    const std::size_t tiles = std::size_t((o.width + gpu::kTileSize - 1) / gpu::kTileSize) *
-                              std::size_t((o.height + gpu::kTileSize - 1) / gpu::kTileSize);
+    const std::size_t tiles = vk::tileDispatch(std::uint32_t(o.width), std::uint32_t(o.height)).tileCount;
     return sizeof(gpu::MirrorTilesHeader) + 2 * tiles * sizeof(std::uint32_t);
 }
 
