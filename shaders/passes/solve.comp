@@ -60,14 +60,30 @@ struct VertexData {
 };
 VertexData path[kPathSlots];
 
+// path[i] by selects, for i not a constant: read or written at a loop index, the array
+// would live in lavapipe's scratch memory (docs/performance.md "Constant tables on
+// lavapipe"), and the carry reads it at every step.
+VertexData pathVertex(uint i) {
+    VertexData d = path[0];
+    [[unroll]] for (uint j = 1u; j < kPathSlots; ++j)
+        if (j == i) d = path[j];
+    return d;
+}
+void setPathVertex(uint i, VertexData d) {
+    [[unroll]] for (uint j = 0u; j < kPathSlots; ++j)
+        if (j == i) path[j] = d;
+}
+
 // Where x1's light is measured (lib/camera.glsl cameraEye); loadPath sets path[0].
 vec3 cameraPosition() { return cameraEye(frame, path[0].position); }
 
 void loadPath(uint count) {
+    vec3 previous = vec3(0.0);
     for (uint i = 0u; i < count; ++i) {
         PathVertex v = vertices[slotBase + i];
         SurfacePoint p = surfaceAt(v.triangle, unpackUnorm2x16(v.barycentrics));
-        vec3 viewer = i == 0u ? cameraEye(frame, p.position) : path[i - 1u].position;
+        vec3 viewer = i == 0u ? cameraEye(frame, p.position) : previous;
+        previous = p.position;
         VertexData d;
         d.position = p.position;
         d.toViewer = normalize(viewer - p.position);
@@ -80,7 +96,7 @@ void loadPath(uint count) {
         d.material = pltMaterial(p);
         d.material.viewerInFront = d.viewerInFront;
         d.surface = p;
-        path[i] = d;
+        setPathVertex(i, d);
     }
 }
 
@@ -91,21 +107,18 @@ vec3 measure(Beam beam, bool heroOnly) {
     return rgb;
 }
 
-bool dispersive(uint i) { return (path[i].lobe & kVertexDispersive) != 0u; }
-
-// The glass whose inside the segment between path[near] and path[far] = near + 1 runs
+// The glass whose inside the segment between vertex `near` and the next one, `far`, runs
 // through, or kInvalidIndex: near sent it into its glass (refracted in from the front, or
 // reflected inside), or it reaches far's glass from behind the front.
-uint segmentMedium(uint near, uint far) {
-    VertexData a = path[near], b = path[far];
-    if (isGlass(a.material) && lobeTransmits(a.lobe) == a.viewerInFront) return a.surface.material;
-    if (isGlass(b.material) && !b.viewerInFront) return b.surface.material;
+uint segmentMedium(VertexData near, VertexData far) {
+    if (isGlass(near.material) && lobeTransmits(near.lobe) == near.viewerInFront) return near.surface.material;
+    if (isGlass(far.material) && !far.viewerInFront) return far.surface.material;
     return kInvalidIndex;
 }
 
-// Propagation from path[far] to path[near], with the volume's absorption on the way.
-void propagateSegment(inout Beam beam, uint near, uint far) {
-    float length_m = distance(path[far].position, path[near].position);
+// Propagation from vertex `far` to `near`, with the volume's absorption on the way.
+void propagateSegment(inout Beam beam, VertexData near, VertexData far) {
+    float length_m = distance(far.position, near.position);
     beamPropagate(beam, length_m);
     if (sceneHas(kSceneFeatureVolume)) {
         uint medium = segmentMedium(near, far);
@@ -123,14 +136,16 @@ void propagateSegment(inout Beam beam, uint near, uint far) {
 // operators costs llvmpipe compile time (docs/performance.md).
 void carry(inout Beam beam, uint from, uint lastScatter, bool nee, inout bool heroOnly, bool split, out Beam basePart) {
     basePart = sourceBeam(vec4(0.0), beam.frame.direction, beam.coherence);
+    VertexData later = path[0];  // the vertex the beam comes from (set before it is read)
     for (int v = int(from); v >= int(lastScatter); --v) {
-        if (v < int(from)) propagateSegment(beam, uint(v), uint(v + 1));
-        VertexData d = path[v];
+        VertexData d = pathVertex(v);
+        if (v < int(from)) propagateSegment(beam, d, later);
+        later = d;
         bool neeScatter = nee && v == int(from);
         if (sceneHasDeltaLobes() && !neeScatter && (d.lobe & kVertexDelta) != 0u) {
             materialApplyDelta(beam, d.material, d.normal, d.toViewer, d.lobe, d.viewerInFront, wavelengths.lambda_nm,
                           d.pdf);
-            heroOnly = heroOnly || dispersive(uint(v));
+            heroOnly = heroOnly || (d.lobe & kVertexDispersive) != 0u;
         } else {
             vec4 base;
             materialApplyScatter(beam, d.material, d.normal, d.toViewer, wavelengths.lambda_nm, neeScatter ? 1.0 : d.pdf,
@@ -138,8 +153,9 @@ void carry(inout Beam beam, uint from, uint lastScatter, bool nee, inout bool he
             if (split && v == int(lastScatter)) basePart = materialBasePart(beam, d.normal, d.toViewer, base);
         }
     }
-    if (split) propagateSegment(basePart, lastScatter - 1u, lastScatter);
-    if (lastScatter > 0u) propagateSegment(beam, lastScatter - 1u, lastScatter);
+    VertexData receiver = pathVertex(lastScatter - 1u);
+    if (split) propagateSegment(basePart, receiver, later);
+    if (lastScatter > 0u) propagateSegment(beam, receiver, later);
     else beamPropagate(beam, distance(path[0].position, cameraPosition()));
 }
 
@@ -165,10 +181,10 @@ struct LightSample {
     vec4 emission;   // the source's spectrum as lightSampleSpectrum gives it (falloff in w)
 };
 
-// Whether vertex i's non-delta lobes reach toLight: the viewer's side, and through rough
+// Whether a vertex's non-delta lobes reach toLight: the viewer's side, and through rough
 // glass the far side too.
-bool lightSideReachable(uint i, vec3 toLight) {
-    return dot(toLight, path[i].side) > 0.0 || hasGlassGlossy(path[i].material);
+bool lightSideReachable(VertexData x, vec3 toLight) {
+    return dot(toLight, x.side) > 0.0 || hasGlassGlossy(x.material);
 }
 
 // A point on the area lights: a triangle by power (the alias table), then uniformly on it.
@@ -184,9 +200,10 @@ SurfacePoint sampleAreaLightPoint(inout RandomStream rng, out float pdfArea) {
 
 bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
     uint choices = lightChoices();
-    if (choices == 0u || !hasNonDeltaLobe(path[i].material)) return false;
-    vec3 position = path[i].position;
-    vec3 side = path[i].side;
+    VertexData x = pathVertex(i);
+    if (choices == 0u || !hasNonDeltaLobe(x.material)) return false;
+    vec3 position = x.position;
+    vec3 side = x.side;
     uint choice = min(uint(nextRandom(rng) * float(choices)), choices - 1u);
     float lightDistance;
     float pdfDirection = 0.0;  // the environment's
@@ -195,7 +212,7 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
     if (hasEnvironment() && choice == choices - 1u) {
         vec4 u = vec4(nextRandom(rng), nextRandom(rng), nextRandom(rng), nextRandom(rng));
         ls.toLight = sampleEnvironment(u, pdfDirection);
-        if (!(pdfDirection > 0.0) || !lightSideReachable(i, ls.toLight)) return false;
+        if (!(pdfDirection > 0.0) || !lightSideReachable(x, ls.toLight)) return false;
         ls.pdf = environmentShare() * pdfDirection;
         ls.emission = environmentEmission(ls.toLight);
         lightDistance = 1e30;
@@ -210,7 +227,7 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
         lightDistance = length(ls.toLight);
         ls.toLight /= lightDistance;
         float cosLight = dot(light.geometricNormal, -ls.toLight);
-        if (cosLight <= 0.0 || !lightSideReachable(i, ls.toLight)) return false;
+        if (cosLight <= 0.0 || !lightSideReachable(x, ls.toLight)) return false;
         ls.pdf = areaLightShare() * areaToSolidAnglePdf(pdfArea, lightDistance, cosLight);
         ls.emission = surfaceEmission(light.material, light.texCoords);  // front face: cosLight > 0
         ls.point = light.position;
@@ -233,7 +250,7 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
             ls.point = l.position;
             ls.kind = kSamplePointLight;
         }
-        if (!lightSideReachable(i, ls.toLight) || intensity <= 0.0 || l.spectrumScale <= 0.0) return false;
+        if (!lightSideReachable(x, ls.toLight) || intensity <= 0.0 || l.spectrumScale <= 0.0) return false;
         ls.pdf = 1.0 / float(choices);
         ls.emission = vec4(l.spectrum, l.spectrumScale * intensity);
         ls.normal = vec3(0.0);
@@ -267,8 +284,8 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
 float nextEventWeight(uint i, LightSample ls) {
     float misWeight = 1.0;
     if (ls.kind == kSampleSurface || (hasEnvironment() && ls.light == kEnvironmentLight)) {
-        float pdfLobe = materialPdf(path[i].material, path[i].normal, path[i].toViewer, ls.toLight,
-                                    wavelengths.lambda_nm.x);
+        VertexData x = pathVertex(i);
+        float pdfLobe = materialPdf(x.material, x.normal, x.toViewer, ls.toLight, wavelengths.lambda_nm.x);
         misWeight = ls.pdf / (ls.pdf + pdfLobe);
     }
     return misWeight / ls.pdf;
@@ -306,8 +323,8 @@ float areaLightPointPdf(SurfacePoint light) {
 
 // NEE's solid-angle pdf of reaching the emitter that vertex i's sampled ray hit.
 float emitterLightPdf(uint i) {
-    SurfacePoint light = path[i + 1u].surface;
-    vec3 toLight = light.position - path[i].position;
+    SurfacePoint light = pathVertex(i + 1u).surface;
+    vec3 toLight = light.position - pathVertex(i).position;
     float lightDistance = length(toLight);
     return areaLightShare() * areaToSolidAnglePdf(areaLightPointPdf(light), lightDistance,
                                                   dot(light.geometricNormal, -toLight / lightDistance));
@@ -320,21 +337,21 @@ float emitterLightPdf(uint i) {
 // docs/resampling.md "Grating connections").
 bool connectsAt(uint i) {
     return sceneHas(kSceneFeatureGrating) && tile.gratingPlanes > 0u && hasAreaLights() &&
-           i < kGratingConnectionVertices && hasNonDeltaLobe(path[i].material);
+           i < kGratingConnectionVertices && hasNonDeltaLobe(pathVertex(i).material);
 }
 
 // The connection's pdf of the path vertex i → i + 1 (a grating) → i + 2 (the emitter it
 // hit), which vertex i's lobe and i + 1's order sampled; 0 where no connection could have
 // made it.
 float connectionPdfOfPath(uint i) {
-    VertexData g = path[i + 1u];
-    if (!connectsAt(i) || (path[i].lobe & kVertexDelta) != 0u || lobeKind(g.lobe) != kLobeGratingOrder ||
+    VertexData x = pathVertex(i), g = pathVertex(i + 1u);
+    if (!connectsAt(i) || (x.lobe & kVertexDelta) != 0u || lobeKind(g.lobe) != kLobeGratingOrder ||
         g.material.gratingTransmits)
         return 0.0;
     uint plane = gratingPlaneOf(g.surface, tile.gratingPlanes);
     if (plane == kInvalidIndex) return 0.0;
-    SurfacePoint light = path[i + 2u].surface;
-    return connectionPdf(path[i].position, g.position, light, areaLightPointPdf(light), plane, tile.gratingPlanes,
+    SurfacePoint light = pathVertex(i + 2u).surface;
+    return connectionPdf(x.position, g.position, light, areaLightPointPdf(light), plane, tile.gratingPlanes,
                          lobeOrder(g.lobe));
 }
 
@@ -353,7 +370,8 @@ bool gratingConnectionBeam(uint i, inout RandomStream rng, out Beam beam, out bo
     int order = sampleGratingOrder(orders, nextRandom(rng), orderPmf);
     float lightPdfArea;
     SurfacePoint light = sampleAreaLightPoint(rng, lightPdfArea);
-    vec3 x = path[i].position;
+    VertexData vertex = pathVertex(i);
+    vec3 x = vertex.position;
     float c = float(order) * wavelengths.lambda_nm.x * 1e-3 / grating.pitch_um;
     vec3 g;
     if (!solveGratingPoint(x, light.position, surface.point, surface.normal,
@@ -363,10 +381,10 @@ bool gratingConnectionBeam(uint i, inout RandomStream rng, out Beam beam, out bo
     float gratingDistance = length(toGrating), lightDistance = length(toLight);
     toGrating /= gratingDistance;
     toLight /= lightDistance;
-    if (dot(light.geometricNormal, -toLight) <= 0.0 || !lightSideReachable(i, toGrating)) return false;
+    if (dot(light.geometricNormal, -toLight) <= 0.0 || !lightSideReachable(vertex, toGrating)) return false;
     // x must see g itself on one of the plane's triangles, and g the light.
     Ray ray;
-    ray.origin = offsetRayOrigin(x, dot(toGrating, path[i].side) > 0.0 ? path[i].side : -path[i].side);
+    ray.origin = offsetRayOrigin(x, dot(toGrating, vertex.side) > 0.0 ? vertex.side : -vertex.side);
     ray.direction = toGrating;
     Hit hit = traceClosest(ray, gratingDistance * 1.01 + 1e-3);
     if (hit.truncated) atomicAdd(stats.truncatedRays, 1u);
@@ -388,7 +406,7 @@ bool gratingConnectionBeam(uint i, inout RandomStream rng, out Beam beam, out bo
     if (blocked) return false;
 
     float pdfConnection = connectionPdf(x, g, light, lightPdfArea, plane, tile.gratingPlanes, order);
-    float pdfPath = materialPdf(path[i].material, path[i].normal, path[i].toViewer, toGrating, wavelengths.lambda_nm.x) *
+    float pdfPath = materialPdf(vertex.material, vertex.normal, vertex.toViewer, toGrating, wavelengths.lambda_nm.x) *
                     gratingOrderSamplePmf(m, n, toGrating, order, wavelengths.lambda_nm.x);
     vec4 value = emissionSpectrum4(surfaceEmission(light.material, light.texCoords), wavelengths.lambda_nm);
     if (!(pdfConnection > 0.0) || all(equal(value, vec4(0.0)))) return false;
@@ -405,10 +423,11 @@ bool gratingConnectionBeam(uint i, inout RandomStream rng, out Beam beam, out bo
 // The emission of vertex i + 1 arriving at vertex i along the path (unscattered),
 // MIS-weighted against NEE from i where NEE could have sampled it.
 bool emitterBeam(uint i, out Beam beam) {
-    SurfacePoint light = path[i + 1u].surface;
-    vec3 toLight = normalize(light.position - path[i].position);
+    VertexData x = pathVertex(i), emitter = pathVertex(i + 1u);
+    SurfacePoint light = emitter.surface;
+    vec3 toLight = normalize(light.position - x.position);
     float misWeight = 1.0;
-    if ((path[i].lobe & kVertexDelta) == 0u && hasNonDeltaLobe(path[i].material)) {
+    if ((x.lobe & kVertexDelta) == 0u && hasNonDeltaLobe(x.material)) {
         float pdfLobe = vertices[slotBase + i].pdf;  // without the survival probability
         misWeight = pdfLobe / (pdfLobe + emitterLightPdf(i));
     } else if (sceneHas(kSceneFeatureGrating) && i > 0u) {
@@ -417,23 +436,24 @@ bool emitterBeam(uint i, out Beam beam) {
         float pdfPath = vertices[slotBase + i - 1u].pdf * vertices[slotBase + i].pdf;
         if (pdfConnection > 0.0) misWeight = pdfPath / (pdfPath + pdfConnection);
     }
-    vec4 value = emittedRadiance(path[i + 1u].material, light, -toLight, wavelengths.lambda_nm) * misWeight;
+    vec4 value = emittedRadiance(emitter.material, light, -toLight, wavelengths.lambda_nm) * misWeight;
     if (all(equal(value, vec4(0.0)))) return false;
     beam = sourceBeam(value, -toLight, coherenceFromAreaSource(triangleArea(light.triangle)));
-    propagateSegment(beam, i, i + 1u);  // an emitter inside glass is seen through its volume
+    propagateSegment(beam, x, emitter);  // an emitter inside glass is seen through its volume
     return true;
 }
 
-bool emitterHitAt(uint i, uint count) { return (path[i].lobe & kVertexNextIsEmitter) != 0u && i + 1u < count; }
-bool environmentHitAt(uint i) { return hasEnvironment() && (path[i].lobe & kVertexNextIsEnvironment) != 0u; }
+bool emitterHitAt(uint i, uint count) { return (pathVertex(i).lobe & kVertexNextIsEmitter) != 0u && i + 1u < count; }
+bool environmentHitAt(uint i) { return hasEnvironment() && (pathVertex(i).lobe & kVertexNextIsEnvironment) != 0u; }
 
 // The environment's light arriving at vertex i along its sampled ray, which left the
 // scene: MIS-weighted against NEE from i where NEE could have sampled the direction.
 bool environmentBeam(uint i, out Beam beam) {
     vec3 toLight = unpackDirection(vertices[slotBase + i].direction);
     float pdfDirection = environmentPdf(toLight);
+    VertexData x = pathVertex(i);
     float misWeight = 1.0;
-    if ((path[i].lobe & kVertexDelta) == 0u && hasNonDeltaLobe(path[i].material)) {
+    if ((x.lobe & kVertexDelta) == 0u && hasNonDeltaLobe(x.material)) {
         float pdfLobe = vertices[slotBase + i].pdf;  // without the survival probability
         misWeight = pdfLobe / (pdfLobe + environmentShare() * pdfDirection);
     }
@@ -464,7 +484,7 @@ bool eventBeam(uint i, bool nee, uint count, inout RandomStream rng, out Beam be
 // transmittance toward it), so a sample of them may move; the interface's may not.
 bool splitsAt(uint i, uint count) {
     if (resampling.splitGlossyX2 == 0u || count <= i) return false;
-    PltMaterial m = path[i].material;
+    PltMaterial m = pathVertex(i).material;
     return m.kind != kMaterialDiffuse && hasDiffuseBase(m) && !isGlass(m) && !isGrating(m);
 }
 
@@ -526,9 +546,9 @@ Reservoir candidateFromLight(LightSample ls, vec3 x1) {
 // it) — stopped before the receiver's scatter; with `split`, only what x2's diffuse base
 // sends, so that the sample is rough.
 Reservoir indirectCandidate(uint receiver, bool split) {
-    VertexData x2 = path[receiver + 1u];
+    VertexData x2 = pathVertex(receiver + 1u);
     Reservoir r = emptyReservoir();
-    r.h.x1 = path[receiver].position;
+    r.h.x1 = pathVertex(receiver).position;
     r.h.x2 = x2.position;
     r.h.n2 = packDirection(x2.surface.geometricNormal);
     r.h.x2Triangle = x2.surface.triangle;
@@ -672,13 +692,13 @@ void main() {
         LightSample ls;
         if (!sampleLight(v, rng, ls)) continue;
         if (candidates && reached && v == r) {
-            direct = candidateFromLight(ls, path[v].position);
+            direct = candidateFromLight(ls, pathVertex(v).position);
             lightPdf = ls.pdf * reachPdf;
         } else {
             rgb += directLightAtX1(ls);
         }
     }
-    bool storesPath = candidates && reached && (path[r].lobe & kVertexDelta) == 0u;
+    bool storesPath = candidates && reached && (pathVertex(r).lobe & kVertexDelta) == 0u;
     bool split = storesPath && splitsAt(r + 1u, count);
     if (storesPath && count > r + 1u) indirect = indirectCandidate(r, split);
     Reservoir interfacePart = indirect;
