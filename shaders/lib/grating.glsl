@@ -7,7 +7,8 @@
 // with |k_out,t| > 1 is evanescent (absent). Order m > 0 is deflected toward +ĝ: in the
 // plane of incidence sin θm = sin θi + m λ/Λ with sin θ = ω·ĝ for both directions.
 //
-// Efficiencies (fraction of the power the base reflects that goes into order m):
+// Efficiencies (fraction of the power the base reflects that goes into order m; material
+// constants, computed on the host into GpuGrating.efficiency):
 //   sinusoidal phase φ(x) = φ0 sin(2πx/Λ):  ηm = Jm²(φ0)
 //   binary phase (φ on a fraction f of the period):
 //       η0 = 1 − 4 f (1 − f) sin²(φ/2),   ηm≠0 = [2 sin(φ/2) sin(π m f) / (π m)]²
@@ -16,6 +17,7 @@
 // across one period (gratingCoherenceWeight). Reflection orders only are sampled.
 #ifndef HUYGENS_GRATING_GLSL
 #define HUYGENS_GRATING_GLSL
+#extension GL_EXT_control_flow_attributes : require
 #include "lib/constants.glsl"
 
 #include "shared/grating_layout.h"
@@ -23,58 +25,6 @@
 
 const int kGratingMaxOrder = int(kMaxGratingOrder);
 const int kGratingSlots = int(kGratingOrderSlots);
-
-// ---- Bessel functions of the first kind ------------------------------------------------
-
-// Miller's backward recurrence starts here (even); accurate for |x| ≲ 25.
-const int kBesselStartOrder = 48;
-
-// J_0(x) .. J_10(x). Backward recurrence J_{n−1} = (2n/x) J_n − J_{n+1} from an arbitrary
-// tiny J_48 (it converges to the minimal solution Jn), normalised by the identity
-// J_0 + 2 Σ_{k≥1} J_{2k} = 1. |x| < 1e-4: two-term series Jm ≈ (x/2)^m/m! (1 − (x/2)²/(m+1)).
-// Negative x: Jm(−x) = (−1)^m Jm(x). 48 loop trips (plus rare rescaling).
-void besselJTable(float x, out float J[kGratingMaxOrder + 1]) {
-    float ax = abs(x);
-    for (int m = 0; m <= kGratingMaxOrder; ++m) J[m] = 0.0;
-    if (ax < 1e-4) {
-        float h = 0.5 * ax;
-        float term = 1.0;  // (x/2)^m / m!
-        for (int m = 0; m <= kGratingMaxOrder; ++m) {
-            J[m] = term * (1.0 - h * h / float(m + 1));
-            term *= h / float(m + 1);
-        }
-    } else {
-        float above = 0.0;    // J_{n+1}
-        float current = 1e-30;  // J_n, n = kBesselStartOrder
-        float norm = 2.0 * current;  // J_0 + 2 Σ J_2k, accumulated on the way down
-        for (int n = kBesselStartOrder; n > 0; --n) {
-            float below = (2.0 * float(n) / ax) * current - above;  // J_{n−1}
-            above = current;
-            current = below;
-            int k = n - 1;
-            if (k <= kGratingMaxOrder) J[k] = current;
-            if ((k & 1) == 0) norm += (k == 0 ? 1.0 : 2.0) * current;
-            if (abs(current) > 1e20) {  // keep the unnormalised values in float range
-                above *= 1e-20;
-                current *= 1e-20;
-                norm *= 1e-20;
-                for (int m = 0; m <= kGratingMaxOrder; ++m) J[m] *= 1e-20;
-            }
-        }
-        for (int m = 0; m <= kGratingMaxOrder; ++m) J[m] /= norm;
-    }
-    if (x < 0.0)
-        for (int m = 1; m <= kGratingMaxOrder; m += 2) J[m] = -J[m];
-}
-
-// J_m(x) for integer |m| ≤ 10 (0 beyond): J_{−m} = (−1)^m J_m.
-float besselJ(int m, float x) {
-    int am = abs(m);
-    if (am > kGratingMaxOrder) return 0.0;
-    float J[kGratingMaxOrder + 1];
-    besselJTable(x, J);
-    return (m < 0 && (am & 1) == 1) ? -J[am] : J[am];
-}
 
 // ---- geometry ----------------------------------------------------------------------------
 
@@ -115,35 +65,14 @@ bool gratingReflectedOrder(vec3 incident, vec3 normal, vec3 gHat, int order, flo
 
 // ---- efficiencies --------------------------------------------------------------------------
 
-// Binary phase grating, phase step φ on a fraction f of the period (Fourier coefficient of
-// the transmission 1 + (e^{iφ} − 1)·rect): η0 = 1 − 4f(1−f) sin²(φ/2),
-// ηm = [2 sin(φ/2) sin(π m f)/(π m)]². sin²(π m f) uses fract(m f): same value, small
-// argument.
-float binaryGratingEfficiency(int m, float phase_rad, float duty) {
-    float f = clamp(duty, 0.0, 1.0);
-    float s = sin(0.5 * phase_rad);
-    if (m == 0) return 1.0 - 4.0 * f * (1.0 - f) * s * s;
-    float a = 2.0 * s * sin(kPi * fract(float(abs(m)) * f)) / (kPi * float(m));
-    return a * a;
-}
-
-// The profile's ηm for m = −10..10 (slot m + 10), before truncation and evanescence.
-// Profile none: everything in the specular order.
-void gratingProfileEfficiencies(GpuGrating g, out float eta[kGratingSlots]) {
-    for (int s = 0; s < kGratingSlots; ++s) eta[s] = 0.0;
-    if (g.profile == kGratingProfileSinusoidal) {
-        float J[kGratingMaxOrder + 1];
-        besselJTable(g.phaseAmplitude_rad, J);
-        for (int m = 0; m <= kGratingMaxOrder; ++m) {
-            eta[kGratingMaxOrder + m] = J[m] * J[m];  // J²_{−m} = J²_m
-            eta[kGratingMaxOrder - m] = J[m] * J[m];
-        }
-    } else if (g.profile == kGratingProfileBinary) {
-        for (int s = 0; s < kGratingSlots; ++s)
-            eta[s] = binaryGratingEfficiency(s - kGratingMaxOrder, g.phaseAmplitude_rad, g.duty);
-    } else {
-        eta[kGratingMaxOrder] = 1.0;
-    }
+// weight[slot] by selects (0 outside the slots): read at an index that varies across
+// lanes, the array would live in lavapipe's scratch memory (docs/performance.md
+// "Constant tables on lavapipe").
+float orderSlotValue(float weight[kGratingSlots], int slot) {
+    float value = 0.0;
+    [[unroll]] for (int s = 0; s < kGratingSlots; ++s)
+        if (s == slot) value = weight[s];
+    return value;
 }
 
 // Coherence of the incident beam across one grating period: μ at the transverse
@@ -167,7 +96,7 @@ float gratingCoherenceWeight(Coherence c, float lambda_nm, float pitch_um, vec3 
 // 3. coherent fraction w: weight_m = w η'_m + (1 − w) δ_m0.
 void gratingOrderWeights(GpuGrating g, vec3 incident, vec3 normal, vec3 gHat, float lambda_nm, float nIncident,
                          float nOutgoing, bool transmit, float coherenceWeight, out float weight[kGratingSlots]) {
-    gratingProfileEfficiencies(g, weight);
+    weight = g.efficiency;
     int maxOrder = min(int(g.maxOrder), kGratingMaxOrder);
     float total = 0.0;
     for (int s = 0; s < kGratingSlots; ++s) {
@@ -198,21 +127,19 @@ void gratingReflectionWeights(GpuGrating g, vec3 incident, vec3 normal, vec3 gHa
 int sampleGratingOrder(float weight[kGratingSlots], float u, out float pmf) {
     float total = 0.0;
     int last = kGratingMaxOrder;
-    for (int s = 0; s < kGratingSlots; ++s) {
+    [[unroll]] for (int s = 0; s < kGratingSlots; ++s) {
         total += weight[s];
         if (weight[s] > 0.0) last = s;
     }
     float target = u * total;
     float cdf = 0.0;
-    int chosen = last;  // u·total rounding past the last bin
-    for (int s = 0; s < kGratingSlots; ++s) {
+    int chosen = -1;
+    [[unroll]] for (int s = 0; s < kGratingSlots; ++s) {
         cdf += weight[s];
-        if (weight[s] > 0.0 && target < cdf) {
-            chosen = s;
-            break;
-        }
+        if (chosen < 0 && weight[s] > 0.0 && target < cdf) chosen = s;
     }
-    pmf = total > 0.0 ? weight[chosen] / total : 1.0;
+    if (chosen < 0) chosen = last;  // u·total rounding past the last bin
+    pmf = total > 0.0 ? orderSlotValue(weight, chosen) / total : 1.0;
     return chosen - kGratingMaxOrder;
 }
 

@@ -34,7 +34,7 @@ uint gratingPlaneOf(SurfacePoint p, uint planeCount) {
 // the traced orders, half uniformly over them, so that weak orders and the specular
 // order (which partial coherence feeds) are aimed at too.
 void connectionOrderProbabilities(GpuGrating g, out float p[kGratingSlots]) {
-    gratingProfileEfficiencies(g, p);
+    p = g.efficiency;
     int maxOrder = min(int(g.maxOrder), kGratingMaxOrder);
     float total = 0.0;
     for (int s = 0; s < kGratingSlots; ++s) {
@@ -119,7 +119,7 @@ float connectionJacobian(vec3 x, vec3 g, vec3 y, vec3 planeNormal, vec3 lightNor
 float connectionPdf(vec3 x, vec3 g, SurfacePoint light, float lightPdfArea, uint plane, uint planeCount, int order) {
     float orders[kGratingSlots];
     connectionOrderProbabilities(materialGratings[gratingPlanes[plane].material], orders);
-    return lightPdfArea * orders[order + kGratingMaxOrder] / float(planeCount) *
+    return lightPdfArea * orderSlotValue(orders, order + kGratingMaxOrder) / float(planeCount) *
            connectionJacobian(x, g, light.position, gratingPlanes[plane].normal, light.geometricNormal);
 }
 

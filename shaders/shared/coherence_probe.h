@@ -24,9 +24,6 @@ HD_CONST(uint, kProbeTransferCoherence, 10u);     // coherence, a ωi, b ti, c �
 HD_CONST(uint, kProbeMutualCoherence, 11u);       // coherence, a.x λ, a.yz v → [0]
 HD_CONST(uint, kProbeCoherenceArea, 12u);         // coherence, a.x λ → [0]
 HD_CONST(uint, kProbeThinFilmCoherence, 13u);     // coherence, a (λ, cos θ0, n0, n1), b.x d → [0]
-HD_CONST(uint, kProbeBesselJ, 14u);               // order, a.x x → [0] J_order(x)
-HD_CONST(uint, kProbeBesselTable, 15u);           // a.x x → [0..10] J_0..J_10
-HD_CONST(uint, kProbeProfileEfficiencies, 16u);   // grating → [0..20] ηm, slot m + 10
 HD_CONST(uint, kProbeGratingVector, 17u);         // a n, b t, grating.orientation → [0..2] ĝ
 HD_CONST(uint, kProbeOrderDirection, 18u);        // order, a (ωi, λ), b (n, ni), c (ĝ, no), d.x transmit, grating.pitch → [0..2] ωo, [3] found
 HD_CONST(uint, kProbeReflectionWeights, 19u);     // grating, a (ωi, λ), b (n, ni), c ĝ, d.x w → [0..20] weights
@@ -48,7 +45,7 @@ struct CoherenceProbeRow {
     vec4 e;
     GpuGrating grating;
 };
-HD_CHECK_SIZE(CoherenceProbeRow, 144);
+HD_CHECK_SIZE(CoherenceProbeRow, 224);
 HD_CHECK_OFFSET(CoherenceProbeRow, grating, 112);
 
 struct CoherenceProbeResult {

@@ -21,12 +21,16 @@ struct GpuGrating {
     float orientation_rad;     // ĝ = the surface tangent rotated by this about the normal
     float phaseAmplitude_rad;  // sinusoidal: φ0; binary: the phase step φ
     float duty;                // binary: fraction of the period with the phase step (0..1)
+    // The profile's ηm, slot m + kMaxGratingOrder, before truncation and evanescence: a
+    // material constant, so the host computes it (src/scene/grating_extras.cpp
+    // gratingProfileEfficiencies) instead of every scatter at every wavelength.
+    float efficiency[kGratingOrderSlots];
     uint pad0;
-    uint pad1;
 };
-HD_CHECK_SIZE(GpuGrating, 32);
+HD_CHECK_SIZE(GpuGrating, 112);
 HD_CHECK_OFFSET(GpuGrating, orientation_rad, 12);
 HD_CHECK_OFFSET(GpuGrating, duty, 20);
+HD_CHECK_OFFSET(GpuGrating, efficiency, 24);
 
 // A plane of grating triangles (one material, one oriented normal): what the solve pass's
 // grating connection aims at (shaders/lib/grating_connection.glsl). src/scene/

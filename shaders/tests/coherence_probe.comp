@@ -82,17 +82,7 @@ void runCoherence(CoherenceProbeRow row) {
 }
 
 void runGrating(CoherenceProbeRow row) {
-    if (row.function == kProbeBesselJ) {
-        value[0] = besselJ(row.order, row.a.x);
-    } else if (row.function == kProbeBesselTable) {
-        float J[kGratingMaxOrder + 1];
-        besselJTable(row.a.x, J);
-        for (int m = 0; m <= kGratingMaxOrder; ++m) value[m] = J[m];
-    } else if (row.function == kProbeProfileEfficiencies) {
-        float eta[kGratingSlots];
-        gratingProfileEfficiencies(row.grating, eta);
-        for (int s = 0; s < kGratingSlots; ++s) value[s] = eta[s];
-    } else if (row.function == kProbeGratingVector) {
+    if (row.function == kProbeGratingVector) {
         putVec3(0, gratingVector(row.a.xyz, row.b.xyz, row.grating.orientation_rad));
     } else if (row.function == kProbeOrderDirection) {
         vec3 outgoing;

@@ -3,6 +3,7 @@
 // most likely a typo), tolerant outside it (extras belong to every tool).
 #include "scene/grating_extras.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <initializer_list>
@@ -133,6 +134,24 @@ std::optional<Grating> parseGratingExtras(const Json& extras, const std::string&
     return params;
 }
 
+std::array<float, gpu::kGratingOrderSlots> gratingProfileEfficiencies(std::uint32_t profile, double phase_rad,
+                                                                       double duty) {
+    constexpr int kMaxOrder = int(gpu::kMaxGratingOrder);
+    std::array<float, gpu::kGratingOrderSlots> eta{};
+    for (int m = -kMaxOrder; m <= kMaxOrder; ++m) {
+        double value = m == 0 ? 1.0 : 0.0;
+        if (profile == gpu::kGratingProfileSinusoidal) {
+            value = std::pow(std::cyl_bessel_j(double(std::abs(m)), std::abs(phase_rad)), 2);  // J²−m = J²m
+        } else if (profile == gpu::kGratingProfileBinary) {
+            const double f = std::clamp(duty, 0.0, 1.0), s = std::sin(0.5 * phase_rad);
+            const double a = m == 0 ? 0.0 : 2.0 * s * std::sin(std::numbers::pi * f * m) / (std::numbers::pi * m);
+            value = m == 0 ? 1.0 - 4.0 * f * (1.0 - f) * s * s : a * a;
+        }
+        eta[std::size_t(m + kMaxOrder)] = float(value);
+    }
+    return eta;
+}
+
 gpu::GpuGrating packGrating(const Grating& params) {
     gpu::GpuGrating g{};
     g.pitch_um = params.pitch_um;
@@ -141,6 +160,8 @@ gpu::GpuGrating packGrating(const Grating& params) {
     g.orientation_rad = params.orientation_deg * (std::numbers::pi_v<float> / 180.0f);
     g.phaseAmplitude_rad = params.phase_rad;
     g.duty = params.duty;
+    const auto eta = gratingProfileEfficiencies(g.profile, g.phaseAmplitude_rad, g.duty);
+    std::copy(eta.begin(), eta.end(), g.efficiency);
     return g;
 }
 

@@ -3,6 +3,8 @@
 //              "phase_rad": 1.84, "orders": 3, "orientation_deg": 0}}}
 // Schema and model: docs/physics/coherence_and_gratings.md ("glTF extras schema").
 #pragma once
+#include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -24,7 +26,13 @@ std::optional<Grating> parseGratingExtras(const nlohmann::json& extras, const st
 // the material and how the grating was declared.
 void validateGrating(const Grating& grating, const std::string& where);
 
-// The GPU form (orientation in radians).
+// The profile's efficiencies ηm for m = −10..10 (slot m + 10), before truncation and
+// evanescence: sinusoidal Jm²(φ0), binary [2 sin(φ/2) sin(π m f) / (π m)]² (m ≠ 0) and
+// 1 − 4 f (1 − f) sin²(φ/2), none: all in the specular order.
+std::array<float, gpu::kGratingOrderSlots> gratingProfileEfficiencies(std::uint32_t profile, double phase_rad,
+                                                                       double duty);
+
+// The GPU form (orientation in radians, the profile's efficiencies).
 gpu::GpuGrating packGrating(const Grating& grating);
 
 }  // namespace huygens

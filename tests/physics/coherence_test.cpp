@@ -3,6 +3,7 @@
 // with independent double-precision evaluations written here.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -12,6 +13,7 @@
 
 #include <glm/glm.hpp>
 
+#include "scene/grating_extras.hpp"
 #include "shared/coherence_probe.h"
 #include "support/gpu_test.hpp"
 #include "support/probe_runner.hpp"
@@ -697,34 +699,7 @@ TEST_F(CoherenceTest, ThinFilmFringesUnderASmallBrightRegionAndUnderAUniformSky)
     EXPECT_LT(mu[3], 1e-6);
 }
 
-// ==== grating: Bessel functions and efficiencies ===========================================
-
-TEST_F(CoherenceTest, BesselJMatchesStdCylBesselJ) {
-    std::vector<std::pair<int, double>> cases;
-    for (int m = -10; m <= 10; ++m)
-        for (int i = 0; i <= 100; ++i) cases.emplace_back(m, 0.1 * i);
-    for (double x : {1e-6, 5e-5, 1e-4, 2e-4, 1e-3, 0.013, -0.5, -3.7, -9.9, 12.0, 20.0})
-        for (int m : {0, 1, 2, 5, -3, 10}) cases.emplace_back(m, x);
-    std::vector<CoherenceProbeRow> rows;
-    for (auto [m, x] : cases) {
-        auto r = row(gpu::kProbeBesselJ);
-        r.order = m;
-        r.a.x = float(x);
-        rows.push_back(r);
-    }
-    const auto results = run(rows);
-    double worst = 0.0;
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-        const auto [m, x] = cases[i];
-        const double xf = double(float(x));
-        // std::cyl_bessel_j takes ν ≥ 0, x ≥ 0: J_{−m} = (−1)^m J_m, J_m(−x) = (−1)^m J_m(x).
-        const double sign = ((m < 0) != (xf < 0) && (std::abs(m) & 1)) ? -1.0 : 1.0;
-        const double want = sign * std::cyl_bessel_j(double(std::abs(m)), std::abs(xf));
-        worst = std::max(worst, std::abs(results[i].value[0] - want));
-        EXPECT_NEAR(results[i].value[0], want, 1e-6) << "J_" << m << "(" << x << ")";
-    }
-    std::printf("  worst |J_m(x) error| over %zu points: %.3g\n", cases.size(), worst);
-}
+// ==== grating: the profiles' efficiencies ==================================================
 
 // |c_m|² of the period's complex transmission t(x), computed independently:
 // sinusoidal by the trapezoid rule (spectrally exact for a smooth periodic t), binary by
@@ -748,25 +723,28 @@ double binaryFourierPower(int m, double phi, double duty) {
     return std::norm(std::exp(C(0.0, phi)) * piece(0.0, duty) + piece(duty, 1.0));
 }
 
+// As the scene loader packs it (the efficiencies from the host's gratingProfileEfficiencies).
 gpu::GpuGrating grating(std::uint32_t profile, double phase, double duty = 0.5, double pitch_um = 1.6,
                         std::uint32_t maxOrder = 10, double orientation = 0.0) {
-    return {float(pitch_um), profile, maxOrder, float(orientation), float(phase), float(duty), 0, 0};
+    gpu::GpuGrating g{};
+    g.pitch_um = float(pitch_um);
+    g.profile = profile;
+    g.maxOrder = maxOrder;
+    g.orientation_rad = float(orientation);
+    g.phaseAmplitude_rad = float(phase);
+    g.duty = float(duty);
+    const auto eta = gratingProfileEfficiencies(profile, g.phaseAmplitude_rad, g.duty);
+    std::copy(eta.begin(), eta.end(), g.efficiency);
+    return g;
 }
 
-TEST_F(CoherenceTest, ProfileEfficienciesMatchFourierCoefficients) {
+TEST(CoherenceClosedForms, ProfileEfficienciesMatchFourierCoefficients) {
     std::vector<gpu::GpuGrating> gratings;
     for (double phi0 : {0.0, 0.3, 1.0, 1.841, 2.405, 3.0, 4.5, 6.0, 8.0, 10.0})
         gratings.push_back(grating(gpu::kGratingProfileSinusoidal, phi0));
     for (double phi : {0.5, 1.5, kPi, 4.0})
         for (double duty : {0.5, 0.3, 0.125, 0.9}) gratings.push_back(grating(gpu::kGratingProfileBinary, phi, duty));
     gratings.push_back(grating(gpu::kGratingProfileNone, 1.0));
-    std::vector<CoherenceProbeRow> rows;
-    for (const auto& g : gratings) {
-        auto r = row(gpu::kProbeProfileEfficiencies);
-        r.grating = g;
-        rows.push_back(r);
-    }
-    const auto results = run(rows);
     for (std::size_t i = 0; i < gratings.size(); ++i) {
         const auto& g = gratings[i];
         double sum = 0.0;
@@ -774,7 +752,7 @@ TEST_F(CoherenceTest, ProfileEfficienciesMatchFourierCoefficients) {
             double want = m == 0 ? 1.0 : 0.0;
             if (g.profile == gpu::kGratingProfileSinusoidal) want = sinusoidalFourierPower(m, g.phaseAmplitude_rad);
             if (g.profile == gpu::kGratingProfileBinary) want = binaryFourierPower(m, g.phaseAmplitude_rad, g.duty);
-            const double got = results[i].value[m + kMaxOrder];
+            const double got = g.efficiency[m + kMaxOrder];
             EXPECT_TRUE(close(got, want, 1e-4, 2e-6)) << "grating " << i << " order " << m;
             sum += got;
         }
@@ -788,7 +766,7 @@ TEST_F(CoherenceTest, ProfileEfficienciesMatchFourierCoefficients) {
 }
 
 TEST(CoherenceClosedForms, LosslessProfilesSumToOneOverAllOrders) {
-    // Parseval for the closed forms the shader uses: Σ_m Jm²(φ0) = 1 and the binary
+    // Parseval for the closed forms the host uses: Σ_m Jm²(φ0) = 1 and the binary
     // ηm sum to 1 when summed to convergence (the binary tail falls like 1/m²).
     for (double phi0 : {0.5, 1.841, 6.0, 10.0}) {
         double sum = 0.0;

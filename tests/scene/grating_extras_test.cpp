@@ -2,6 +2,7 @@
 // the material and the field, and the packing into GpuGrating.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 #include <string>
 
@@ -161,6 +162,25 @@ TEST(GratingExtras, PackingConvertsDegreesAndCopiesFields) {
     EXPECT_FLOAT_EQ(g.phaseAmplitude_rad, 2.5f);
     EXPECT_FLOAT_EQ(g.duty, 0.25f);
     EXPECT_EQ(packGrating(Grating{}).profile, gpu::kGratingProfileSinusoidal);
+}
+
+TEST(GratingExtras, PackingComputesTheProfilesEfficiencies) {
+    constexpr int kZero = int(gpu::kMaxGratingOrder);  // order 0's slot
+    Grating sinusoidal;
+    sinusoidal.profile = GratingProfile::Sinusoidal;
+    sinusoidal.phase_rad = 1.841f;  // J1's maximum: J1(1.841)² = 0.33857
+    const gpu::GpuGrating s = packGrating(sinusoidal);
+    EXPECT_NEAR(s.efficiency[kZero + 1], 0.33857f, 1e-4f);
+    EXPECT_FLOAT_EQ(s.efficiency[kZero - 1], s.efficiency[kZero + 1]);
+    EXPECT_NEAR(s.efficiency[kZero], std::pow(std::cyl_bessel_j(0.0, 1.841), 2), 1e-6);
+    Grating binary;
+    binary.profile = GratingProfile::Binary;
+    binary.phase_rad = std::numbers::pi_v<float>;
+    binary.duty = 0.5f;  // η0 = 0, η±1 = 4/π², even orders dark
+    const gpu::GpuGrating b = packGrating(binary);
+    EXPECT_NEAR(b.efficiency[kZero], 0.0f, 1e-6f);
+    EXPECT_NEAR(b.efficiency[kZero + 1], 4.0 / (std::numbers::pi * std::numbers::pi), 1e-6);
+    EXPECT_NEAR(b.efficiency[kZero - 2], 0.0f, 1e-6f);
 }
 
 }  // namespace

@@ -60,7 +60,7 @@ LobeSample gratingSample(PltMaterial m, vec3 n, vec3 toViewer, float heroLambda_
 float gratingOrderSamplePmf(PltMaterial m, vec3 n, vec3 incident, int order, float heroLambda_nm) {
     float weights[kGratingSlots];
     gratingOrderWeights(m.grating, incident, n, m.gratingVector, heroLambda_nm, 1.0, 1.0, false, 1.0, weights);
-    return weights[order + kGratingMaxOrder];
+    return orderSlotValue(weights, order + kGratingMaxOrder);
 }
 
 // The share of a beam arriving along `incoming` (in the Fresnel frame inFrame, n on the
@@ -75,6 +75,6 @@ float gratingOrderWeight(PltMaterial m, Coherence coherence, BeamFrame inFrame, 
     float weights[kGratingSlots];
     gratingOrderWeights(m.grating, inFrame.direction, n, m.gratingVector, lambda_nm, transmits ? indices.y : indices.x,
                         indices.x, transmits, w, weights);
-    return weights[order + kGratingMaxOrder];
+    return orderSlotValue(weights, order + kGratingMaxOrder);
 }
 #endif
