@@ -13,6 +13,10 @@
 #include "lib/materials/lobe.glsl"
 #include "lib/materials/material.glsl"
 
+// The material's grating, read where it is used: a copy in every PltMaterial would be 27
+// more values in each of the solve's path vertices.
+GpuGrating gratingOf(PltMaterial m) { return materialGratings[m.gratingMaterial]; }
+
 // The indices the incident and outgoing beams of a grating order travel in at λ: air on
 // both sides, except that a grating on glass reflects inside the medium its viewer is in
 // and transmits into the other (media = glassMedia: viewer side, far side).
@@ -34,12 +38,12 @@ LobeSample gratingSample(PltMaterial m, vec3 n, vec3 toViewer, float heroLambda_
     bool transmit = u.x >= pReflect;
     vec2 indices = gratingOrderMedia(m, media, transmit);
     float weights[kGratingSlots];
-    gratingOrderWeights(m.grating, -toViewer, n, m.gratingVector, heroLambda_nm, indices.x, indices.y, transmit, 1.0,
+    gratingOrderWeights(gratingOf(m), -toViewer, n, m.gratingVector, heroLambda_nm, indices.x, indices.y, transmit, 1.0,
                         weights);
     float pmf;
     int order = sampleGratingOrder(weights, u.z, pmf);
     vec3 outgoing;
-    if (!gratingOrderDirection(-toViewer, n, m.gratingVector, order, heroLambda_nm, m.grating.pitch_um, indices.x,
+    if (!gratingOrderDirection(-toViewer, n, m.gratingVector, order, heroLambda_nm, gratingOf(m).pitch_um, indices.x,
                                indices.y, transmit, outgoing)) {
         // Every order evanescent: the light stays in the specular order, which a
         // transmission cannot have here (it would be totally reflected).
@@ -59,7 +63,7 @@ LobeSample gratingSample(PltMaterial m, vec3 n, vec3 toViewer, float heroLambda_
 // arriving along `incident` (n on the ray's side): the same weights, at full coherence.
 float gratingOrderSamplePmf(PltMaterial m, vec3 n, vec3 incident, int order, float heroLambda_nm) {
     float weights[kGratingSlots];
-    gratingOrderWeights(m.grating, incident, n, m.gratingVector, heroLambda_nm, 1.0, 1.0, false, 1.0, weights);
+    gratingOrderWeights(gratingOf(m), incident, n, m.gratingVector, heroLambda_nm, 1.0, 1.0, false, 1.0, weights);
     return orderSlotValue(weights, order + kGratingMaxOrder);
 }
 
@@ -70,10 +74,10 @@ float gratingOrderSamplePmf(PltMaterial m, vec3 n, vec3 incident, int order, flo
 // viewer's; media: glassMedia at λ.
 float gratingOrderWeight(PltMaterial m, Coherence coherence, BeamFrame inFrame, vec3 n, vec2 media, bool transmits,
                          int order, float lambda_nm) {
-    float w = gratingCoherenceWeight(coherence, lambda_nm, m.grating.pitch_um, m.gratingVector, inFrame);
+    float w = gratingCoherenceWeight(coherence, lambda_nm, gratingOf(m).pitch_um, m.gratingVector, inFrame);
     vec2 indices = gratingOrderMedia(m, media, transmits);
     float weights[kGratingSlots];
-    gratingOrderWeights(m.grating, inFrame.direction, n, m.gratingVector, lambda_nm, transmits ? indices.y : indices.x,
+    gratingOrderWeights(gratingOf(m), inFrame.direction, n, m.gratingVector, lambda_nm, transmits ? indices.y : indices.x,
                         indices.x, transmits, w, weights);
     return orderSlotValue(weights, order + kGratingMaxOrder);
 }

@@ -45,7 +45,7 @@ struct PltMaterial {
     bool conductorBase;    // grating: on a conductor (else on the dielectric)
     bool gratingTransmits; // grating on glass (KHR_materials_transmission): transmitted orders too
     uint metal;            // named metal (extras) or kInvalidIndex: the base-colour mapping
-    GpuGrating grating;
+    uint gratingMaterial;  // gratings: where its GpuGrating is (materialGratings), read at use
     vec3 gratingVector;    // ĝ in world space
     // Whether the side the shading normal is turned to (the viewer's) is the geometric
     // front: which side of glass is air. Set by whoever knows the viewer (pltMaterial
@@ -123,7 +123,8 @@ PltMaterial pltMaterial(SurfacePoint p) {
         m.filmThickness_nm = mix(g.filmThicknessMin_nm, g.filmThicknessMax_nm,
                                  sampleTexture(g.filmThicknessTexture, p.texCoords, false).g);
     m.emission = sceneHas(kSceneFeatureAreaLights) ? surfaceEmission(p.material, p.texCoords) : vec4(0.0);
-    m.grating = materialGratings[p.material];
+    GpuGrating grating = materialGratings[p.material];
+    m.gratingMaterial = p.material;
     m.conductorBase = sceneHas(kSceneFeatureConductor) && metallic >= 0.5;
     // KHR_materials_transmission: the factor times the texture's red channel (linear).
     m.transmission = sceneHas(kSceneFeatureTransmission) ? g.transmission : 0.0;
@@ -133,8 +134,8 @@ PltMaterial pltMaterial(SurfacePoint p) {
     m.gratingTransmits = sceneHas(kSceneFeatureTransmission) && !m.conductorBase && m.transmission > 0.0;
     m.metal = g.metal;
     m.viewerInFront = true;
-    m.gratingVector = surfaceGratingVector(p.shadingNormal, m.grating.orientation_rad);
-    if (sceneHas(kSceneFeatureGrating) && m.grating.profile != kGratingProfileNone) m.kind = kMaterialGrating;
+    m.gratingVector = surfaceGratingVector(p.shadingNormal, grating.orientation_rad);
+    if (sceneHas(kSceneFeatureGrating) && grating.profile != kGratingProfileNone) m.kind = kMaterialGrating;
     else if (sceneHas(kSceneFeatureTransmission) && m.transmission > 0.0) m.kind = kMaterialGlass;
     else if (m.conductorBase) m.kind = kMaterialConductor;
     else if (sceneHas(kSceneFeatureCoated) && (m.specularWeight > 0.0 || m.filmFactor > 0.0 || m.coat > 0.0))
