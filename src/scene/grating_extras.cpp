@@ -135,7 +135,7 @@ std::optional<Grating> parseGratingExtras(const Json& extras, const std::string&
 }
 
 std::array<float, gpu::kGratingOrderSlots> gratingProfileEfficiencies(std::uint32_t profile, double phase_rad,
-                                                                       double duty) {
+                                                                      double duty) {
     constexpr int kMaxOrder = int(gpu::kMaxGratingOrder);
     std::array<float, gpu::kGratingOrderSlots> eta{};
     for (int m = -kMaxOrder; m <= kMaxOrder; ++m) {

@@ -30,7 +30,7 @@ void validateGrating(const Grating& grating, const std::string& where);
 // evanescence: sinusoidal Jm²(φ0), binary [2 sin(φ/2) sin(π m f) / (π m)]² (m ≠ 0) and
 // 1 − 4 f (1 − f) sin²(φ/2), none: all in the specular order.
 std::array<float, gpu::kGratingOrderSlots> gratingProfileEfficiencies(std::uint32_t profile, double phase_rad,
-                                                                       double duty);
+                                                                      double duty);
 
 // The GPU form (orientation in radians, the profile's efficiencies).
 gpu::GpuGrating packGrating(const Grating& grating);
