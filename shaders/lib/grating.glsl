@@ -18,7 +18,6 @@
 #ifndef HUYGENS_GRATING_GLSL
 #define HUYGENS_GRATING_GLSL
 #extension GL_EXT_control_flow_attributes : require
-#include "lib/constants.glsl"
 
 #include "shared/grating_layout.h"
 #include "lib/coherence.glsl"
