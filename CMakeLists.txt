@@ -37,6 +37,8 @@ find_package(TinyGLTF CONFIG REQUIRED)
 find_package(OpenEXR CONFIG REQUIRED)
 # SPIR-V reflection: pipelines check the host's bindings against each kernel's (private).
 find_package(spirv_cross_c_shared CONFIG REQUIRED)
+# Pruning specialized kernels before the driver sees them (src/vk/spirv_pruning.hpp; private).
+find_package(SPIRV-Tools-opt CONFIG REQUIRED)
 # Image metrics (src/metrics); private, so consumers of the shared library never see it.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_program(GLSLANG_VALIDATOR NAMES glslangValidator glslang REQUIRED)
@@ -101,7 +103,7 @@ set(HUYGENS_PRIVATE_INCLUDES
     ${huygens_shaders_INCLUDE_DIR}
     /usr/include/stb)
 set(HUYGENS_PRIVATE_LIBRARIES Vulkan::Vulkan TinyGLTF::TinyGLTF OpenEXR::OpenEXR opencv_core opencv_imgproc
-    spirv-cross-c-shared ${STB_LIBRARY})
+    spirv-cross-c-shared SPIRV-Tools-opt ${STB_LIBRARY})
 add_library(huygens_objects OBJECT
   ${HUYGENS_SOURCES}
   ${HUYGENS_UPLIFT_TABLE_SOURCE}

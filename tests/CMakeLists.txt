@@ -33,7 +33,8 @@ huygens_gtest(huygens_unit_tests unit
   scene/environment_test.cpp
   scene/scene_features_test.cpp
   io/exr_test.cpp
-  vk/workgroups_test.cpp)
+  vk/workgroups_test.cpp
+  vk/spirv_pruning_test.cpp)
 
 # Image metrics (PSNR, SSIM, RMAE) against hand-computed values; no device.
 huygens_gtest(metrics_tests unit metrics/metrics_test.cpp)

@@ -239,6 +239,31 @@ TEST_F(RendererTest, SceneSpecializedPipelinesRenderTheEveryFeatureImage) {
     }
 }
 
+// Pruning the specialized kernels (EngineOptions::pruneShaders) removes only code the
+// specialization turns off: the image is the whole kernels' bit for bit, in plt and in
+// the resampling passes.
+TEST_F(RendererTest, PrunedKernelsRenderTheWholeKernelsImageBitForBit) {
+    EngineOptions wholeOptions;
+    wholeOptions.validation = Validation::On;
+    wholeOptions.pruneShaders = false;
+    Engine wholeEngine(wholeOptions);
+    const Scene scene = Scene::builtin("cornell-box");
+    for (Mode mode : {Mode::Plt, Mode::Spatiotemporal}) {
+        RenderOptions options = smallPlt();
+        options.mode = mode;
+        options.samplesPerPixel = 1;
+        options.seed = 7;
+        Renderer pruned(engine(), scene, options);
+        Renderer whole(wholeEngine, scene, options);
+        for (int frame = 0; frame < 2; ++frame) {
+            pruned.renderFrame();
+            whole.renderFrame();
+        }
+        EXPECT_TRUE(pruned.image().layers[0].pixels == whole.image().layers[0].pixels) << static_cast<int>(mode);
+    }
+    EXPECT_TRUE(wholeEngine.validationMessages().empty());
+}
+
 // The one spelling of a polarizer in EXR metadata and in a reference's resume
 // fingerprint: a resumed reference made before must still match it.
 TEST(PolarizerTest, DescribeNamesTheAngleAndTheStrength) {

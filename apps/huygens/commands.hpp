@@ -15,6 +15,7 @@ using Command = std::function<int()>;
 struct DeviceOptions {
     int device = -1;
     bool validation = false;
+    bool wholeShaders = false;  // EngineOptions::pruneShaders off
     void add(CLI::App& command);
     EngineOptions engineOptions() const;  // environment first, flags override
 };

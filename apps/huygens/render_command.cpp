@@ -15,12 +15,16 @@ void DeviceOptions::add(CLI::App& command) {
         ->check(CLI::NonNegativeNumber);
     command.add_flag("--validation", validation,
                      "Enable VK_LAYER_KHRONOS_validation; any message makes the exit status 3");
+    command.add_flag("--whole-shaders", wholeShaders,
+                     "Hand the driver each kernel whole, to specialize itself, instead of pruned of the code of "
+                     "the scene's absent features (the same image; slower to start on lavapipe)");
 }
 
 EngineOptions DeviceOptions::engineOptions() const {
     EngineOptions options = EngineOptions::fromEnvironment();
     if (device >= 0) options.device = device;
     if (validation) options.validation = Validation::On;
+    if (wholeShaders) options.pruneShaders = false;
     return options;
 }
 

@@ -31,6 +31,10 @@ struct HUYGENS_API EngineOptions {
     int device = -1;  // index from listDevices(); -1: discrete, then integrated, then CPU
     Validation validation = Validation::Off;
     bool printValidationMessages = true;
+    // Specialized kernels reach the driver with the code their specialization constants
+    // turn off removed (a scene's absent features: docs/performance.md "Start-up"), kept
+    // in a cache of pruned modules; false hands the driver the whole module to specialize.
+    bool pruneShaders = true;
     // Reads HUYGENS_VALIDATION (0/off, 1/on) and HUYGENS_DEVICE from the environment.
     static EngineOptions fromEnvironment();
 };

@@ -6,9 +6,8 @@
 #include "lib/textures.glsl"
 #include "lib/uplift.glsl"
 
-bool hasEmissiveTexture(uint material) {
-    return sceneHas(kSceneFeatureTextures) && materials[material].emissiveTexture != kInvalidIndex;
-}
+#define hasEmissiveTexture(material) \
+    (sceneHas(kSceneFeatureTextures) && materials[material].emissiveTexture != kInvalidIndex)
 
 // Linear RGB: the factor, modulated by the texture.
 vec3 emissiveRgb(uint material, vec4 texCoords) {
@@ -22,7 +21,7 @@ vec3 emissiveRgb(uint material, vec4 texCoords) {
 // texel like spectrum::fitEmission does (scale = 2·max, the shape from the uplift table).
 vec4 surfaceEmission(uint material, vec4 texCoords) {
     vec4 fitted = materialSpectra[material].emission;
-    if (fitted.w <= 0.0 || !hasEmissiveTexture(material)) return fitted;
+    if (!hasEmissiveTexture(material) || fitted.w <= 0.0) return fitted;  // the feature test first: see sceneHas
     vec3 rgb = max(emissiveRgb(material, texCoords), vec3(0.0));
     float scale = 2.0 * max(rgb.r, max(rgb.g, rgb.b));
     return scale > 0.0 ? vec4(upliftCoefficients(rgb / scale), scale) : vec4(0.0);

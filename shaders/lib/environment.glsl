@@ -9,7 +9,7 @@
 #include "lib/sampling.glsl"
 #include "lib/scene_buffers.glsl"
 
-bool hasEnvironment() { return sceneHas(kSceneFeatureEnvironment) && environmentInfo.texelCount > 0u; }
+#define hasEnvironment() (sceneHas(kSceneFeatureEnvironment) && environmentInfo.texelCount > 0u)
 
 // The map's (u, v) in [0, 1)² of a world direction: v = θ / π, θ from +Y; u = φ / 2π +
 // 1/2, φ about +Y from −Z toward +X less the map's rotation, so the map's centre looks

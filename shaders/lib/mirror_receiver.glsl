@@ -11,9 +11,7 @@
 
 layout(buffer_reference, scalar, buffer_reference_align = 4) buffer MirrorTexelRef { MirrorTexel texel; };
 
-bool mirrorReceiversOn(ResampleConstants rs) {
-    return sceneHas(kSceneFeatureMirrors) && rs.mirrorTexels != 0ul;
-}
+#define mirrorReceiversOn(rs) (sceneHas(kSceneFeatureMirrors) && (rs).mirrorTexels != 0ul)
 
 MirrorTexel loadMirrorTexel(ResampleConstants rs, uint pixel) {
     if (!mirrorReceiversOn(rs)) return MirrorTexel(kInvalidIndex, 0u);

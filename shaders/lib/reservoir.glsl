@@ -67,8 +67,8 @@ vec3 sampleDirection(ReservoirHeader h) {
 // sampler's density toward a directional sample of it).
 Coherence lightSourceCoherence(uint kind, uint light, uint emitter, float environmentPdf) {
     if (kind == kSampleSurface) return coherenceFromAreaSource(triangleArea(emitter));
-    if (kind == kSamplePointLight) return coherenceFromPointSource();
-    if (light == kEnvironmentLight) return environmentCoherence(environmentPdf);
+    if (sceneHas(kSceneFeaturePunctualLights) && kind == kSamplePointLight) return coherenceFromPointSource();
+    if (hasEnvironment() && light == kEnvironmentLight) return environmentCoherence(environmentPdf);
     return coherenceFromDistantSource(kSunSolidAngle_sr);  // a directional light: the sun
 }
 
@@ -130,6 +130,7 @@ vec4 lightSampleSpectrum(uint kind, uint emitter, uint light, vec3 x2, vec3 x1) 
     }
     // x2 of a directional sample is the direction toward it.
     if (hasEnvironment() && kind == kSampleDirectional && light == kEnvironmentLight) return environmentEmission(x2);
+    if (!sceneHas(kSceneFeaturePunctualLights)) return vec4(0.0);  // no sample of another kind is left
     GpuPunctualLight l = punctualLights[light];
     float falloff = kind == kSamplePointLight ? punctualFalloff(l, x1) : 1.0;
     return vec4(l.spectrum, l.spectrumScale * falloff);

@@ -66,7 +66,7 @@ void repropagate(inout Reservoir r, vec3 x1, vec3 n1) {
     vec3 direction = kind == kSampleDirectional ? -r.h.x2 : normalize(x1 - r.h.x2);
     float extra = kind == kSampleDirectional ? 0.0 : distance(x1, r.h.x2) - distance(r.h.x1, r.h.x2);
     float scale = 1.0;
-    if (kind == kSamplePointLight) {
+    if (sceneHas(kSceneFeaturePunctualLights) && kind == kSamplePointLight) {
         GpuPunctualLight l = punctualLights[r.h.n2];
         scale = punctualFalloff(l, x1) / max(punctualFalloff(l, r.h.x1), 1e-30);
     }

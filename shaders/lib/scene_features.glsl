@@ -7,5 +7,10 @@
 
 layout(constant_id = kSceneFeaturesConstantId) const uint kSceneFeatures = kSceneFeaturesAll;
 
-bool sceneHas(uint feature) { return (kSceneFeatures & feature) != 0u; }
+// A macro, not a function: each test is then a specialization-constant expression where
+// it is written, and the host's pruning (src/vk/spirv_pruning.hpp) removes the branches it
+// decides without inlining anything. The predicates built on it (lib/materials/) are
+// macros for the same reason. Write the feature test first in a condition: SPIRV-Tools
+// folds `false && x` and branches on constants, not `x && false` nor `false || x`.
+#define sceneHas(feature) ((kSceneFeatures & (feature)) != 0u)
 #endif

@@ -161,8 +161,8 @@ void carry(inout Beam beam, uint from, uint lastScatter, bool nee, inout bool he
 
 // NEE picks one of: the area lights (choice 0), each punctual light, the environment
 // (the last choice), uniformly.
-bool hasAreaLights() { return sceneHas(kSceneFeatureAreaLights) && tile.emissiveCount > 0u; }
-uint punctualLightCount() { return sceneHas(kSceneFeaturePunctualLights) ? tile.lightCount : 0u; }
+#define hasAreaLights() (sceneHas(kSceneFeatureAreaLights) && tile.emissiveCount > 0u)
+#define punctualLightCount() (sceneHas(kSceneFeaturePunctualLights) ? tile.lightCount : 0u)
 uint lightChoices() { return (hasAreaLights() ? 1u : 0u) + punctualLightCount() + (hasEnvironment() ? 1u : 0u); }
 float areaLightShare() { return hasAreaLights() ? 1.0 / float(lightChoices()) : 0.0; }
 float environmentShare() { return hasEnvironment() ? 1.0 / float(lightChoices()) : 0.0; }
@@ -234,7 +234,7 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
         ls.normal = light.geometricNormal;
         ls.emitter = light.triangle;
         ls.kind = kSampleSurface;
-    } else {
+    } else if (sceneHas(kSceneFeaturePunctualLights)) {
         ls.light = choice - (hasAreaLights() ? 1u : 0u);
         GpuPunctualLight l = punctualLights[ls.light];
         float intensity = 1.0;
@@ -254,6 +254,8 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
         ls.pdf = 1.0 / float(choices);
         ls.emission = vec4(l.spectrum, l.spectrumScale * intensity);
         ls.normal = vec3(0.0);
+    } else {
+        return false;  // no light of any kind: never reached (choices == 0 above)
     }
     if (ls.emission.w <= 0.0) return false;
     vec4 value = emissionSpectrum4(ls.emission, wavelengths.lambda_nm);
@@ -335,10 +337,11 @@ float emitterLightPdf(uint i) {
 // Whether the solve pass connects from vertex i through the grating planes: at x1 and x2,
 // where i has non-delta lobes. The host gives no planes to resampling frames (plt only:
 // docs/resampling.md "Grating connections").
-bool connectsAt(uint i) {
-    return sceneHas(kSceneFeatureGrating) && tile.gratingPlanes > 0u && hasAreaLights() &&
-           i < kGratingConnectionVertices && hasNonDeltaLobe(pathVertex(i).material);
+bool gratingConnectionFrom(uint i) {
+    return tile.gratingPlanes > 0u && hasAreaLights() && i < kGratingConnectionVertices &&
+           hasNonDeltaLobe(pathVertex(i).material);
 }
+#define connectsAt(i) (sceneHas(kSceneFeatureGrating) && gratingConnectionFrom(i))
 
 // The connection's pdf of the path vertex i → i + 1 (a grating) → i + 2 (the emitter it
 // hit), which vertex i's lobe and i + 1's order sampled; 0 where no connection could have
@@ -444,7 +447,7 @@ bool emitterBeam(uint i, out Beam beam) {
 }
 
 bool emitterHitAt(uint i, uint count) { return (pathVertex(i).lobe & kVertexNextIsEmitter) != 0u && i + 1u < count; }
-bool environmentHitAt(uint i) { return hasEnvironment() && (pathVertex(i).lobe & kVertexNextIsEnvironment) != 0u; }
+#define environmentHitAt(i) (hasEnvironment() && (pathVertex(i).lobe & kVertexNextIsEnvironment) != 0u)
 
 // The environment's light arriving at vertex i along its sampled ray, which left the
 // scene: MIS-weighted against NEE from i where NEE could have sampled the direction.
@@ -670,7 +673,7 @@ void main() {
     MirrorTexel mirror = MirrorTexel(kInvalidIndex, 0u);
     SurfacePoint seen;
     GBufferTexel g = gbuffer[pixelIndex];
-    if (resample && mirrorReceiversOn(resampling) && mirrorReceives(path[0].material, path[0].normal, path[0].toViewer))
+    if (mirrorReceiversOn(resampling) && resample && mirrorReceives(path[0].material, path[0].normal, path[0].toViewer))
         mirror = traceMirror(g, seen);
     bool mirrored = mirror.triangle != kInvalidIndex;
     bool candidates = resample && (mirrored || resamplesAt(rc.bsdf));

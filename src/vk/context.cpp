@@ -159,7 +159,8 @@ DeviceInfo describeDevice(VkPhysicalDevice device, int index) {
     return info;
 }
 
-Context::Context(const EngineOptions& options) : printValidation_(options.printValidationMessages) {
+Context::Context(const EngineOptions& options)
+    : printValidation_(options.printValidationMessages), pruneShaders_(options.pruneShaders) {
     const bool validation = options.validation == Validation::On;
     instance_ = createInstance(validation);
     try {

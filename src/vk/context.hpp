@@ -74,6 +74,7 @@ public:
     std::vector<std::string> validationMessages() const;
     void recordValidationMessage(std::string message);
     bool printValidationMessages() const { return printValidation_; }
+    bool pruneShaders() const { return pruneShaders_; }
 
 private:
     void release();  // destroys what exists; safe on a half-built context
@@ -93,6 +94,7 @@ private:
     std::array<std::atomic<VkDeviceSize>, VK_MAX_MEMORY_HEAPS> held_{};
     DeviceInfo info_;
     bool printValidation_ = true;
+    bool pruneShaders_ = true;
     mutable std::mutex messagesMutex_;
     std::vector<std::string> messages_;
     mutable std::mutex pipelinesMutex_;

@@ -7,6 +7,7 @@
 #include "vk/buffer.hpp"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
+#include "vk/spirv_pruning.hpp"
 
 namespace huygens::vk {
 
@@ -95,6 +96,13 @@ std::shared_ptr<const CompiledPipeline> compile(Context& context, std::span<cons
                                                 const std::vector<SpecializationConstant>& specialization) {
     auto made = std::make_shared<CompiledPipeline>();
     VkDevice device = context.device();
+    // Pruned, the module has its constants frozen in and needs no specialization info.
+    const bool pruned = context.pruneShaders() && !specialization.empty();
+    std::vector<std::uint32_t> prunedCode;
+    if (pruned) {
+        prunedCode = cachedPrunedSpirv(code, specialization, prunedSpirvCacheDirectory());
+        code = prunedCode;
+    }
     VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
     moduleInfo.codeSize = code.size_bytes();
     moduleInfo.pCode = code.data();
@@ -138,7 +146,7 @@ std::shared_ptr<const CompiledPipeline> compile(Context& context, std::span<cons
     pipelineInfo.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
     pipelineInfo.stage.module = made->module;
     pipelineInfo.stage.pName = "main";
-    pipelineInfo.stage.pSpecializationInfo = entries.empty() ? nullptr : &specInfo;
+    pipelineInfo.stage.pSpecializationInfo = entries.empty() || pruned ? nullptr : &specInfo;
     pipelineInfo.layout = made->layout;
     VkPipeline pipeline = VK_NULL_HANDLE;
     HUYGENS_VK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline));

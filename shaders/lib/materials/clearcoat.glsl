@@ -13,8 +13,8 @@
 
 const float kClearcoatIor = 1.5;  // fixed by the extension
 
-bool hasCoat(PltMaterial m) { return sceneHas(kSceneFeatureClearcoat) && m.coat > 0.0; }
-bool hasCoatGlossy(PltMaterial m) { return sceneHas(kSceneFeatureGlossy) && hasCoat(m) && m.coatAlpha > 0.0; }
+#define hasCoat(m) (sceneHas(kSceneFeatureClearcoat) && (m).coat > 0.0)
+#define hasCoatGlossy(m) (sceneHas(kSceneFeatureGlossy) && hasCoat(m) && (m).coatAlpha > 0.0)
 
 // The coat's normal on the side of n (the base's shading normal turned to the viewer).
 vec3 coatNormalFor(PltMaterial m, vec3 n) {

@@ -30,9 +30,7 @@ struct LobeChoice {
     float coatGlossyShare;  // of `glossy`: sample the coat's GGX, else the interface's
 };
 
-bool hasBaseInterface(PltMaterial m) {
-    return isConductor(m) || (isCoated(m) && (m.specularWeight > 0.0 || m.filmFactor > 0.0));
-}
+#define hasBaseInterface(m) (isConductor(m) || (isCoated(m) && ((m).specularWeight > 0.0 || (m).filmFactor > 0.0)))
 
 LobeChoice lobeProbabilities(PltMaterial m, vec3 n, vec3 toViewer, float heroLambda_nm) {
     float cosView = max(dot(n, toViewer), 1e-4);
@@ -97,7 +95,8 @@ float glossyMixturePdf(PltMaterial m, LobeChoice p, vec3 n, vec3 toViewer, vec3 
 // records for them, and what NEE's MIS compares with).
 float coatedPdf(PltMaterial m, LobeChoice p, vec3 n, vec3 toViewer, vec3 toLight) {
     float pdf = p.diffuse * diffusePdf(n, toLight);
-    if (p.glossy > 0.0) pdf += p.glossy * glossyMixturePdf(m, p, n, toViewer, toLight);
+    // Without the feature every α is 0 and p.glossy is 0 exactly.
+    if (sceneHas(kSceneFeatureGlossy) && p.glossy > 0.0) pdf += p.glossy * glossyMixturePdf(m, p, n, toViewer, toLight);
     return pdf;
 }
 float coatedPdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, float heroLambda_nm) {
@@ -108,7 +107,7 @@ float coatedPdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, float heroLa
 // under the coat's transmittance) and the coat's (y), for toLight seen from toViewer.
 vec2 glossyParts(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight) {
     float cosLight = dot(n, toLight), cosView = dot(n, toViewer);
-    float base = m.alpha > 0.0 && hasBaseInterface(m)
+    float base = sceneHas(kSceneFeatureGlossy) && m.alpha > 0.0 && hasBaseInterface(m)
                      ? glossyFactor(m.alpha, n, toViewer, toLight) * coatTransmittance(m, cosView, cosLight)
                      : 0.0;
     float coat = hasCoatGlossy(m) ? glossyFactor(m.coatAlpha, coatNormalFor(m, n), toViewer, toLight) : 0.0;

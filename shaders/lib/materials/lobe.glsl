@@ -12,16 +12,13 @@ uint packLobe(uint kind, int order, uint flags) {
 uint lobeKind(uint lobe) { return lobe & kLobeKindMask; }
 int lobeOrder(uint lobe) { return int((lobe >> kLobeOrderShift) & kLobeOrderMask) - kLobeOrderBias; }
 
-bool isGratingLobe(uint lobe) {
-    uint kind = lobeKind(lobe);
-    return sceneHas(kSceneFeatureGrating) && (kind == kLobeGratingOrder || kind == kLobeGratingTransmission);
-}
+#define isGratingLobe(lobe) \
+    (sceneHas(kSceneFeatureGrating) && (lobeKind(lobe) == kLobeGratingOrder || lobeKind(lobe) == kLobeGratingTransmission))
 // Whether a lobe crosses the surface (the next vertex is on the far side).
-bool lobeTransmits(uint lobe) {
-    uint kind = lobeKind(lobe);
-    return sceneHas(kSceneFeatureTransmission) &&
-           (kind == kLobeSpecularTransmission || kind == kLobeGratingTransmission || kind == kLobeGlossyTransmission);
-}
+#define lobeTransmits(lobe)                                                                            \
+    (sceneHas(kSceneFeatureTransmission) &&                                                            \
+     (lobeKind(lobe) == kLobeSpecularTransmission || lobeKind(lobe) == kLobeGratingTransmission ||    \
+      lobeKind(lobe) == kLobeGlossyTransmission))
 
 struct LobeSample {
     vec3 direction;  // leaving the surface (toward the next vertex)

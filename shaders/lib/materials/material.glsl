@@ -55,12 +55,13 @@ struct PltMaterial {
 };
 
 // The kinds, each false by constant where the scene lacks the feature (shared/
-// scene_features.h): the compiler drops the code behind them.
-bool isGrating(PltMaterial m) { return sceneHas(kSceneFeatureGrating) && m.kind == kMaterialGrating; }
-bool isGlass(PltMaterial m) { return sceneHas(kSceneFeatureTransmission) && m.kind == kMaterialGlass; }
-bool isConductor(PltMaterial m) { return sceneHas(kSceneFeatureConductor) && m.kind == kMaterialConductor; }
-bool isCoated(PltMaterial m) { return sceneHas(kSceneFeatureCoated) && m.kind == kMaterialCoated; }
-bool hasFilm(PltMaterial m) { return sceneHas(kSceneFeatureFilm) && m.filmFactor > 0.0; }
+// scene_features.h): the compiler drops the code behind them. Macros, as every predicate
+// here: a specialization-constant test at each call site (lib/scene_features.glsl).
+#define isGrating(m) (sceneHas(kSceneFeatureGrating) && (m).kind == kMaterialGrating)
+#define isGlass(m) (sceneHas(kSceneFeatureTransmission) && (m).kind == kMaterialGlass)
+#define isConductor(m) (sceneHas(kSceneFeatureConductor) && (m).kind == kMaterialConductor)
+#define isCoated(m) (sceneHas(kSceneFeatureCoated) && (m).kind == kMaterialCoated)
+#define hasFilm(m) (sceneHas(kSceneFeatureFilm) && (m).filmFactor > 0.0)
 
 // ĝ on a surface of normal n: at orientation 0, world +x projected onto the surface (+z
 // where the surface faces ±x), the same on every triangle of a plate, whatever its
@@ -148,28 +149,27 @@ PltMaterial pltMaterial(SurfacePoint p) {
     return m;
 }
 
-bool hasInterfaceLobes(PltMaterial m) { return isCoated(m) || isConductor(m); }
+#define hasInterfaceLobes(m) (isCoated(m) || isConductor(m))
 // Glass that refracts only part of what enters (transmission < 1) has the Lambertian base
 // for the rest, on its front: seen from inside, that share is absorbed.
-bool glassHasBase(PltMaterial m) { return isGlass(m) && m.transmission < 1.0 && m.viewerInFront; }
-bool hasDiffuseBase(PltMaterial m) { return m.kind == kMaterialDiffuse || isCoated(m) || glassHasBase(m); }
+#define glassHasBase(m) (isGlass(m) && (m).transmission < 1.0 && (m).viewerInFront)
+#define hasDiffuseBase(m) ((m).kind == kMaterialDiffuse || isCoated(m) || glassHasBase(m))
 // The glossy lobe: the interface's, the clear coat's, or both.
-bool hasGlossyLobe(PltMaterial m) {
-    bool coatGlossy = sceneHas(kSceneFeatureClearcoat) && m.coat > 0.0 && m.coatAlpha > 0.0;
-    return sceneHas(kSceneFeatureGlossy) && (m.alpha > 0.0 || coatGlossy) && hasInterfaceLobes(m);
-}
+#define hasGlossyLobe(m)                                                                                   \
+    (sceneHas(kSceneFeatureGlossy) &&                                                                      \
+     ((m).alpha > 0.0 || (sceneHas(kSceneFeatureClearcoat) && (m).coat > 0.0 && (m).coatAlpha > 0.0)) &&  \
+     hasInterfaceLobes(m))
 // Rough glass: glossy reflection and transmission (lib/materials/glass.glsl).
-bool hasGlassGlossy(PltMaterial m) { return sceneHas(kSceneFeatureGlossy) && m.alpha > 0.0 && isGlass(m); }
+#define hasGlassGlossy(m) (sceneHas(kSceneFeatureGlossy) && (m).alpha > 0.0 && isGlass(m))
 // Whether the BSDF has a non-delta part (diffuse or glossy): what NEE works with.
-bool hasNonDeltaLobe(PltMaterial m) { return hasDiffuseBase(m) || hasGlossyLobe(m) || hasGlassGlossy(m); }
+#define hasNonDeltaLobe(m) (hasDiffuseBase(m) || hasGlossyLobe(m) || hasGlassGlossy(m))
 // Whether x1 on this material is a reservoir receiver (docs/resampling.md): non-delta
 // reflection. Glass (rough, or with a diffuse base) is solved per pixel as in plt: its
 // receivers would need the media of both sides and light from behind.
-bool resamplesAt(PltMaterial m) { return (hasDiffuseBase(m) || hasGlossyLobe(m)) && !isGlass(m); }
+#define resamplesAt(m) ((hasDiffuseBase(m) || hasGlossyLobe(m)) && !isGlass(m))
 // Whether any material of the scene has a delta lobe (mirror, refraction, grating order).
-bool sceneHasDeltaLobes() {
-    return sceneHas(kSceneFeatureGrating | kSceneFeatureTransmission | kSceneFeatureConductor | kSceneFeatureCoated);
-}
+#define sceneHasDeltaLobes() \
+    sceneHas(kSceneFeatureGrating | kSceneFeatureTransmission | kSceneFeatureConductor | kSceneFeatureCoated)
 
 // Emitted radiance spectrum leaving the front face (geometric normal side) toward `toViewer`.
 vec4 emittedRadiance(PltMaterial m, SurfacePoint p, vec3 toViewer, vec4 lambda_nm) {

@@ -119,14 +119,14 @@ void applyDeltaLobe(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint 
     // The light arrives from the viewer's side for reflection, from the far side for
     // refraction; the Fresnel normal faces the light.
     bool transmits = !interfaceMirror && lobeTransmits(lobe);
-    bool coatMirror = !interfaceMirror && sceneHas(kSceneFeatureClearcoat) && lobeKind(lobe) == kLobeCoatReflection;
+    bool coatMirror = sceneHas(kSceneFeatureClearcoat) && !interfaceMirror && lobeKind(lobe) == kLobeCoatReflection;
     vec3 nLight = transmits ? -n : coatMirror ? coatNormalFor(m, n) : n;
     float cosIn = max(dot(nLight, -incoming), 1e-4);
     vec3 s = fresnelSDirection(nLight, incoming);
     BeamFrame inFrame = BeamFrame(incoming, fresnelPDirection(s, incoming));
     beamRotateTo(beam, inFrame.tangent);
     BeamFrame outFrame = BeamFrame(outgoing, fresnelPDirection(s, outgoing));
-    bool gratingOrder = !interfaceMirror && isGratingLobe(lobe);
+    bool gratingOrder = isGratingLobe(lobe) && !interfaceMirror;
     int order = lobeOrder(lobe);
     mat4 mm[4];
     [[dont_unroll]] for (uint i = 0u; i < 4u; ++i) {
@@ -135,7 +135,7 @@ void applyDeltaLobe(inout Beam beam, PltMaterial m, vec3 n, vec3 outgoing, uint 
                                                               lambda_nm[i])
                                          : 1.0;
         mat4 value;
-        if (!interfaceMirror && (transmits || isGlass(m) || m.gratingTransmits))
+        if (sceneHas(kSceneFeatureTransmission) && !interfaceMirror && (transmits || isGlass(m) || m.gratingTransmits))
             value = glassDeltaMueller(m, media, cosIn, dot(n, outgoing), transmits, lambda_nm[i], orderWeight);
         else value = coatedDeltaMueller(m, beam, cosIn, lambda_nm[i], orderWeight, lobe);
         setWavelengthMueller(mm, i, value);

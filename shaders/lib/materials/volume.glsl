@@ -7,7 +7,7 @@
 #include "lib/scene_buffers.glsl"
 #include "lib/spectrum.glsl"
 
-bool absorbs(uint material) { return sceneHas(kSceneFeatureVolume) && materials[material].attenuationDistance > 0.0; }
+#define absorbs(material) (sceneHas(kSceneFeatureVolume) && materials[material].attenuationDistance > 0.0)
 
 vec4 volumeTransmittance(uint material, float length_m, vec4 lambda_nm) {
     if (!absorbs(material)) return vec4(1.0);
