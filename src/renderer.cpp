@@ -282,6 +282,7 @@ struct Renderer::Impl {
         placeCamera();
         previousWorldToClip = worldToClip();
         uploadFrameConstants();
+        context.finishPipelines();  // made side by side: a pipeline's error is the constructor's
         startup = startupMark.finish(context);
     }
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <thread>
 
 #include "huygens/renderer.hpp"
 #include "support/environment_reference.hpp"
@@ -179,7 +180,10 @@ TEST_F(RendererTest, StartupStatisticsNameEveryPipelineMade) {
     }
     std::sort(shaders.begin(), shaders.end());
     EXPECT_EQ(shaders, (std::vector<std::string>{"accumulate", "gbuffer", "sample", "solve"}));
-    EXPECT_GE(startup.seconds, pipelineSeconds);
+    // Made side by side, as many at once as there are cores: each within the
+    // constructor's time, all of them within that time on every core.
+    for (const PipelineTiming& p : startup.pipelines) EXPECT_GE(startup.seconds, p.milliseconds / 1000.0) << p.shader;
+    EXPECT_GE(startup.seconds * std::max(1u, std::thread::hardware_concurrency()), pipelineSeconds);
 }
 
 // A second Renderer of the same scene and options on the same Engine compiles nothing:

@@ -2,8 +2,10 @@
 // image go — the engine, the scene's load, the Renderer (buffers, upload, and each
 // pipeline, which lavapipe compiles or fetches from Mesa's cache when it is made) and
 // the first frame (docs/performance.md "Start-up").
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <thread>
 
 #include "frame_bench.hpp"
 #include "huygens/huygens.hpp"
@@ -31,13 +33,12 @@ void benchStartup(Engine& engine, const FrameBenchArgs& args, double engineSecon
     std::printf("  %-34s %10.3f s\n", "engine (instance, device)", engineSeconds);
     std::printf("  %-34s %10.3f s\n", "scene load", loadSeconds);
     std::printf("  %-34s %10.3f s\n", "renderer", startup.seconds);
-    double pipelineSeconds = 0.0;
-    for (const PipelineTiming& p : startup.pipelines) {
-        std::printf("    pipeline %-25s %10.3f s%s\n", p.shader.c_str(), p.milliseconds / 1000.0,
+    // The pipelines are made side by side (vk::Context::makeInParallel), so their times
+    // overlap within the renderer's.
+    std::printf("    pipelines, made %u at a time:\n", std::max(1u, std::thread::hardware_concurrency()));
+    for (const PipelineTiming& p : startup.pipelines)
+        std::printf("      pipeline %-21s %10.3f s%s\n", p.shader.c_str(), p.milliseconds / 1000.0,
                     p.reused ? " (reused)" : "");
-        pipelineSeconds += p.milliseconds / 1000.0;
-    }
-    std::printf("    %-32s %10.3f s\n", "everything else", startup.seconds - pipelineSeconds);
     std::printf("  %-34s %10.3f s\n", "first frame", frameSeconds);
     std::printf("  %-34s %10.3f s\n", "total", engineSeconds + loadSeconds + startup.seconds + frameSeconds);
 }

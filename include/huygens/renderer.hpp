@@ -170,7 +170,7 @@ struct SceneStatistics {
 // shaders when a pipeline is made (lavapipe) most of a small render's wall time.
 struct PipelineTiming {
     std::string shader;
-    double milliseconds = 0.0;  // host wall time of making the pipeline
+    double milliseconds = 0.0;  // host wall time of making the pipeline (several are made at once)
     bool reused = false;        // an earlier Renderer on the same Engine made it
 };
 struct StartupStatistics {

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <optional>
+#include <thread>
 
 #include "huygens/error.hpp"
 #include "vk/check.hpp"
@@ -160,7 +161,9 @@ DeviceInfo describeDevice(VkPhysicalDevice device, int index) {
 }
 
 Context::Context(const EngineOptions& options)
-    : printValidation_(options.printValidationMessages), pruneShaders_(options.pruneShaders) {
+    : printValidation_(options.printValidationMessages),
+      pruneShaders_(options.pruneShaders),
+      pipelineWorkers_(std::clamp<std::ptrdiff_t>(std::thread::hardware_concurrency(), 1, 256)) {
     const bool validation = options.validation == Validation::On;
     instance_ = createInstance(validation);
     try {
@@ -263,6 +266,10 @@ Context::Context(const EngineOptions& options)
 Context::~Context() { release(); }
 
 void Context::release() {
+    try {
+        finishPipelines();
+    } catch (...) {  // a pipeline that failed is nobody's any more
+    }
     if (device_) {
         vkDeviceWaitIdle(device_);
         if (commandPool_) vkDestroyCommandPool(device_, commandPool_, nullptr);
@@ -361,6 +368,30 @@ std::size_t Context::pipelineCreationCount() const {
 std::vector<Context::PipelineCreation> Context::pipelineCreationsSince(std::size_t first) const {
     std::lock_guard lock(pipelinesMutex_);
     return {pipelines_.begin() + std::ptrdiff_t(std::min(first, pipelines_.size())), pipelines_.end()};
+}
+
+std::shared_future<void> Context::makeInParallel(std::function<void()> work) {
+    std::shared_future<void> done = std::async(std::launch::async, [this, work = std::move(work)] {
+                                        pipelineWorkers_.acquire();
+                                        struct Release {
+                                            std::counting_semaphore<256>& slots;
+                                            ~Release() { slots.release(); }
+                                        } release{pipelineWorkers_};
+                                        work();
+                                    }).share();
+    std::lock_guard lock(pendingMutex_);
+    pending_.push_back(done);
+    return done;
+}
+
+void Context::finishPipelines() {
+    std::vector<std::shared_future<void>> pending;
+    {
+        std::lock_guard lock(pendingMutex_);
+        pending.swap(pending_);
+    }
+    for (const auto& done : pending) done.wait();
+    for (const auto& done : pending) done.get();  // the first error, once all are done
 }
 
 std::shared_ptr<const CompiledPipeline> Context::findPipeline(const std::string& key) const {

@@ -5,8 +5,11 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <functional>
+#include <future>
 #include <memory>
 #include <mutex>
+#include <semaphore>
 #include <string>
 #include <utility>
 #include <vector>
@@ -71,6 +74,14 @@ public:
     std::shared_ptr<const CompiledPipeline> keepPipeline(const std::string& key,
                                                          std::shared_ptr<const CompiledPipeline> pipeline);
 
+    // Runs `work` (a pipeline's module and vkCreateComputePipelines) on a worker thread,
+    // as many at once as the machine has cores: lavapipe translates each pipeline on one
+    // thread, so a Renderer's pipelines are made side by side. finishPipelines waits for
+    // every one begun so far and rethrows the first error; the context waits for them
+    // before it goes.
+    std::shared_future<void> makeInParallel(std::function<void()> work);
+    void finishPipelines();
+
     std::vector<std::string> validationMessages() const;
     void recordValidationMessage(std::string message);
     bool printValidationMessages() const { return printValidation_; }
@@ -99,6 +110,9 @@ private:
     std::vector<std::string> messages_;
     mutable std::mutex pipelinesMutex_;
     std::vector<PipelineCreation> pipelines_;
+    std::counting_semaphore<256> pipelineWorkers_;
+    std::mutex pendingMutex_;
+    std::vector<std::shared_future<void>> pending_;
     mutable std::mutex keptMutex_;
     std::vector<std::pair<std::string, std::shared_ptr<const CompiledPipeline>>> kept_;  // oldest first
 };

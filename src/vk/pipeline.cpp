@@ -91,10 +91,9 @@ std::string pipelineKey(const std::string& shader, const std::vector<Binding>& s
     return key;
 }
 
-std::shared_ptr<const CompiledPipeline> compile(Context& context, std::span<const std::uint32_t> code,
-                                                const std::vector<Binding>& bindings, std::uint32_t pushConstantBytes,
-                                                const std::vector<SpecializationConstant>& specialization) {
-    auto made = std::make_shared<CompiledPipeline>();
+// The module (pruned where the context prunes) and the pipeline, into `made`.
+void makePipeline(Context& context, CompiledPipeline& made, std::span<const std::uint32_t> code,
+                  const std::vector<SpecializationConstant>& specialization) {
     VkDevice device = context.device();
     // Pruned, the module has its constants frozen in and needs no specialization info.
     const bool pruned = context.pruneShaders() && !specialization.empty();
@@ -108,13 +107,41 @@ std::shared_ptr<const CompiledPipeline> compile(Context& context, std::span<cons
     moduleInfo.pCode = code.data();
     VkShaderModule module = VK_NULL_HANDLE;
     HUYGENS_VK(vkCreateShaderModule(device, &moduleInfo, nullptr, &module));
-    made->module = UniqueShaderModule(device, module);
+    made.module = UniqueShaderModule(device, module);
 
+    std::vector<VkSpecializationMapEntry> entries(specialization.size());
+    std::vector<std::uint32_t> values(specialization.size());
+    for (std::uint32_t i = 0; i < entries.size(); ++i) {
+        entries[i] = {specialization[i].id, static_cast<std::uint32_t>(i * sizeof(std::uint32_t)),
+                      sizeof(std::uint32_t)};
+        values[i] = specialization[i].value;
+    }
+    VkSpecializationInfo specInfo{static_cast<std::uint32_t>(entries.size()), entries.data(),
+                                  values.size() * sizeof(std::uint32_t), values.data()};
+    VkComputePipelineCreateInfo pipelineInfo{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    pipelineInfo.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+    pipelineInfo.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    pipelineInfo.stage.module = made.module;
+    pipelineInfo.stage.pName = "main";
+    pipelineInfo.stage.pSpecializationInfo = entries.empty() || pruned ? nullptr : &specInfo;
+    pipelineInfo.layout = made.layout;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    HUYGENS_VK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline));
+    made.pipeline = UniquePipeline(device, pipeline);
+}
+
+// The layouts now, the module and pipeline on a worker: it notes the creation, with the
+// time it took, when it is done.
+std::shared_ptr<const CompiledPipeline> compile(Context& context, const std::string& name,
+                                                std::span<const std::uint32_t> code,
+                                                const std::vector<Binding>& bindings, std::uint32_t pushConstantBytes,
+                                                const std::vector<SpecializationConstant>& specialization) {
+    auto made = std::make_shared<CompiledPipeline>();
+    VkDevice device = context.device();
     const auto bindingCount = static_cast<std::uint32_t>(bindings.size());
     std::vector<VkDescriptorSetLayoutBinding> layoutBindings(bindingCount);
     for (std::uint32_t i = 0; i < bindingCount; ++i)
-        layoutBindings[i] = {bindings[i].id, descriptorType(bindings[i].kind), 1, VK_SHADER_STAGE_COMPUTE_BIT,
-                             nullptr};
+        layoutBindings[i] = {bindings[i].id, descriptorType(bindings[i].kind), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
     VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     setInfo.bindingCount = bindingCount;
     setInfo.pBindings = layoutBindings.data();
@@ -132,25 +159,13 @@ std::shared_ptr<const CompiledPipeline> compile(Context& context, std::span<cons
     HUYGENS_VK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
     made->layout = UniquePipelineLayout(device, layout);
 
-    std::vector<VkSpecializationMapEntry> entries(specialization.size());
-    std::vector<std::uint32_t> values(specialization.size());
-    for (std::uint32_t i = 0; i < entries.size(); ++i) {
-        entries[i] = {specialization[i].id, static_cast<std::uint32_t>(i * sizeof(std::uint32_t)),
-                      sizeof(std::uint32_t)};
-        values[i] = specialization[i].value;
-    }
-    VkSpecializationInfo specInfo{static_cast<std::uint32_t>(entries.size()), entries.data(),
-                                  values.size() * sizeof(std::uint32_t), values.data()};
-    VkComputePipelineCreateInfo pipelineInfo{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-    pipelineInfo.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-    pipelineInfo.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-    pipelineInfo.stage.module = made->module;
-    pipelineInfo.stage.pName = "main";
-    pipelineInfo.stage.pSpecializationInfo = entries.empty() || pruned ? nullptr : &specInfo;
-    pipelineInfo.layout = made->layout;
-    VkPipeline pipeline = VK_NULL_HANDLE;
-    HUYGENS_VK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline));
-    made->pipeline = UniquePipeline(device, pipeline);
+    CompiledPipeline* target = made.get();  // outlives the work: ~CompiledPipeline waits for it
+    made->made = context.makeInParallel([&context, target, name, code, specialization] {
+        const auto start = std::chrono::steady_clock::now();
+        makePipeline(context, *target, code, specialization);
+        context.notePipelineCreation(
+            {name, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(), false});
+    });
     return made;
 }
 
@@ -177,10 +192,12 @@ ComputePipeline::ComputePipeline(Context& context, const PipelineDesc& desc)
     const std::string key = pipelineKey(name_, layoutBindings_, pushConstantBytes_, desc.specialization);
     compiled_ = context.findPipeline(key);
     const bool reused = compiled_ != nullptr;
-    if (!reused) compiled_ = context.keepPipeline(key, compile(context, code, layoutBindings_, pushConstantBytes_,
-                                                                 desc.specialization));
-    context.notePipelineCreation(
-        {name_, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(), reused});
+    if (!reused)
+        compiled_ = context.keepPipeline(
+            key, compile(context, name_, code, layoutBindings_, pushConstantBytes_, desc.specialization));
+    else
+        context.notePipelineCreation(
+            {name_, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(), true});
 
     VkDevice device = context.device();
     VkDescriptorSetLayout setLayout = compiled_->setLayout;
@@ -282,12 +299,13 @@ void ComputePipeline::dispatchIndirect(VkCommandBuffer commands, VkBuffer groups
 }
 
 void ComputePipeline::bindForDispatch(VkCommandBuffer commands, const void* pushConstants) const {
-    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, compiled_->pipeline);
+    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, compiled_->handle());
     if (set_)
         vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, compiled_->layout, 0, 1, &set_, 0, nullptr);
     if (pushConstantBytes_) {
         if (!pushConstants) throw std::logic_error(name_ + ": push constants missing");
-        vkCmdPushConstants(commands, compiled_->layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushConstantBytes_, pushConstants);
+        vkCmdPushConstants(commands, compiled_->layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushConstantBytes_,
+                           pushConstants);
     }
 }
 

@@ -6,6 +6,7 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <future>
 #include <memory>
 #include <span>
 #include <string>
@@ -57,12 +58,25 @@ struct PipelineDesc {
 
 // What vkCreateComputePipelines made for one shader, layout and specialization: shared
 // by every ComputePipeline of the same key (Context::findPipeline), each with its own
-// descriptor set.
+// descriptor set. The layouts are made at once; the module and the pipeline — seconds on
+// lavapipe — on a worker (Context::makeInParallel), so that a Renderer's pipelines are
+// made side by side; handle() waits for it and rethrows what it threw.
 struct CompiledPipeline {
-    UniqueShaderModule module;
     UniqueDescriptorSetLayout setLayout;
     UniquePipelineLayout layout;
+    UniqueShaderModule module;
     UniquePipeline pipeline;
+    std::shared_future<void> made;
+    VkPipeline handle() const {
+        made.get();
+        return pipeline;
+    }
+    CompiledPipeline() = default;
+    CompiledPipeline(const CompiledPipeline&) = delete;
+    CompiledPipeline& operator=(const CompiledPipeline&) = delete;
+    ~CompiledPipeline() {
+        if (made.valid()) made.wait();  // the worker writes into this
+    }
 };
 
 class ComputePipeline {

@@ -1,9 +1,16 @@
 // Device listing and choice.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
+#include <future>
+#include <thread>
+#include <vector>
+
 #include "huygens/engine.hpp"
 #include "huygens/error.hpp"
 #include "support/gpu_test.hpp"
+#include "vk/context.hpp"
 #include "vk/workgroups.hpp"
 
 namespace huygens {
@@ -35,6 +42,30 @@ TEST_F(ContextTest, OutOfRangeDeviceIsAClearError) {
 TEST_F(ContextTest, TimestampsAreAvailable) {
     // Per-pass GPU times are part of the product; lavapipe and every desktop GPU have them.
     EXPECT_TRUE(context().timestampsSupported());
+}
+
+// Pipelines are made side by side (vk::Context::makeInParallel): never more at once than
+// there are cores, and an error in one reaches whoever waits for them.
+TEST_F(ContextTest, PipelineWorkRunsAtMostOnePerCoreAndReportsItsError) {
+    std::atomic<int> running = 0, most = 0;
+    std::vector<std::shared_future<void>> done;
+    for (int i = 0; i < 8; ++i)
+        done.push_back(context().makeInParallel([&] {
+            const int now = ++running;
+            for (int seen = most.load(); now > seen && !most.compare_exchange_weak(seen, now);) {
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            --running;
+        }));
+    context().finishPipelines();
+    for (const auto& d : done) EXPECT_EQ(d.wait_for(std::chrono::seconds(0)), std::future_status::ready);
+    EXPECT_GE(most.load(), 1);
+    EXPECT_LE(most.load(), int(std::max(1u, std::thread::hardware_concurrency())));
+
+    context().makeInParallel([] { throw DeviceError("pipeline creation failed (test)"); });
+    context().makeInParallel([] {});
+    EXPECT_THROW(context().finishPipelines(), DeviceError);
+    EXPECT_NO_THROW(context().finishPipelines()) << "each error is reported once";
 }
 
 }  // namespace
