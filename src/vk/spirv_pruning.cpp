@@ -4,6 +4,7 @@
 #include <unistd.h>
 #include <spirv-tools/optimizer.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -101,6 +102,17 @@ void writeModule(const std::filesystem::path& directory, const std::string& name
     if (error) std::filesystem::remove(temporary, error);
 }
 
+// Removes the least recently used modules beyond `keep`.
+void trimCache(const std::filesystem::path& directory, std::size_t keep) {
+    std::error_code error;
+    std::vector<std::pair<std::filesystem::file_time_type, std::filesystem::path>> modules;
+    for (const auto& entry : std::filesystem::directory_iterator(directory, error))
+        if (entry.path().extension() == ".spv") modules.emplace_back(entry.last_write_time(error), entry.path());
+    if (error || modules.size() <= keep) return;
+    std::sort(modules.begin(), modules.end());
+    for (std::size_t i = 0; i + keep < modules.size(); ++i) std::filesystem::remove(modules[i].second, error);
+}
+
 }  // namespace
 
 std::vector<std::uint32_t> prunedSpirv(std::span<const std::uint32_t> words,
@@ -122,12 +134,19 @@ std::vector<std::uint32_t> prunedSpirv(std::span<const std::uint32_t> words,
 
 std::vector<std::uint32_t> cachedPrunedSpirv(std::span<const std::uint32_t> words,
                                              std::span<const SpecializationConstant> constants,
-                                             const std::optional<std::filesystem::path>& directory) {
+                                             const std::optional<std::filesystem::path>& directory,
+                                             std::size_t maxModules) {
     if (!directory) return prunedSpirv(words, constants);
     const std::string name = cacheKey(words, constants);
-    if (auto kept = readModule(*directory / (name + ".spv"))) return *kept;
+    const std::filesystem::path file = *directory / (name + ".spv");
+    if (auto kept = readModule(file)) {
+        std::error_code error;
+        std::filesystem::last_write_time(file, std::filesystem::file_time_type::clock::now(), error);
+        return *kept;
+    }
     std::vector<std::uint32_t> pruned = prunedSpirv(words, constants);
     writeModule(*directory, name, pruned);
+    trimCache(*directory, maxModules);
     return pruned;
 }
 

@@ -25,10 +25,14 @@ std::vector<std::uint32_t> prunedSpirv(std::span<const std::uint32_t> words,
 
 // prunedSpirv through an on-disk cache (the optimizer costs a large kernel about half a
 // second): `directory`/<hash of words, constants and pass list>.spv, written atomically;
-// computed and not kept where the directory cannot be written.
+// computed and not kept where the directory cannot be written. A module read is marked
+// used; beyond `maxModules` the least recently used go (every build of the shaders
+// leaves its own).
+constexpr std::size_t kMaxPrunedModules = 256;
 std::vector<std::uint32_t> cachedPrunedSpirv(std::span<const std::uint32_t> words,
                                              std::span<const SpecializationConstant> constants,
-                                             const std::optional<std::filesystem::path>& directory);
+                                             const std::optional<std::filesystem::path>& directory,
+                                             std::size_t maxModules = kMaxPrunedModules);
 
 // Where pruned modules are kept: $HUYGENS_SHADER_CACHE_DIR, else
 // $XDG_CACHE_HOME/huygens/spirv, else $HOME/.cache/huygens/spirv; none where none is set.

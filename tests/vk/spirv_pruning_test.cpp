@@ -5,6 +5,7 @@
 
 #include <spirv-tools/libspirv.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -124,6 +125,24 @@ TEST_F(SpirvPruningCache, WorksWhereTheDirectoryCannotBeMade) {
     const auto whole = vk::embeddedSpirv("gbuffer");
     EXPECT_EQ(vk::cachedPrunedSpirv(whole, features(kAreaLightsOnly), file / "cache"),
               vk::prunedSpirv(whole, features(kAreaLightsOnly)));
+}
+
+TEST_F(SpirvPruningCache, KeepsTheMostRecentlyUsedModules) {
+    const auto whole = vk::embeddedSpirv("gbuffer");
+    const auto keep = [&](std::uint32_t mask) { vk::cachedPrunedSpirv(whole, features(mask), directory_, 2); };
+    keep(gpu::kSceneFeatureAreaLights);
+    keep(gpu::kSceneFeatureTextures);
+    keep(gpu::kSceneFeatureAreaLights);  // used again: now the newest
+    keep(gpu::kSceneFeatureNormalMaps);  // the third: the least recently used goes
+    ASSERT_EQ(files().size(), 2u);
+    // The area-light module is still there: asking for it again writes nothing new.
+    const auto before = files();
+    keep(gpu::kSceneFeatureAreaLights);
+    auto after = files();
+    std::sort(after.begin(), after.end());
+    auto expected = before;
+    std::sort(expected.begin(), expected.end());
+    EXPECT_EQ(after, expected);
 }
 
 }  // namespace
