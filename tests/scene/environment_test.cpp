@@ -14,19 +14,13 @@
 #include "huygens/scene.hpp"
 #include "scene/environment_table.hpp"
 #include "spectrum/spectrum.hpp"
+#include "support/scratch_directory.hpp"
 
 namespace huygens {
 namespace {
 
 class EnvironmentFileTest : public ::testing::Test {
 protected:
-    void SetUp() override {
-        dir_ = std::filesystem::temp_directory_path() /
-               ("huygens-env-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        std::filesystem::create_directories(dir_);
-    }
-    void TearDown() override { std::filesystem::remove_all(dir_); }
     std::filesystem::path path(const std::string& name) const { return dir_ / name; }
 
     // A w x h map whose texel (u, v) is (u, v, 1) / 8, written as Radiance HDR.
@@ -49,7 +43,7 @@ protected:
     }
 
 private:
-    std::filesystem::path dir_;
+    testing::ScratchDirectory dir_{"huygens-env"};
 };
 
 TEST_F(EnvironmentFileTest, HdrTexelsArriveInRowOrder) {

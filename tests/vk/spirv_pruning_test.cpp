@@ -12,6 +12,7 @@
 
 #include "shared/plt_layout.h"
 #include "shared/scene_features.h"
+#include "support/scratch_directory.hpp"
 #include "vk/spirv_pruning.hpp"
 
 namespace huygens {
@@ -77,22 +78,18 @@ TEST(SpirvPruning, KeepsTheCodeTheConstantsLeaveOn) {
     EXPECT_TRUE(hasFunction(disassembly(vk::prunedSpirv(whole, solve(1, gpu::kSceneFeaturesAll))), "traceMirror"));
 }
 
-class SpirvPruningCache : public testing::Test {
+class SpirvPruningCache : public ::testing::Test {
 protected:
-    void SetUp() override {
-        directory_ = std::filesystem::temp_directory_path() /
-                     ("huygens-spirv-cache-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
-                      ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        std::filesystem::remove_all(directory_);
-    }
-    void TearDown() override { std::filesystem::remove_all(directory_); }
+    // The cache makes its directory: start without one.
+    void SetUp() override { std::filesystem::remove_all(directory_); }
     std::vector<std::filesystem::path> files() const {
         std::vector<std::filesystem::path> found;
         if (std::filesystem::exists(directory_))
             for (const auto& entry : std::filesystem::directory_iterator(directory_)) found.push_back(entry.path());
         return found;
     }
-    std::filesystem::path directory_;
+    testing::ScratchDirectory scratch_{"huygens-spirv-cache"};
+    std::filesystem::path directory_ = scratch_ / "cache";
 };
 
 TEST_F(SpirvPruningCache, AnswersWithTheModuleItKept) {
