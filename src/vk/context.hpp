@@ -59,7 +59,9 @@ public:
     // driver that compiles at creation, what a start-up costs.
     struct PipelineCreation {
         std::string shader;
-        double milliseconds = 0.0;  // host wall time: interface check and vkCreateComputePipelines
+        // Host wall time: pruning, module and vkCreateComputePipelines, on a worker (a reused
+        // pipeline: the interface check).
+        double milliseconds = 0.0;
         bool reused = false;        // found among the pipelines made before (findPipeline)
     };
     void notePipelineCreation(PipelineCreation creation);
