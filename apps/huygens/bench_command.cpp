@@ -30,6 +30,7 @@ struct BenchArgs {
     bool gratingConnections = false;
     int soakFrames = 0;
     bool startup = false;
+    std::string startupMode = "plt";
     DeviceOptions device;
 };
 
@@ -78,9 +79,9 @@ int runBench(const BenchArgs& args) {
     }
     const auto engineStart = std::chrono::steady_clock::now();
     Engine engine(args.device.engineOptions());
-    const double engineSeconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - engineStart).count();
-    if (args.startup) benchStartup(engine, {args.scene, args.width, args.height, 1}, engineSeconds);
+    const double engineSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - engineStart).count();
+    if (args.startup)
+        benchStartup(engine, {args.scene, args.width, args.height, 1}, *parseMode(args.startupMode), engineSeconds);
     if (frames) benchFrames(engine, {args.scene, args.width, args.height, args.repeats});
     if (args.specialization) benchSpecialization(engine, {args.scene, args.width, args.height, args.repeats});
     if (args.gratingConnections) benchGratingConnections(engine, {args.scene, args.width, args.height, args.repeats});
@@ -104,8 +105,12 @@ Command addBenchCommand(CLI::App& app) {
     cmd->add_flag("--grating-connections", args->gratingConnections,
                   "plt frame of the scene (default: the default scene) with and without the grating connections");
     cmd->add_flag("--startup", args->startup,
-                  "Start-up of a plt render of the scene (default: the default scene): engine, scene load, each "
+                  "Start-up of a render of the scene (default: the default scene; plt unless --startup-mode): "
+                  "engine, scene load, each "
                   "pipeline, first frame (host wall time; use a small --width/--height)");
+    cmd->add_option("--startup-mode", args->startupMode, "Mode of the --startup render")
+        ->check(CLI::IsMember({"preview", "plt", "temporal", "spatiotemporal"}))
+        ->capture_default_str();
     cmd->add_flag("--tiles", args->tiles, "G-buffer time with scan-order vs interleaved workgroup tiles");
     cmd->add_option("--soak", args->soakFrames,
                     "Soak: this many spatiotemporal frames of the scene with the camera orbiting; reports NaN/Inf "

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "huygens/engine.hpp"
+#include "huygens/renderer.hpp"
 
 namespace huygens::cli {
 
@@ -20,8 +21,9 @@ void benchFrames(Engine& engine, const FrameBenchArgs& args);
 // status 4 if any frame had a non-finite pixel or an invalid beam.
 int benchSoak(Engine& engine, const FrameBenchArgs& args, int frames);
 // `--startup` (startup_bench.cpp): the host time of the engine (made by the caller, in
-// engineSeconds), the scene's load, the Renderer and each pipeline, and the first plt frame.
-void benchStartup(Engine& engine, const FrameBenchArgs& args, double engineSeconds);
+// engineSeconds), the scene's load, the Renderer and each pipeline, and the first frame
+// of a render in `mode` (1 spp).
+void benchStartup(Engine& engine, const FrameBenchArgs& args, Mode mode, double engineSeconds);
 // plt 1 spp with pipelines specialized for the scene's features vs with every feature
 // (RenderOptions::specializeShaders), per pass group and the ratio.
 void benchSpecialization(Engine& engine, const FrameBenchArgs& args);

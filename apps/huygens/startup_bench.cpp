@@ -13,7 +13,7 @@
 
 namespace huygens::cli {
 
-void benchStartup(Engine& engine, const FrameBenchArgs& args, double engineSeconds) {
+void benchStartup(Engine& engine, const FrameBenchArgs& args, Mode mode, double engineSeconds) {
     using Clock = std::chrono::steady_clock;
     const auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
     const auto loadStart = Clock::now();
@@ -22,14 +22,14 @@ void benchStartup(Engine& engine, const FrameBenchArgs& args, double engineSecon
     RenderOptions options;
     options.width = args.width;
     options.height = args.height;
-    options.mode = Mode::Plt;
+    options.mode = mode;
     Renderer renderer(engine, scene, options);
     const StartupStatistics& startup = renderer.startupStatistics();
     const auto frameStart = Clock::now();
     renderer.renderFrame();
     const double frameSeconds = since(frameStart);
-    std::printf("start-up: %s, plt 1 spp %dx%d, device %s (host wall time)\n", scene.name.c_str(), args.width,
-                args.height, engine.device().name.c_str());
+    std::printf("start-up: %s, %s 1 spp %dx%d, device %s (host wall time)\n", scene.name.c_str(), modeName(mode),
+                args.width, args.height, engine.device().name.c_str());
     std::printf("  %-34s %10.3f s\n", "engine (instance, device)", engineSeconds);
     std::printf("  %-34s %10.3f s\n", "scene load", loadSeconds);
     std::printf("  %-34s %10.3f s\n", "renderer", startup.seconds);

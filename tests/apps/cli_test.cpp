@@ -126,6 +126,20 @@ TEST(Cli, StartupBenchmarkNamesEachPipeline) {
         EXPECT_NE(r.output.find(line), std::string::npos) << line << " missing in:\n" << r.output;
 }
 
+// `--startup-mode spatiotemporal`: the resampling passes' pipelines are made, side by side
+// with the solve, and named; an unknown mode is refused.
+TEST(Cli, StartupBenchmarkOfAResamplingMode) {
+    const Result r =
+        run("bench --startup builtin:cornell-box --startup-mode spatiotemporal --width 8 --height 8 --validation");
+    EXPECT_EQ(r.status, 0) << r.output;
+    for (const char* line : {"spatiotemporal 1 spp", "pipeline solve", "pipeline temporal", "pipeline spatial",
+                             "pipeline final", "total"})
+        EXPECT_NE(r.output.find(line), std::string::npos) << line << " missing in:\n" << r.output;
+    const Result bad = run("bench --startup --startup-mode sideways");
+    EXPECT_NE(bad.status, 0);
+    EXPECT_NE(bad.output.find("--startup-mode"), std::string::npos) << bad.output;
+}
+
 // `huygens bench SCENE` prints the paper's Table 1: a row per run and pass group, the
 // buffers, and the ratios, for pairwise MIS and for 1/Z.
 TEST(Cli, FrameBenchmarkPrintsTheRatios) {
