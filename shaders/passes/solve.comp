@@ -338,8 +338,9 @@ float emitterLightPdf(uint i) {
 // where i has non-delta lobes. The host gives no planes to resampling frames (plt only:
 // docs/resampling.md "Grating connections").
 bool gratingConnectionFrom(uint i) {
-    return tile.gratingPlanes > 0u && hasAreaLights() && i < kGratingConnectionVertices &&
-           hasNonDeltaLobe(pathVertex(i).material);
+    if (tile.gratingPlanes == 0u || !hasAreaLights() || i >= kGratingConnectionVertices) return false;
+    PltMaterial m = pathVertex(i).material;  // once: the predicate is a macro
+    return hasNonDeltaLobe(m);
 }
 #define connectsAt(i) (sceneHas(kSceneFeatureGrating) && gratingConnectionFrom(i))
 
