@@ -1,6 +1,6 @@
 // A PLT beam (docs/physics.md "The beam"): per wavelength a Stokes vector, one polarization
 // frame and one Gaussian-Schell coherence state shared by its wavelengths. Beams are
-// never summed before the detector.
+// never merged on their way; the detector adds a path's beams (lib/detector.glsl).
 //
 // Frame conventions meet here: Stokes vectors and Fresnel Mueller matrices use the beam
 // tangent (S1 > 0 along it; at an interface the tangent is p = s × k, lib/fresnel.glsl),

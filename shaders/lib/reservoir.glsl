@@ -238,7 +238,7 @@ vec3 measureFromReceiver(Beam beam, WavelengthSample wl, bool heroOnly, bool sca
     if (scatter) materialApplyScatter(beam, rc.bsdf, rc.normal, rc.toCamera, wl.lambda_nm, 1.0, base);
     propagateToEye(beam, rc.position, view, wl.lambda_nm);
     bool valid;
-    vec3 rgb = measureBeam(beam, wl, heroOnly, cameraRight, tile, valid);
+    vec3 rgb = measureBeam(beam, spectralResponse(wl), heroOnly, cameraRight, tile, valid);
     if (!valid) ++invalid;
     return rgb;
 }

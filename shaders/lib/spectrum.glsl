@@ -111,16 +111,39 @@ vec3 wavelengthToRgbWeight(float lambda_nm) {
     return xyzToLinearRec709(cieXyzFit(lambda_nm)) / kLuminanceNorm_nm;
 }
 
+// A wavelength sample with the colour-matching weights of its wavelengths evaluated:
+// the fit's exponentials are most of a measurement, and a pass that measures many beams
+// at the same wavelengths (the solve's light events of a path) evaluates them once.
+struct SpectralResponse {
+    WavelengthSample wavelengths;
+    mat4x3 rgbWeight;  // column i: wavelengthToRgbWeight(λi)
+};
+
+SpectralResponse spectralResponse(WavelengthSample s) {
+    SpectralResponse r;
+    r.wavelengths = s;
+    for (uint i = 0u; i < 4u; ++i) r.rgbWeight[i] = wavelengthToRgbWeight(s.lambda_nm[i]);
+    return r;
+}
+
+// The same wavelengths after a dispersive lobe (collapseToHero).
+SpectralResponse heroOnlyResponse(SpectralResponse r) {
+    r.wavelengths = collapseToHero(r.wavelengths);
+    return r;
+}
+
 // RGB of one path sample: value[i] is lane i's contribution divided by every pdf that is
 // not in s.pdf[i]. RGB = Σ_live w_i · value_i · w(λi) / p_i = Σ_live value_i w(λi) / Σ_j p_j.
-vec3 spectrumToRgb(WavelengthSample s, vec4 value) {
+vec3 responseToRgb(SpectralResponse r, vec4 value) {
+    WavelengthSample s = r.wavelengths;
     vec3 rgb = vec3(0.0);
     for (uint i = 0u; i < kWavelengthsPerPath; ++i) {
         if (!wavelengthAlive(s, i)) continue;
-        rgb += spectralMisWeight(s, i) * value[i] / s.pdf[i] * wavelengthToRgbWeight(s.lambda_nm[i]);
+        rgb += spectralMisWeight(s, i) * value[i] / s.pdf[i] * r.rgbWeight[i];
     }
     return rgb;
 }
+vec3 spectrumToRgb(WavelengthSample s, vec4 value) { return responseToRgb(spectralResponse(s), value); }
 
 // ---- white illuminant -----------------------------------------------------------------
 

@@ -2,8 +2,9 @@
 // PLT solve pass (forward): for each path recorded by the sample pass, beams are sourced
 // at the lights — next-event estimation at every vertex and the emitters the path hit,
 // with MIS between the two — and carried vertex by vertex to the detector with the
-// materials' Mueller operators. Beams are measured one by one at the detector (never
-// summed before it): S0 per wavelength → spectral MIS → linear Rec.709.
+// materials' Mueller operators. At the detector a path's beams are summed in the camera's
+// frame and measured once: S0 per wavelength → spectral MIS → linear Rec.709
+// (lib/detector.glsl).
 // With tile.resample the carry stops before the non-delta scatter at the visible point x1:
 // the beams arriving there become this frame's reservoir candidates (docs/resampling.md),
 // and only what goes through x1's delta lobes is measured here — or, where x1 is a
@@ -42,6 +43,7 @@ layout(constant_id = kSolveResamplingConstantId) const uint kResamplingPipeline 
 
 uint slotBase;
 WavelengthSample wavelengths;
+SpectralResponse response;  // the wavelengths' measurement, for every beam of the path
 float sampleWavelengthsU;  // the uniform the wavelengths came from (stored with samples)
 
 // Everything the carry needs of each recorded vertex, read once: on lavapipe buffer loads
@@ -98,13 +100,6 @@ void loadPath(uint count) {
         d.surface = p;
         setPathVertex(i, d);
     }
-}
-
-vec3 measure(Beam beam, bool heroOnly) {
-    bool valid;
-    vec3 rgb = measureBeam(beam, wavelengths, heroOnly, frame.worldFromCamera[0].xyz, tile, valid);
-    if (!valid) atomicAdd(stats.invalidBeams, 1u);
-    return rgb;
 }
 
 // The glass whose inside the segment between vertex `near` and the next one, `far`, runs
@@ -502,7 +497,8 @@ bool splitsAt(uint i, uint count) {
 // interface part to `interfacePart`.
 vec3 solvePaths(uint first, uint lastScatter, uint receiver, uint count, bool split, inout RandomStream rng,
                 inout Reservoir r, inout Reservoir interfacePart) {
-    vec3 rgb = vec3(0.0);
+    DetectorSum detector = emptyDetectorSum();
+    uint invalid = 0u;
     for (uint event = 3u * first; event < 3u * count; ++event) {
         uint i = event / 3u;
         uint kind = event % 3u;  // 0: NEE, 1: emitter hit, 2: grating connection
@@ -515,7 +511,7 @@ vec3 solvePaths(uint first, uint lastScatter, uint receiver, uint count, bool sp
         Beam basePart;
         carry(beam, i, lastScatter, kind != 1u, heroOnly, split, basePart);
         if (lastScatter == 0u) {
-            rgb += measure(beam, heroOnly);
+            if (!addToDetector(detector, beam, heroOnly, frame.worldFromCamera[0].xyz)) ++invalid;
         } else if (split) {
             // A part that is dark (a delta lobe at x2 has no base) takes no beam slot.
             if (any(greaterThan(beamIntensity(basePart), vec4(0.0))))
@@ -526,7 +522,8 @@ vec3 solvePaths(uint first, uint lastScatter, uint receiver, uint count, bool sp
             addStoredBeam(r, beam, heroOnly, resampling.beamsPerPixel);
         }
     }
-    return rgb;
+    if (invalid > 0u) atomicAdd(stats.invalidBeams, invalid);
+    return detectorRgb(detector, response, tile);
 }
 
 // ---- resampling: the candidate reservoirs of x1 ------------------------------------------
@@ -649,6 +646,7 @@ void main() {
     RandomStream pathRng = pathStream(pixel, tile.sampleIndex, frame.seed);
     sampleWavelengthsU = nextRandom(pathRng);
     wavelengths = sampleWavelengths(sampleWavelengthsU);
+    response = spectralResponse(wavelengths);
     RandomStream rng = lightStream(pixel, tile.sampleIndex, frame.seed);
 
     // Emission of x1 itself, seen directly (from its front), at kEmissionSpectra wavelength sets.

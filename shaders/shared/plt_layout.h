@@ -39,6 +39,9 @@ HD_CONST(uint, kSolveSceneBinding, 7u);
 // solve.comp's specialization constant: 1 builds the resampling variant (stores
 // candidate reservoirs), 0 the plt-only one.
 HD_CONST(uint, kSolveResamplingConstantId, 0u);
+// The passes that measure at the detector (solve, final): 1 when RenderOptions::polarizer
+// is set (lib/detector.glsl).
+HD_CONST(uint, kDetectorPolarizerConstantId, 12u);
 
 // Lobe kinds a vertex's outgoing direction was sampled from.
 HD_CONST(uint, kLobeDiffuse, 0u);

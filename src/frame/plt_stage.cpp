@@ -19,7 +19,7 @@ PltStage::PltStage(const FrameInputs& in, const vk::Buffer& radiance, const vk::
       counts_(in.context, "plt path vertex counts", tilePixels(in) * sizeof(std::uint32_t)),
       sample_(in.context, &in.frame, &in.gbuffer, {&vertices_, &counts_}, &in.stats, in.scene),
       solve_(in.context, &in.frame, &in.gbuffer, {&vertices_, &counts_}, &in.stats, &radiance, &resampleConstants,
-             in.scene, beamStorage) {}
+             in.scene, beamStorage, in.options.polarizer.has_value()) {}
 
 void PltStage::record(const passes::RecordContext& rc, gpu::TilePush tile) const {
     const auto side = std::uint32_t(options_.tileSize);

@@ -36,7 +36,8 @@ struct PairBytes {
 };
 PairBytes pairBytes(BeamStorage storage, std::size_t pixels, std::size_t K) {
     if (storage == BeamStorage::Full)
-        return {pixels * gpu::kReservoirLayers * sizeof(gpu::ReservoirHeader), pixels * (K + 1) * sizeof(gpu::StoredBeam)};
+        return {pixels * gpu::kReservoirLayers * sizeof(gpu::ReservoirHeader),
+                pixels * (K + 1) * sizeof(gpu::StoredBeam)};
     // One receiver per pixel, a header per layer, K beams (light samples' beams are rebuilt).
     return {pixels * (sizeof(gpu::CompactReceiver) + gpu::kReservoirLayers * sizeof(gpu::CompactHeader)),
             pixels * K * sizeof(gpu::CompactBeam)};
@@ -69,8 +70,8 @@ public:
           plt_(in, radiance_, constants_, beamStorageConstant(in.options.resampling.beamStorage)) {
         // Two buffer pairs, current and history, whose roles swap; both layers
         // (shared/resample_layout.h): direct (one beam) and indirect (K beams).
-        const PairBytes bytes = pairBytes(options_.resampling.beamStorage, in.pixelCount,
-                                          std::size_t(options_.resampling.beamsPerPixel));
+        const PairBytes bytes =
+            pairBytes(options_.resampling.beamStorage, in.pixelCount, std::size_t(options_.resampling.beamsPerPixel));
         for (int i = 0; i < 2; ++i) {
             const std::string name = "reservoirs " + std::string(i == 0 ? "A" : "B");
             headers_[i] = vk::Buffer(in.context, name + " headers", bytes.headers);
@@ -90,8 +91,7 @@ public:
                 spatialPass_[layer] = std::make_unique<passes::ResamplePass>(
                     in.context, "spatial", shared, std::vector<vk::Binding>{}, gpu::kSpatialSceneBinding, in.scene,
                     std::vector<vk::SpecializationConstant>{
-                        {gpu::kSpatialBiasConstantId, biasConstant(options_.resampling.bias)}, storage,
-                        layerConstant});
+                        {gpu::kSpatialBiasConstantId, biasConstant(options_.resampling.bias)}, storage, layerConstant});
         }
         // The final pass: every pixel but mirror pixels, and, where the scene can have
         // them, a pipeline of their own over the tiles that hold them.
@@ -100,7 +100,10 @@ public:
             final_[pixels] = std::make_unique<passes::ResamplePass>(
                 in.context, "final", shared, std::vector<vk::Binding>{{gpu::kFinalRadianceBinding, &radiance_}},
                 gpu::kFinalSceneBinding, in.scene,
-                std::vector<vk::SpecializationConstant>{storage, {gpu::kFinalPixelsConstantId, pixels}});
+                std::vector<vk::SpecializationConstant>{
+                    storage,
+                    {gpu::kFinalPixelsConstantId, pixels},
+                    passes::detectorSpecialization(in.options.polarizer.has_value())});
         }
     }
 
@@ -158,7 +161,8 @@ public:
         // Temporal and spatial reuse work on one layer at a time, every temporal pass
         // first: spatial writes into the history's buffer, whose receivers (compact
         // storage) both layers' temporal passes read.
-        for (std::uint32_t layer = 0; layer < gpu::kReservoirLayers; ++layer) temporal_[layer]->record(rc, dispatch, tile);
+        for (std::uint32_t layer = 0; layer < gpu::kReservoirLayers; ++layer)
+            temporal_[layer]->record(rc, dispatch, tile);
         vk::computeBarrier(rc.commands);
         if (spatial_)
             for (std::uint32_t layer = 0; layer < gpu::kReservoirLayers; ++layer)
@@ -177,7 +181,8 @@ public:
     }
 
     void listBuffers(std::vector<BufferInfo>& list) const override {
-        for (const vk::Buffer* b : {&radiance_, &constants_, &mirrors_, &mirrorTiles_}) list.push_back({b->name(), b->size()});
+        for (const vk::Buffer* b : {&radiance_, &constants_, &mirrors_, &mirrorTiles_})
+            list.push_back({b->name(), b->size()});
         plt_.listBuffers(list);
         for (const vk::Buffer* b : {&headers_[0], &beams_[0], &headers_[1], &beams_[1]})
             list.push_back({b->name(), b->size()});
@@ -205,7 +210,8 @@ private:
     vk::Buffer constants_;
     PltStage plt_;
     vk::Buffer headers_[2], beams_[2];
-    std::unique_ptr<passes::ResamplePass> temporal_[gpu::kReservoirLayers], spatialPass_[gpu::kReservoirLayers], final_[gpu::kFinalPixelKinds];
+    std::unique_ptr<passes::ResamplePass> temporal_[gpu::kReservoirLayers], spatialPass_[gpu::kReservoirLayers],
+        final_[gpu::kFinalPixelKinds];
     int current_ = 0;
     bool historyValid_ = false;
 };

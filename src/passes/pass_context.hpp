@@ -16,6 +16,10 @@ struct RecordContext {
     vk::PassTimer* timer = nullptr;
 };
 
+// The detector's specialization of the passes that measure there (solve, final): whether
+// RenderOptions::polarizer is set (lib/detector.glsl).
+vk::SpecializationConstant detectorSpecialization(bool polarizer);
+
 // Times a dispatch under the pass's name when a timer is given.
 template <typename Record>
 void timed(const RecordContext& rc, const char* pass, Record&& record) {

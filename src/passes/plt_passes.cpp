@@ -31,15 +31,17 @@ void SamplePass::record(const RecordContext& rc, const gpu::TilePush& tile) cons
 }
 
 namespace {
-std::vector<vk::SpecializationConstant> solveSpecialization(std::optional<std::uint32_t> beamStorage) {
-    if (!beamStorage) return {{gpu::kSolveResamplingConstantId, 0u}};
-    return {{gpu::kSolveResamplingConstantId, 1u}, {gpu::kBeamStorageConstantId, *beamStorage}};
+std::vector<vk::SpecializationConstant> solveSpecialization(std::optional<std::uint32_t> beamStorage, bool polarizer) {
+    if (!beamStorage) return {{gpu::kSolveResamplingConstantId, 0u}, detectorSpecialization(polarizer)};
+    return {{gpu::kSolveResamplingConstantId, 1u},
+            {gpu::kBeamStorageConstantId, *beamStorage},
+            detectorSpecialization(polarizer)};
 }
 }  // namespace
 
 SolvePass::SolvePass(vk::Context& context, const vk::Buffer* frame, const vk::Buffer* gbuffer, const PathBuffers& paths,
                      const vk::Buffer* stats, const vk::Buffer* radiance, const vk::Buffer* resampleConstants,
-                     const GpuScene& scene, std::optional<std::uint32_t> beamStorage)
+                     const GpuScene& scene, std::optional<std::uint32_t> beamStorage, bool polarizer)
     : pipeline_(scenePipeline(context, "solve", sizeof(gpu::TilePush),
                               {{gpu::kSolveFrameBinding, frame},
                                {gpu::kSolveGBufferBinding, gbuffer},
@@ -48,7 +50,7 @@ SolvePass::SolvePass(vk::Context& context, const vk::Buffer* frame, const vk::Bu
                                {gpu::kSolveStatsBinding, stats},
                                {gpu::kSolveRadianceBinding, radiance},
                                {gpu::kSolveResampleBinding, resampleConstants}},
-                              gpu::kSolveSceneBinding, scene, solveSpecialization(beamStorage))) {}
+                              gpu::kSolveSceneBinding, scene, solveSpecialization(beamStorage, polarizer))) {}
 
 void SolvePass::record(const RecordContext& rc, const gpu::TilePush& tile) const {
     timed(rc, "solve", [&] { pipeline_.dispatch(rc.commands, tileWorkgroups(tile), 1, 1, &tile); });

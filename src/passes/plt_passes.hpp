@@ -41,10 +41,11 @@ public:
     // TilePush.resample is set; bound in every mode). beamStorage: the reservoirs' layout
     // (kBeamStorageFull or kBeamStorageCompact); none builds the plt-only variant:
     // lavapipe runs both sides of every branch, so leaving the reservoir code out makes
-    // the pass faster (docs/performance.md "Branches on lavapipe").
+    // the pass faster (docs/performance.md "Branches on lavapipe"). polarizer: whether one
+    // is in front of the detector (detectorSpecialization).
     SolvePass(vk::Context& context, const vk::Buffer* frame, const vk::Buffer* gbuffer, const PathBuffers& paths,
               const vk::Buffer* stats, const vk::Buffer* radiance, const vk::Buffer* resampleConstants,
-              const GpuScene& scene, std::optional<std::uint32_t> beamStorage);
+              const GpuScene& scene, std::optional<std::uint32_t> beamStorage, bool polarizer);
     void record(const RecordContext& rc, const gpu::TilePush& tile) const;
 
 private:
