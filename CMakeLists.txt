@@ -71,12 +71,15 @@ huygens_add_shaders(huygens_test_shaders MODE REGISTER
 set(HUYGENS_SPIRV_FILES ${huygens_shaders_SPIRV_FILES} ${huygens_test_shaders_SPIRV_FILES})
 
 # ---- the spectral colour code, and the uplift table fitted with it at build time -------
-add_library(huygens_spectrum OBJECT src/spectrum/spectrum.cpp src/spectrum/uplift_table.cpp)
+add_library(huygens_spectrum OBJECT src/spectrum/spectrum.cpp src/spectrum/emission_rgb.cpp src/spectrum/uplift_table.cpp)
 target_include_directories(huygens_spectrum PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 target_link_libraries(huygens_spectrum PRIVATE glm::glm)
 set_target_properties(huygens_spectrum PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
                       VISIBILITY_INLINES_HIDDEN ON)
 target_compile_options(huygens_spectrum PRIVATE -Wall -Wextra)
+# spectrum::emissionRgb runs per environment texel: nothing there reads errno or traps, and
+# without them its loop vectorizes.
+set_source_files_properties(src/spectrum/emission_rgb.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 
 add_executable(huygens_uplift_table tools/uplift-table/main.cpp $<TARGET_OBJECTS:huygens_spectrum>)
 target_include_directories(huygens_uplift_table PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/shaders)

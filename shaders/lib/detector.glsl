@@ -65,6 +65,14 @@ vec3 detectorRgb(DetectorSum sum, SpectralResponse response, TilePush tile) {
     return !any(isnan(rgb)) && !any(isinf(rgb)) ? rgb : vec3(0.0);
 }
 
+// The share of unpolarized light the detector reads: 1, or the polarizer's M00. With it a
+// source seen directly is measured as its spectrum's RGB (spectrum::emissionRgb) × this,
+// the mean of what its beams would measure, without their colour noise.
+float unpolarizedDetectorGain(TilePush tile) {
+    if (kDetectorPolarizer == 0u || tile.polarizer == 0u) return 1.0;
+    return muellerLinearPolarizer(tile.polarizerAngle_rad, tile.polarizerStrength)[0][0];
+}
+
 // One beam alone (valid = false, black, for a NaN or Inf beam).
 vec3 measureBeam(Beam beam, SpectralResponse response, bool heroOnly, vec3 cameraRight, TilePush tile,
                  out bool valid) {

@@ -36,6 +36,10 @@ uint environmentTexelAt(vec3 d) {
 // emissionSpectrum takes it.
 vec4 environmentEmission(vec3 d) { return environmentTexels[environmentTexelAt(d)].emission; }
 
+// That radiance's RGB (spectrum::emissionRgb on the host): what the camera sees of it
+// along d, without colour noise.
+vec3 environmentRgb(vec3 d) { return environmentTexels[environmentTexelAt(d)].rgb; }
+
 // Solid-angle pdf of sampleEnvironment having drawn the direction d.
 float environmentPdf(vec3 d) {
     float sinTheta = sqrt(max(1.0 - d.y * d.y, 0.0));

@@ -588,16 +588,24 @@ Reservoir pickPart(Reservoir base, Reservoir interfacePart, inout RandomStream r
 }
 
 // The environment where the camera ray left the scene (the g-buffer keeps its direction),
-// seen directly at kEmissionSpectra wavelength sets.
-vec3 environmentSeen(uvec2 pixel, uint pixelIndex) {
-    vec3 toLight = octDecode(gbuffer[pixelIndex].barycentrics);
-    RandomStream pathRng = pathStream(pixel, tile.sampleIndex, frame.seed);
-    Receiver camera;
-    camera.position = frame.worldFromCamera[3].xyz;  // the sky is as far from every eye
+// seen directly: its texel's RGB.
+vec3 environmentSeen(uint pixelIndex) {
+    return environmentRgb(octDecode(gbuffer[pixelIndex].barycentrics)) * unpolarizedDetectorGain(tile);
+}
+
+// x1's own emission toward the camera (from its front): an untextured emitter's
+// spectrum's RGB; a textured one's spectrum, uplifted here per texel, measured at
+// kEmissionSpectra wavelength sets.
+vec3 emissionAtX1(Receiver rc) {
+    SurfacePoint x1 = path[0].surface;
+    uint material = x1.material;
+    if (path[0].material.emission.w <= 0.0 || dot(x1.geometricNormal, rc.toCamera) <= 0.0) return vec3(0.0);
+    if (!hasEmissiveTexture(material)) return materialSpectra[material].emissionRgb * unpolarizedDetectorGain(tile);
     uint invalid = 0u;
-    vec3 rgb = measureSourceSets(environmentEmission(toLight), 1.0, -toLight, environmentCoherence(environmentPdf(toLight)),
-                                 false, kEmissionSpectra, camera, nextRandom(pathRng), straightView(camera.position),
-                                 frame.worldFromCamera[0].xyz, tile, invalid);
+    vec3 rgb = measureSourceSets(path[0].material.emission, 1.0, rc.toCamera,
+                                 coherenceFromAreaSource(triangleArea(x1.triangle)), false, kEmissionSpectra, rc,
+                                 sampleWavelengthsU, straightView(cameraPosition()), frame.worldFromCamera[0].xyz, tile,
+                                 invalid);
     if (invalid > 0u) atomicAdd(stats.invalidBeams, invalid);
     return rgb;
 }
@@ -634,7 +642,7 @@ void main() {
     uint count = min(vertexCounts[slot], kPathSlots);
     bool resample = kResamplingPipeline != 0u && tile.resample != 0u;
     if (count == 0u) {
-        radiance[pixelIndex] = vec4(hasEnvironment() ? environmentSeen(pixel, pixelIndex) : vec3(0.0), 0.0);
+        radiance[pixelIndex] = vec4(hasEnvironment() ? environmentSeen(pixelIndex) : vec3(0.0), 0.0);
         if (resample) {
             storeEmpty(pixelIndex);
             storeMirrorTexel(resampling, pixelIndex, MirrorTexel(kInvalidIndex, 0u));
@@ -649,18 +657,8 @@ void main() {
     response = spectralResponse(wavelengths);
     RandomStream rng = lightStream(pixel, tile.sampleIndex, frame.seed);
 
-    // Emission of x1 itself, seen directly (from its front), at kEmissionSpectra wavelength sets.
-    SurfacePoint x1 = path[0].surface;
     Receiver rc = pathReceiver();
-    vec3 rgb = vec3(0.0);
-    if (path[0].material.emission.w > 0.0 && dot(x1.geometricNormal, rc.toCamera) > 0.0) {
-        uint invalid = 0u;
-        rgb = measureSourceSets(path[0].material.emission, 1.0, rc.toCamera,
-                                coherenceFromAreaSource(triangleArea(x1.triangle)), false, kEmissionSpectra, rc,
-                                sampleWavelengthsU, straightView(cameraPosition()), frame.worldFromCamera[0].xyz, tile,
-                                invalid);
-        if (invalid > 0u) atomicAdd(stats.invalidBeams, invalid);
-    }
+    vec3 rgb = emissionAtX1(rc);
     // plt: every path is measured here, NEE at x1 by directLightAtX1. Resampling, where
     // x1 has non-delta lobes: NEE at x1 is the direct candidate; the BSDF path is the
     // indirect candidate when x1 sampled a non-delta lobe, and is measured here through

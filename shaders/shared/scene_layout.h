@@ -151,8 +151,11 @@ struct GpuMaterialSpectrum {
     vec4 emission;       // emission's coefficients (xyz) and scale (w); w = 0: not emissive
     vec3 attenuation;    // attenuation colour's sigmoid-polynomial coefficients
     uint pad0;
+    vec3 emissionRgb;    // spectrum::emissionRgb(emission): the emission seen directly
+    uint pad1;
 };
-HD_CHECK_SIZE(GpuMaterialSpectrum, 48);
+HD_CHECK_SIZE(GpuMaterialSpectrum, 64);
+HD_CHECK_OFFSET(GpuMaterialSpectrum, emissionRgb, 48);
 
 // Textures are packed by hand into one texel buffer (lavapipe has no descriptor
 // indexing): RGBA8 texels, one uint each, rows top to bottom.
@@ -217,15 +220,17 @@ struct GpuEnvironmentInfo {
 HD_CHECK_SIZE(GpuEnvironmentInfo, 32);
 
 // One texel: its radiance as lib/spectrum.glsl emissionSpectrum takes it (× intensity),
-// and its slot of the alias table that picks texels ∝ luminance × sin θ: 32 bytes.
+// that spectrum's RGB (what the camera sees of it directly), and its slot of the alias
+// table that picks texels ∝ luminance × sin θ: 40 bytes.
 struct GpuEnvironmentTexel {
     vec4 emission;      // sigmoid coefficients (xyz), scale (w)
+    vec3 rgb;           // spectrum::emissionRgb(emission)
     float probability;  // of keeping this slot
     uint alias;         // slot taken otherwise
     float pdf;          // probability of choosing this texel
-    uint pad;
 };
-HD_CHECK_SIZE(GpuEnvironmentTexel, 32);
+HD_CHECK_SIZE(GpuEnvironmentTexel, 40);
+HD_CHECK_OFFSET(GpuEnvironmentTexel, probability, 28);
 
 HD_END_NAMESPACE
 #endif

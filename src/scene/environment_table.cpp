@@ -3,12 +3,30 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <thread>
+#include <vector>
 
 #include "scene/alias_table.hpp"
 #include "spectrum/spectrum.hpp"
 #include "spectrum/uplift_table.hpp"
 
 namespace huygens {
+namespace {
+
+// Each texel's spectrum's RGB (what the camera sees of it directly): ~100 sigmoids a
+// texel, so the map is split among the cores.
+void setSeenRgb(std::vector<gpu::GpuEnvironmentTexel>& texels) {
+    const std::size_t workers = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 16);
+    const std::size_t chunk = (texels.size() + workers - 1) / workers;
+    std::vector<std::thread> threads;
+    for (std::size_t first = 0; first < texels.size(); first += chunk)
+        threads.emplace_back([&texels, first, last = std::min(first + chunk, texels.size())] {
+            for (std::size_t i = first; i < last; ++i) texels[i].rgb = spectrum::emissionRgb(texels[i].emission);
+        });
+    for (std::thread& t : threads) t.join();
+}
+
+}  // namespace
 
 PackedEnvironment packEnvironment(const Environment* environment) {
     PackedEnvironment packed;
@@ -34,6 +52,7 @@ PackedEnvironment packEnvironment(const Environment* environment) {
         weights[i] = spectrum::rgbLuminance(glm::dvec3(rgb)) * std::sin(std::numbers::pi * v);
         total += weights[i];
     }
+    setSeenRgb(packed.texels);
     if (!(total > 0.0)) return packed;  // black: texelCount 0, nothing to sample or see
     const std::vector<AliasSlot> alias = buildAliasTable(weights, total);
     for (std::size_t i = 0; i < count; ++i) {

@@ -109,6 +109,7 @@ gpu::GpuMaterialSpectrum packSpectrum(const Material& m) {
     g.reflectance = spectrum::fitReflectance(base).coefficients;
     g.baseLuminance = float(spectrum::rgbLuminance(base));
     if (m.isEmissive()) g.emission = spectrum::fitEmission(glm::dvec3(m.emission())).coefficientsScale;
+    g.emissionRgb = spectrum::emissionRgb(g.emission);
     if (m.volume.absorbs())
         g.attenuation =
             spectrum::fitReflectance(glm::clamp(glm::dvec3(m.volume.attenuationColor), 0.0, 1.0)).coefficients;

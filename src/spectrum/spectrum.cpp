@@ -14,6 +14,17 @@ double piecewiseGaussian(double lambda_nm, double mu_nm, double sigmaLeft_nm, do
     return std::exp(-0.5 * t * t);
 }
 
+// Wyman, Sloan & Shirley 2013, "Simple Analytic Approximations to the CIE XYZ Color
+// Matching Functions", JCGT 2(2), eq. 2 (the multi-lobe fit): x̄, ȳ, z̄ are sums of these.
+struct ColourMatchingLobe {
+    int component;  // 0: x̄, 1: ȳ, 2: z̄
+    double amplitude, mu_nm, sigmaLeft_nm, sigmaRight_nm;
+};
+constexpr ColourMatchingLobe kColourMatchingLobes[] = {{0, 1.056, 599.8, 37.9, 31.0},  {0, 0.362, 442.0, 16.0, 26.7},
+                                                       {0, -0.065, 501.1, 20.4, 26.2}, {1, 0.821, 568.8, 46.9, 40.5},
+                                                       {1, 0.286, 530.9, 16.3, 31.1},  {2, 1.217, 437.0, 11.8, 36.0},
+                                                       {2, 0.681, 459.0, 26.0, 13.8}};
+
 // CIE D65 relative spectral power, 380–720 nm every 10 nm (CIE 15:2004, table T.1).
 constexpr std::array<double, 35> kD65 = {
     49.9755, 54.6482, 82.7549, 91.4860, 93.4318, 86.6823, 104.865, 117.008, 117.812, 114.861, 115.923, 108.811,
@@ -114,14 +125,11 @@ double flatSigmoidArgument(double g) {
 }  // namespace
 
 glm::dvec3 cieXyzFit(double lambda_nm) {
-    // Wyman, Sloan & Shirley 2013, "Simple Analytic Approximations to the CIE XYZ Color
-    // Matching Functions", JCGT 2(2), eq. 2 (the multi-lobe fit).
-    const double l = lambda_nm;
-    const double x = 1.056 * piecewiseGaussian(l, 599.8, 37.9, 31.0) + 0.362 * piecewiseGaussian(l, 442.0, 16.0, 26.7) -
-                     0.065 * piecewiseGaussian(l, 501.1, 20.4, 26.2);
-    const double y = 0.821 * piecewiseGaussian(l, 568.8, 46.9, 40.5) + 0.286 * piecewiseGaussian(l, 530.9, 16.3, 31.1);
-    const double z = 1.217 * piecewiseGaussian(l, 437.0, 11.8, 36.0) + 0.681 * piecewiseGaussian(l, 459.0, 26.0, 13.8);
-    return {x, y, z};
+    glm::dvec3 xyz(0.0);
+    for (const ColourMatchingLobe& lobe : kColourMatchingLobes)
+        xyz[lobe.component] +=
+            lobe.amplitude * piecewiseGaussian(lambda_nm, lobe.mu_nm, lobe.sigmaLeft_nm, lobe.sigmaRight_nm);
+    return xyz;
 }
 
 double illuminantD65Relative(double lambda_nm) {
@@ -215,6 +223,14 @@ EmissionFit fitEmission(const glm::dvec3& rgbIn) {
 
 double emissionSpectrum(const glm::vec4& cs, double lambda_nm) {
     return double(cs.w) * sigmoidPolynomial(glm::dvec3(cs), lambda_nm) * illuminantD65(lambda_nm);
+}
+
+std::vector<double> measurementKinks_nm() {
+    std::vector<double> kinks;
+    for (std::size_t i = 0; i < kD65.size(); ++i) kinks.push_back(kLambdaMin_nm + double(i) * kD65Step_nm);
+    for (const ColourMatchingLobe& lobe : kColourMatchingLobes) kinks.push_back(lobe.mu_nm);
+    std::sort(kinks.begin(), kinks.end());
+    return kinks;
 }
 
 }  // namespace huygens::spectrum

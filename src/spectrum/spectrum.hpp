@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 
 #include <functional>
+#include <vector>
 
 namespace huygens::spectrum {
 
@@ -39,6 +40,10 @@ double rgbLuminance(const glm::dvec3& rgb);
 
 // x̄ȳz̄(λ) → linear RGB divided by the luminance norm: ∫ L(λ) w(λ) dλ is the RGB of L.
 glm::dvec3 wavelengthToRgbWeight(double lambda_nm);
+// Where illuminantD65(λ) · w(λ) is not smooth, ascending from 380 to 720 nm: D65's 10 nm
+// steps (linear between them) and the colour-matching lobes' peaks (their width changes
+// there). A quadrature's panels end there.
+std::vector<double> measurementKinks_nm();
 
 // ∫ L(λ) w(λ) dλ over the range by composite Simpson at 0.5 nm (exact to ~1e-9 here).
 glm::dvec3 spectrumToRgb(const std::function<double(double)>& spectrum);
@@ -67,5 +72,9 @@ struct EmissionFit {
 };
 EmissionFit fitEmission(const glm::dvec3& rgb);
 double emissionSpectrum(const glm::vec4& coefficientsScale, double lambda_nm);
+// The RGB of such an emission, ∫ L(λ) w(λ) dλ: what the detector measures of it on average
+// (spectrumToRgb of emissionSpectrum, by a quadrature cheap enough for every texel of an
+// environment map). Seen directly, a source is this, without colour noise.
+glm::vec3 emissionRgb(const glm::vec4& coefficientsScale);
 
 }  // namespace huygens::spectrum

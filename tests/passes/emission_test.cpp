@@ -12,6 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "huygens/renderer.hpp"
+#include "spectrum/spectrum.hpp"
 #include "support/gpu_test.hpp"
 
 namespace huygens {
@@ -228,6 +229,35 @@ TEST_F(TexturedLightTest, ResampledLightSamplesKeepTheirTexels) {
     for (int f = 0; f < options.frames; ++f) renderer.renderFrame();
     EXPECT_EQ(renderer.statistics().invalidBeams, 0u);
     expectStripsMatch(renderer.image(), s.textures[0], "spatiotemporal");
+}
+
+// Seen directly, an untextured emitter reads its spectrum's RGB (spectrum::emissionRgb)
+// at every pixel and sample: the detector's mean, with no colour noise to average away.
+// A polarizer of strength s passes 1 − s/2 of it (unpolarized light).
+TEST_F(EmissionTest, UntexturedEmitterSeenDirectlyIsItsSpectrumsRgbAtEverySample) {
+    Material emitter = texturedEmitter(1.0f);
+    emitter.emissiveTexture = {};
+    emitter.emissiveFactor = glm::vec3(3.0f, 1.5f, 0.5f);
+    Scene scene;
+    scene.name = "emitter";
+    scene.materials = {emitter};
+    addQuadZ(scene, 0.0f, {-1.0f, 1.0f}, {0, 0, 1}, 0);
+    scene.cameras = {squareCamera()};
+    scene.finalize();
+    const glm::dvec3 expected(
+        spectrum::emissionRgb(spectrum::fitEmission(glm::dvec3(emitter.emissiveFactor)).coefficientsScale));
+    for (float strength : {0.0f, 1.0f}) {
+        RenderOptions options = pltOptions(8, 1);
+        if (strength > 0.0f) options.polarizer = Polarizer{30.0f, strength};
+        Renderer renderer(engine(), scene, options);
+        renderer.renderFrame();
+        const Image image = renderer.image();
+        const double gain = 1.0 - 0.5 * strength;
+        for (int i = 0; i < image.width * image.height; ++i)
+            for (int c = 0; c < 3; ++c)
+                ASSERT_NEAR(image.layers[0].pixels[std::size_t(i) * 4 + c], gain * expected[c], 1e-5 * expected.r)
+                    << "pixel " << i << ", channel " << c << ", polarizer strength " << strength;
+    }
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "huygens/renderer.hpp"
+#include "scene/environment_table.hpp"
 #include "support/environment_reference.hpp"
 #include "support/gpu_test.hpp"
 #include "support/scene_builders.hpp"
@@ -88,6 +89,27 @@ TEST_F(EnvironmentLightTest, ResamplingModesSeeTheSameSky) {
         EXPECT_NEAR(sphere[c], 0.5, 0.04) << "sphere, channel " << c;
         EXPECT_NEAR(sky[c], 1.0, 0.01) << "sky, channel " << c;
     }
+}
+
+// The sky seen directly reads its texel's spectrum's RGB (spectrum::emissionRgb) at every
+// pixel and sample, in every mode: no colour noise from the wavelengths drawn.
+TEST_F(EnvironmentLightTest, SkySeenDirectlyIsItsSpectrumsRgbAtEverySample) {
+    Scene scene = skyFurnace(0.5f);
+    scene.environment = Environment::constant(glm::vec3(0.9f, 0.5f, 0.2f));
+    const glm::vec3 expected = packEnvironment(&*scene.environment).texels[0].rgb;
+    for (Mode mode : {Mode::Plt, Mode::Spatiotemporal}) {
+        RenderOptions options = pltOptions(32, 1);
+        options.mode = mode;
+        const Image image = render(scene, options);
+        for (int y = 0; y < 3; ++y)  // the top rows: sky alone
+            for (int x = 0; x < image.width; ++x)
+                for (int c = 0; c < 3; ++c)
+                    ASSERT_NEAR(image.layers[0].pixels[(std::size_t(y) * image.width + x) * 4 + c], expected[c],
+                                1e-5 * expected.r)
+                        << "pixel " << x << ", " << y << ", channel " << c;
+    }
+    EXPECT_NEAR(expected.r, 0.9f, 0.01f);  // the uplift's round trip
+    EXPECT_NEAR(expected.b, 0.2f, 0.01f);
 }
 
 // A white Lambertian plate facing +Y under a grey map with one bright patch, seen from

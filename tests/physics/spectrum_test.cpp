@@ -637,6 +637,24 @@ TEST_F(SpectrumTest, EmissionUpliftRoundTripsBrightColours) {
     }
 }
 
+// The exact RGB that directly seen sources are measured as: the quadrature against the
+// fine Simpson rule of spectrumToRgb, for fitted and for arbitrary steep coefficients.
+TEST(EmissionRgb, IsTheRgbOfTheEmissionSpectrum) {
+    std::vector<glm::vec4> emissions;
+    for (const dvec3 colour : {dvec3(1, 1, 1), dvec3(17, 12, 4), dvec3(0.2, 0.4, 3), dvec3(0.63, 0.065, 0.05)})
+        emissions.push_back(spectrum::fitEmission(colour).coefficientsScale);
+    emissions.push_back(glm::vec4(-40.0f, 35.0f, -3.0f, 2.0f));  // a narrow band
+    emissions.push_back(glm::vec4(60.0f, -80.0f, 20.0f, 0.5f));
+    for (const glm::vec4& e : emissions) {
+        const dvec3 expected = spectrum::spectrumToRgb([&](double l) { return spectrum::emissionSpectrum(e, l); });
+        const dvec3 rgb(spectrum::emissionRgb(e));
+        const double peak = std::max({std::abs(expected.r), std::abs(expected.g), std::abs(expected.b)});
+        ASSERT_GT(peak, 0.0);
+        for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(rgb[ch], expected[ch], 1e-5 * peak) << "channel " << ch;
+    }
+    EXPECT_EQ(spectrum::emissionRgb(glm::vec4(1.0f, 2.0f, 3.0f, 0.0f)), glm::vec3(0.0f));
+}
+
 // ---- sampling ------------------------------------------------------------------------------
 
 TEST_F(SpectrumTest, HemispherePdfsIntegrateToOne) {
