@@ -108,18 +108,22 @@ bool sampleVisible(ReservoirHeader h, vec3 x1, vec3 side, inout uint truncatedRa
     if (truncated) ++truncatedRays;
     return !blocked && !truncated;
 }
-// Whether the receiver at (x1, n1, side) can take the sample: geometry and visibility.
-// A sample that stays where it is needs no ray: every reservoir's sample is visible from
-// its receiver (drawn so — the path's ray, the light's shadow ray — or moved there
-// through this check), and that pair of points was traced already.
-bool canTake(ReservoirHeader h, vec3 x1, vec3 n1, vec3 side, inout uint truncatedRays, out float jacobian) {
-    return shiftGeometry(h, x1, n1, jacobian) && (staysAt(h, x1) || sampleVisible(h, x1, side, truncatedRays));
+// Whether the receiver at (x1, n1, side) can take the sample: geometry, and with
+// `visibility` a ray. A sample that stays where it is needs no ray: every reservoir's
+// sample is visible from its receiver (drawn so — the path's ray, the light's shadow ray
+// — or moved there through this check), and that pair of points was traced already.
+bool canTake(ReservoirHeader h, vec3 x1, vec3 n1, vec3 side, bool visibility, inout uint truncatedRays,
+             out float jacobian) {
+    return shiftGeometry(h, x1, n1, jacobian) &&
+           (!visibility || staysAt(h, x1) || sampleVisible(h, x1, side, truncatedRays));
 }
 
-// The sample of `source` moved to the receiver: its target there (kind `target`) and the
-// shift's |J|; target 0 where it cannot move.
-float movedTarget(inout Reservoir source, Receiver rc, uint target, inout uint truncatedRays, out float jacobian) {
-    if (!canTake(source.h, rc.position, rc.normal, rc.side, truncatedRays, jacobian)) return 0.0;
+// The sample of `source` moved to the receiver: its target there (kind `target`; with
+// `visibility` 0 where the receiver does not see it) and the shift's |J|; target 0 where
+// it cannot move.
+float movedTarget(inout Reservoir source, Receiver rc, uint target, bool visibility, inout uint truncatedRays,
+                  out float jacobian) {
+    if (!canTake(source.h, rc.position, rc.normal, rc.side, visibility, truncatedRays, jacobian)) return 0.0;
     repropagate(source, rc.position, rc.normal);
     return targetFunction(source, rc, target);
 }

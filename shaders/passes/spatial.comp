@@ -2,7 +2,7 @@
 // Spatial reuse (docs/resampling.md): the temporal pass's reservoir at this pixel merges
 // with those of k neighbours in a disc (a golden-angle spiral turned per pixel), each
 // validated on normal, depth and material, its sample moved here with the reconnection
-// Jacobian and a visibility ray. Combined by pairwise MIS, 1/Z or 1/M (--bias, compiled
+// Jacobian; the chosen sample's visibility is traced once, at the end. Combined by pairwise MIS, 1/Z or 1/M (--bias, compiled
 // in as kSpatialBias). Writes the frame's final reservoirs into the spatial buffer.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_scalar_block_layout : require
@@ -92,22 +92,25 @@ void main() {
     for (uint s = 0u; s < nb.count; ++s) {
         uint qIndex = nb.pixels[s];
         // Moved here in place: the move changes x1 and the beams, not W, M or the target
-        // cached at the neighbour.
+        // cached at the neighbour. Its target here is taken unshadowed: whether the
+        // receiver sees it matters only if it is chosen, and one ray decides that below.
         Reservoir moved = loadFrom(store, qIndex);
         float jacobian;
-        float target = movedTarget(moved, rc, resampling.target, truncated, jacobian);
+        float target = movedTarget(moved, rc, resampling.target, false, truncated, jacobian);
         float w = target * moved.h.W * jacobian;
         if (kSpatialBias == kBiasPairwise) {
             // Densities in the receiver's domain: the neighbour's p̂ / |J| against ours.
             float share = moved.h.M / M;
             w *= share * balance(nb.M, moved.h.targetValue, ownM, target * jacobian);
-            // Our sample at the neighbour: its density there, for our own weight.
+            // Our sample at the neighbour: its density there, for our own weight — with the
+            // neighbour's visibility, since the neighbour's own samples are all visible
+            // from it: a sample it cannot see is one it cannot have produced.
             Receiver rq;
             float unusedDepth;
             pixelReceiver(qIndex, rq, unusedDepth);
             Reservoir ownThere = own;
             float ownJacobian;
-            float ownTargetThere = ownTarget > 0.0 ? movedTarget(ownThere, rq, resampling.target, truncated, ownJacobian) : 0.0;
+            float ownTargetThere = ownTarget > 0.0 ? movedTarget(ownThere, rq, resampling.target, true, truncated, ownJacobian) : 0.0;
             ownMis += share * balance(ownM, ownTarget, nb.M, ownTargetThere * ownJacobian);
         } else {
             w *= moved.h.M;
@@ -132,12 +135,16 @@ void main() {
             ReservoirHeader h = loadHeaderFrom(store, nb.pixels[s]);
             vec3 n = unpackDirection(h.n1);
             float unused;
-            bool produces = int(s + 1u) == merge.chosen || canTake(chosen.h, h.x1, n, n, truncated, unused);
+            bool produces = int(s + 1u) == merge.chosen || canTake(chosen.h, h.x1, n, n, true, truncated, unused);
             if (produces) normalization += h.M;
         }
     }
+    // A neighbour's sample was weighed unshadowed: if the receiver does not see it, it
+    // contributes nothing here (f = 0), whatever its weight was (docs/resampling.md
+    // "Visibility of moved samples").
+    bool occluded = merge.chosen > 0 && !sampleVisible(chosen.h, rc.position, rc.side, truncated);
     if (truncated > 0u) atomicAdd(stats.truncatedRays, truncated);
-    chosen.h.W = contributionWeight(merge, normalization, chosenTarget);
+    chosen.h.W = occluded ? 0.0 : contributionWeight(merge, normalization, chosenTarget);
     chosen.h.targetValue = chosenTarget;
     chosen.h.M = M;
     chosen.h.x1 = rc.position;

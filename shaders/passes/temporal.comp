@@ -54,7 +54,7 @@ void main() {
     Reservoir moved = history;
     float jacobian;
     uint truncated = 0u;
-    float historyTarget = movedTarget(moved, rc, resampling.target, truncated, jacobian);
+    float historyTarget = movedTarget(moved, rc, resampling.target, true, truncated, jacobian);
     streamSource(merge, 1, historyTarget * history.h.W * history.h.M * jacobian, nextRandom(rng));
     float M = current.h.M + history.h.M;
     Reservoir chosen = merge.chosen == 1 ? moved : current;
@@ -68,7 +68,7 @@ void main() {
         bool historyProduces = merge.chosen == 1;
         if (!historyProduces) {
             float unused;
-            historyProduces = canTake(chosen.h, history.h.x1, historyNormal, historyNormal, truncated, unused);
+            historyProduces = canTake(chosen.h, history.h.x1, historyNormal, historyNormal, true, truncated, unused);
         }
         if (historyProduces) normalization += history.h.M;
     }
