@@ -499,9 +499,12 @@ vec3 solvePaths(uint first, uint lastScatter, uint receiver, uint count, bool sp
                 inout Reservoir r, inout Reservoir interfacePart) {
     DetectorSum detector = emptyDetectorSum();
     uint invalid = 0u;
-    for (uint event = 3u * first; event < 3u * count; ++event) {
-        uint i = event / 3u;
-        uint kind = event % 3u;  // 0: NEE, 1: emitter hit, 2: grating connection
+    // Without gratings no trip is a grating connection's: every trip runs the code of every
+    // kind, masked (docs/performance.md "Branches on lavapipe"), so such trips only cost.
+    const uint kinds = sceneHas(kSceneFeatureGrating) ? 3u : 2u;
+    for (uint event = kinds * first; event < kinds * count; ++event) {
+        uint i = event / kinds;
+        uint kind = event % kinds;  // 0: NEE, 1: emitter hit, 2: grating connection
         Beam beam;
         bool heroOnly = false;
         bool solvedElsewhere = (kind == 0u && i <= receiver) || (kind == 1u && i < receiver);
