@@ -501,10 +501,12 @@ vec3 solvePaths(uint first, uint lastScatter, uint receiver, uint count, bool sp
     uint invalid = 0u;
     // Without gratings no trip is a grating connection's: every trip runs the code of every
     // kind, masked (docs/performance.md "Branches on lavapipe"), so such trips only cost.
-    // first is the receiver or the vertex after it; NEE at the receiver is solved elsewhere,
-    // so a loop from the receiver starts at its emitter hit.
+    // plt starts at x1, whose NEE directLightAtX1 solves: at its emitter hit. Resampling
+    // frames start at the receiver or at the vertex after it, lane by lane: a multiple of
+    // `kinds` apart, which keeps each trip's kind the same for all lanes (skipping at some
+    // lanes only would mix the kinds in every trip).
     const uint kinds = sceneHas(kSceneFeatureGrating) ? 3u : 2u;
-    for (uint event = kinds * first + (first == receiver ? 1u : 0u); event < kinds * count; ++event) {
+    for (uint event = kinds * first + (kResamplingPipeline == 0u ? 1u : 0u); event < kinds * count; ++event) {
         uint i = event / kinds;
         uint kind = event % kinds;  // 0: NEE, 1: emitter hit, 2: grating connection
         Beam beam;
