@@ -2,8 +2,9 @@
 // Spatial reuse (docs/resampling.md): the temporal pass's reservoir at this pixel merges
 // with those of k neighbours in a disc (a golden-angle spiral turned per pixel), each
 // validated on normal, depth and material, its sample moved here with the reconnection
-// Jacobian; the chosen sample's visibility is traced once, at the end. Combined by pairwise MIS, 1/Z or 1/M (--bias, compiled
-// in as kSpatialBias). Writes the frame's final reservoirs into the spatial buffer.
+// Jacobian; the chosen sample's visibility is traced once, at the end. Combined by
+// pairwise MIS, 1/Z or 1/M (--bias, compiled in as kSpatialBias). Writes the frame's
+// final reservoirs into the spatial buffer.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
@@ -110,7 +111,8 @@ void main() {
             pixelReceiver(qIndex, rq, unusedDepth);
             Reservoir ownThere = own;
             float ownJacobian;
-            float ownTargetThere = ownTarget > 0.0 ? movedTarget(ownThere, rq, resampling.target, true, truncated, ownJacobian) : 0.0;
+            float ownTargetThere =
+                ownTarget > 0.0 ? movedTarget(ownThere, rq, resampling.target, true, truncated, ownJacobian) : 0.0;
             ownMis += share * balance(ownM, ownTarget, nb.M, ownTargetThere * ownJacobian);
         } else {
             w *= moved.h.M;
