@@ -58,6 +58,7 @@ struct VertexData {
     uint lobe;
     float pdf;         // recorded pdf x survival
     PltMaterial material;
+    MaterialLobeChoice lobes;  // at the hero, for every pdf at this vertex
     SurfacePoint surface;
 };
 VertexData path[kPathSlots];
@@ -97,6 +98,7 @@ void loadPath(uint count) {
         d.pdf = v.pdf * v.survival;
         d.material = pltMaterial(p);
         d.material.viewerInFront = d.viewerInFront;
+        d.lobes = materialLobeChoice(d.material, d.normal, d.toViewer, wavelengths.lambda_nm.x);
         d.surface = p;
         setPathVertex(i, d);
     }
@@ -282,7 +284,7 @@ float nextEventWeight(uint i, LightSample ls) {
     float misWeight = 1.0;
     if (ls.kind == kSampleSurface || (hasEnvironment() && ls.light == kEnvironmentLight)) {
         VertexData x = pathVertex(i);
-        float pdfLobe = materialPdf(x.material, x.normal, x.toViewer, ls.toLight, wavelengths.lambda_nm.x);
+        float pdfLobe = materialPdf(x.material, x.lobes, x.normal, x.toViewer, ls.toLight, wavelengths.lambda_nm.x);
         misWeight = ls.pdf / (ls.pdf + pdfLobe);
     }
     return misWeight / ls.pdf;
@@ -405,7 +407,8 @@ bool gratingConnectionBeam(uint i, inout RandomStream rng, out Beam beam, out bo
     if (blocked) return false;
 
     float pdfConnection = connectionPdf(x, g, light, lightPdfArea, plane, tile.gratingPlanes, order);
-    float pdfPath = materialPdf(vertex.material, vertex.normal, vertex.toViewer, toGrating, wavelengths.lambda_nm.x) *
+    float pdfPath = materialPdf(vertex.material, vertex.lobes, vertex.normal, vertex.toViewer, toGrating,
+                                wavelengths.lambda_nm.x) *
                     gratingOrderSamplePmf(m, n, toGrating, order, wavelengths.lambda_nm.x);
     vec4 value = emissionSpectrum4(surfaceEmission(light.material, light.texCoords), wavelengths.lambda_nm);
     if (!(pdfConnection > 0.0) || all(equal(value, vec4(0.0)))) return false;
@@ -657,11 +660,11 @@ void main() {
         return;
     }
     slotBase = slot * kPathSlots;
-    loadPath(count);
     RandomStream pathRng = pathStream(pixel, tile.sampleIndex, frame.seed);
     sampleWavelengthsU = nextRandom(pathRng);
     wavelengths = sampleWavelengths(sampleWavelengthsU);
     response = spectralResponse(wavelengths);
+    loadPath(count);  // after the wavelengths: each vertex's lobe choice is the hero's
     RandomStream rng = lightStream(pixel, tile.sampleIndex, frame.seed);
 
     Receiver rc = pathReceiver();

@@ -99,9 +99,6 @@ float coatedPdf(PltMaterial m, LobeChoice p, vec3 n, vec3 toViewer, vec3 toLight
     if (sceneHas(kSceneFeatureGlossy) && p.glossy > 0.0) pdf += p.glossy * glossyMixturePdf(m, p, n, toViewer, toLight);
     return pdf;
 }
-float coatedPdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, float heroLambda_nm) {
-    return coatedPdf(m, lobeProbabilities(m, n, toViewer, heroLambda_nm), n, toViewer, toLight);
-}
 
 // The glossy lobe's two parts without Fresnel and coherent share: the interface's (x,
 // under the coat's transmittance) and the coat's (y), for toLight seen from toViewer.

@@ -1,6 +1,7 @@
 // The conductor interface (metallic >= 0.5): a complex index n + iκ from the base colour
 // (lib/metals.glsl conductorIndexFromBaseColor), or a named metal's measured table
-// (the material's "huygens" extras). Its lobes are the rough interface's
+// (the material's "huygens" extras), which the interface's Fresnel code takes
+// (lib/materials/interface.glsl). Its lobes are the rough interface's
 // (lib/materials/coated.glsl, with no base under it); a grating may sit on it.
 #ifndef HUYGENS_MATERIALS_CONDUCTOR_GLSL
 #define HUYGENS_MATERIALS_CONDUCTOR_GLSL
@@ -15,14 +16,5 @@ bool conductorInterface(PltMaterial m) { return isConductor(m) || (isGrating(m) 
 vec2 conductorIndex(PltMaterial m, float lambda_nm) {
     return m.metal != kInvalidIndex ? metalIndex(m.metal, lambda_nm)
                                     : conductorIndexFromBaseColor(m.baseColor, lambda_nm);
-}
-
-// Reflection in the Fresnel frame at cosTheta: the Mueller matrix and, for the energy
-// shares, the unpolarized reflectance.
-mat4 conductorReflection(PltMaterial m, float cosTheta, float lambda_nm) {
-    return fresnelReflectionMueller(cosTheta, 1.0, conductorIndex(m, lambda_nm));
-}
-float conductorReflectance(PltMaterial m, float cosTheta, float lambda_nm) {
-    return fresnelReflectanceUnpolarized(cosTheta, 1.0, conductorIndex(m, lambda_nm));
 }
 #endif

@@ -233,13 +233,23 @@ vec4 glassGlossyResponse(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec
     return value;
 }
 
-// Solid-angle pdf of glass's non-delta lobes (base and glossy) having sampled toLight.
-float glassPdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, float heroLambda_nm) {
+// The hero's choice among glass's lobes at the viewer's angle: the base's probability,
+// and the coherent share of the rest.
+struct GlassLobeChoice {
+    float base;
+    float coherentShare;
+};
+GlassLobeChoice glassLobeChoice(PltMaterial m, vec3 n, vec3 toViewer, float heroLambda_nm) {
     vec2 media = glassMedia(m, m.viewerInFront, heroLambda_nm);
     float cosView = max(dot(n, toViewer), 1e-4);
-    float pBase = glassBaseProbability(m, cosView, heroLambda_nm);
-    return glassNonDeltaPdf(m, n, toViewer, toLight, media, pBase,
-                            glassCoherentProbability(m, media, cosView, heroLambda_nm));
+    return GlassLobeChoice(glassBaseProbability(m, cosView, heroLambda_nm),
+                           glassCoherentProbability(m, media, cosView, heroLambda_nm));
+}
+
+// Solid-angle pdf of glass's non-delta lobes (base and glossy) having sampled toLight.
+float glassPdf(PltMaterial m, GlassLobeChoice p, vec3 n, vec3 toViewer, vec3 toLight, float heroLambda_nm) {
+    vec2 media = glassMedia(m, m.viewerInFront, heroLambda_nm);
+    return glassNonDeltaPdf(m, n, toViewer, toLight, media, p.base, p.coherentShare);
 }
 
 // `base` (the diffuse base's f · cos) plus the glossy part's, per wavelength.
@@ -254,8 +264,8 @@ LobeSample glassSample(PltMaterial m, vec3 n, vec3 toViewer, float heroLambda_nm
     LobeSample s;
     float cosView = max(dot(n, toViewer), 1e-4);
     vec2 media = glassMedia(m, m.viewerInFront, heroLambda_nm);
-    float pBase = glassBaseProbability(m, cosView, heroLambda_nm);
-    float pCoherent = glassCoherentProbability(m, media, cosView, heroLambda_nm);
+    GlassLobeChoice p = glassLobeChoice(m, n, toViewer, heroLambda_nm);
+    float pBase = p.base, pCoherent = p.coherentShare;
     float pDelta = (1.0 - pBase) * pCoherent;
     bool glossy = hasGlassGlossy(m) && u.z >= pBase + pDelta;
     s.weight = 0.0;

@@ -14,10 +14,13 @@
 
 // The interface's Mueller matrix for reflection at cosTheta (beam in the Fresnel frame).
 // mu: the film's mutual coherence (filmCoherence).
+// One Fresnel call for both kinds of interface, with the index chosen first: each inlined
+// copy of the Fresnel code costs lavapipe translation time at every start.
 mat4 interfaceReflection(PltMaterial m, float cosTheta, float lambda_nm, float mu) {
-    if (conductorInterface(m)) return conductorReflection(m, cosTheta, lambda_nm);
-    mat4 bare =
-        filmLayerReflection(m, fresnelReflectionMueller(cosTheta, 1.0, vec2(m.ior, 0.0)), cosTheta, lambda_nm, mu);
+    bool conductor = conductorInterface(m);
+    mat4 bare = fresnelReflectionMueller(cosTheta, 1.0, conductor ? conductorIndex(m, lambda_nm) : vec2(m.ior, 0.0));
+    if (conductor) return bare;
+    bare = filmLayerReflection(m, bare, cosTheta, lambda_nm, mu);
     return isGlass(m) ? bare : bare * m.specularWeight;
 }
 
@@ -27,9 +30,11 @@ mat4 interfaceReflection(PltMaterial m, float cosTheta, float lambda_nm, float m
 // inlined copy of the Mueller version costs llvmpipe seconds of compile time
 // (docs/performance.md "Shader compile time").
 float interfaceReflectance(PltMaterial m, float cosTheta, float lambda_nm) {
-    if (conductorInterface(m)) return conductorReflectance(m, cosTheta, lambda_nm);
+    bool conductor = conductorInterface(m);
     float bare =
-        filmLayerReflectance(m, fresnelReflectanceUnpolarized(cosTheta, 1.0, vec2(m.ior, 0.0)), cosTheta, lambda_nm);
+        fresnelReflectanceUnpolarized(cosTheta, 1.0, conductor ? conductorIndex(m, lambda_nm) : vec2(m.ior, 0.0));
+    if (conductor) return bare;
+    bare = filmLayerReflectance(m, bare, cosTheta, lambda_nm);
     return isGlass(m) ? bare : bare * m.specularWeight;
 }
 

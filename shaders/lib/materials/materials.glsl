@@ -39,12 +39,28 @@
 #include "lib/materials/lobe.glsl"
 #include "lib/materials/material.glsl"
 
+// The hero's choice among a vertex's lobes: it depends on the viewer's direction alone,
+// so a pass that weighs several directions at one vertex computes it once (each inlined
+// copy carries the interface's Fresnel and film code: lavapipe translation time).
+struct MaterialLobeChoice {
+    LobeChoice coated;
+    GlassLobeChoice glass;
+};
+MaterialLobeChoice materialLobeChoice(PltMaterial m, vec3 n, vec3 toViewer, float heroLambda_nm) {
+    MaterialLobeChoice p;
+    p.coated = LobeChoice(0.0, 0.0, 0.0, 0.0, 0.0);
+    p.glass = GlassLobeChoice(0.0, 0.0);
+    if (isGlass(m)) p.glass = glassLobeChoice(m, n, toViewer, heroLambda_nm);
+    else p.coated = lobeProbabilities(m, n, toViewer, heroLambda_nm);
+    return p;
+}
+
 // Solid-angle pdf of the non-delta lobes having sampled toLight (what the sample pass
-// records for them, and what NEE's MIS compares with).
-float materialPdf(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, float heroLambda_nm) {
+// records for them, and what NEE's MIS compares with); p: materialLobeChoice's.
+float materialPdf(PltMaterial m, MaterialLobeChoice p, vec3 n, vec3 toViewer, vec3 toLight, float heroLambda_nm) {
     if (!hasNonDeltaLobe(m)) return 0.0;
-    if (isGlass(m)) return glassPdf(m, n, toViewer, toLight, heroLambda_nm);
-    return coatedPdf(m, n, toViewer, toLight, heroLambda_nm);
+    if (isGlass(m)) return glassPdf(m, p.glass, n, toViewer, toLight, heroLambda_nm);
+    return coatedPdf(m, p.coated, n, toViewer, toLight);
 }
 
 // The non-delta lobes' f · cos per wavelength for unpolarized light, the film taken as
