@@ -127,16 +127,22 @@ void propagateSegment(inout Beam beam, VertexData near, VertexData far) {
 // every vertex from `from` down to `lastScatter` — at `from` through the non-delta lobes
 // with pdf 1 for NEE (the light sample's pdf is in its weight), else with the lobe each
 // vertex recorded — and propagates to the receiver: the camera for lastScatter = 0, the
-// vertex lastScatter − 1 (unscattered) otherwise. With `split` the result at the
-// receiver is the interface part of vertex lastScatter and `basePart` its base part
-// (docs/resampling.md "Glossy x2"). This is the pass's only scatter site: each inlined copy of the material
-// operators costs llvmpipe compile time (docs/performance.md).
-void carry(inout Beam beam, uint from, uint lastScatter, bool nee, inout bool heroOnly, bool split, out Beam basePart) {
+// vertex lastScatter − 1 (unscattered) otherwise. A grating connection's beam arrives at
+// the grating point `gratingPoint` instead, which scatters it first by its order and sends
+// it straight to `from`. With `split` the result at the receiver is the interface part
+// of vertex lastScatter and `basePart` its base part (docs/resampling.md "Glossy x2").
+// This is the pass's only scatter site: each inlined copy of the material operators
+// costs lavapipe translation time at every start (docs/performance.md "Start-up").
+void carry(inout Beam beam, uint from, uint lastScatter, bool nee, bool connection, VertexData gratingPoint,
+           inout bool heroOnly, bool split, out Beam basePart) {
     basePart = sourceBeam(vec4(0.0), beam.frame.direction, beam.coherence);
     VertexData later = path[0];  // the vertex the beam comes from (set before it is read)
-    for (int v = int(from); v >= int(lastScatter); --v) {
-        VertexData d = pathVertex(v);
+    connection = sceneHas(kSceneFeatureGrating) && connection;
+    for (int v = int(from) + (connection ? 1 : 0); v >= int(lastScatter); --v) {
+        bool atGrating = connection && v > int(from);
+        VertexData d = atGrating ? gratingPoint : pathVertex(v);
         if (v < int(from)) propagateSegment(beam, d, later);
+        else if (connection && v == int(from)) beamPropagate(beam, distance(later.position, d.position));
         later = d;
         bool neeScatter = nee && v == int(from);
         if (sceneHasDeltaLobes() && !neeScatter && (d.lobe & kVertexDelta) != 0u) {
@@ -357,11 +363,12 @@ float connectionPdfOfPath(uint i) {
 }
 
 // A grating connection from vertex i: a plane, an order and a light point; the point g on
-// the plane where that order joins them; both segments traced. The beam arrives at i
-// (unscattered), weighted by 1 / (pdf_connection + pdf_path): the balance heuristic
-// against i's lobes having sampled the direction to g and g's lobe the order.
-bool gratingConnectionBeam(uint i, inout RandomStream rng, out Beam beam, out bool heroOnly) {
-    heroOnly = false;
+// the plane where that order joins them; both segments traced. The beam arrives at g
+// (unscattered); `gratingPoint` is g as a path vertex that sampled the order with the
+// probability pdf_connection + pdf_path, so that the carry's scatter there weighs the
+// connection by the balance heuristic against i's lobes having sampled the direction to
+// g and g's lobe the order.
+bool gratingConnectionBeam(uint i, inout RandomStream rng, out Beam beam, out VertexData gratingPoint) {
     uint plane = min(uint(nextRandom(rng) * float(tile.gratingPlanes)), tile.gratingPlanes - 1u);
     GpuGratingPlane surface = gratingPlanes[plane];
     GpuGrating grating = materialGratings[surface.material];
@@ -414,11 +421,17 @@ bool gratingConnectionBeam(uint i, inout RandomStream rng, out Beam beam, out bo
     if (!(pdfConnection > 0.0) || all(equal(value, vec4(0.0)))) return false;
     beam = sourceBeam(value, -toLight, coherenceFromAreaSource(triangleArea(light.triangle)));
     beamPropagate(beam, lightDistance);
-    uint lobe = packLobe(kLobeGratingOrder, order, kVertexDelta | (order != 0 ? kVertexDispersive : 0u));
-    materialApplyDelta(beam, m, n, -toGrating, lobe, m.viewerInFront, wavelengths.lambda_nm, 1.0);
-    beamPropagate(beam, gratingDistance);
-    beamScale(beam, vec4(1.0 / (pdfConnection + pdfPath)));
-    heroOnly = order != 0;  // the point is the hero's: other wavelengths leave elsewhere
+    gratingPoint = vertex;
+    gratingPoint.position = g;
+    gratingPoint.normal = n;
+    gratingPoint.toViewer = -toGrating;
+    gratingPoint.viewerInFront = m.viewerInFront;
+    gratingPoint.triangle = hit.triangle;
+    // Dispersive: the point is the hero's, other wavelengths leave elsewhere (hero only).
+    gratingPoint.lobe = packLobe(kLobeGratingOrder, order, kVertexDelta | (order != 0 ? kVertexDispersive : 0u));
+    gratingPoint.pdf = pdfConnection + pdfPath;
+    gratingPoint.material = m;
+    gratingPoint.surface = at;
     return true;
 }
 
@@ -513,13 +526,14 @@ vec3 solvePaths(uint first, uint lastScatter, uint receiver, uint count, bool sp
         uint i = event / kinds;
         uint kind = event % kinds;  // 0: NEE, 1: emitter hit, 2: grating connection
         Beam beam;
+        VertexData gratingPoint = path[0];  // a connection's
         bool heroOnly = false;
         bool solvedElsewhere = (kind == 0u && i <= receiver) || (kind == 1u && i < receiver);
-        bool found = kind == 2u ? connectsAt(i) && gratingConnectionBeam(i, rng, beam, heroOnly)
+        bool found = kind == 2u ? connectsAt(i) && gratingConnectionBeam(i, rng, beam, gratingPoint)
                                 : !solvedElsewhere && eventBeam(i, kind == 0u, count, rng, beam);
         if (!found) continue;
         Beam basePart;
-        carry(beam, i, lastScatter, kind != 1u, heroOnly, split, basePart);
+        carry(beam, i, lastScatter, kind != 1u, kind == 2u, gratingPoint, heroOnly, split, basePart);
         if (lastScatter == 0u) {
             if (!addToDetector(detector, beam, heroOnly, frame.worldFromCamera[0].xyz)) ++invalid;
         } else if (split) {
