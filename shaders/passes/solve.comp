@@ -201,9 +201,9 @@ SurfacePoint sampleAreaLightPoint(inout RandomStream rng, out float pdfArea) {
     return surfaceAt(entry.triangle, bary.yz);
 }
 
-bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
+// x: the vertex (each caller reads it once: pathVertex is a select over every slot).
+bool sampleLight(VertexData x, inout RandomStream rng, out LightSample ls) {
     uint choices = lightChoices();
-    VertexData x = pathVertex(i);
     if (choices == 0u || !hasNonDeltaLobe(x.material)) return false;
     vec3 position = x.position;
     vec3 side = x.side;
@@ -284,12 +284,11 @@ bool sampleLight(uint i, inout RandomStream rng, out LightSample ls) {
     return true;
 }
 
-// NEE's weight at vertex i: MIS against i's non-delta lobes having sampled the same
+// NEE's weight at vertex x: MIS against x's non-delta lobes having sampled the same
 // direction, over the light's pdf.
-float nextEventWeight(uint i, LightSample ls) {
+float nextEventWeight(VertexData x, LightSample ls) {
     float misWeight = 1.0;
     if (ls.kind == kSampleSurface || (hasEnvironment() && ls.light == kEnvironmentLight)) {
-        VertexData x = pathVertex(i);
         float pdfLobe = materialPdf(x.material, x.lobes, x.normal, x.toViewer, ls.toLight, wavelengths.lambda_nm.x);
         misWeight = ls.pdf / (ls.pdf + pdfLobe);
     }
@@ -313,7 +312,7 @@ Receiver pathReceiver() {
 vec3 directLightAtX1(LightSample ls) {
     uint invalid = 0u;
     Receiver rc = pathReceiver();
-    vec3 rgb = measureLightSample(ls.emission, ls.beam, nextEventWeight(0u, ls), rc, sampleWavelengthsU,
+    vec3 rgb = measureLightSample(ls.emission, ls.beam, nextEventWeight(path[0], ls), rc, sampleWavelengthsU,
                                   straightView(cameraPosition()), frame.worldFromCamera[0].xyz, tile, invalid);
     if (invalid > 0u) atomicAdd(stats.invalidBeams, invalid);
     return rgb;
@@ -326,10 +325,10 @@ float areaLightPointPdf(SurfacePoint light) {
     return pdfSelect / triangleArea(light.triangle);
 }
 
-// NEE's solid-angle pdf of reaching the emitter that vertex i's sampled ray hit.
-float emitterLightPdf(uint i) {
-    SurfacePoint light = pathVertex(i + 1u).surface;
-    vec3 toLight = light.position - pathVertex(i).position;
+// NEE's solid-angle pdf from vertex x of reaching the emitter its sampled ray hit.
+float emitterLightPdf(VertexData x, VertexData emitter) {
+    SurfacePoint light = emitter.surface;
+    vec3 toLight = light.position - x.position;
     float lightDistance = length(toLight);
     return areaLightShare() * areaToSolidAnglePdf(areaLightPointPdf(light), lightDistance,
                                                   dot(light.geometricNormal, -toLight / lightDistance));
@@ -340,24 +339,23 @@ float emitterLightPdf(uint i) {
 // Whether the solve pass connects from vertex i through the grating planes: at x1 and x2,
 // where i has non-delta lobes. The host gives no planes to resampling frames (plt only:
 // docs/resampling.md "Grating connections").
-bool gratingConnectionFrom(uint i) {
+bool gratingConnectionFrom(uint i, VertexData x) {
     if (tile.gratingPlanes == 0u || !hasAreaLights() || i >= kGratingConnectionVertices) return false;
-    PltMaterial m = pathVertex(i).material;  // once: the predicate is a macro
+    PltMaterial m = x.material;  // once: the predicate is a macro
     return hasNonDeltaLobe(m);
 }
-#define connectsAt(i) (sceneHas(kSceneFeatureGrating) && gratingConnectionFrom(i))
+#define connectsAt(i, x) (sceneHas(kSceneFeatureGrating) && gratingConnectionFrom(i, x))
 
-// The connection's pdf of the path vertex i → i + 1 (a grating) → i + 2 (the emitter it
-// hit), which vertex i's lobe and i + 1's order sampled; 0 where no connection could have
-// made it.
-float connectionPdfOfPath(uint i) {
-    VertexData x = pathVertex(i), g = pathVertex(i + 1u);
-    if (!connectsAt(i) || (x.lobe & kVertexDelta) != 0u || lobeKind(g.lobe) != kLobeGratingOrder ||
+// The connection's pdf of the path vertex x (i) → g (i + 1, a grating) → emitter (i + 2,
+// the emitter it hit), which x's lobe and g's order sampled; 0 where no connection could
+// have made it.
+float connectionPdfOfPath(uint i, VertexData x, VertexData g, VertexData emitter) {
+    if (!connectsAt(i, x) || (x.lobe & kVertexDelta) != 0u || lobeKind(g.lobe) != kLobeGratingOrder ||
         g.material.gratingTransmits)
         return 0.0;
     uint plane = gratingPlaneOf(g.surface, tile.gratingPlanes);
     if (plane == kInvalidIndex) return 0.0;
-    SurfacePoint light = pathVertex(i + 2u).surface;
+    SurfacePoint light = emitter.surface;
     return connectionPdf(x.position, g.position, light, areaLightPointPdf(light), plane, tile.gratingPlanes,
                          lobeOrder(g.lobe));
 }
@@ -368,7 +366,7 @@ float connectionPdfOfPath(uint i) {
 // probability pdf_connection + pdf_path, so that the carry's scatter there weighs the
 // connection by the balance heuristic against i's lobes having sampled the direction to
 // g and g's lobe the order.
-bool gratingConnectionBeam(uint i, inout RandomStream rng, out Beam beam, out VertexData gratingPoint) {
+bool gratingConnectionBeam(VertexData vertex, inout RandomStream rng, out Beam beam, out VertexData gratingPoint) {
     uint plane = min(uint(nextRandom(rng) * float(tile.gratingPlanes)), tile.gratingPlanes - 1u);
     GpuGratingPlane surface = gratingPlanes[plane];
     GpuGrating grating = materialGratings[surface.material];
@@ -378,7 +376,6 @@ bool gratingConnectionBeam(uint i, inout RandomStream rng, out Beam beam, out Ve
     int order = sampleGratingOrder(orders, nextRandom(rng), orderPmf);
     float lightPdfArea;
     SurfacePoint light = sampleAreaLightPoint(rng, lightPdfArea);
-    VertexData vertex = pathVertex(i);
     vec3 x = vertex.position;
     float c = float(order) * wavelengths.lambda_nm.x * 1e-3 / grating.pitch_um;
     vec3 g;
@@ -435,19 +432,19 @@ bool gratingConnectionBeam(uint i, inout RandomStream rng, out Beam beam, out Ve
     return true;
 }
 
-// The emission of vertex i + 1 arriving at vertex i along the path (unscattered),
-// MIS-weighted against NEE from i where NEE could have sampled it.
-bool emitterBeam(uint i, out Beam beam) {
-    VertexData x = pathVertex(i), emitter = pathVertex(i + 1u);
+// The emission of vertex i + 1 (`emitter`) arriving at vertex i (x) along the path
+// (unscattered), MIS-weighted against NEE from x where NEE could have sampled it;
+// `before`: vertex i − 1.
+bool emitterBeam(uint i, VertexData before, VertexData x, VertexData emitter, out Beam beam) {
     SurfacePoint light = emitter.surface;
     vec3 toLight = normalize(light.position - x.position);
     float misWeight = 1.0;
     if ((x.lobe & kVertexDelta) == 0u && hasNonDeltaLobe(x.material)) {
         float pdfLobe = vertices[slotBase + i].pdf;  // without the survival probability
-        misWeight = pdfLobe / (pdfLobe + emitterLightPdf(i));
+        misWeight = pdfLobe / (pdfLobe + emitterLightPdf(x, emitter));
     } else if (sceneHas(kSceneFeatureGrating) && i > 0u) {
         // Through a grating order from vertex i − 1, which a connection could have made.
-        float pdfConnection = connectionPdfOfPath(i - 1u);
+        float pdfConnection = connectionPdfOfPath(i - 1u, before, x, emitter);
         float pdfPath = vertices[slotBase + i - 1u].pdf * vertices[slotBase + i].pdf;
         if (pdfConnection > 0.0) misWeight = pdfPath / (pdfPath + pdfConnection);
     }
@@ -458,15 +455,14 @@ bool emitterBeam(uint i, out Beam beam) {
     return true;
 }
 
-bool emitterHitAt(uint i, uint count) { return (pathVertex(i).lobe & kVertexNextIsEmitter) != 0u && i + 1u < count; }
-#define environmentHitAt(i) (hasEnvironment() && (pathVertex(i).lobe & kVertexNextIsEnvironment) != 0u)
+bool emitterHitAt(VertexData x, uint i, uint count) { return (x.lobe & kVertexNextIsEmitter) != 0u && i + 1u < count; }
+#define environmentHitAt(x) (hasEnvironment() && ((x).lobe & kVertexNextIsEnvironment) != 0u)
 
 // The environment's light arriving at vertex i along its sampled ray, which left the
 // scene: MIS-weighted against NEE from i where NEE could have sampled the direction.
-bool environmentBeam(uint i, out Beam beam) {
+bool environmentBeam(uint i, VertexData x, out Beam beam) {
     vec3 toLight = unpackDirection(vertices[slotBase + i].direction);
     float pdfDirection = environmentPdf(toLight);
-    VertexData x = pathVertex(i);
     float misWeight = 1.0;
     if ((x.lobe & kVertexDelta) == 0u && hasNonDeltaLobe(x.material)) {
         float pdfLobe = vertices[slotBase + i].pdf;  // without the survival probability
@@ -478,19 +474,21 @@ bool environmentBeam(uint i, out Beam beam) {
     return true;
 }
 
-// The beam of one light event at vertex i, arriving at i (unscattered) and weighted:
-// NEE from i (MIS-weighted, divided by the light's pdf), or the emitter that i's sampled
-// ray hit (MIS-weighted; the lobe's pdf is applied by the scatter at i).
-bool eventBeam(uint i, bool nee, uint count, inout RandomStream rng, out Beam beam) {
+// The beam of one light event at vertex i (x), arriving at x (unscattered) and weighted:
+// NEE from x (MIS-weighted, divided by the light's pdf), or the emitter that x's sampled
+// ray hit, `next` (MIS-weighted; the lobe's pdf is applied by the scatter at x).
+// `before`: vertex i − 1.
+bool eventBeam(uint i, VertexData before, VertexData x, VertexData next, bool nee, uint count,
+               inout RandomStream rng, out Beam beam) {
     if (nee) {
         LightSample ls;
-        if (!sampleLight(i, rng, ls)) return false;
+        if (!sampleLight(x, rng, ls)) return false;
         beam = ls.beam;
-        beamScale(beam, vec4(nextEventWeight(i, ls)));
+        beamScale(beam, vec4(nextEventWeight(x, ls)));
         return true;
     }
-    if (environmentHitAt(i)) return environmentBeam(i, beam);
-    return emitterHitAt(i, count) && emitterBeam(i, beam);
+    if (environmentHitAt(x)) return environmentBeam(i, x, beam);
+    return emitterHitAt(x, i, count) && emitterBeam(i, before, x, next, beam);
 }
 
 // Whether the path sample is split at its x2, vertex i (docs/resampling.md "Glossy x2";
@@ -529,8 +527,11 @@ vec3 solvePaths(uint first, uint lastScatter, uint receiver, uint count, bool sp
         VertexData gratingPoint = path[0];  // a connection's
         bool heroOnly = false;
         bool solvedElsewhere = (kind == 0u && i <= receiver) || (kind == 1u && i < receiver);
-        bool found = kind == 2u ? connectsAt(i) && gratingConnectionBeam(i, rng, beam, gratingPoint)
-                                : !solvedElsewhere && eventBeam(i, kind == 0u, count, rng, beam);
+        // The trip's vertices, each read once (pathVertex selects over every slot).
+        VertexData x = pathVertex(i), next = pathVertex(i + 1u);
+        VertexData before = sceneHas(kSceneFeatureGrating) ? pathVertex(i - 1u) : x;
+        bool found = kind == 2u ? connectsAt(i, x) && gratingConnectionBeam(x, rng, beam, gratingPoint)
+                                : !solvedElsewhere && eventBeam(i, before, x, next, kind == 0u, count, rng, beam);
         if (!found) continue;
         Beam basePart;
         carry(beam, i, lastScatter, kind != 1u, kind == 2u, gratingPoint, heroOnly, split, basePart);
@@ -714,7 +715,7 @@ void main() {
     float lightPdf = 0.0;
     for (uint v = 0u; v <= r; ++v) {
         LightSample ls;
-        if (!sampleLight(v, rng, ls)) continue;
+        if (!sampleLight(pathVertex(v), rng, ls)) continue;
         if (candidates && reached && v == r) {
             direct = candidateFromLight(ls, pathVertex(v).position);
             lightPdf = ls.pdf * reachPdf;
