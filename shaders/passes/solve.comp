@@ -153,11 +153,11 @@ void carry(inout Beam beam, uint from, uint lastScatter, bool nee, bool connecti
             vec4 base;
             materialApplyScatter(beam, d.material, d.normal, d.toViewer, wavelengths.lambda_nm, neeScatter ? 1.0 : d.pdf,
                                  base);
-            if (split && v == int(lastScatter)) basePart = materialBasePart(beam, d.normal, d.toViewer, base);
+            if (kResamplingPipeline != 0u && split && v == int(lastScatter)) basePart = materialBasePart(beam, d.normal, d.toViewer, base);
         }
     }
     VertexData receiver = pathVertex(lastScatter - 1u);
-    if (split) propagateSegment(basePart, receiver, later);
+    if (kResamplingPipeline != 0u && split) propagateSegment(basePart, receiver, later);
     if (lastScatter > 0u) propagateSegment(beam, receiver, later);
     else beamPropagate(beam, distance(path[0].position, cameraPosition()));
 }
@@ -535,7 +535,8 @@ vec3 solvePaths(uint first, uint lastScatter, uint receiver, uint count, bool sp
         if (!found) continue;
         Beam basePart;
         carry(beam, i, lastScatter, kind != 1u, kind == 2u, gratingPoint, heroOnly, split, basePart);
-        if (lastScatter == 0u) {
+        // The plt pipeline measures every path: its module keeps no reservoir code.
+        if (kResamplingPipeline == 0u || lastScatter == 0u) {
             if (!addToDetector(detector, beam, heroOnly, frame.worldFromCamera[0].xyz)) ++invalid;
         } else if (split) {
             // A part that is dark (a delta lobe at x2 has no base) takes no beam slot.
