@@ -2,9 +2,9 @@
 // Spatial reuse (docs/resampling.md): the temporal pass's reservoir at this pixel merges
 // with those of k neighbours in a disc (a golden-angle spiral turned per pixel), each
 // validated on normal, depth and material, its sample moved here with the reconnection
-// Jacobian; the chosen sample's visibility is traced once, at the end. Combined by
-// pairwise MIS, 1/Z or 1/M (--bias, compiled in as kSpatialBias). Writes the frame's
-// final reservoirs into the spatial buffer.
+// Jacobian; the chosen sample's visibility is traced once, at the end (pairwise MIS's
+// reverse visibility: one more ray). Combined by pairwise MIS, 1/Z or 1/M (--bias,
+// compiled in as kSpatialBias). Writes the frame's final reservoirs into the spatial buffer.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
@@ -87,8 +87,14 @@ void main() {
     // Pairwise MIS (Bitterli 2022, with confidence weights M): the receiver's own sample
     // is paired with each neighbour's, each pair splitting its share M_i / ΣM by a balance
     // heuristic in which the neighbour stands for all neighbours (ΣM − M_own). The own
-    // sample also keeps M_own / ΣM outright. The weights sum to one for every sample.
+    // sample also keeps M_own / ΣM outright. The weights sum to one for every sample (the
+    // own sample's in expectation: its reverse visibility below).
     float ownMis = ownM / M;
+    // The neighbour slot whose visibility of our sample is traced, the same for every
+    // pixel of the frame: lavapipe runs a ray for its whole SIMD group if one lane traces.
+    uint slots = min(kReservoirLayer == kLayerDirect ? resampling.directNeighbours : resampling.neighbours,
+                     kMaxSpatialNeighbours);
+    uint checkedSlot = pcgHash(frame.frameIndex ^ pcgHash(frame.seed ^ (0x2545f491u + layer))) % max(slots, 1u);
     if (kSpatialBias != kBiasPairwise) streamSource(merge, 0, ownTarget * own.h.W * ownM, 0.0);
     for (uint s = 0u; s < nb.count; ++s) {
         uint qIndex = nb.pixels[s];
@@ -103,17 +109,25 @@ void main() {
             // Densities in the receiver's domain: the neighbour's p̂ / |J| against ours.
             float share = moved.h.M / M;
             w *= share * balance(nb.M, moved.h.targetValue, ownM, target * jacobian);
-            // Our sample at the neighbour: its density there, for our own weight — with the
-            // neighbour's visibility, since the neighbour's own samples are all visible
-            // from it: a sample it cannot see is one it cannot have produced.
+            // Our sample at the neighbour: its density there, for our own weight. It needs
+            // the neighbour's visibility (the neighbour's own samples are all visible from
+            // it: a sample it cannot see is one it cannot have produced), which one ray
+            // per pixel settles: the weight is taken unshadowed at every neighbour, and at
+            // the frame's checked slot the ray's correction is added k times — zero where
+            // the neighbour sees the sample, so its expectation is the exact weight
+            // (docs/resampling.md "Visibility of moved samples").
             Receiver rq;
             float unusedDepth;
             pixelReceiver(qIndex, rq, unusedDepth);
             Reservoir ownThere = own;
             float ownJacobian;
             float ownTargetThere =
-                ownTarget > 0.0 ? movedTarget(ownThere, rq, resampling.target, true, truncated, ownJacobian) : 0.0;
-            ownMis += share * balance(ownM, ownTarget, nb.M, ownTargetThere * ownJacobian);
+                ownTarget > 0.0 ? movedTarget(ownThere, rq, resampling.target, false, truncated, ownJacobian) : 0.0;
+            float unshadowed = balance(ownM, ownTarget, nb.M, ownTargetThere * ownJacobian);
+            ownMis += share * unshadowed;
+            if (s == checkedSlot && ownTargetThere > 0.0 && !staysAt(own.h, rq.position) &&
+                !sampleVisible(own.h, rq.position, rq.side, truncated))
+                ownMis += float(slots) * share * (balance(ownM, ownTarget, nb.M, 0.0) - unshadowed);
         } else {
             w *= moved.h.M;
         }
