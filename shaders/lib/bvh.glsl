@@ -1,4 +1,4 @@
-// BVH traversal over the two-child nodes of shared/scene_layout.h: closest hit and any
+// BVH traversal over the four-child nodes of shared/scene_layout.h: closest hit and any
 // hit. Bounded: a short stack (the build caps the depth) and kTraversalBudget loop steps;
 // a ray that runs out reports truncated = true instead of a silently wrong answer.
 #ifndef HUYGENS_BVH_GLSL
@@ -19,18 +19,6 @@ struct Hit {
     uint steps;  // node visits + triangle tests, for statistics
 };
 
-// Entry distance of the ray into the box, or +inf when it misses within [0, tMax].
-// originScaled = origin * invDirection, so each slab is one fused multiply-add.
-float boxEntry(vec3 boxMin, vec3 boxMax, vec3 originScaled, vec3 invDirection, float tMax) {
-    vec3 t0 = fma(boxMin, invDirection, -originScaled);
-    vec3 t1 = fma(boxMax, invDirection, -originScaled);
-    vec3 tNear = min(t0, t1);
-    vec3 tFar = max(t0, t1);
-    float enter = max(max(tNear.x, tNear.y), max(tNear.z, 0.0));
-    float leave = min(min(tFar.x, tFar.y), min(tFar.z, tMax));
-    return enter <= leave ? enter : 1.0 / 0.0;
-}
-
 // Möller–Trumbore; double-sided. Updates hit when closer than hit.t. Branch-free until
 // the end: SIMD lanes (lavapipe runs 8 rays per instruction) gain nothing from early outs.
 bool intersectTriangle(GpuTriangle tri, Ray ray, inout Hit hit) {
@@ -50,6 +38,21 @@ bool intersectTriangle(GpuTriangle tri, Ray ray, inout Hit hit) {
     return true;
 }
 
+// A packed child reference (GpuBvhNode.child) as (index, count).
+uvec2 unpackChild(uint packed) { return uvec2(packed & ((1u << kBvhIndexBits) - 1u), packed >> kBvhIndexBits); }
+
+// Orders components a and b of the node's (t, c) pairs by distance.
+#define BVH_ORDER(a, b)                       \
+    {                                         \
+        bool swapped = t.b < t.a;             \
+        float ta = t.a;                       \
+        uint ca = c.a;                        \
+        t.a = swapped ? t.b : t.a;            \
+        c.a = swapped ? c.b : c.a;            \
+        t.b = swapped ? ta : t.b;             \
+        c.b = swapped ? ca : c.b;             \
+    }
+
 Hit traverse(Ray ray, float tMax, bool anyHit) {
     Hit hit;
     hit.t = tMax;
@@ -64,7 +67,7 @@ Hit traverse(Ray ray, float tMax, bool anyHit) {
     vec3 originScaled = ray.origin * invDirection;
 
     // Deferred children: (index | count << kBvhIndexBits, entry distance bits); count > 0 marks a leaf.
-    uvec2 stack[kBvhMaxDepth];
+    uvec2 stack[kBvhStackSize];
     uint stackSize = 0u;
     uvec2 child = uvec2(0u, 0u);  // (index, count) to process next; starts at the root
     const uvec2 none = uvec2(kInvalidIndex, 0u);
@@ -77,15 +80,29 @@ Hit traverse(Ray ray, float tMax, bool anyHit) {
         if (child.y == 0u && child.x != kInvalidIndex) {
             ++spent;
             GpuBvhNode n = loadNode(child.x);
-            float t0 = n.index0 == kInvalidIndex ? 1.0 / 0.0 : boxEntry(n.min0, n.max0, originScaled, invDirection, hit.t);
-            float t1 = n.index1 == kInvalidIndex ? 1.0 / 0.0 : boxEntry(n.min1, n.max1, originScaled, invDirection, hit.t);
-            bool hit0 = !isinf(t0);
-            bool hit1 = !isinf(t1);
-            bool nearIs0 = hit0 && (!hit1 || t0 <= t1);
-            uvec2 nearChild = nearIs0 ? uvec2(n.index0, n.count0) : uvec2(n.index1, n.count1);
-            uvec2 farChild = nearIs0 ? uvec2(n.index1, n.count1) : uvec2(n.index0, n.count0);
-            if (hit0 && hit1) stack[stackSize++] = uvec2(farChild.x | (farChild.y << kBvhIndexBits), floatBitsToUint(nearIs0 ? t1 : t0));
-            child = (hit0 || hit1) ? nearChild : none;
+            // The four children's slabs at once (originScaled = origin * invDirection).
+            vec4 x0 = fma(n.minX, vec4(invDirection.x), vec4(-originScaled.x));
+            vec4 x1 = fma(n.maxX, vec4(invDirection.x), vec4(-originScaled.x));
+            vec4 y0 = fma(n.minY, vec4(invDirection.y), vec4(-originScaled.y));
+            vec4 y1 = fma(n.maxY, vec4(invDirection.y), vec4(-originScaled.y));
+            vec4 z0 = fma(n.minZ, vec4(invDirection.z), vec4(-originScaled.z));
+            vec4 z1 = fma(n.maxZ, vec4(invDirection.z), vec4(-originScaled.z));
+            vec4 enter = max(max(min(x0, x1), min(y0, y1)), max(min(z0, z1), vec4(0.0)));
+            vec4 leave = min(min(max(x0, x1), max(y0, y1)), min(max(z0, z1), vec4(hit.t)));
+            vec4 t = mix(vec4(1.0 / 0.0), enter, lessThanEqual(enter, leave));
+            t = mix(vec4(1.0 / 0.0), t, notEqual(n.child, uvec4(kInvalidIndex)));
+            uvec4 c = n.child;
+            // Nearest first: a sorting network over the (t, child) pairs. Any hit will do
+            // for a shadow ray, whose children are visited in the node's order.
+            if (!anyHit) {
+                BVH_ORDER(x, y) BVH_ORDER(z, w) BVH_ORDER(x, z) BVH_ORDER(y, w) BVH_ORDER(y, z)
+            }
+            // The farther hits are deferred, the farthest first, so the nearest of them is
+            // popped next.
+            if (!isinf(t.w)) stack[stackSize++] = uvec2(c.w, floatBitsToUint(t.w));
+            if (!isinf(t.z)) stack[stackSize++] = uvec2(c.z, floatBitsToUint(t.z));
+            if (!isinf(t.y)) stack[stackSize++] = uvec2(c.y, floatBitsToUint(t.y));
+            child = isinf(t.x) ? none : unpackChild(c.x);
             if (child.x != kInvalidIndex) continue;
         } else if (child.y > 0u) {
             for (uint k = 0u; k < child.y; ++k) {
@@ -105,7 +122,7 @@ Hit traverse(Ray ray, float tMax, bool anyHit) {
         }
         uvec2 entry = stack[--stackSize];
         // Skip a deferred child that lies behind the closest hit found since.
-        child = uintBitsToFloat(entry.y) <= hit.t ? uvec2(entry.x & ((1u << kBvhIndexBits) - 1u), entry.x >> kBvhIndexBits) : none;
+        child = uintBitsToFloat(entry.y) <= hit.t ? unpackChild(entry.x) : none;
     }
     hit.truncated = true;
     hit.steps = spent;

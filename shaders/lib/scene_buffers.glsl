@@ -10,7 +10,7 @@
 // Triangles and nodes, the traversal's hot data, are uniform texel buffers of RGBA32UI
 // texels (GpuScene::texelBindings): on lavapipe a texel fetch is one vector gather while
 // a storage-buffer load loops over the SIMD lanes. loadTriangle / loadNode rebuild the
-// shared structs (GpuTriangle: 3 texels, GpuBvhNode: 4 texels).
+// shared structs (GpuTriangle: 3 texels, GpuBvhNode: kBvhNodeTexels).
 layout(set = 0, binding = SCENE_BINDING + kSceneTriangleTexels) uniform usamplerBuffer triangleTexels;
 layout(set = 0, binding = SCENE_BINDING + kSceneShading, scalar) readonly buffer ShadingBuffer { GpuTriangleShading triangleShading[]; };
 layout(set = 0, binding = SCENE_BINDING + kSceneNodeTexels) uniform usamplerBuffer nodeTexels;
@@ -44,20 +44,15 @@ GpuTriangle loadTriangle(uint index) {
 }
 
 GpuBvhNode loadNode(uint index) {
-    int base = int(4u * index);
-    vec4 a = uintBitsToFloat(texelFetch(nodeTexels, base));
-    vec4 b = uintBitsToFloat(texelFetch(nodeTexels, base + 1));
-    vec4 c = uintBitsToFloat(texelFetch(nodeTexels, base + 2));
-    vec4 d = uintBitsToFloat(texelFetch(nodeTexels, base + 3));
+    int base = int(kBvhNodeTexels * index);
     GpuBvhNode n;
-    n.min0 = a.xyz;
-    n.index0 = floatBitsToUint(a.w);
-    n.max0 = b.xyz;
-    n.count0 = floatBitsToUint(b.w);
-    n.min1 = c.xyz;
-    n.index1 = floatBitsToUint(c.w);
-    n.max1 = d.xyz;
-    n.count1 = floatBitsToUint(d.w);
+    n.minX = uintBitsToFloat(texelFetch(nodeTexels, base));
+    n.minY = uintBitsToFloat(texelFetch(nodeTexels, base + 1));
+    n.minZ = uintBitsToFloat(texelFetch(nodeTexels, base + 2));
+    n.maxX = uintBitsToFloat(texelFetch(nodeTexels, base + 3));
+    n.maxY = uintBitsToFloat(texelFetch(nodeTexels, base + 4));
+    n.maxZ = uintBitsToFloat(texelFetch(nodeTexels, base + 5));
+    n.child = texelFetch(nodeTexels, base + 6);
     return n;
 }
 #endif

@@ -6,7 +6,10 @@
 HD_BEGIN_NAMESPACE
 
 HD_CONST(uint, kInvalidIndex, 0xffffffffu);
-HD_CONST(uint, kBvhMaxDepth, 48u);       // build depth cap = traversal stack size
+HD_CONST(uint, kBvhMaxDepth, 48u);       // depth cap of the two-child build tree
+HD_CONST(uint, kBvhWidth, 4u);           // children per node (GpuBvhNode)
+// Deferred children the traversal can hold: the build checks its tree against it.
+HD_CONST(uint, kBvhStackSize, 64u);
 HD_CONST(uint, kBvhMaxLeafSize, 8u);     // SAH may stop splitting below this
 // The traversal stack packs a child as index | count << kBvhIndexBits.
 HD_CONST(uint, kBvhIndexBits, 27u);      // at most 134M triangles and nodes
@@ -20,7 +23,7 @@ HD_CONST(uint, kTraversalBudget, 2048u);
 // Triangles and nodes are uniform texel buffers (RGBA32UI), the rest storage buffers.
 HD_CONST(uint, kSceneTriangleTexels, 0u);   // GpuTriangle, 3 texels each
 HD_CONST(uint, kSceneShading, 1u);          // GpuTriangleShading
-HD_CONST(uint, kSceneNodeTexels, 2u);       // GpuBvhNode, 4 texels each
+HD_CONST(uint, kSceneNodeTexels, 2u);       // GpuBvhNode, kBvhNodeTexels texels each
 HD_CONST(uint, kSceneMaterials, 3u);        // GpuMaterial
 HD_CONST(uint, kSceneTextures, 4u);         // GpuTexture
 HD_CONST(uint, kSceneTexels, 5u);           // packed RGBA8 texels
@@ -84,21 +87,23 @@ HD_CONST(uint, kShadingHasTangents, 1u);          // all three vertices carry TA
 HD_CONST(uint, kShadingHasColors, 1u << 4);       // a vertex's COLOR_0 is not white
 HD_CONST(uint, kShadingBitangentFlippedShift, 1u);  // bit 1 + i: vertex i's w is −1
 
-// Two-child node holding both children's boxes: one fetch decides which to visit.
-// A child is internal when count == 0, a leaf of `count` triangles from `index` when
-// count > 0, and absent when index == kInvalidIndex.
+// Four-child node holding every child's box, by axis (minX[k] is child k's), so that one
+// fetch and one slab test of vec4s decide which children to visit: half the loop trips
+// of a two-child tree. child[k] packs index | count << kBvhIndexBits: an inner node
+// when count == 0, a leaf of `count` triangles from `index` when count > 0, absent when
+// kInvalidIndex (its box is never tested).
 struct GpuBvhNode {
-    vec3 min0;
-    uint index0;
-    vec3 max0;
-    uint count0;
-    vec3 min1;
-    uint index1;
-    vec3 max1;
-    uint count1;
+    vec4 minX;
+    vec4 minY;
+    vec4 minZ;
+    vec4 maxX;
+    vec4 maxY;
+    vec4 maxZ;
+    uvec4 child;
 };
-HD_CHECK_SIZE(GpuBvhNode, 64);
-HD_CHECK_OFFSET(GpuBvhNode, index1, 44);
+HD_CHECK_SIZE(GpuBvhNode, 112);
+HD_CHECK_OFFSET(GpuBvhNode, child, 96);
+HD_CONST(uint, kBvhNodeTexels, 7u);  // RGBA32UI texels of one node
 
 // Every material parameter the passes read: 144 bytes. Texture fields index GpuTexture
 // entries or are kInvalidIndex.

@@ -142,46 +142,80 @@ private:
         return static_cast<std::uint32_t>(middle - begin);
     }
 
-    static void setChild(gpu::GpuBvhNode& node, int slot, const Box& box, std::uint32_t index, std::uint32_t count) {
-        (slot == 0 ? node.min0 : node.min1) = box.min;
-        (slot == 0 ? node.max0 : node.max1) = box.max;
-        (slot == 0 ? node.index0 : node.index1) = index;
-        (slot == 0 ? node.count0 : node.count1) = count;
+    static std::uint32_t packChild(std::uint32_t index, std::uint32_t count) {
+        return index | (count << gpu::kBvhIndexBits);
     }
 
-    // Depth-first flattening; a leaf root becomes a root node with one present child.
+    // A node with no children: absent references, zero boxes (never tested).
+    static gpu::GpuBvhNode emptyNode() {
+        gpu::GpuBvhNode node{};
+        node.child = glm::uvec4(gpu::kInvalidIndex);
+        return node;
+    }
+
+    static void setChild(gpu::GpuBvhNode& node, std::size_t slot, const Box& box, std::uint32_t packed) {
+        const auto k = static_cast<glm::length_t>(slot);
+        node.minX[k] = box.min.x, node.minY[k] = box.min.y, node.minZ[k] = box.min.z;
+        node.maxX[k] = box.max.x, node.maxY[k] = box.max.y, node.maxZ[k] = box.max.z;
+        node.child[k] = packed;
+    }
+
+    // The children of a wide node over an inner build node: its two, an inner one replaced
+    // by its own two (the largest box first) while there are fewer than kBvhWidth.
+    std::vector<int> wideChildren(int buildNode) const {
+        std::vector<int> children{nodes_[buildNode].child[0], nodes_[buildNode].child[1]};
+        while (children.size() < gpu::kBvhWidth) {
+            int opened = -1;
+            float largest = -1.0f;
+            for (std::size_t k = 0; k < children.size(); ++k) {
+                const BuildNode& c = nodes_[children[k]];
+                if (c.child[0] >= 0 && c.box.area() > largest) opened = static_cast<int>(k), largest = c.box.area();
+            }
+            if (opened < 0) break;
+            const BuildNode& inner = nodes_[children[opened]];
+            children[opened] = inner.child[0];
+            children.push_back(inner.child[1]);
+        }
+        return children;
+    }
+
+    // Depth-first flattening into wide nodes; a leaf root becomes a root node with one
+    // leaf child. Tracks the deferred children a traversal may hold: on opening a node it
+    // holds at most what its ancestors deferred, and it defers all its hit children but one.
     void flatten(int root, Bvh& bvh) {
         struct Pending {
             int buildNode;
             std::uint32_t gpuNode;
-            int slot;
             std::uint32_t depth;
+            std::uint32_t deferred;  // stack entries the traversal may hold on opening it
         };
-        bvh.nodes.push_back({});
-        Box absent;  // inverted box: never hit
-        setChild(bvh.nodes[0], 1, absent, gpu::kInvalidIndex, 0);
-        std::vector<Pending> stack;
+        bvh.nodes.push_back(emptyNode());
         if (nodes_[root].child[0] < 0) {
-            setChild(bvh.nodes[0], 0, nodes_[root].box, nodes_[root].first, nodes_[root].count);
+            setChild(bvh.nodes[0], 0, nodes_[root].box, packChild(nodes_[root].first, nodes_[root].count));
             bvh.largestLeaf = nodes_[root].count;
             bvh.depth = 1;
             return;
         }
-        for (int slot = 0; slot < 2; ++slot) stack.push_back({nodes_[root].child[slot], 0, slot, 1});
+        std::vector<Pending> stack{{root, 0, 1, 0}};
         while (!stack.empty()) {
             const Pending p = stack.back();
             stack.pop_back();
-            const BuildNode& node = nodes_[p.buildNode];
+            const std::vector<int> children = wideChildren(p.buildNode);
+            const auto deferred = p.deferred + static_cast<std::uint32_t>(children.size()) - 1;
             bvh.depth = std::max(bvh.depth, p.depth);
-            if (node.child[0] < 0) {
-                setChild(bvh.nodes[p.gpuNode], p.slot, node.box, node.first, node.count);
-                bvh.largestLeaf = std::max(bvh.largestLeaf, node.count);
-                continue;
+            bvh.stackNeeded = std::max(bvh.stackNeeded, deferred);
+            for (std::size_t slot = 0; slot < children.size(); ++slot) {
+                const BuildNode& node = nodes_[children[slot]];
+                if (node.child[0] < 0) {
+                    setChild(bvh.nodes[p.gpuNode], slot, node.box, packChild(node.first, node.count));
+                    bvh.largestLeaf = std::max(bvh.largestLeaf, node.count);
+                    continue;
+                }
+                const auto gpuIndex = static_cast<std::uint32_t>(bvh.nodes.size());
+                bvh.nodes.push_back(emptyNode());
+                setChild(bvh.nodes[p.gpuNode], slot, node.box, packChild(gpuIndex, 0));
+                stack.push_back({children[slot], gpuIndex, p.depth + 1, deferred});
             }
-            const auto gpuIndex = static_cast<std::uint32_t>(bvh.nodes.size());
-            bvh.nodes.push_back({});
-            setChild(bvh.nodes[p.gpuNode], p.slot, node.box, gpuIndex, 0);
-            for (int slot = 0; slot < 2; ++slot) stack.push_back({node.child[slot], gpuIndex, slot, p.depth + 1});
         }
     }
 
@@ -205,6 +239,9 @@ Bvh buildBvh(std::span<const BvhTriangle> triangles, const BvhBuildOptions& opti
     // Median splits guarantee small leaves long before the depth cap for any size we allow.
     if (bvh.largestLeaf > gpu::kBvhMaxLeafCount)
         throw std::logic_error("BVH leaf larger than the traversal can encode");
+    if (bvh.stackNeeded > gpu::kBvhStackSize)
+        throw std::invalid_argument("the scene's BVH needs a traversal stack of " + std::to_string(bvh.stackNeeded) +
+                                    " entries; the traversal holds " + std::to_string(gpu::kBvhStackSize));
     return bvh;
 }
 

@@ -1,5 +1,5 @@
-// Binned-SAH BVH built on the CPU and flattened into the GPU node format of
-// shaders/shared/scene_layout.h.
+// Binned-SAH BVH built on the CPU as a two-child tree and flattened into the four-child
+// GPU node format of shaders/shared/scene_layout.h.
 #pragma once
 #include <cstdint>
 #include <span>
@@ -20,6 +20,7 @@ struct Bvh {
     std::vector<std::uint32_t> triangleOrder;  // GPU slot i holds input triangle triangleOrder[i]
     std::uint32_t depth = 0;                   // levels of internal nodes
     std::uint32_t largestLeaf = 0;
+    std::uint32_t stackNeeded = 0;  // deferred children a traversal may hold
 };
 
 struct BvhBuildOptions {
@@ -28,7 +29,8 @@ struct BvhBuildOptions {
     float traversalCost = 4.0f;  // relative to one triangle test
 };
 
-// Throws std::invalid_argument for an empty triangle list.
+// Throws std::invalid_argument for an empty triangle list, too many triangles, or a tree
+// deeper than the traversal stack holds.
 Bvh buildBvh(std::span<const BvhTriangle> triangles, const BvhBuildOptions& options = {});
 
 }  // namespace huygens

@@ -1,5 +1,5 @@
 // Structure of the flattened BVH: every triangle in exactly one leaf, child boxes
-// contain their triangles, depth within the traversal stack.
+// contain their triangles and children, the traversal stack large enough.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -21,26 +21,43 @@ std::vector<BvhTriangle> randomTriangles(int count, unsigned seed) {
     return tris;
 }
 
+struct ChildRef {
+    std::uint32_t index, count;
+    glm::vec3 lo, hi;
+};
+ChildRef childOf(const gpu::GpuBvhNode& n, int k) {
+    const std::uint32_t packed = n.child[k];
+    return {packed & ((1u << gpu::kBvhIndexBits) - 1u),
+            packed >> gpu::kBvhIndexBits,
+            {n.minX[k], n.minY[k], n.minZ[k]},
+            {n.maxX[k], n.maxY[k], n.maxZ[k]}};
+}
+
+// Every child box contains what is below it; counts the leaf slots each triangle is in.
 void checkSubtree(const Bvh& bvh, const std::vector<BvhTriangle>& tris, std::uint32_t node, std::vector<int>& seen,
                   std::uint32_t depth) {
-    ASSERT_LT(depth, gpu::kBvhMaxDepth);
+    ASSERT_LE(depth, bvh.depth);
     const gpu::GpuBvhNode& n = bvh.nodes[node];
-    for (int c = 0; c < 2; ++c) {
-        const std::uint32_t index = c ? n.index1 : n.index0;
-        const std::uint32_t count = c ? n.count1 : n.count0;
-        const glm::vec3 lo = c ? n.min1 : n.min0, hi = c ? n.max1 : n.max0;
-        if (index == gpu::kInvalidIndex) continue;
-        if (count == 0) {
-            ASSERT_LT(index, bvh.nodes.size());
-            checkSubtree(bvh, tris, index, seen, depth + 1);
+    for (int k = 0; k < static_cast<int>(gpu::kBvhWidth); ++k) {
+        if (n.child[k] == gpu::kInvalidIndex) continue;
+        const ChildRef c = childOf(n, k);
+        if (c.count == 0) {
+            ASSERT_LT(c.index, bvh.nodes.size());
+            const gpu::GpuBvhNode& inner = bvh.nodes[c.index];
+            for (int j = 0; j < static_cast<int>(gpu::kBvhWidth); ++j) {
+                if (inner.child[j] == gpu::kInvalidIndex) continue;
+                const ChildRef g = childOf(inner, j);
+                EXPECT_TRUE(glm::all(glm::greaterThanEqual(g.lo, c.lo)) && glm::all(glm::lessThanEqual(g.hi, c.hi)));
+            }
+            checkSubtree(bvh, tris, c.index, seen, depth + 1);
             continue;
         }
-        for (std::uint32_t i = index; i < index + count; ++i) {
+        for (std::uint32_t i = c.index; i < c.index + c.count; ++i) {
             ASSERT_LT(i, bvh.triangleOrder.size());
             seen[i] += 1;
             const BvhTriangle& t = tris[bvh.triangleOrder[i]];
             for (glm::vec3 p : {t.v0, t.v1, t.v2}) {
-                EXPECT_TRUE(glm::all(glm::greaterThanEqual(p, lo)) && glm::all(glm::lessThanEqual(p, hi)));
+                EXPECT_TRUE(glm::all(glm::greaterThanEqual(p, c.lo)) && glm::all(glm::lessThanEqual(p, c.hi)));
             }
         }
     }
@@ -52,17 +69,32 @@ TEST(Bvh, EveryTriangleInExactlyOneLeafInsideItsBox) {
         const Bvh bvh = buildBvh(tris);
         ASSERT_EQ(bvh.triangleOrder.size(), tris.size());
         std::vector<int> seen(tris.size(), 0);
-        checkSubtree(bvh, tris, 0, seen, 0);
+        checkSubtree(bvh, tris, 0, seen, 1);
         for (int s : seen) EXPECT_EQ(s, 1);
         EXPECT_LE(bvh.largestLeaf, gpu::kBvhMaxLeafSize);
+        EXPECT_LE(bvh.stackNeeded, gpu::kBvhStackSize);
     }
+}
+
+TEST(Bvh, WideNodesHoldAboutFourChildren) {
+    // Inner children are opened until a node has four: few nodes end short of it (only
+    // those over two or three leaves), so the tree has about half a binary tree's depth.
+    // Measured: 3.20 children per node, depth 6 (a two-child tree has 2 per node).
+    const auto tris = randomTriangles(5000, 7);
+    const Bvh bvh = buildBvh(tris);
+    std::size_t children = 0;
+    for (const gpu::GpuBvhNode& n : bvh.nodes)
+        for (int k = 0; k < static_cast<int>(gpu::kBvhWidth); ++k) children += n.child[k] != gpu::kInvalidIndex;
+    EXPECT_GE(static_cast<double>(children) / bvh.nodes.size(), 3.0);
+    EXPECT_LE(bvh.depth, 8u);
+    EXPECT_GE(bvh.stackNeeded, 3u);  // the root alone defers three
 }
 
 TEST(Bvh, IdenticalTrianglesStillSplitIntoSmallLeaves) {
     std::vector<BvhTriangle> tris(300, BvhTriangle{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
     const Bvh bvh = buildBvh(tris);
     std::vector<int> seen(tris.size(), 0);
-    checkSubtree(bvh, tris, 0, seen, 0);
+    checkSubtree(bvh, tris, 0, seen, 1);
     EXPECT_LE(bvh.largestLeaf, gpu::kBvhMaxLeafSize);
 }
 
@@ -75,7 +107,11 @@ TEST(Bvh, SahBeatsMedianOnClusteredInput) {
     }
     const Bvh bvh = buildBvh(tris);
     const gpu::GpuBvhNode& root = bvh.nodes[0];
-    EXPECT_TRUE(root.max0.x < root.min1.x || root.max1.x < root.min0.x);
+    for (int k = 0; k < static_cast<int>(gpu::kBvhWidth); ++k) {
+        if (root.child[k] == gpu::kInvalidIndex) continue;
+        const ChildRef c = childOf(root, k);
+        EXPECT_TRUE(c.hi.x < 500.0f || c.lo.x > 500.0f) << "child " << k << " spans both clusters";
+    }
 }
 
 TEST(Bvh, EmptyInputIsRefused) { EXPECT_THROW(buildBvh({}), std::invalid_argument); }
