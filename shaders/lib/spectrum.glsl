@@ -162,52 +162,49 @@ const float kD65Scale = 0.01011588749;
 // i: lavapipe copies a constant array into scratch memory wherever it is indexed by a
 // varying value, which made this lookup 70 % of a plt solve pass (docs/performance.md
 // "Constant tables on lavapipe").
-float illuminantD65(float lambda_nm) {
-    const float position = clamp((lambda_nm - kLambdaMin_nm) / 10.0, 0.0, 34.0);
-    const int i = min(int(position), 33);
-    const float f = position - float(i);
-    float below = kD65Relative[0], above = kD65Relative[1];
+// Four wavelengths at once: vec4 arithmetic is one instruction to lavapipe's optimizer
+// where four scalar calls are four copies (each inlined copy costs translation time).
+vec4 illuminantD65(vec4 lambda_nm) {
+    const vec4 position = clamp((lambda_nm - kLambdaMin_nm) / 10.0, 0.0, 34.0);
+    const ivec4 i = min(ivec4(position), ivec4(33));
+    const vec4 f = position - vec4(i);
+    vec4 below = vec4(kD65Relative[0]), above = vec4(kD65Relative[1]);
     [[unroll]] for (int entry = 1; entry < 34; ++entry) {
-        below = i == entry ? kD65Relative[entry] : below;
-        above = i == entry ? kD65Relative[entry + 1] : above;
+        bvec4 here = equal(i, ivec4(entry));
+        below = mix(below, vec4(kD65Relative[entry]), here);
+        above = mix(above, vec4(kD65Relative[entry + 1]), here);
     }
     return kD65Scale * mix(below, above, f);
 }
+float illuminantD65(float lambda_nm) { return illuminantD65(vec4(lambda_nm)).x; }
 
 // ---- RGB → spectrum uplift (Jakob & Hanika 2019, coefficients solved on the host) -----
 
 // S(x) = ½ + x / (2√(1 + x²)) maps R onto (0, 1). For x < 0 it is written as
 // 1 / (2r(r − x)), r = √(1 + x²), which has no cancellation; beyond x = 4096, 1 − S is
 // below float resolution and S is exactly 1 (so white is exactly flat 1).
-float upliftSigmoid(float x) {
-    if (x >= 4096.0) return 1.0;
-    const float xc = max(x, -1.0e18);  // keeps r(r − x) finite
-    const float r = sqrt(1.0 + xc * xc);
-    const float s = xc >= 0.0 ? 0.5 + 0.5 * xc / r : 0.5 / (r * (r - xc));
-    return clamp(s, 0.0, 1.0);
+vec4 upliftSigmoid(vec4 x) {
+    const vec4 xc = max(x, vec4(-1.0e18));  // keeps r(r − x) finite
+    const vec4 r = sqrt(1.0 + xc * xc);
+    const vec4 s = mix(0.5 / (r * (r - xc)), 0.5 + 0.5 * xc / r, greaterThanEqual(xc, vec4(0.0)));
+    return mix(clamp(s, 0.0, 1.0), vec4(1.0), greaterThanEqual(x, vec4(4096.0)));
 }
 
 // Reflectance ρ(λ) = S(c0 t² + c1 t + c2), t = (λ − 380 nm)/340 nm ∈ [0, 1]. Always in
 // [0, 1]; coefficients from huygens::spectrum::fitReflectance (src/spectrum).
-float sigmoidPolynomial(vec3 coefficients, float lambda_nm) {
-    const float t = (lambda_nm - kLambdaMin_nm) / kLambdaRange_nm;
+vec4 sigmoidPolynomial4(vec3 coefficients, vec4 lambda_nm) {
+    const vec4 t = (lambda_nm - kLambdaMin_nm) / kLambdaRange_nm;
     return upliftSigmoid((coefficients.x * t + coefficients.y) * t + coefficients.z);
 }
-
-vec4 sigmoidPolynomial4(vec3 coefficients, vec4 lambda_nm) {
-    return vec4(sigmoidPolynomial(coefficients, lambda_nm.x), sigmoidPolynomial(coefficients, lambda_nm.y),
-                sigmoidPolynomial(coefficients, lambda_nm.z), sigmoidPolynomial(coefficients, lambda_nm.w));
-}
+float sigmoidPolynomial(vec3 coefficients, float lambda_nm) { return sigmoidPolynomial4(coefficients, vec4(lambda_nm)).x; }
 
 // Emission L(λ) = scale · S(poly(t)) · D65(λ): xyz coefficients, w scale
 // (huygens::spectrum::fitEmission). RGB (1,1,1) gives exactly illuminantD65.
-float emissionSpectrum(vec4 coefficientsScale, float lambda_nm) {
-    return coefficientsScale.w * sigmoidPolynomial(coefficientsScale.xyz, lambda_nm) * illuminantD65(lambda_nm);
-}
-
 vec4 emissionSpectrum4(vec4 coefficientsScale, vec4 lambda_nm) {
-    return vec4(emissionSpectrum(coefficientsScale, lambda_nm.x), emissionSpectrum(coefficientsScale, lambda_nm.y),
-                emissionSpectrum(coefficientsScale, lambda_nm.z), emissionSpectrum(coefficientsScale, lambda_nm.w));
+    return coefficientsScale.w * sigmoidPolynomial4(coefficientsScale.xyz, lambda_nm) * illuminantD65(lambda_nm);
+}
+float emissionSpectrum(vec4 coefficientsScale, float lambda_nm) {
+    return emissionSpectrum4(coefficientsScale, vec4(lambda_nm)).x;
 }
 
 #endif
