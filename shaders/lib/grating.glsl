@@ -38,13 +38,23 @@ vec3 gratingVector(vec3 normal, vec3 tangent, float orientation_rad) {
 // k_out = k_out,t ± √(1 − |k_out,t|²) n̂ (+ on the incident side for reflection, − for
 // transmission), n̂ the normal on the incident side (either sign of `normal` works).
 // λ is the vacuum wavelength. Returns false (order absent) when |k_out,t| > 1.
+// The incident side's normal n̂ and nIncident k_in,t, which every order shares.
+vec3 gratingIncidentNormal(vec3 incident, vec3 normal) { return dot(incident, normal) < 0.0 ? normal : -normal; }
+vec3 gratingScaledTangential(vec3 incident, vec3 n, float nIncident) {
+    return nIncident * (incident - dot(incident, n) * n);
+}
+// k_out,t of order m from those (λ/Λ: lambdaOverPitch).
+vec3 gratingOrderTangential(vec3 scaledInT, vec3 gHat, int order, float lambdaOverPitch, float nOutgoing) {
+    return (scaledInT + float(order) * lambdaOverPitch * gHat) / nOutgoing;
+}
+
 bool gratingOrderDirection(vec3 incident, vec3 normal, vec3 gHat, int order, float lambda_nm,
                            float pitch_um, float nIncident, float nOutgoing, bool transmit,
                            out vec3 outgoing) {
-    vec3 n = dot(incident, normal) < 0.0 ? normal : -normal;
-    vec3 kInT = incident - dot(incident, n) * n;
+    vec3 n = gratingIncidentNormal(incident, normal);
     float lambdaOverPitch = lambda_nm * 1e-3 / pitch_um;
-    vec3 kOutT = (nIncident * kInT + float(order) * lambdaOverPitch * gHat) / nOutgoing;
+    vec3 kOutT = gratingOrderTangential(gratingScaledTangential(incident, n, nIncident), gHat, order, lambdaOverPitch,
+                                        nOutgoing);
     float t2 = dot(kOutT, kOutT);
     if (t2 > 1.0) {
         outgoing = vec3(0.0);
@@ -98,11 +108,14 @@ void gratingOrderWeights(GpuGrating g, vec3 incident, vec3 normal, vec3 gHat, fl
     weight = g.efficiency;
     int maxOrder = min(int(g.maxOrder), kGratingMaxOrder);
     float total = 0.0;
+    // Which orders propagate, |k_out,t| ≤ 1, with what the orders share computed once (the
+    // loop is unrolled: each trip is a copy of its body).
+    vec3 scaledInT = gratingScaledTangential(incident, gratingIncidentNormal(incident, normal), nIncident);
+    float lambdaOverPitch = lambda_nm * 1e-3 / g.pitch_um;
     for (int s = 0; s < kGratingSlots; ++s) {
         int m = s - kGratingMaxOrder;
-        vec3 unused;
-        bool traced = abs(m) <= maxOrder && gratingOrderDirection(incident, normal, gHat, m, lambda_nm, g.pitch_um,
-                                                                  nIncident, nOutgoing, transmit, unused);
+        vec3 kOutT = gratingOrderTangential(scaledInT, gHat, m, lambdaOverPitch, nOutgoing);
+        bool traced = abs(m) <= maxOrder && !(dot(kOutT, kOutT) > 1.0);
         if (!traced) weight[s] = 0.0;
         total += weight[s];
     }
