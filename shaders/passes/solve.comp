@@ -153,7 +153,8 @@ void carry(inout Beam beam, uint from, uint lastScatter, bool nee, bool connecti
             vec4 base;
             materialApplyScatter(beam, d.material, d.normal, d.toViewer, wavelengths.lambda_nm, neeScatter ? 1.0 : d.pdf,
                                  base);
-            if (kResamplingPipeline != 0u && split && v == int(lastScatter)) basePart = materialBasePart(beam, d.normal, d.toViewer, base);
+            if (kResamplingPipeline != 0u && split && v == int(lastScatter))
+                basePart = materialBasePart(beam, d.normal, d.toViewer, base);
         }
     }
     VertexData receiver = pathVertex(lastScatter - 1u);
