@@ -34,10 +34,6 @@ vec3 gratingVector(vec3 normal, vec3 tangent, float orientation_rad) {
     return cos(orientation_rad) * t + sin(orientation_rad) * cross(normal, t);
 }
 
-// Direction of order m: k_out,t = (nIncident k_in,t + m (λ/Λ) ĝ) / nOutgoing,
-// k_out = k_out,t ± √(1 − |k_out,t|²) n̂ (+ on the incident side for reflection, − for
-// transmission), n̂ the normal on the incident side (either sign of `normal` works).
-// λ is the vacuum wavelength. Returns false (order absent) when |k_out,t| > 1.
 // The incident side's normal n̂ and nIncident k_in,t, which every order shares.
 vec3 gratingIncidentNormal(vec3 incident, vec3 normal) { return dot(incident, normal) < 0.0 ? normal : -normal; }
 vec3 gratingScaledTangential(vec3 incident, vec3 n, float nIncident) {
@@ -48,6 +44,10 @@ vec3 gratingOrderTangential(vec3 scaledInT, vec3 gHat, int order, float lambdaOv
     return (scaledInT + float(order) * lambdaOverPitch * gHat) / nOutgoing;
 }
 
+// Direction of order m: k_out,t = (nIncident k_in,t + m (λ/Λ) ĝ) / nOutgoing,
+// k_out = k_out,t ± √(1 − |k_out,t|²) n̂ (+ on the incident side for reflection, − for
+// transmission), n̂ the normal on the incident side (either sign of `normal` works).
+// λ is the vacuum wavelength. Returns false (order absent) when |k_out,t| > 1.
 bool gratingOrderDirection(vec3 incident, vec3 normal, vec3 gHat, int order, float lambda_nm,
                            float pitch_um, float nIncident, float nOutgoing, bool transmit,
                            out vec3 outgoing) {

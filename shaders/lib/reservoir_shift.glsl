@@ -108,14 +108,18 @@ bool sampleVisible(ReservoirHeader h, vec3 x1, vec3 side, inout uint truncatedRa
     if (truncated) ++truncatedRays;
     return !blocked && !truncated;
 }
+// Whether a receiver at x1 sees the sample's x2. A sample that stays where it is needs no
+// ray: every reservoir's sample is visible from its receiver (drawn so — the path's ray,
+// the light's shadow ray — or moved there through canTake), and that pair of points was
+// traced already.
+bool seenFrom(ReservoirHeader h, vec3 x1, vec3 side, inout uint truncatedRays) {
+    return staysAt(h, x1) || sampleVisible(h, x1, side, truncatedRays);
+}
 // Whether the receiver at (x1, n1, side) can take the sample: geometry, and with
-// `visibility` a ray. A sample that stays where it is needs no ray: every reservoir's
-// sample is visible from its receiver (drawn so — the path's ray, the light's shadow ray
-// — or moved there through this check), and that pair of points was traced already.
+// `visibility` seenFrom.
 bool canTake(ReservoirHeader h, vec3 x1, vec3 n1, vec3 side, bool visibility, inout uint truncatedRays,
              out float jacobian) {
-    return shiftGeometry(h, x1, n1, jacobian) &&
-           (!visibility || staysAt(h, x1) || sampleVisible(h, x1, side, truncatedRays));
+    return shiftGeometry(h, x1, n1, jacobian) && (!visibility || seenFrom(h, x1, side, truncatedRays));
 }
 
 // The sample of `source` moved to the receiver: its target there (kind `target`; with

@@ -26,12 +26,17 @@ struct Neighbourhood {
     float M;
 };
 
+// The neighbour slots of this pass's layer (the spiral's points, before validation).
+uint neighbourSlots() {
+    uint layerNeighbours = kReservoirLayer == kLayerDirect ? resampling.directNeighbours : resampling.neighbours;
+    return min(layerNeighbours, kMaxSpatialNeighbours);
+}
+
 Neighbourhood findNeighbours(uvec2 pixel, float depth, Receiver rc, ReservoirStore store, inout RandomStream rng) {
     Neighbourhood nb;
     nb.count = 0u;
     nb.M = 0.0;
-    uint layerNeighbours = kReservoirLayer == kLayerDirect ? resampling.directNeighbours : resampling.neighbours;
-    uint neighbours = min(layerNeighbours, kMaxSpatialNeighbours);
+    uint neighbours = neighbourSlots();
     float turn = nextRandom(rng);
     float shrink = nextRandom(rng);
     for (uint k = 0u; k < neighbours; ++k) {
@@ -92,8 +97,7 @@ void main() {
     float ownMis = ownM / M;
     // The neighbour slot whose visibility of our sample is traced, the same for every
     // pixel of the frame: lavapipe runs a ray for its whole SIMD group if one lane traces.
-    uint slots = min(kReservoirLayer == kLayerDirect ? resampling.directNeighbours : resampling.neighbours,
-                     kMaxSpatialNeighbours);
+    uint slots = neighbourSlots();
     uint checkedSlot = pcgHash(frame.frameIndex ^ pcgHash(frame.seed ^ (0x2545f491u + layer))) % max(slots, 1u);
     if (kSpatialBias != kBiasPairwise) streamSource(merge, 0, ownTarget * own.h.W * ownM, 0.0);
     for (uint s = 0u; s < nb.count; ++s) {
@@ -125,8 +129,7 @@ void main() {
                 ownTarget > 0.0 ? movedTarget(ownThere, rq, resampling.target, false, truncated, ownJacobian) : 0.0;
             float unshadowed = balance(ownM, ownTarget, nb.M, ownTargetThere * ownJacobian);
             ownMis += share * unshadowed;
-            if (s == checkedSlot && ownTargetThere > 0.0 && !staysAt(own.h, rq.position) &&
-                !sampleVisible(own.h, rq.position, rq.side, truncated))
+            if (s == checkedSlot && ownTargetThere > 0.0 && !seenFrom(own.h, rq.position, rq.side, truncated))
                 ownMis += float(slots) * share * (balance(ownM, ownTarget, nb.M, 0.0) - unshadowed);
         } else {
             w *= moved.h.M;
