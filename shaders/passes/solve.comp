@@ -34,33 +34,21 @@ layout(set = 0, binding = kSolveGBufferBinding, scalar) readonly buffer GBuffer 
 layout(set = 0, binding = kSolveVerticesBinding, scalar) readonly buffer VertexBuffer { PathVertex vertices[]; };
 layout(set = 0, binding = kSolveCountsBinding, scalar) readonly buffer CountBuffer { uint vertexCounts[]; };
 layout(set = 0, binding = kSolveStatsBinding, scalar) buffer StatsBuffer { FrameStats stats; };
-layout(set = 0, binding = kSolveRadianceBinding, scalar) writeonly buffer RadianceBuffer { vec4 radiance[]; };
+layout(set = 0, binding = kSolveRadianceBinding, scalar) buffer RadianceBuffer { vec4 radiance[]; };
 layout(set = 0, binding = kSolveResampleBinding, scalar) readonly buffer ResampleBuffer { ResampleConstants resampling; };
 layout(push_constant, scalar) uniform Push { TilePush tile; };
+#include "lib/vertex_light.glsl"
 // 0: the plt-only pipeline. lavapipe executes both sides of every branch under a mask, so
 // code that a pipeline never needs costs time unless a constant removes it.
 layout(constant_id = kSolveResamplingConstantId) const uint kResamplingPipeline = 1u;
+// plt's x1 direct light (its emission and NEE) is the sample pass's, which the driver
+// translates beside this one at start-up (docs/performance.md "Start-up"); the
+// resampling solve draws x1's light sample as the direct candidate itself.
+const bool kSolvesAtX1 = kResamplingPipeline != 0u;
 
 uint slotBase;
-WavelengthSample wavelengths;
 SpectralResponse response;  // the wavelengths' measurement, for every beam of the path
-float sampleWavelengthsU;  // the uniform the wavelengths came from (stored with samples)
 
-// Everything the carry needs of each recorded vertex, read once: on lavapipe buffer loads
-// are the expensive part, and the carry revisits vertices O(count²) times.
-struct VertexData {
-    vec3 position;
-    vec3 normal;       // shading normal on the viewer's side
-    vec3 side;         // geometric normal on the viewer's side
-    vec3 toViewer;     // toward the previous vertex (or the camera)
-    bool viewerInFront;
-    uint triangle;
-    uint lobe;
-    float pdf;         // recorded pdf x survival
-    PltMaterial material;
-    MaterialLobeChoice lobes;  // at the hero, for every pdf at this vertex
-    SurfacePoint surface;
-};
 VertexData path[kPathSlots];
 
 // path[i] by selects, for i not a constant: read or written at a loop index, the array
@@ -98,7 +86,7 @@ void loadPath(uint count) {
         d.pdf = v.pdf * v.survival;
         d.material = pltMaterial(p);
         d.material.viewerInFront = d.viewerInFront;
-        d.lobes = materialLobeChoice(d.material, d.normal, d.toViewer, wavelengths.lambda_nm.x);
+        d.lobes = lobeChoiceFromRecord(v.lobeShares);
         d.surface = p;
         setPathVertex(i, d);
     }
@@ -163,162 +151,6 @@ void carry(inout Beam beam, uint from, uint lastScatter, bool nee, bool connecti
     else beamPropagate(beam, distance(path[0].position, cameraPosition()));
 }
 
-// NEE picks one of: the area lights (choice 0), each punctual light, the environment
-// (the last choice), uniformly.
-#define hasAreaLights() (sceneHas(kSceneFeatureAreaLights) && tile.emissiveCount > 0u)
-#define punctualLightCount() (sceneHas(kSceneFeaturePunctualLights) ? tile.lightCount : 0u)
-uint lightChoices() { return (hasAreaLights() ? 1u : 0u) + punctualLightCount() + (hasEnvironment() ? 1u : 0u); }
-float areaLightShare() { return hasAreaLights() ? 1.0 / float(lightChoices()) : 0.0; }
-float environmentShare() { return hasEnvironment() ? 1.0 / float(lightChoices()) : 0.0; }
-
-// One light sample for vertex i: the beam arriving at i (unscattered, not divided by any
-// pdf), where it comes from, and how likely NEE was to pick it.
-struct LightSample {
-    Beam beam;
-    vec3 point;      // light point, light position, or (directional) the direction to it
-    vec3 normal;     // area lights: the light's geometric normal
-    uint kind;       // kSampleSurface, kSamplePointLight, kSampleDirectional
-    uint light;      // punctual light index, or kEnvironmentLight
-    uint emitter;    // area lights: the emissive triangle (GPU order)
-    float pdf;       // solid angle (area lights) or the choice probability (punctual)
-    vec3 toLight;
-    vec4 emission;   // the source's spectrum as lightSampleSpectrum gives it (falloff in w)
-};
-
-// Whether a vertex's non-delta lobes reach toLight: the viewer's side, and through rough
-// glass the far side too.
-bool lightSideReachable(VertexData x, vec3 toLight) {
-    return dot(toLight, x.side) > 0.0 || hasGlassGlossy(x.material);
-}
-
-// A point on the area lights: a triangle by power (the alias table), then uniformly on it.
-// pdfArea: the probability per unit area of that point.
-SurfacePoint sampleAreaLightPoint(inout RandomStream rng, out float pdfArea) {
-    float uRemapped;
-    uint slot = aliasTableSlot(nextRandom(rng), tile.emissiveCount, uRemapped);
-    GpuEmissiveTriangle entry = emissiveTriangles[aliasTableChoose(emissiveTriangles[slot], slot, uRemapped)];
-    vec3 bary = sampleTriangleBarycentrics(vec2(nextRandom(rng), nextRandom(rng)));
-    pdfArea = entry.pdf / triangleArea(entry.triangle);
-    return surfaceAt(entry.triangle, bary.yz);
-}
-
-// x: the vertex (each caller reads it once: pathVertex is a select over every slot).
-bool sampleLight(VertexData x, inout RandomStream rng, out LightSample ls) {
-    uint choices = lightChoices();
-    if (choices == 0u || !hasNonDeltaLobe(x.material)) return false;
-    vec3 position = x.position;
-    vec3 side = x.side;
-    uint choice = min(uint(nextRandom(rng) * float(choices)), choices - 1u);
-    float lightDistance;
-    float pdfDirection = 0.0;  // the environment's
-    // Without punctual lights the choice is always the area lights or the environment
-    // (the other side of the branch compiles out).
-    if (hasEnvironment() && choice == choices - 1u) {
-        vec4 u = vec4(nextRandom(rng), nextRandom(rng), nextRandom(rng), nextRandom(rng));
-        ls.toLight = sampleEnvironment(u, pdfDirection);
-        if (!(pdfDirection > 0.0) || !lightSideReachable(x, ls.toLight)) return false;
-        ls.pdf = environmentShare() * pdfDirection;
-        ls.emission = environmentEmission(ls.toLight);
-        lightDistance = 1e30;
-        ls.point = ls.toLight;
-        ls.normal = vec3(0.0);
-        ls.kind = kSampleDirectional;
-        ls.light = kEnvironmentLight;
-    } else if (hasAreaLights() && (choice == 0u || !sceneHas(kSceneFeaturePunctualLights))) {
-        float pdfArea;
-        SurfacePoint light = sampleAreaLightPoint(rng, pdfArea);
-        ls.toLight = light.position - position;
-        lightDistance = length(ls.toLight);
-        ls.toLight /= lightDistance;
-        float cosLight = dot(light.geometricNormal, -ls.toLight);
-        if (cosLight <= 0.0 || !lightSideReachable(x, ls.toLight)) return false;
-        ls.pdf = areaLightShare() * areaToSolidAnglePdf(pdfArea, lightDistance, cosLight);
-        ls.emission = surfaceEmission(light.material, light.texCoords);  // front face: cosLight > 0
-        ls.point = light.position;
-        ls.normal = light.geometricNormal;
-        ls.emitter = light.triangle;
-        ls.kind = kSampleSurface;
-    } else if (sceneHas(kSceneFeaturePunctualLights)) {
-        ls.light = choice - (hasAreaLights() ? 1u : 0u);
-        GpuPunctualLight l = punctualLights[ls.light];
-        float intensity = 1.0;
-        if (l.type == kPunctualDirectional) {  // irradiance, from infinitely far
-            ls.toLight = -normalize(l.direction);
-            lightDistance = 1e30;
-            ls.point = ls.toLight;
-            ls.kind = kSampleDirectional;
-        } else {
-            ls.toLight = normalize(l.position - position);
-            lightDistance = distance(l.position, position);
-            intensity = punctualFalloff(l, position);
-            ls.point = l.position;
-            ls.kind = kSamplePointLight;
-        }
-        if (!lightSideReachable(x, ls.toLight) || intensity <= 0.0 || l.spectrumScale <= 0.0) return false;
-        ls.pdf = 1.0 / float(choices);
-        ls.emission = vec4(l.spectrum, l.spectrumScale * intensity);
-        ls.normal = vec3(0.0);
-    } else {
-        return false;  // no light of any kind: never reached (choices == 0 above)
-    }
-    if (ls.emission.w <= 0.0) return false;
-    vec4 value = emissionSpectrum4(ls.emission, wavelengths.lambda_nm);
-    if (all(equal(value, vec4(0.0)))) return false;
-    // Aim the shadow ray from the lifted origin at the light point itself: aiming it
-    // along toLight would reach the light's own plane early by offset / cos θ_light.
-    Ray shadow;
-    shadow.origin = offsetRayOrigin(position, dot(ls.toLight, side) > 0.0 ? side : -side);
-    float shadowLength = 1.0 / 0.0;
-    shadow.direction = ls.toLight;
-    if (lightDistance < 1e29) {
-        vec3 segment = position + ls.toLight * lightDistance - shadow.origin;
-        shadowLength = length(segment);
-        shadow.direction = segment / shadowLength;
-        shadowLength *= 1.0 - 1e-4;
-    }
-    bool truncated;
-    bool blocked = traceAny(shadow, shadowLength, truncated);
-    if (truncated) atomicAdd(stats.truncatedRays, 1u);
-    if (blocked) return false;
-    ls.beam = sourceBeam(value, -ls.toLight, lightSourceCoherence(ls.kind, ls.light, ls.emitter, pdfDirection));
-    beamPropagate(ls.beam, lightDistance < 1e29 ? lightDistance : 0.0);
-    return true;
-}
-
-// NEE's weight at vertex x: MIS against x's non-delta lobes having sampled the same
-// direction, over the light's pdf.
-float nextEventWeight(VertexData x, LightSample ls) {
-    float misWeight = 1.0;
-    if (ls.kind == kSampleSurface || (hasEnvironment() && ls.light == kEnvironmentLight)) {
-        float pdfLobe = materialPdf(x.material, x.lobes, x.normal, x.toViewer, ls.toLight, wavelengths.lambda_nm.x);
-        misWeight = ls.pdf / (ls.pdf + pdfLobe);
-    }
-    return misWeight / ls.pdf;
-}
-// x1 as a reservoir receiver: what the final pass rebuilds from the g-buffer.
-Receiver pathReceiver() {
-    Receiver rc;
-    rc.position = path[0].position;
-    rc.normal = path[0].normal;
-    rc.side = path[0].side;
-    rc.toCamera = path[0].toViewer;
-    rc.material = path[0].surface.material;
-    rc.bsdf = path[0].material;
-    return rc;
-}
-
-// NEE at x1, measured at kLightSampleSpectra wavelength sets, as the final pass measures
-// a resampled light sample: plt and the resampling modes treat direct light's colour
-// noise alike (docs/resampling.md "Wavelengths").
-vec3 directLightAtX1(LightSample ls) {
-    uint invalid = 0u;
-    Receiver rc = pathReceiver();
-    vec3 rgb = measureLightSample(ls.emission, ls.beam, nextEventWeight(path[0], ls), rc, sampleWavelengthsU,
-                                  straightView(cameraPosition()), frame.worldFromCamera[0].xyz, tile, invalid);
-    if (invalid > 0u) atomicAdd(stats.invalidBeams, invalid);
-    return rgb;
-}
-
 // sampleAreaLightPoint's pdf per unit area of a point on this emitter.
 float areaLightPointPdf(SurfacePoint light) {
     uint emissiveSlot = light.flags >> kTriangleEmissiveSlotShift;
@@ -362,12 +194,13 @@ float connectionPdfOfPath(uint i, VertexData x, VertexData g, VertexData emitter
 }
 
 // A grating connection from vertex i: a plane, an order and a light point; the point g on
-// the plane where that order joins them; both segments traced. The beam arrives at g
+// the plane where that order joins them; x to g traced, g to the light left in `shadow`. The beam arrives at g
 // (unscattered); `gratingPoint` is g as a path vertex that sampled the order with the
 // probability pdf_connection + pdf_path, so that the carry's scatter there weighs the
 // connection by the balance heuristic against i's lobes having sampled the direction to
 // g and g's lobe the order.
-bool gratingConnectionBeam(VertexData vertex, inout RandomStream rng, out Beam beam, out VertexData gratingPoint) {
+bool gratingConnectionBeam(VertexData vertex, inout RandomStream rng, out Beam beam, out VertexData gratingPoint,
+                           out ShadowRay shadow) {
     uint plane = min(uint(nextRandom(rng) * float(tile.gratingPlanes)), tile.gratingPlanes - 1u);
     GpuGratingPlane surface = gratingPlanes[plane];
     GpuGrating grating = materialGratings[surface.material];
@@ -376,7 +209,7 @@ bool gratingConnectionBeam(VertexData vertex, inout RandomStream rng, out Beam b
     float orderPmf;
     int order = sampleGratingOrder(orders, nextRandom(rng), orderPmf);
     float lightPdfArea;
-    SurfacePoint light = sampleAreaLightPoint(rng, lightPdfArea);
+    SurfacePoint light = sampleAreaLightPoint(areaLightDraws(rng), lightPdfArea);
     vec3 x = vertex.position;
     float c = float(order) * wavelengths.lambda_nm.x * 1e-3 / grating.pitch_um;
     vec3 g;
@@ -402,14 +235,10 @@ bool gratingConnectionBeam(VertexData vertex, inout RandomStream rng, out Beam b
     if (!isGrating(m) || m.gratingTransmits) return false;
     m.viewerInFront = dot(at.geometricNormal, toGrating) < 0.0;
     vec3 n = m.viewerInFront ? at.shadingNormal : -at.shadingNormal;  // x's side
-    Ray shadow;
-    shadow.origin = offsetRayOrigin(g, m.viewerInFront ? at.geometricNormal : -at.geometricNormal);
-    vec3 segment = light.position - shadow.origin;
-    shadow.direction = normalize(segment);
-    bool truncated;
-    bool blocked = traceAny(shadow, length(segment) * (1.0 - 1e-4), truncated);
-    if (truncated) atomicAdd(stats.truncatedRays, 1u);
-    if (blocked) return false;
+    shadow.ray.origin = offsetRayOrigin(g, m.viewerInFront ? at.geometricNormal : -at.geometricNormal);
+    vec3 segment = light.position - shadow.ray.origin;
+    shadow.ray.direction = normalize(segment);
+    shadow.length_m = length(segment) * (1.0 - 1e-4);
 
     float pdfConnection = connectionPdf(x, g, light, lightPdfArea, plane, tile.gratingPlanes, order);
     float pdfPath = materialPdf(vertex.material, vertex.lobes, vertex.normal, vertex.toViewer, toGrating,
@@ -476,14 +305,14 @@ bool environmentBeam(uint i, VertexData x, out Beam beam) {
 }
 
 // The beam of one light event at vertex i (x), arriving at x (unscattered) and weighted:
-// NEE from x (MIS-weighted, divided by the light's pdf), or the emitter that x's sampled
-// ray hit, `next` (MIS-weighted; the lobe's pdf is applied by the scatter at x).
-// `before`: vertex i − 1.
+// NEE from x (MIS-weighted, divided by the light's pdf; found once `shadow` is clear),
+// or the emitter that x's sampled ray hit, `next` (MIS-weighted; the lobe's pdf is
+// applied by the scatter at x). `before`: vertex i − 1.
 bool eventBeam(uint i, VertexData before, VertexData x, VertexData next, bool nee, uint count,
-               inout RandomStream rng, out Beam beam) {
+               inout RandomStream rng, out Beam beam, out ShadowRay shadow) {
     if (nee) {
         LightSample ls;
-        if (!sampleLight(x, rng, ls)) return false;
+        if (!sampleLightBeforeShadow(x, rng, ls, shadow)) return false;
         beam = ls.beam;
         beamScale(beam, vec4(nextEventWeight(x, ls)));
         return true;
@@ -531,9 +360,11 @@ vec3 solvePaths(uint first, uint lastScatter, uint receiver, uint count, bool sp
         // The trip's vertices, each read once (pathVertex selects over every slot).
         VertexData x = pathVertex(i), next = pathVertex(i + 1u);
         VertexData before = sceneHas(kSceneFeatureGrating) ? pathVertex(i - 1u) : x;
-        bool found = kind == 2u ? connectsAt(i, x) && gratingConnectionBeam(x, rng, beam, gratingPoint)
-                                : !solvedElsewhere && eventBeam(i, before, x, next, kind == 0u, count, rng, beam);
-        if (!found) continue;
+        // NEE and the connection leave their shadow ray to one traversal here.
+        ShadowRay shadow;
+        bool found = kind == 2u ? connectsAt(i, x) && gratingConnectionBeam(x, rng, beam, gratingPoint, shadow)
+                                : !solvedElsewhere && eventBeam(i, before, x, next, kind == 0u, count, rng, beam, shadow);
+        if (!found || (kind != 1u && !shadowRayClear(shadow))) continue;
         Beam basePart;
         carry(beam, i, lastScatter, kind != 1u, kind == 2u, gratingPoint, heroOnly, split, basePart);
         // The plt pipeline measures every path: its module keeps no reservoir code.
@@ -614,29 +445,6 @@ Reservoir pickPart(Reservoir base, Reservoir interfacePart, inout RandomStream r
     return chosen;
 }
 
-// The environment where the camera ray left the scene (the g-buffer keeps its direction),
-// seen directly: its texel's RGB.
-vec3 environmentSeen(uint pixelIndex) {
-    return environmentRgb(octDecode(gbuffer[pixelIndex].barycentrics)) * unpolarizedDetectorGain(tile);
-}
-
-// x1's own emission toward the camera (from its front): an untextured emitter's
-// spectrum's RGB; a textured one's spectrum, uplifted here per texel, measured at
-// kEmissionSpectra wavelength sets.
-vec3 emissionAtX1(Receiver rc) {
-    SurfacePoint x1 = path[0].surface;
-    uint material = x1.material;
-    if (path[0].material.emission.w <= 0.0 || dot(x1.geometricNormal, rc.toCamera) <= 0.0) return vec3(0.0);
-    if (!hasEmissiveTexture(material)) return materialSpectra[material].emissionRgb * unpolarizedDetectorGain(tile);
-    uint invalid = 0u;
-    vec3 rgb = measureSourceSets(path[0].material.emission, 1.0, rc.toCamera,
-                                 coherenceFromAreaSource(triangleArea(x1.triangle)), false, kEmissionSpectra, rc,
-                                 sampleWavelengthsU, straightView(cameraPosition()), frame.worldFromCamera[0].xyz, tile,
-                                 invalid);
-    if (invalid > 0u) atomicAdd(stats.invalidBeams, invalid);
-    return rgb;
-}
-
 // Where x1's mirror looks, traced as the sample pass traces the mirror lobe, so that a
 // path that took the mirror reached the same point, bit for bit: the pixel's mirror
 // receiver where mirrorReceiverMaterial accepts that point (docs/resampling.md "Mirror
@@ -669,7 +477,8 @@ void main() {
     uint count = min(vertexCounts[slot], kPathSlots);
     bool resample = kResamplingPipeline != 0u && tile.resample != 0u;
     if (count == 0u) {
-        radiance[pixelIndex] = vec4(hasEnvironment() ? environmentSeen(pixelIndex) : vec3(0.0), 0.0);
+        if (kSolvesAtX1) radiance[pixelIndex] = vec4(hasEnvironment() ? environmentSeen(pixelIndex) : vec3(0.0), 0.0);
+        // (plt: the sample pass wrote the environment seen)
         if (resample) {
             storeEmpty(pixelIndex);
             storeMirrorTexel(resampling, pixelIndex, MirrorTexel(kInvalidIndex, 0u));
@@ -681,11 +490,12 @@ void main() {
     sampleWavelengthsU = nextRandom(pathRng);
     wavelengths = sampleWavelengths(sampleWavelengthsU);
     response = spectralResponse(wavelengths);
-    loadPath(count);  // after the wavelengths: each vertex's lobe choice is the hero's
+    loadPath(count);
     RandomStream rng = lightStream(pixel, tile.sampleIndex, frame.seed);
 
-    Receiver rc = pathReceiver();
-    vec3 rgb = emissionAtX1(rc);
+    Receiver rc = vertexReceiver(path[0]);
+    // plt adds to x1's direct light, which the sample pass wrote.
+    vec3 rgb = kSolvesAtX1 ? emissionAtX1(path[0]) : radiance[pixelIndex].rgb;
     // plt: every path is measured here, NEE at x1 by directLightAtX1. Resampling, where
     // x1 has non-delta lobes: NEE at x1 is the direct candidate; the BSDF path is the
     // indirect candidate when x1 sampled a non-delta lobe, and is measured here through
@@ -717,12 +527,16 @@ void main() {
     float lightPdf = 0.0;
     for (uint v = 0u; v <= r; ++v) {
         LightSample ls;
+        if (!kSolvesAtX1) {
+            drawLight(hasNonDeltaLobe(pathVertex(v).material), rng);  // the sample pass's light sample
+            continue;
+        }
         if (!sampleLight(pathVertex(v), rng, ls)) continue;
         if (candidates && reached && v == r) {
             direct = candidateFromLight(ls, pathVertex(v).position);
             lightPdf = ls.pdf * reachPdf;
         } else {
-            rgb += directLightAtX1(ls);
+            rgb += directLightAtX1(path[0], ls);
         }
     }
     bool storesPath = candidates && reached && (pathVertex(r).lobe & kVertexDelta) == 0u;

@@ -1,6 +1,6 @@
 // Physical Light Transport: what the sample pass records per path vertex and what the
 // solve pass reads (issue #3). The sample pass works on one tile of pixels at a time, so
-// the vertex buffer is tile pixels x kMaxPathVertices x 24 bytes at any resolution.
+// the vertex buffer is tile pixels x kMaxPathVertices x 36 bytes at any resolution.
 #ifndef HUYGENS_PLT_LAYOUT_H
 #define HUYGENS_PLT_LAYOUT_H
 #include "host_device.h"
@@ -25,7 +25,12 @@ HD_CONST(uint, kSampleGBufferBinding, 1u);   // GBufferTexel per pixel
 HD_CONST(uint, kSampleVerticesBinding, 2u);  // PathVertex, kPathSlots per tile pixel (written)
 HD_CONST(uint, kSampleCountsBinding, 3u);    // vertices recorded per tile pixel (written)
 HD_CONST(uint, kSampleStatsBinding, 4u);     // FrameStats
-HD_CONST(uint, kSampleSceneBinding, 5u);
+HD_CONST(uint, kSampleRadianceBinding, 5u);  // vec4 per pixel: plt's x1 direct light (written)
+HD_CONST(uint, kSampleSceneBinding, 6u);
+// sample.comp's specialization constant: 1 (plt) measures x1's direct light — its
+// emission and NEE — into the radiance the solve adds its paths to; 0 (resampling) leaves
+// it to the solve's candidates.
+HD_CONST(uint, kSampleMeasuresX1ConstantId, 0u);
 
 // solve.comp's bindings; the scene's follow from kSolveSceneBinding.
 HD_CONST(uint, kSolveFrameBinding, 0u);
@@ -65,7 +70,7 @@ HD_CONST(uint, kVertexNextIsEmitter, 1u << 18);  // the sampled ray hit an emitt
 HD_CONST(uint, kVertexLast, 1u << 19);           // path ends after this vertex
 HD_CONST(uint, kVertexNextIsEnvironment, 1u << 20);  // the sampled ray left the scene (environment light)
 
-// One scattering vertex of a backward path: 24 bytes. The position and normals are
+// One scattering vertex of a backward path: 36 bytes. The position and normals are
 // rebuilt from the triangle and barycentrics, exactly as the intersection found them.
 struct PathVertex {
     uint triangle;      // GPU order
@@ -74,8 +79,13 @@ struct PathVertex {
     float pdf;          // solid-angle pdf of that direction (a probability for delta lobes)
     uint lobe;          // kind | order | flags, as above
     float survival;     // Russian-roulette probability of continuing past this vertex
+    // The non-delta lobes' shares of the hero's lobe choice, which the sample pass drew
+    // the lobe with and every pdf the solve takes at this vertex needs
+    // (lib/materials/materials.glsl recordedLobeChoice): computed once, not again there.
+    vec3 lobeShares;
 };
-HD_CHECK_SIZE(PathVertex, 24);
+HD_CHECK_OFFSET(PathVertex, lobeShares, 24);
+HD_CHECK_SIZE(PathVertex, 36);
 
 // Path-vertex slots per tile pixel: x1 and up to kMaxPathVertices after it.
 HD_CONST(uint, kPathSlots, kMaxPathVertices + 1u);

@@ -17,7 +17,9 @@ PltStage::PltStage(const FrameInputs& in, const vk::Buffer& radiance, const vk::
     : options_(in.options),
       vertices_(in.context, "plt path vertices", tilePixels(in) * gpu::kPathSlots * sizeof(gpu::PathVertex)),
       counts_(in.context, "plt path vertex counts", tilePixels(in) * sizeof(std::uint32_t)),
-      sample_(in.context, &in.frame, &in.gbuffer, {&vertices_, &counts_}, &in.stats, in.scene),
+      // plt: the sample pass measures x1's direct light, the solve adds the paths to it.
+      sample_(in.context, &in.frame, &in.gbuffer, {&vertices_, &counts_}, &in.stats, &radiance, in.scene,
+              !beamStorage.has_value()),
       solve_(in.context, &in.frame, &in.gbuffer, {&vertices_, &counts_}, &in.stats, &radiance, &resampleConstants,
              in.scene, beamStorage, in.options.polarizer.has_value()) {}
 

@@ -17,14 +17,17 @@ std::uint32_t tileWorkgroups(const gpu::TilePush& tile) {
 }
 
 SamplePass::SamplePass(vk::Context& context, const vk::Buffer* frame, const vk::Buffer* gbuffer,
-                       const PathBuffers& paths, const vk::Buffer* stats, const GpuScene& scene)
+                       const PathBuffers& paths, const vk::Buffer* stats, const vk::Buffer* radiance,
+                       const GpuScene& scene, bool measuresX1)
     : pipeline_(scenePipeline(context, "sample", sizeof(gpu::TilePush),
                               {{gpu::kSampleFrameBinding, frame},
                                {gpu::kSampleGBufferBinding, gbuffer},
                                {gpu::kSampleVerticesBinding, paths.vertices},
                                {gpu::kSampleCountsBinding, paths.vertexCount},
-                               {gpu::kSampleStatsBinding, stats}},
-                              gpu::kSampleSceneBinding, scene)) {}
+                               {gpu::kSampleStatsBinding, stats},
+                               {gpu::kSampleRadianceBinding, radiance}},
+                              gpu::kSampleSceneBinding, scene,
+                              {{gpu::kSampleMeasuresX1ConstantId, measuresX1 ? 1u : 0u}})) {}
 
 void SamplePass::record(const RecordContext& rc, const gpu::TilePush& tile) const {
     timed(rc, "sample", [&] { pipeline_.dispatch(rc.commands, tileWorkgroups(tile), 1, 1, &tile); });

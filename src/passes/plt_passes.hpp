@@ -1,9 +1,10 @@
 // The two PLT passes (issue #3), run tile by tile after the g-buffer:
 //   sample (shaders/passes/sample.comp): backward path from each visible point x1 at the
-//          hero wavelength, recording PathVertex records;
+//          hero wavelength, recording PathVertex records; in plt also x1's direct light
+//          (its emission and NEE), this round's RGB so far;
 //   solve  (shaders/passes/solve.comp): forward beams from the lights along those
-//          records to the detector (NEE at every vertex + emitter hits, MIS), writing
-//          this round's RGB per pixel.
+//          records to the detector (NEE at every vertex + emitter hits, MIS), adding
+//          them to this round's RGB per pixel.
 #pragma once
 #include <optional>
 
@@ -27,8 +28,10 @@ struct PathBuffers {
 
 class SamplePass {
 public:
+    // measuresX1 (plt): the pass also writes x1's direct light (its emission and NEE) into
+    // `radiance`, which the solve adds its paths to; `radiance` is bound either way.
     SamplePass(vk::Context& context, const vk::Buffer* frame, const vk::Buffer* gbuffer, const PathBuffers& paths,
-               const vk::Buffer* stats, const GpuScene& scene);
+               const vk::Buffer* stats, const vk::Buffer* radiance, const GpuScene& scene, bool measuresX1);
     void record(const RecordContext& rc, const gpu::TilePush& tile) const;
 
 private:

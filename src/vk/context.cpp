@@ -371,14 +371,32 @@ std::vector<Context::PipelineCreation> Context::pipelineCreationsSince(std::size
 }
 
 std::shared_future<void> Context::makeInParallel(std::function<void()> work) {
-    std::shared_future<void> done = std::async(std::launch::async, [this, work = std::move(work)] {
-                                        pipelineWorkers_.acquire();
-                                        struct Release {
-                                            std::counting_semaphore<256>& slots;
-                                            ~Release() { slots.release(); }
-                                        } release{pipelineWorkers_};
-                                        work();
-                                    }).share();
+    std::uint64_t ticket;
+    {
+        std::lock_guard lock(workMutex_);
+        ticket = nextTicket_++;
+    }
+    std::shared_future<void> done =
+        std::async(std::launch::async, [this, ticket, work = std::move(work)] {
+            {
+                std::unique_lock lock(workMutex_);
+                workChanged_.wait(lock, [&] { return ticket == nextToStart_ && runningWorkers_ < pipelineWorkers_; });
+                ++nextToStart_;
+                ++runningWorkers_;
+            }
+            workChanged_.notify_all();  // the next ticket may start too
+            struct Release {
+                Context& context;
+                ~Release() {
+                    {
+                        std::lock_guard lock(context.workMutex_);
+                        --context.runningWorkers_;
+                    }
+                    context.workChanged_.notify_all();
+                }
+            } release{*this};
+            work();
+        }).share();
     std::lock_guard lock(pendingMutex_);
     pending_.push_back(done);
     return done;

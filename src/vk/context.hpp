@@ -4,12 +4,12 @@
 
 #include <array>
 #include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <functional>
 #include <future>
 #include <memory>
 #include <mutex>
-#include <semaphore>
 #include <string>
 #include <utility>
 #include <vector>
@@ -62,7 +62,7 @@ public:
         // Host wall time: pruning, module and vkCreateComputePipelines, on a worker (a reused
         // pipeline: the interface check).
         double milliseconds = 0.0;
-        bool reused = false;        // found among the pipelines made before (findPipeline)
+        bool reused = false;  // found among the pipelines made before (findPipeline)
     };
     void notePipelineCreation(PipelineCreation creation);
     std::size_t pipelineCreationCount() const;
@@ -78,7 +78,9 @@ public:
 
     // Runs `work` (a pipeline's module and vkCreateComputePipelines) on a worker thread,
     // as many at once as the machine has cores: lavapipe translates each pipeline on one
-    // thread, so a Renderer's pipelines are made side by side. finishPipelines waits for
+    // thread, so a Renderer's pipelines are made side by side. They start in the order
+    // they were asked for (a larger kernel asked for early is not left to start last, when
+    // a core is free for it alone: start-up is the longest one's time). finishPipelines waits for
     // every one begun so far and rethrows the first error; the context waits for them
     // before it goes.
     std::shared_future<void> makeInParallel(std::function<void()> work);
@@ -112,7 +114,12 @@ private:
     std::vector<std::string> messages_;
     mutable std::mutex pipelinesMutex_;
     std::vector<PipelineCreation> pipelines_;
-    std::counting_semaphore<256> pipelineWorkers_;
+    // makeInParallel's queue: tickets in the order of the calls, started in that order,
+    // at most pipelineWorkers_ at once.
+    std::mutex workMutex_;
+    std::condition_variable workChanged_;
+    std::uint64_t nextTicket_ = 0, nextToStart_ = 0;
+    std::ptrdiff_t pipelineWorkers_, runningWorkers_ = 0;
     std::mutex pendingMutex_;
     std::vector<std::shared_future<void>> pending_;
     mutable std::mutex keptMutex_;

@@ -3,7 +3,9 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <future>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -66,6 +68,27 @@ TEST_F(ContextTest, PipelineWorkRunsAtMostOnePerCoreAndReportsItsError) {
     context().makeInParallel([] {});
     EXPECT_THROW(context().finishPipelines(), DeviceError);
     EXPECT_NO_THROW(context().finishPipelines()) << "each error is reported once";
+}
+
+// Pipelines start in the order they were asked for: a Renderer asks for its largest
+// kernel early so that it does not start last (docs/performance.md "Start-up").
+TEST_F(ContextTest, PipelineWorkStartsInTheOrderItWasAskedFor) {
+    std::mutex mutex;
+    std::vector<int> started;
+    for (int i = 0; i < 16; ++i)
+        context().makeInParallel([&, i] {
+            {
+                std::lock_guard lock(mutex);
+                started.push_back(i);
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        });
+    context().finishPipelines();
+    ASSERT_EQ(started.size(), 16u);
+    // Jobs that start together (one per core) may note their start in either order.
+    const int together = int(std::max(1u, std::thread::hardware_concurrency()));
+    for (int position = 0; position < 16; ++position)
+        EXPECT_LT(std::abs(started[position] - position), together) << "job " << started[position];
 }
 
 }  // namespace

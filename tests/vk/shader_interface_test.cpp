@@ -46,7 +46,7 @@ void expectScenePass(const std::string& shader, std::uint32_t ownBindings, std::
 TEST(ShaderInterface, ReflectsEveryPassAsItsLayoutNamesIt) {
     expectScenePass("gbuffer", 4, gpu::kGBufferSceneBinding, sizeof(gpu::SamplePush));
     expectScenePass("accumulate", 5, gpu::kAccumulateSceneBinding, sizeof(gpu::SamplePush));
-    expectScenePass("sample", 5, gpu::kSampleSceneBinding, sizeof(gpu::TilePush));
+    expectScenePass("sample", 6, gpu::kSampleSceneBinding, sizeof(gpu::TilePush));
     expectScenePass("solve", 7, gpu::kSolveSceneBinding, sizeof(gpu::TilePush));
     expectScenePass("temporal", 4, gpu::kTemporalSceneBinding, sizeof(gpu::TilePush));
     expectScenePass("spatial", 4, gpu::kSpatialSceneBinding, sizeof(gpu::TilePush));

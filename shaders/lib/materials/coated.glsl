@@ -28,6 +28,10 @@ struct LobeChoice {
     float glossy;
     float diffuse;
     float coatGlossyShare;  // of `glossy`: sample the coat's GGX, else the interface's
+    // The interface's reflectance at the viewer's angle and the hero (interfaceReflectance),
+    // which the choice weighs and the sampled mirror or grating order is weighted by: one
+    // inlined copy of the interface's Fresnel and film code for all of them.
+    float viewReflectance;
 };
 
 #define hasBaseInterface(m) (isConductor(m) || (isCoated(m) && ((m).specularWeight > 0.0 || (m).filmFactor > 0.0)))
@@ -38,7 +42,8 @@ LobeChoice lobeProbabilities(PltMaterial m, vec3 n, vec3 toViewer, float heroLam
     float coat = coatReflectance(m, cosViewCoat);
     float coatMirrorShare = coatMirrorFraction(m, cosViewCoat, cosViewCoat, heroLambda_nm);
     float below = 1.0 - coat;  // into the base (out again is not known yet)
-    float specular = hasBaseInterface(m) ? interfaceReflectance(m, cosView, heroLambda_nm) : 0.0;
+    float viewReflectance = interfaceReflectance(m, cosView, heroLambda_nm);
+    float specular = hasBaseInterface(m) ? viewReflectance : 0.0;
     float mirrorShare = mirrorFraction(m, cosView, cosView, heroLambda_nm);
     float diffuse = hasDiffuseBase(m) ? below * (1.0 - specular) * sigmoidPolynomial(m.reflectance, heroLambda_nm) : 0.0;
     float baseGlossy = below * specular * (1.0 - mirrorShare), coatGlossy = coat * (1.0 - coatMirrorShare);
@@ -61,6 +66,7 @@ LobeChoice lobeProbabilities(PltMaterial m, vec3 n, vec3 toViewer, float heroLam
                         : !baseHasGlossy  ? 1.0
                         : glossySum > 1e-8 ? 0.9 * coatGlossy / glossySum + 0.05
                                            : 0.5;
+    p.viewReflectance = viewReflectance;
     return p;
 }
 
@@ -134,10 +140,9 @@ vec4 coatedEvaluate(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec4 lam
 // A lobe by u.z (coat mirror, mirror, glossy, base), its direction from u.xy. The
 // mirrors' weight is set here; the non-delta lobes' weight by the dispatch
 // (materialSample).
-LobeSample coatedSample(PltMaterial m, vec3 n, vec3 toViewer, float heroLambda_nm, vec3 u) {
+LobeSample coatedSample(PltMaterial m, LobeChoice p, vec3 n, vec3 toViewer, float heroLambda_nm, vec3 u) {
     LobeSample s;
     float cosView = max(dot(n, toViewer), 1e-4);
-    LobeChoice p = lobeProbabilities(m, n, toViewer, heroLambda_nm);
     vec3 nc = coatNormalFor(m, n);
     if (u.z < p.coatMirror) {
         float cosCoat = max(dot(nc, toViewer), 1e-4);
@@ -151,7 +156,7 @@ LobeSample coatedSample(PltMaterial m, vec3 n, vec3 toViewer, float heroLambda_n
         s.direction = reflect(-toViewer, n);
         s.pdf = p.mirror;
         s.lobe = kLobeSpecularReflection | kVertexDelta;
-        s.weight = interfaceReflectance(m, cosView, heroLambda_nm) * mirrorFraction(m, cosView, cosView, heroLambda_nm) *
+        s.weight = p.viewReflectance * mirrorFraction(m, cosView, cosView, heroLambda_nm) *
                    coatTransmittance(m, cosView, cosView) / p.mirror;
         return s;
     }

@@ -260,11 +260,10 @@ vec4 glassEvaluate(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec4 lamb
 // u.z picks the diffuse base, the coherent (delta) part or the rough glossy part, in that
 // order along [0, 1); the delta part then reflects or refracts by the Fresnel split at
 // the hero. The delta lobes' weight is set here; the non-delta lobes' by the dispatch.
-LobeSample glassSample(PltMaterial m, vec3 n, vec3 toViewer, float heroLambda_nm, vec3 u) {
+LobeSample glassSample(PltMaterial m, GlassLobeChoice p, vec3 n, vec3 toViewer, float heroLambda_nm, vec3 u) {
     LobeSample s;
     float cosView = max(dot(n, toViewer), 1e-4);
     vec2 media = glassMedia(m, m.viewerInFront, heroLambda_nm);
-    GlassLobeChoice p = glassLobeChoice(m, n, toViewer, heroLambda_nm);
     float pBase = p.base, pCoherent = p.coherentShare;
     float pDelta = (1.0 - pBase) * pCoherent;
     bool glossy = hasGlassGlossy(m) && u.z >= pBase + pDelta;

@@ -8,6 +8,7 @@
 #include "lib/beam.glsl"
 #include "lib/fresnel.glsl"
 #include "lib/grating.glsl"
+#include "lib/materials/coated.glsl"
 #include "lib/materials/glass.glsl"
 #include "lib/materials/interface.glsl"
 #include "lib/materials/lobe.glsl"
@@ -27,13 +28,14 @@ vec2 gratingOrderMedia(PltMaterial m, vec2 media, bool transmit) {
 
 // On glass: reflected or transmitted orders, in proportion to the Fresnel split at the
 // hero (u.x); then an order by the profile's efficiencies (u.z). The beam's coherence is
-// unknown here: the solve pass weights the order with it (gratingOrderWeight).
-LobeSample gratingSample(PltMaterial m, vec3 n, vec3 toViewer, float heroLambda_nm, vec3 u) {
+// unknown here: the solve pass weights the order with it (gratingOrderWeight). p: the
+// vertex's lobe choice (its reflectance at the viewer's angle).
+LobeSample gratingSample(PltMaterial m, LobeChoice p, vec3 n, vec3 toViewer, float heroLambda_nm, vec3 u) {
     LobeSample s;
     float cosView = max(dot(n, toViewer), 1e-4);
     vec2 media = glassMedia(m, m.viewerInFront, heroLambda_nm);
     float reflectance = m.gratingTransmits ? fresnelReflectanceUnpolarized(cosView, media.x, vec2(media.y, 0.0))
-                                           : interfaceReflectance(m, cosView, heroLambda_nm);
+                                           : p.viewReflectance;
     float pReflect = m.gratingTransmits ? reflectProbability(reflectance) : 1.0;
     bool transmit = u.x >= pReflect;
     vec2 indices = gratingOrderMedia(m, media, transmit);

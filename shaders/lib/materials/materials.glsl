@@ -48,10 +48,23 @@ struct MaterialLobeChoice {
 };
 MaterialLobeChoice materialLobeChoice(PltMaterial m, vec3 n, vec3 toViewer, float heroLambda_nm) {
     MaterialLobeChoice p;
-    p.coated = LobeChoice(0.0, 0.0, 0.0, 0.0, 0.0);
+    p.coated = LobeChoice(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
     p.glass = GlassLobeChoice(0.0, 0.0);
     if (isGlass(m)) p.glass = glassLobeChoice(m, n, toViewer, heroLambda_nm);
     else p.coated = lobeProbabilities(m, n, toViewer, heroLambda_nm);
+    return p;
+}
+// What materialPdf reads of a lobe choice — glass: (base, coherent share, 0); otherwise
+// (diffuse, glossy, the coat's share of glossy) — as a path vertex records it
+// (PathVertex.lobeShares), and the choice rebuilt from it for materialPdf.
+vec3 recordedLobeChoice(PltMaterial m, MaterialLobeChoice p) {
+    return isGlass(m) ? vec3(p.glass.base, p.glass.coherentShare, 0.0)
+                      : vec3(p.coated.diffuse, p.coated.glossy, p.coated.coatGlossyShare);
+}
+MaterialLobeChoice lobeChoiceFromRecord(vec3 shares) {
+    MaterialLobeChoice p;
+    p.coated = LobeChoice(0.0, 0.0, shares.y, shares.x, shares.z, 0.0);
+    p.glass = GlassLobeChoice(shares.x, shares.y);
     return p;
 }
 
@@ -71,14 +84,14 @@ vec4 materialEvaluate(PltMaterial m, vec3 n, vec3 toViewer, vec3 toLight, vec4 l
     return coatedEvaluate(m, n, toViewer, toLight, lambda_nm, base);
 }
 
-// A lobe and its direction at the hero wavelength. n: the shading normal on the side
-// `toViewer` is on; viewerInFront: that side is the geometric front. u: three uniforms.
-LobeSample materialSample(PltMaterial m, vec3 n, vec3 toViewer, bool viewerInFront, float heroLambda_nm, vec3 u) {
-    m.viewerInFront = viewerInFront;
-    if (isGrating(m)) return gratingSample(m, n, toViewer, heroLambda_nm, u);
+// A lobe and its direction at the hero wavelength, by the lobe choice p. n: the shading
+// normal on the side `toViewer` is on (m.viewerInFront: that side is the geometric
+// front). u: three uniforms.
+LobeSample materialSample(PltMaterial m, MaterialLobeChoice p, vec3 n, vec3 toViewer, float heroLambda_nm, vec3 u) {
+    if (isGrating(m)) return gratingSample(m, p.coated, n, toViewer, heroLambda_nm, u);
     LobeSample s;
-    if (isGlass(m)) s = glassSample(m, n, toViewer, heroLambda_nm, u);
-    else s = coatedSample(m, n, toViewer, heroLambda_nm, u);
+    if (isGlass(m)) s = glassSample(m, p.glass, n, toViewer, heroLambda_nm, u);
+    else s = coatedSample(m, p.coated, n, toViewer, heroLambda_nm, u);
     if ((s.lobe & kVertexDelta) == 0u)
         s.weight = s.pdf > 0.0 ? materialEvaluate(m, n, toViewer, s.direction, vec4(heroLambda_nm)).x / s.pdf : 0.0;
     return s;
