@@ -194,8 +194,8 @@ float connectionPdfOfPath(uint i, VertexData x, VertexData g, VertexData emitter
 }
 
 // A grating connection from vertex i: a plane, an order and a light point; the point g on
-// the plane where that order joins them; x to g traced, g to the light left in `shadow`. The beam arrives at g
-// (unscattered); `gratingPoint` is g as a path vertex that sampled the order with the
+// the plane where that order joins them; x to g traced, g to the light left in `shadow`.
+// The beam arrives at g (unscattered); `gratingPoint` is g as a path vertex that sampled the order with the
 // probability pdf_connection + pdf_path, so that the carry's scatter there weighs the
 // connection by the balance heuristic against i's lobes having sampled the direction to
 // g and g's lobe the order.
@@ -345,7 +345,7 @@ vec3 solvePaths(uint first, uint lastScatter, uint receiver, uint count, bool sp
     uint invalid = 0u;
     // Without gratings no trip is a grating connection's: every trip runs the code of every
     // kind, masked (docs/performance.md "Branches on lavapipe"), so such trips only cost.
-    // plt starts at x1, whose NEE directLightAtX1 solves: at its emitter hit. Resampling
+    // plt starts at x1, whose NEE the sample pass measured: at its emitter hit. Resampling
     // frames start at the receiver or at the vertex after it, lane by lane: a multiple of
     // `kinds` apart, which keeps each trip's kind the same for all lanes (skipping at some
     // lanes only would mix the kinds in every trip).
@@ -496,7 +496,8 @@ void main() {
     Receiver rc = vertexReceiver(path[0]);
     // plt adds to x1's direct light, which the sample pass wrote.
     vec3 rgb = kSolvesAtX1 ? emissionAtX1(path[0]) : radiance[pixelIndex].rgb;
-    // plt: every path is measured here, NEE at x1 by directLightAtX1. Resampling, where
+    // plt: every path after x1 is measured here (x1's direct light is the sample pass's,
+    // lib/vertex_light.glsl x1DirectLight). Resampling, where
     // x1 has non-delta lobes: NEE at x1 is the direct candidate; the BSDF path is the
     // indirect candidate when x1 sampled a non-delta lobe, and is measured here through
     // x1's delta lobe otherwise (no other receiver can reach the same x2). Where x1 is a
