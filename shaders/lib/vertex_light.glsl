@@ -32,6 +32,25 @@ struct VertexData {
     SurfacePoint surface;
 };
 
+// The vertex at surface point p seen along toViewer: material m (pltMaterial(p); its
+// viewerInFront is set here), the lobe choice, and the recorded lobe and pdf.
+VertexData vertexData(SurfacePoint p, vec3 toViewer, PltMaterial m, MaterialLobeChoice lobes, uint lobe, float pdf) {
+    VertexData d;
+    d.position = p.position;
+    d.toViewer = toViewer;
+    d.viewerInFront = dot(p.geometricNormal, toViewer) > 0.0;
+    d.normal = d.viewerInFront ? p.shadingNormal : -p.shadingNormal;
+    d.side = d.viewerInFront ? p.geometricNormal : -p.geometricNormal;
+    d.triangle = p.triangle;
+    d.lobe = lobe;
+    d.pdf = pdf;
+    d.material = m;
+    d.material.viewerInFront = d.viewerInFront;
+    d.lobes = lobes;
+    d.surface = p;
+    return d;
+}
+
 // NEE picks one of: the area lights (choice 0), each punctual light, the environment
 // (the last choice), uniformly.
 #define hasAreaLights() (sceneHas(kSceneFeatureAreaLights) && tile.emissiveCount > 0u)

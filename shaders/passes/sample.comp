@@ -66,19 +66,7 @@ void main() {
         // The last vertex's too: the solve's NEE there weighs its lobes' pdf.
         MaterialLobeChoice lobes = materialLobeChoice(m, n, toViewer, hero_nm);
         v.lobeShares = recordedLobeChoice(m, lobes);
-        if (kMeasuresX1 && depth == 0u) {
-            x1.position = p.position;
-            x1.normal = n;
-            x1.side = viewerInFront ? p.geometricNormal : -p.geometricNormal;
-            x1.toViewer = toViewer;
-            x1.viewerInFront = viewerInFront;
-            x1.triangle = p.triangle;
-            x1.lobe = 0u;
-            x1.pdf = 1.0;
-            x1.material = m;
-            x1.lobes = lobes;
-            x1.surface = p;
-        }
+        if (kMeasuresX1 && depth == 0u) x1 = vertexData(p, toViewer, m, lobes, 0u, 1.0);
         count = depth + 1u;
         if (depth == tile.maxDepth) {
             vertices[slot * kPathSlots + depth] = v;

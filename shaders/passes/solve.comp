@@ -75,20 +75,8 @@ void loadPath(uint count) {
         SurfacePoint p = surfaceAt(v.triangle, unpackUnorm2x16(v.barycentrics));
         vec3 viewer = i == 0u ? cameraEye(frame, p.position) : previous;
         previous = p.position;
-        VertexData d;
-        d.position = p.position;
-        d.toViewer = normalize(viewer - p.position);
-        d.viewerInFront = dot(p.geometricNormal, d.toViewer) > 0.0;
-        d.normal = d.viewerInFront ? p.shadingNormal : -p.shadingNormal;
-        d.side = d.viewerInFront ? p.geometricNormal : -p.geometricNormal;
-        d.triangle = v.triangle;
-        d.lobe = v.lobe;
-        d.pdf = v.pdf * v.survival;
-        d.material = pltMaterial(p);
-        d.material.viewerInFront = d.viewerInFront;
-        d.lobes = lobeChoiceFromRecord(v.lobeShares);
-        d.surface = p;
-        setPathVertex(i, d);
+        setPathVertex(i, vertexData(p, normalize(viewer - p.position), pltMaterial(p),
+                                    lobeChoiceFromRecord(v.lobeShares), v.lobe, v.pdf * v.survival));
     }
 }
 
