@@ -72,6 +72,13 @@ Coherence lightSourceCoherence(uint kind, uint light, uint emitter, float enviro
     return coherenceFromDistantSource(kSunSolidAngle_sr);  // a directional light: the sun
 }
 
+// A sample as the target function weighs it (targetAt): the header and the incident
+// intensity of its beams — for the spatial pass's neighbours, of which it keeps one.
+struct TargetSource {
+    ReservoirHeader h;
+    vec4 incident;  // incidentIntensity; 0 for a light sample (its light's spectrum counts)
+};
+
 #include "lib/reservoir_storage.glsl"
 
 // Beam k of the reservoir, read by selects over the slots: read at an index that is not a
@@ -199,33 +206,46 @@ void propagateToEye(inout Beam beam, vec3 from, ViewPath view, vec4 lambda_nm) {
     beamPropagate(beam, distance(from, view.eye));
 }
 
-bool wavelengthLaneCounts(uint heroMask, uint k, uint i) { return i == 0u || (heroMask & (1u << k)) == 0u; }
+// The intensity S0 the reservoir's beams bring to x1, summed over the beams, per
+// wavelength lane (a hero-only beam's other lanes left out): all the target function
+// reads of a path sample's beams, so candidates can be weighed without loading or moving
+// their beams (lib/reservoir_storage.glsl loadTargetSourceFrom).
+vec4 incidentIntensity(Reservoir r) {
+    vec4 sum = vec4(0.0);
+    [[unroll]] for (uint k = 0u; k < kMaxStoredBeams; ++k) {
+        if (k >= beamSlots() || k >= beamCount(r.h)) break;
+        vec4 s0 = max(beamIntensity(r.beams[k]), vec4(0.0));
+        sum += (r.heroMask & (1u << k)) != 0u ? vec4(s0.x, 0.0, 0.0, 0.0) : s0;
+    }
+    return sum;
+}
 
-// p̂ of the reservoir's sample at its receiver: Σ S0 of the arriving beams over beams and
-// live wavelengths (kTargetIncident), or of the beams after x1's non-delta scatter toward
-// the camera (kTargetResponse). 0 when x2 is below x1's surface. `light`: whether the
-// sample is a light sample, for callers that know it at compile time.
-float targetOf(Reservoir r, Receiver rc, uint target, bool light) {
-    if (sampleKind(r.h) == kSampleNone) return 0.0;
-    vec3 toSample = -sampleDirection(r.h);
+TargetSource targetSourceOf(Reservoir r) {
+    return TargetSource(r.h, holdsLightSample(r.h) ? vec4(0.0) : incidentIntensity(r));
+}
+
+// p̂ of a sample (header h; `incident` as incidentIntensity sums it) arriving at the
+// receiver from `toSample`: Σ S0 over live wavelengths (kTargetIncident), or after x1's
+// non-delta scatter toward the camera (kTargetResponse). 0 when the sample is below x1's
+// surface. `light`: whether it is a light sample, for callers that know it at compile time.
+float targetAt(ReservoirHeader h, vec4 incident, vec3 toSample, Receiver rc, uint target, bool light) {
+    if (sampleKind(h) == kSampleNone || (light && beamCount(h) == 0u)) return 0.0;
     if (dot(toSample, rc.side) <= 0.0 || dot(toSample, rc.normal) <= 0.0) return 0.0;
-    WavelengthSample wl = sampleWavelengths(r.h.heroU);
     // Light samples are measured at the receiver's wavelengths (final.comp), so their
     // target must not depend on the wavelengths they were drawn with: fixed ones.
-    if (light) wl = sampleWavelengths(0.5);
+    WavelengthSample wl = sampleWavelengths(light ? 0.5 : h.heroU);
     // The response is x1's f · cos for unpolarized light (an approximation is enough for
     // a target: any positive function that all passes agree on keeps the estimate unbiased).
     vec4 response = target == kTargetResponse ? materialEvaluate(rc.bsdf, rc.normal, rc.toCamera, toSample, wl.lambda_nm)
                                               : vec4(1.0);
-    vec4 emission = light ? reservoirLightSpectrum(r.h, rc.position) : vec4(0.0);
-    float sum = 0.0;
-    [[unroll]] for (uint k = 0u; k < kMaxStoredBeams; ++k) {
-        if (k >= (light ? 1u : beamSlots()) || k >= beamCount(r.h)) break;
-        vec4 s0 = (light ? emissionSpectrum4(emission, wl.lambda_nm) : beamIntensity(r.beams[k])) * response;
-        for (uint i = 0u; i < kWavelengthsPerPath; ++i)
-            if (wavelengthLaneCounts(r.heroMask, k, i)) sum += max(s0[i], 0.0);
-    }
+    vec4 s0 = light ? emissionSpectrum4(reservoirLightSpectrum(h, rc.position), wl.lambda_nm) : incident;
+    float sum = dot(max(s0 * response, vec4(0.0)), vec4(1.0));
     return (isnan(sum) || isinf(sum)) ? 0.0 : sum;
+}
+// p̂ of the reservoir's sample at its receiver.
+float targetOf(Reservoir r, Receiver rc, uint target, bool light) {
+    if (sampleKind(r.h) == kSampleNone) return 0.0;
+    return targetAt(r.h, light ? vec4(0.0) : incidentIntensity(r), -sampleDirection(r.h), rc, target, light);
 }
 float targetFunction(Reservoir r, Receiver rc, uint target) { return targetOf(r, rc, target, holdsLightSample(r.h)); }
 

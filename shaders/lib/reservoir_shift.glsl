@@ -131,4 +131,11 @@ float movedTarget(inout Reservoir source, Receiver rc, uint target, bool visibil
     repropagate(source, rc.position, rc.normal);
     return targetFunction(source, rc, target);
 }
+// p̂ of the source's sample moved to the receiver, and the shift's |J|, its beams left
+// where they are (the same value as movedTarget without visibility); 0 where it cannot move.
+float shiftedTarget(TargetSource source, Receiver rc, uint target, out float jacobian) {
+    if (!shiftGeometry(source.h, rc.position, rc.normal, jacobian)) return 0.0;
+    vec3 toSample = sampleKind(source.h) == kSampleDirectional ? source.h.x2 : normalize(source.h.x2 - rc.position);
+    return targetAt(source.h, source.incident, toSample, rc, target, holdsLightSample(source.h));
+}
 #endif

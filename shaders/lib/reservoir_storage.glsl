@@ -278,6 +278,31 @@ Reservoir loadFrom(ReservoirStore s, uint pixel) {
     return r;
 }
 
+// The sample as the target function weighs it, read without its beams' polarization,
+// frames and coherence: targetSourceOf(loadFrom(s, pixel)), bit for bit.
+TargetSource loadTargetSourceFrom(ReservoirStore s, uint pixel) {
+    TargetSource t;
+    t.h = loadHeaderFrom(s, pixel);
+    t.incident = vec4(0.0);
+    if (s.lightSamples) return t;  // a light sample's target reads its light's spectrum
+    uint count = min(beamCount(t.h), s.beamsPerPixel);
+    [[unroll]] for (uint k = 0u; k < kMaxStoredBeams; ++k) {
+        if (k >= s.beamsPerPixel || k >= count) break;
+        bool heroOnly;
+        vec4 s0;
+        if (kBeamStorage == kBeamStorageCompact) {
+            s0 = unpackSharedExponent(CompactBeamRef(beamAddress(s, pixel, k)).stored.s0, heroOnly);
+        } else {
+            BeamRef beam = BeamRef(beamAddress(s, pixel, k));
+            s0 = beam.stored.s0;
+            heroOnly = ((beam.stored.frameFlags >> 16) & kBeamHeroOnly) != 0u;
+        }
+        s0 = max(s0, vec4(0.0));
+        t.incident += heroOnly ? vec4(s0.x, 0.0, 0.0, 0.0) : s0;
+    }
+    return t;
+}
+
 void storeTo(ReservoirStore s, uint pixel, Reservoir r) {
     storeHeaderTo(s, pixel, r.h);
     uint count = min(beamCount(r.h), s.beamsPerPixel);

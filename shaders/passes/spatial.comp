@@ -73,21 +73,23 @@ void main() {
     uint index = pixel.y * frame.dispatch.imageSize.x + pixel.x;
     uint layer = kReservoirLayer;
     ReservoirStore store = currentStore(resampling, layer);
-    Reservoir own = loadFrom(store, index);
     Receiver rc;
     float depth;
     if (!pixelReceiver(index, rc, depth)) {
-        storeTo(spatialStore(resampling, layer), index, own);
+        storeTo(spatialStore(resampling, layer), index, loadFrom(store, index));
         return;
     }
+    // Every sample is weighed as a TargetSource; only the chosen one's beams are loaded
+    // (below): a reservoir's beams cost more to load than its target to weigh.
+    TargetSource own = loadTargetSourceFrom(store, index);
 
     RandomStream rng = randomStream(pixel, frame.frameIndex, frame.seed ^ (0x7f4a7c15u + layer));
     Neighbourhood nb = findNeighbours(pixel, depth, rc, store, rng);
     float ownM = own.h.M, ownTarget = own.h.targetValue;
     float M = ownM + nb.M;
     Merge merge = beginMerge();
-    Reservoir chosen = own;
     float chosenTarget = ownTarget;
+    uint chosenPixel = index;
     uint truncated = 0u;
     // Pairwise MIS (Bitterli 2022, with confidence weights M): the receiver's own sample
     // is paired with each neighbour's, each pair splitting its share M_i / ΣM by a balance
@@ -99,15 +101,19 @@ void main() {
     // pixel of the frame: lavapipe runs a ray for its whole SIMD group if one lane traces.
     uint slots = neighbourSlots();
     uint checkedSlot = pcgHash(frame.frameIndex ^ pcgHash(frame.seed ^ (0x2545f491u + layer))) % max(slots, 1u);
+    // What the checked slot's ray needs, traced after the loop: one call site, run once.
+    bool checked = false;
+    Receiver checkedReceiver;
+    float checkedShare = 0.0, checkedUnshadowed = 0.0;
     if (kSpatialBias != kBiasPairwise) streamSource(merge, 0, ownTarget * own.h.W * ownM, 0.0);
     for (uint s = 0u; s < nb.count; ++s) {
         uint qIndex = nb.pixels[s];
-        // Moved here in place: the move changes x1 and the beams, not W, M or the target
-        // cached at the neighbour. Its target here is taken unshadowed: whether the
-        // receiver sees it matters only if it is chosen, and one ray decides that below.
-        Reservoir moved = loadFrom(store, qIndex);
+        // Weighed where it is: only the chosen sample's beams are loaded and moved here,
+        // below. Its target here is taken unshadowed: whether the receiver sees it
+        // matters only if it is chosen, and one ray decides that below.
+        TargetSource moved = loadTargetSourceFrom(store, qIndex);
         float jacobian;
-        float target = movedTarget(moved, rc, resampling.target, false, truncated, jacobian);
+        float target = shiftedTarget(moved, rc, resampling.target, jacobian);
         float w = target * moved.h.W * jacobian;
         if (kSpatialBias == kBiasPairwise) {
             // Densities in the receiver's domain: the neighbour's p̂ / |J| against ours.
@@ -123,30 +129,39 @@ void main() {
             Receiver rq;
             float unusedDepth;
             pixelReceiver(qIndex, rq, unusedDepth);
-            Reservoir ownThere = own;
             float ownJacobian;
-            float ownTargetThere =
-                ownTarget > 0.0 ? movedTarget(ownThere, rq, resampling.target, false, truncated, ownJacobian) : 0.0;
+            float ownTargetThere = ownTarget > 0.0 ? shiftedTarget(own, rq, resampling.target, ownJacobian) : 0.0;
             float unshadowed = balance(ownM, ownTarget, nb.M, ownTargetThere * ownJacobian);
             ownMis += share * unshadowed;
-            if (s == checkedSlot && ownTargetThere > 0.0 && !seenFrom(own.h, rq.position, rq.side, truncated))
-                ownMis += float(slots) * share * (balance(ownM, ownTarget, nb.M, 0.0) - unshadowed);
+            if (s == checkedSlot && ownTargetThere > 0.0) {
+                checked = true;
+                checkedReceiver = rq;
+                checkedShare = share;
+                checkedUnshadowed = unshadowed;
+            }
         } else {
             w *= moved.h.M;
         }
         if (streamSource(merge, int(s + 1u), w, nextRandom(rng))) {
-            chosen = moved;
+            chosenPixel = qIndex;
             chosenTarget = target;
         }
     }
     float normalization = M;
     if (kSpatialBias == kBiasPairwise) {
+        if (checked && !seenFrom(own.h, checkedReceiver.position, checkedReceiver.side, truncated))
+            ownMis += float(slots) * checkedShare * (balance(ownM, ownTarget, nb.M, 0.0) - checkedUnshadowed);
         if (streamSource(merge, 0, ownMis * ownTarget * own.h.W, nextRandom(rng))) {
-            chosen = own;
+            chosenPixel = index;
             chosenTarget = ownTarget;
         }
         normalization = 1.0;
-    } else if (kSpatialBias == kBiasUnbiased && merge.chosen >= 0) {
+    }
+    // The chosen sample, a neighbour's moved here: x1 and the beams change, not W, M or
+    // the target cached at the neighbour.
+    Reservoir chosen = loadFrom(store, chosenPixel);
+    if (merge.chosen > 0) repropagate(chosen, rc.position, rc.normal);
+    if (kSpatialBias == kBiasUnbiased && merge.chosen >= 0) {
         // 1/Z over the sources that could have produced the chosen sample (the receiver
         // could: it just took it or drew it; the source it came from could).
         normalization = ownM;
