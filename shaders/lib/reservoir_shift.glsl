@@ -122,19 +122,12 @@ bool canTake(ReservoirHeader h, vec3 x1, vec3 n1, vec3 side, bool visibility, in
     return shiftGeometry(h, x1, n1, jacobian) && (!visibility || seenFrom(h, x1, side, truncatedRays));
 }
 
-// The sample of `source` moved to the receiver: its target there (kind `target`; with
-// `visibility` 0 where the receiver does not see it) and the shift's |J|; target 0 where
-// it cannot move.
-float movedTarget(inout Reservoir source, Receiver rc, uint target, bool visibility, inout uint truncatedRays,
-                  out float jacobian) {
+// p̂ of the source's sample moved to the receiver (with `visibility`: 0 where the receiver
+// does not see it), and the shift's |J|; 0 where it cannot move. The beams stay where
+// they are: only the chosen sample's are loaded and moved (repropagate).
+float shiftedTarget(TargetSource source, Receiver rc, uint target, bool visibility, inout uint truncatedRays,
+                    out float jacobian) {
     if (!canTake(source.h, rc.position, rc.normal, rc.side, visibility, truncatedRays, jacobian)) return 0.0;
-    repropagate(source, rc.position, rc.normal);
-    return targetFunction(source, rc, target);
-}
-// p̂ of the source's sample moved to the receiver, and the shift's |J|, its beams left
-// where they are (the same value as movedTarget without visibility); 0 where it cannot move.
-float shiftedTarget(TargetSource source, Receiver rc, uint target, out float jacobian) {
-    if (!shiftGeometry(source.h, rc.position, rc.normal, jacobian)) return 0.0;
     vec3 toSample = sampleKind(source.h) == kSampleDirectional ? source.h.x2 : normalize(source.h.x2 - rc.position);
     return targetAt(source.h, source.incident, toSample, rc, target, holdsLightSample(source.h));
 }

@@ -113,7 +113,7 @@ void main() {
         // matters only if it is chosen, and one ray decides that below.
         TargetSource moved = loadTargetSourceFrom(store, qIndex);
         float jacobian;
-        float target = shiftedTarget(moved, rc, resampling.target, jacobian);
+        float target = shiftedTarget(moved, rc, resampling.target, false, truncated, jacobian);
         float w = target * moved.h.W * jacobian;
         if (kSpatialBias == kBiasPairwise) {
             // Densities in the receiver's domain: the neighbour's p̂ / |J| against ours.
@@ -130,7 +130,8 @@ void main() {
             float unusedDepth;
             pixelReceiver(qIndex, rq, unusedDepth);
             float ownJacobian;
-            float ownTargetThere = ownTarget > 0.0 ? shiftedTarget(own, rq, resampling.target, ownJacobian) : 0.0;
+            float ownTargetThere =
+                ownTarget > 0.0 ? shiftedTarget(own, rq, resampling.target, false, truncated, ownJacobian) : 0.0;
             float unshadowed = balance(ownM, ownTarget, nb.M, ownTargetThere * ownJacobian);
             ownMis += share * unshadowed;
             if (s == checkedSlot && ownTargetThere > 0.0) {
