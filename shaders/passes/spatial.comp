@@ -4,7 +4,9 @@
 // validated on normal, depth and material, its sample moved here with the reconnection
 // Jacobian; the chosen sample's visibility is traced once, at the end (pairwise MIS's
 // reverse visibility: one more ray). Combined by pairwise MIS, 1/Z or 1/M (--bias,
-// compiled in as kSpatialBias). Writes the frame's final reservoirs into the spatial buffer.
+// compiled in as kSpatialBias). Resolves the chosen sample into the pixel's radiance
+// (lib/resolve.glsl), but at mirror pixels, whose reservoirs it stores for the final pass;
+// with --history spatial it stores every pixel's, the next frame's history.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
@@ -14,10 +16,11 @@
 #include "shared/resample_layout.h"
 #include "lib/dispatch.glsl"
 #include "lib/reservoir_shift.glsl"
-#include "lib/resample_pass.glsl"
+#include "lib/resolve.glsl"
 
 layout(local_size_x = kTileSize, local_size_y = kTileSize) in;
 layout(constant_id = kSpatialBiasConstantId) const uint kSpatialBias = kBiasPairwise;
+layout(constant_id = kSpatialStoresConstantId) const uint kSpatialStores = kSpatialStoresMirrorPixels;
 
 // The neighbour pixels that pass validation, and Σ of their M (the confidence weights).
 struct Neighbourhood {
@@ -76,7 +79,8 @@ void main() {
     Receiver rc;
     float depth;
     if (!pixelReceiver(index, rc, depth)) {
-        storeTo(spatialStore(resampling, layer), index, loadFrom(store, index));
+        // Nothing to resolve here (not a mirror pixel either: those always have a receiver).
+        if (kSpatialStores == kSpatialStoresEveryPixel) storeTo(spatialStore(resampling, layer), index, loadFrom(store, index));
         return;
     }
     // Every sample is weighed as a TargetSource; only the chosen one's beams are loaded
@@ -187,5 +191,12 @@ void main() {
     chosen.h.material = rc.material;
     chosen.h.depth = depth;
     if (merge.chosen < 0) chosen.h.info = kSampleNone;
-    storeTo(spatialStore(resampling, layer), index, chosen);
+    bool mirrorPixel = (rc.material & kMirrorReceiverFlag) != 0u;
+    if (kSpatialStores == kSpatialStoresEveryPixel || mirrorPixel) storeTo(spatialStore(resampling, layer), index, chosen);
+    if (!mirrorPixel) {
+        uint invalid = 0u;
+        vec3 rgb = resolveWeighted(chosen, rc, straightView(cameraPosition(rc.position)), pixel, invalid);
+        if (invalid > 0u) atomicAdd(stats.invalidBeams, invalid);
+        radiance[index].rgb += rgb;
+    }
 }

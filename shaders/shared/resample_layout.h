@@ -165,6 +165,14 @@ HD_CONST(uint, kBiasPairwise, 2u);  // spatial: pairwise MIS; temporal: 1/Z
 // on: lavapipe would run all three.
 HD_CONST(uint, kSpatialBiasConstantId, 0u);
 
+// The spatial pass resolves the reservoirs it chooses, as the final pass would (the
+// final pass is left the mirror pixels, lib/resolve.glsl), and stores them only where
+// something reads them later (kSpatialStoresConstantId): the mirror pixels' for the
+// final pass, or every pixel's where they are the next frame's history (--history spatial).
+HD_CONST(uint, kSpatialStoresMirrorPixels, 0u);
+HD_CONST(uint, kSpatialStoresEveryPixel, 1u);
+HD_CONST(uint, kSpatialStoresConstantId, 13u);
+
 // Target function p̂ (--target).
 HD_CONST(uint, kTargetIncident, 0u);  // Σ S0 over beams and wavelengths arriving at x1 (the paper's)
 HD_CONST(uint, kTargetResponse, 1u);  // luminance after x1's scatter toward the detector
@@ -175,15 +183,16 @@ HD_CONST(uint, kFinalFromCurrent, 1u);
 HD_CONST(uint, kFinalFromSpatial, 2u);
 
 // The bindings every resampling pass (temporal, spatial, final) shares (set 0,
-// lib/resample_pass.glsl); final adds kFinalRadianceBinding; the scene's follow from
+// lib/resample_pass.glsl); the passes that resolve reservoirs (spatial, final) add
+// kResolvedRadianceBinding (lib/resolve.glsl); the scene's follow from
 // kTemporalSceneBinding, kSpatialSceneBinding and kFinalSceneBinding.
 HD_CONST(uint, kResampleFrameBinding, 0u);      // FrameConstants
 HD_CONST(uint, kResampleGBufferBinding, 1u);    // GBufferTexel per pixel
 HD_CONST(uint, kResampleConstantsBinding, 2u);  // ResampleConstants
 HD_CONST(uint, kResampleStatsBinding, 3u);      // FrameStats
+HD_CONST(uint, kResolvedRadianceBinding, 4u);   // vec4 per pixel: the resolved RGB (added to)
 HD_CONST(uint, kTemporalSceneBinding, 4u);
-HD_CONST(uint, kSpatialSceneBinding, 4u);
-HD_CONST(uint, kFinalRadianceBinding, 4u);  // vec4 per pixel: the resolved RGB (written)
+HD_CONST(uint, kSpatialSceneBinding, 5u);
 HD_CONST(uint, kFinalSceneBinding, 5u);
 
 // Per frame, uploaded by the host; bound as a storage buffer by every resampling pass.

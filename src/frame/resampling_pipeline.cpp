@@ -82,6 +82,11 @@ public:
         const passes::ResampleBindings shared{&in.frame, &in.gbuffer, &constants_, &in.stats};
         // Temporal and spatial reuse: a pipeline per layer, the layer compiled in
         // (shared/resample_layout.h kReservoirLayerConstantId).
+        // Spatial reuse resolves what it chooses (all but the mirror pixels), and stores its
+        // output where a later pass reads it.
+        const std::uint32_t stores = options_.resampling.history == History::Spatial
+                                         ? gpu::kSpatialStoresEveryPixel
+                                         : gpu::kSpatialStoresMirrorPixels;
         for (std::uint32_t layer = 0; layer < gpu::kReservoirLayers; ++layer) {
             const vk::SpecializationConstant layerConstant{gpu::kReservoirLayerConstantId, layer};
             temporal_[layer] = std::make_unique<passes::ResamplePass>(
@@ -89,16 +94,22 @@ public:
                 std::vector<vk::SpecializationConstant>{storage, layerConstant});
             if (spatial_)
                 spatialPass_[layer] = std::make_unique<passes::ResamplePass>(
-                    in.context, "spatial", shared, std::vector<vk::Binding>{}, gpu::kSpatialSceneBinding, in.scene,
+                    in.context, "spatial", shared, std::vector<vk::Binding>{{gpu::kResolvedRadianceBinding, &radiance_}},
+                    gpu::kSpatialSceneBinding, in.scene,
                     std::vector<vk::SpecializationConstant>{
-                        {gpu::kSpatialBiasConstantId, biasConstant(options_.resampling.bias)}, storage, layerConstant});
+                        {gpu::kSpatialBiasConstantId, biasConstant(options_.resampling.bias)},
+                        storage,
+                        layerConstant,
+                        {gpu::kSpatialStoresConstantId, stores},
+                        passes::detectorSpecialization(in.options.polarizer.has_value())});
         }
-        // The final pass: every pixel but mirror pixels, and, where the scene can have
-        // them, a pipeline of their own over the tiles that hold them.
+        // The final pass: mirror pixels, where the scene can have them, in a pipeline of
+        // their own over the tiles that hold them; in temporal mode every other pixel too
+        // (in spatiotemporal mode the spatial pass resolves those).
         for (std::uint32_t pixels : {gpu::kFinalPlainPixels, gpu::kFinalMirrorPixels}) {
-            if (pixels == gpu::kFinalMirrorPixels && !mirrorPixels_) continue;
+            if (pixels == gpu::kFinalMirrorPixels ? !mirrorPixels_ : spatial_) continue;
             final_[pixels] = std::make_unique<passes::ResamplePass>(
-                in.context, "final", shared, std::vector<vk::Binding>{{gpu::kFinalRadianceBinding, &radiance_}},
+                in.context, "final", shared, std::vector<vk::Binding>{{gpu::kResolvedRadianceBinding, &radiance_}},
                 gpu::kFinalSceneBinding, in.scene,
                 std::vector<vk::SpecializationConstant>{
                     storage,
@@ -165,11 +176,12 @@ public:
             temporal_[layer]->record(rc, dispatch, tile);
         vk::computeBarrier(rc.commands);
         if (spatial_)
-            for (std::uint32_t layer = 0; layer < gpu::kReservoirLayers; ++layer)
+            for (std::uint32_t layer = 0; layer < gpu::kReservoirLayers; ++layer) {
                 spatialPass_[layer]->record(rc, dispatch, tile);
-        vk::computeBarrier(rc.commands);
+                vk::computeBarrier(rc.commands);  // both layers add to the pixel's radiance
+            }
         tile.resample = spatial_ ? gpu::kFinalFromSpatial : gpu::kFinalFromCurrent;
-        final_[gpu::kFinalPlainPixels]->record(rc, dispatch, tile);
+        if (!spatial_) final_[gpu::kFinalPlainPixels]->record(rc, dispatch, tile);
         if (mirrorPixels_) final_[gpu::kFinalMirrorPixels]->recordIndirect(rc, mirrorTiles_, tile);
         vk::computeBarrier(rc.commands);
     }

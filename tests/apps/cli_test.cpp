@@ -132,9 +132,14 @@ TEST(Cli, StartupBenchmarkOfAResamplingMode) {
     const Result r =
         run("bench --startup builtin:cornell-box --startup-mode spatiotemporal --width 8 --height 8 --validation");
     EXPECT_EQ(r.status, 0) << r.output;
-    for (const char* line : {"spatiotemporal 1 spp", "pipeline solve", "pipeline temporal", "pipeline spatial",
-                             "pipeline final", "total"})
+    for (const char* line : {"spatiotemporal 1 spp", "pipeline solve", "pipeline temporal", "pipeline spatial", "total"})
         EXPECT_NE(r.output.find(line), std::string::npos) << line << " missing in:\n" << r.output;
+    // The spatial pass resolves what it chooses: a scene without mirrors has no final pass
+    // in spatiotemporal mode, and temporal mode has one.
+    EXPECT_EQ(r.output.find("pipeline final"), std::string::npos) << r.output;
+    const Result temporal = run("bench --startup builtin:cornell-box --startup-mode temporal --width 8 --height 8");
+    EXPECT_EQ(temporal.status, 0) << temporal.output;
+    EXPECT_NE(temporal.output.find("pipeline final"), std::string::npos) << temporal.output;
     const Result bad = run("bench --startup --startup-mode sideways");
     EXPECT_NE(bad.status, 0);
     EXPECT_NE(bad.output.find("--startup-mode"), std::string::npos) << bad.output;

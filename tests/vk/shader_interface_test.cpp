@@ -49,7 +49,7 @@ TEST(ShaderInterface, ReflectsEveryPassAsItsLayoutNamesIt) {
     expectScenePass("sample", 6, gpu::kSampleSceneBinding, sizeof(gpu::TilePush));
     expectScenePass("solve", 7, gpu::kSolveSceneBinding, sizeof(gpu::TilePush));
     expectScenePass("temporal", 4, gpu::kTemporalSceneBinding, sizeof(gpu::TilePush));
-    expectScenePass("spatial", 4, gpu::kSpatialSceneBinding, sizeof(gpu::TilePush));
+    expectScenePass("spatial", 5, gpu::kSpatialSceneBinding, sizeof(gpu::TilePush));
     expectScenePass("final", 5, gpu::kFinalSceneBinding, sizeof(gpu::TilePush));
 }
 
