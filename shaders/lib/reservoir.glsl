@@ -76,8 +76,11 @@ Coherence lightSourceCoherence(uint kind, uint light, uint emitter, float enviro
 // intensity of its beams — for the spatial pass's neighbours, of which it keeps one.
 struct TargetSource {
     ReservoirHeader h;
-    vec4 incident;  // incidentIntensity; 0 for a light sample (its light's spectrum counts)
+    vec4 incident;  // incidentIntensity, or a light sample's lightIncidentIntensity
 };
+
+// (Defined below: loading a TargetSource weighs a light sample as targetSourceOf does.)
+vec4 lightIncidentIntensity(ReservoirHeader h);
 
 #include "lib/reservoir_storage.glsl"
 
@@ -122,14 +125,13 @@ void addStoredBeam(inout Reservoir r, Beam b, bool heroOnly, uint beamsPerPixel)
 
 // ---- the target function ----------------------------------------------------------------
 
-// A light sample's emission as lib/spectrum.glsl emissionSpectrum takes it (coefficients
-// xyz, scale w): an area light's at its point x2 (emitter: the emissive triangle, GPU
-// order), a punctual light's (light: its index) × its falloff at the receiver x1, or the
-// environment's along x2 (light: kEnvironmentLight).
-// A spectrum, not values: the final pass reads light samples at the receiver's own
-// wavelengths (docs/resampling.md "Wavelengths"), several sets of them.
-// kind: kSampleSurface, kSamplePointLight or kSampleDirectional.
-vec4 lightSampleSpectrum(uint kind, uint emitter, uint light, vec3 x2, vec3 x1) {
+// A light sample's emission at its source as lib/spectrum.glsl emissionSpectrum takes it
+// (coefficients xyz, scale w): an area light's at its point x2 (emitter: the emissive
+// triangle, GPU order), a punctual light's (light: its index), or the environment's along
+// x2 (light: kEnvironmentLight). A spectrum, not values: the final pass reads light
+// samples at the receiver's own wavelengths (docs/resampling.md "Wavelengths"), several
+// sets of them. kind: kSampleSurface, kSamplePointLight or kSampleDirectional.
+vec4 lightSourceSpectrum(uint kind, uint emitter, uint light, vec3 x2) {
     if (kind == kSampleSurface) {
         uint material = loadTriangle(emitter).material;
         if (!hasEmissiveTexture(material)) return materialSpectra[material].emission;
@@ -139,8 +141,19 @@ vec4 lightSampleSpectrum(uint kind, uint emitter, uint light, vec3 x2, vec3 x1) 
     if (hasEnvironment() && kind == kSampleDirectional && light == kEnvironmentLight) return environmentEmission(x2);
     if (!sceneHas(kSceneFeaturePunctualLights)) return vec4(0.0);  // no sample of another kind is left
     GpuPunctualLight l = punctualLights[light];
-    float falloff = kind == kSamplePointLight ? punctualFalloff(l, x1) : 1.0;
-    return vec4(l.spectrum, l.spectrumScale * falloff);
+    return vec4(l.spectrum, l.spectrumScale);
+}
+// What of a light sample's emission depends on the receiver x1: a point light's falloff
+// (inverse square, spot cone); 1 for every other kind.
+float lightSampleFalloff(uint kind, uint light, vec3 x1) {
+    if (!sceneHas(kSceneFeaturePunctualLights) || kind != kSamplePointLight) return 1.0;
+    return punctualFalloff(punctualLights[light], x1);
+}
+// The emission arriving at the receiver x1: the source's, its scale × the falloff.
+vec4 lightSampleSpectrum(uint kind, uint emitter, uint light, vec3 x2, vec3 x1) {
+    vec4 source = lightSourceSpectrum(kind, emitter, light, x2);
+    source.w *= lightSampleFalloff(kind, light, x1);
+    return source;
 }
 vec4 reservoirLightSpectrum(ReservoirHeader h, vec3 x1) {
     return lightSampleSpectrum(sampleKind(h), h.x2Triangle, h.n2, h.x2, x1);
@@ -220,34 +233,45 @@ vec4 incidentIntensity(Reservoir r) {
     return sum;
 }
 
-TargetSource targetSourceOf(Reservoir r) {
-    return TargetSource(r.h, holdsLightSample(r.h) ? vec4(0.0) : incidentIntensity(r));
+// Light samples are measured at the receiver's wavelengths (final.comp), so their target
+// must not depend on the wavelengths they were drawn with: it takes fixed ones.
+WavelengthSample targetWavelengths(ReservoirHeader h, bool light) { return sampleWavelengths(light ? 0.5 : h.heroU); }
+
+// A light sample's S0 at the target's wavelengths as it leaves its source: its target at
+// any receiver is this × the falloff there × the receiver's response. Weighed once per
+// sample, not at every receiver it is tried at.
+vec4 lightIncidentIntensity(ReservoirHeader h) {
+    return emissionSpectrum4(lightSourceSpectrum(sampleKind(h), h.x2Triangle, h.n2, h.x2),
+                             targetWavelengths(h, true).lambda_nm);
 }
 
-// p̂ of a sample (header h; `incident` as incidentIntensity sums it) arriving at the
-// receiver from `toSample`: Σ S0 over live wavelengths (kTargetIncident), or after x1's
-// non-delta scatter toward the camera (kTargetResponse). 0 when the sample is below x1's
-// surface. `light`: whether it is a light sample, for callers that know it at compile time.
+TargetSource targetSourceOf(Reservoir r) {
+    return TargetSource(r.h, holdsLightSample(r.h) ? lightIncidentIntensity(r.h) : incidentIntensity(r));
+}
+
+// p̂ of a sample (header h; `incident` as incidentIntensity or lightIncidentIntensity
+// give it) arriving at the receiver from `toSample`: Σ S0 over live wavelengths
+// (kTargetIncident), or after x1's non-delta scatter toward the camera (kTargetResponse).
+// 0 when the sample is below x1's surface. `light`: whether it is a light sample, for
+// callers that know it at compile time.
 float targetAt(ReservoirHeader h, vec4 incident, vec3 toSample, Receiver rc, uint target, bool light) {
     if (sampleKind(h) == kSampleNone || (light && beamCount(h) == 0u)) return 0.0;
     if (dot(toSample, rc.side) <= 0.0 || dot(toSample, rc.normal) <= 0.0) return 0.0;
-    // Light samples are measured at the receiver's wavelengths (final.comp), so their
-    // target must not depend on the wavelengths they were drawn with: fixed ones.
-    WavelengthSample wl = sampleWavelengths(light ? 0.5 : h.heroU);
+    WavelengthSample wl = targetWavelengths(h, light);
     // The response is x1's f · cos for unpolarized light (an approximation is enough for
     // a target: any positive function that all passes agree on keeps the estimate unbiased).
     vec4 response = target == kTargetResponse ? materialEvaluate(rc.bsdf, rc.normal, rc.toCamera, toSample, wl.lambda_nm)
                                               : vec4(1.0);
-    vec4 s0 = light ? emissionSpectrum4(reservoirLightSpectrum(h, rc.position), wl.lambda_nm) : incident;
+    vec4 s0 = light ? incident * lightSampleFalloff(sampleKind(h), h.n2, rc.position) : incident;
     float sum = dot(max(s0 * response, vec4(0.0)), vec4(1.0));
     return (isnan(sum) || isinf(sum)) ? 0.0 : sum;
 }
 // p̂ of the reservoir's sample at its receiver.
 float targetOf(Reservoir r, Receiver rc, uint target, bool light) {
     if (sampleKind(r.h) == kSampleNone) return 0.0;
-    return targetAt(r.h, light ? vec4(0.0) : incidentIntensity(r), -sampleDirection(r.h), rc, target, light);
+    return targetAt(r.h, light ? lightIncidentIntensity(r.h) : incidentIntensity(r), -sampleDirection(r.h), rc, target,
+                    light);
 }
-float targetFunction(Reservoir r, Receiver rc, uint target) { return targetOf(r, rc, target, holdsLightSample(r.h)); }
 
 // One beam at the receiver: through its non-delta lobes when `scatter` (else leaving it
 // as it is), to the eye, measured. Each inlined copy is a scatter's code: the final pass

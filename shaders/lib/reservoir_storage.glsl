@@ -284,7 +284,10 @@ TargetSource loadTargetSourceFrom(ReservoirStore s, uint pixel) {
     TargetSource t;
     t.h = loadHeaderFrom(s, pixel);
     t.incident = vec4(0.0);
-    if (s.lightSamples) return t;  // a light sample's target reads its light's spectrum
+    if (s.lightSamples) {
+        t.incident = lightIncidentIntensity(t.h);
+        return t;
+    }
     uint count = min(beamCount(t.h), s.beamsPerPixel);
     [[unroll]] for (uint k = 0u; k < kMaxStoredBeams; ++k) {
         if (k >= s.beamsPerPixel || k >= count) break;
