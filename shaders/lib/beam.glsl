@@ -33,9 +33,9 @@ void beamPropagate(inout Beam b, float distance_m) { b.coherence = propagate(b.c
 // Re-expresses the beam with a new tangent (same direction): Stokes (S1, S2) and D turn.
 void beamRotateTo(inout Beam b, vec3 tangent) {
     vec3 t = transverseTangent(b.frame.direction, tangent);
-    float psi = frameRotationAngle(b.frame.direction, b.frame.tangent, t);
-    b.stokes = muellerRotator(psi) * b.stokes;
-    b.coherence = rotateFrame(b.coherence, psi);
+    vec2 rotation = frameRotation(b.frame.direction, b.frame.tangent, t);
+    b.stokes = muellerRotatorOf(rotation) * b.stokes;
+    b.coherence = rotateFrameBy(b.coherence, rotation);
     b.frame.tangent = t;
 }
 

@@ -53,15 +53,17 @@ Coherence propagate(Coherence c, float distance_m) {
 
 // The beam frame turned by ψ (lib/frames.glsl sign convention): D → Rᵀ D R with
 // R = [[cos ψ, −sin ψ], [sin ψ, cos ψ]] (the new axes as columns in the old coordinates).
-Coherence rotateFrame(Coherence c, float psi_rad) {
-    float cs = cos(psi_rad);
-    float sn = sin(psi_rad);
+// rotation: (cos ψ, sin ψ), as lib/frames.glsl frameRotation gives them.
+Coherence rotateFrameBy(Coherence c, vec2 rotation) {
+    float cs = rotation.x;
+    float sn = rotation.y;
     float d11 = c.D.x, d12 = c.D.y, d22 = c.D.z;
     c.D = vec3(d11 * cs * cs + 2.0 * d12 * cs * sn + d22 * sn * sn,
                (d22 - d11) * cs * sn + d12 * (cs * cs - sn * sn),
                d11 * sn * sn - 2.0 * d12 * cs * sn + d22 * cs * cs);
     return c;
 }
+Coherence rotateFrame(Coherence c, float psi_rad) { return rotateFrameBy(c, vec2(cos(psi_rad), sin(psi_rad))); }
 
 // A rough (non-delta) scatter: D → Uᵀ D U, U = diag(√|cos θo|, 1/√|cos θo|), with D in the
 // outgoing beam's s/p frame (first axis s ⟂ to the scattering plane, second axis in it).

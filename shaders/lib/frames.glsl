@@ -51,6 +51,16 @@ float frameRotationAngle(vec3 direction, vec3 fromTangent, vec3 toTangent) {
     return atan(dot(cross(from, to), direction), dot(from, to));
 }
 
+// (cos ψ, sin ψ) of frameRotationAngle, without the angle: no atan, and no cos and sin
+// for its users (lavapipe evaluates each as a polynomial of dozens of instructions).
+vec2 frameRotation(vec3 direction, vec3 fromTangent, vec3 toTangent) {
+    vec3 from = transverseTangent(direction, fromTangent);
+    vec3 to = transverseTangent(direction, toTangent);
+    vec2 cs = vec2(dot(from, to), dot(cross(from, to), direction));
+    float length2 = dot(cs, cs);
+    return length2 > 0.0 ? cs * inversesqrt(length2) : vec2(1.0, 0.0);
+}
+
 // The frame turned by ψ about its direction: t' = cos ψ t + sin ψ b.
 BeamFrame rotateBeamFrame(BeamFrame frame, float psi_rad) {
     BeamFrame rotated;

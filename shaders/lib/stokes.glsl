@@ -49,12 +49,14 @@ mat4 muellerFromAmplitudes(vec2 as, vec2 ap) {
 //   S1' = cos2ψ S1 + sin2ψ S2,  S2' = −sin2ψ S1 + cos2ψ S2,  S0, S3 unchanged.
 // R(a) R(b) = R(a + b); R(π) = I. The angle between two frames' tangents comes from
 // frameRotationAngle in lib/frames.glsl (same sign).
-mat4 muellerRotator(float psi_rad) {
-    float c = cos(2.0 * psi_rad);
-    float s = sin(2.0 * psi_rad);
+// rotation: (cos ψ, sin ψ), as lib/frames.glsl frameRotation gives them.
+mat4 muellerRotatorOf(vec2 rotation) {
+    float c = rotation.x * rotation.x - rotation.y * rotation.y;  // cos 2ψ
+    float s = 2.0 * rotation.x * rotation.y;                      // sin 2ψ
     return muellerFromRows(vec4(1.0, 0.0, 0.0, 0.0), vec4(0.0, c, s, 0.0), vec4(0.0, -s, c, 0.0),
                            vec4(0.0, 0.0, 0.0, 1.0));
 }
+mat4 muellerRotator(float psi_rad) { return muellerRotatorOf(vec2(cos(psi_rad), sin(psi_rad))); }
 
 // Ideal linear polarizer with its transmission axis at axis_rad from the frame tangent
 // (positive toward y):  ½ [[1, c, s, 0], [c, c², cs, 0], [s, cs, s², 0], [0, 0, 0, 0]],
