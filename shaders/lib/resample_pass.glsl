@@ -47,6 +47,33 @@ bool pixelReceiver(uint index, out Receiver rc, out float depth) {
     return pixelReceiverAt(index, loadMirrorTexel(resampling, index), rc, depth);
 }
 
+// The receiver of a neighbour pixel that passed validation against `rc` (the same
+// material), as pixelReceiver builds it. Where nothing lets a material vary over a
+// surface (no textures, vertex colours, normal maps or gratings) and no pixel can be a
+// mirror receiver, that is rc's scatter with the neighbour's geometry from the g-buffer:
+// the triangle and the material are not read again (scattered loads are most of the
+// spatial pass's cost on lavapipe). The coat's normal is the shading normal there
+// (lib/materials/clearcoat.glsl coatNormalFor turns it to the receiver's side).
+Receiver neighbourReceiver(uint index, Receiver rc) {
+    Receiver rq;
+    float unusedDepth;
+    if (sceneHas(kSceneFeatureTextures | kSceneFeatureVertexColors | kSceneFeatureNormalMaps | kSceneFeatureGrating |
+                 kSceneFeatureMirrors)) {
+        pixelReceiver(index, rq, unusedDepth);
+        return rq;
+    }
+    GBufferTexel g = gbuffer[index];
+    rq = rc;
+    rq.position = g.position;
+    rq.toCamera = normalize(cameraPosition(g.position) - g.position);
+    // The g-buffer's normals face the camera ray; a receiver's face its camera point.
+    bool front = dot(g.geometricNormal, rq.toCamera) > 0.0;
+    rq.normal = front ? g.shadingNormal : -g.shadingNormal;
+    rq.side = front ? g.geometricNormal : -g.geometricNormal;
+    rq.bsdf.coatNormal = rq.normal;
+    return rq;
+}
+
 // What reuse validation compares of a pixel's receiver, without its material's
 // parameters; false where nothing was hit.
 bool receiverOutline(uint index, out vec3 normal, out float depth, out uint material) {

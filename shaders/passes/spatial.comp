@@ -130,9 +130,7 @@ void main() {
             // the frame's checked slot the ray's correction is added k times — zero where
             // the neighbour sees the sample, so its expectation is the exact weight
             // (docs/resampling.md "Visibility of moved samples").
-            Receiver rq;
-            float unusedDepth;
-            pixelReceiver(qIndex, rq, unusedDepth);
+            Receiver rq = neighbourReceiver(qIndex, rc);
             float ownJacobian;
             float ownTargetThere =
                 ownTarget > 0.0 ? shiftedTarget(own, rq, resampling.target, false, truncated, ownJacobian) : 0.0;
