@@ -63,13 +63,14 @@ Receiver neighbourReceiver(uint index, Receiver rc) {
         return rq;
     }
     GBufferTexel g = gbuffer[index];
-    rq = rc;
-    rq.position = g.position;
-    rq.toCamera = normalize(cameraPosition(g.position) - g.position);
-    // The g-buffer's normals face the camera ray; a receiver's face its camera point.
-    bool front = dot(g.geometricNormal, rq.toCamera) > 0.0;
-    rq.normal = front ? g.shadingNormal : -g.shadingNormal;
-    rq.side = front ? g.geometricNormal : -g.geometricNormal;
+    SurfacePoint p;
+    p.position = g.position;
+    // The g-buffer's normals face the camera ray, as a pair: receiverFrom turns both to
+    // the receiver's camera point, as it turns the surface's.
+    p.geometricNormal = g.geometricNormal;
+    p.shadingNormal = g.shadingNormal;
+    p.material = g.material;
+    rq = receiverFrom(p, rc.bsdf, cameraPosition(g.position));
     rq.bsdf.coatNormal = rq.normal;
     return rq;
 }

@@ -82,6 +82,12 @@ struct TargetSource {
 // (Defined below: loading a TargetSource weighs a light sample as targetSourceOf does.)
 vec4 lightIncidentIntensity(ReservoirHeader h);
 
+// What one beam's S0 adds to incidentIntensity: a hero-only beam its hero lane alone.
+vec4 incidentOfBeam(vec4 s0, bool heroOnly) {
+    s0 = max(s0, vec4(0.0));
+    return heroOnly ? vec4(s0.x, 0.0, 0.0, 0.0) : s0;
+}
+
 #include "lib/reservoir_storage.glsl"
 
 // Beam k of the reservoir, read by selects over the slots: read at an index that is not a
@@ -227,8 +233,7 @@ vec4 incidentIntensity(Reservoir r) {
     vec4 sum = vec4(0.0);
     [[unroll]] for (uint k = 0u; k < kMaxStoredBeams; ++k) {
         if (k >= beamSlots() || k >= beamCount(r.h)) break;
-        vec4 s0 = max(beamIntensity(r.beams[k]), vec4(0.0));
-        sum += (r.heroMask & (1u << k)) != 0u ? vec4(s0.x, 0.0, 0.0, 0.0) : s0;
+        sum += incidentOfBeam(beamIntensity(r.beams[k]), (r.heroMask & (1u << k)) != 0u);
     }
     return sum;
 }
@@ -245,9 +250,10 @@ vec4 lightIncidentIntensity(ReservoirHeader h) {
                              targetWavelengths(h, true).lambda_nm);
 }
 
-TargetSource targetSourceOf(Reservoir r) {
-    return TargetSource(r.h, holdsLightSample(r.h) ? lightIncidentIntensity(r.h) : incidentIntensity(r));
-}
+// What the target reads of the reservoir's beams (`light`: a light sample's, its source's).
+vec4 incidentOf(Reservoir r, bool light) { return light ? lightIncidentIntensity(r.h) : incidentIntensity(r); }
+
+TargetSource targetSourceOf(Reservoir r) { return TargetSource(r.h, incidentOf(r, holdsLightSample(r.h))); }
 
 // p̂ of a sample (header h; `incident` as incidentIntensity or lightIncidentIntensity
 // give it) arriving at the receiver from `toSample`: Σ S0 over live wavelengths
@@ -269,8 +275,7 @@ float targetAt(ReservoirHeader h, vec4 incident, vec3 toSample, Receiver rc, uin
 // p̂ of the reservoir's sample at its receiver.
 float targetOf(Reservoir r, Receiver rc, uint target, bool light) {
     if (sampleKind(r.h) == kSampleNone) return 0.0;
-    return targetAt(r.h, light ? lightIncidentIntensity(r.h) : incidentIntensity(r), -sampleDirection(r.h), rc, target,
-                    light);
+    return targetAt(r.h, incidentOf(r, light), -sampleDirection(r.h), rc, target, light);
 }
 
 // One beam at the receiver: through its non-delta lobes when `scatter` (else leaving it

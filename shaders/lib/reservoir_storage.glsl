@@ -300,8 +300,7 @@ TargetSource loadTargetSourceFrom(ReservoirStore s, uint pixel) {
             s0 = beam.stored.s0;
             heroOnly = ((beam.stored.frameFlags >> 16) & kBeamHeroOnly) != 0u;
         }
-        s0 = max(s0, vec4(0.0));
-        t.incident += heroOnly ? vec4(s0.x, 0.0, 0.0, 0.0) : s0;
+        t.incident += incidentOfBeam(s0, heroOnly);
     }
     return t;
 }
