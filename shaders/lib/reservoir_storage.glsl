@@ -258,9 +258,11 @@ uint64_t beamAddress(ReservoirStore s, uint pixel, uint k) {
     return s.beams + (uint64_t(pixel) * s.beamsPerPixel + k) * bytes;
 }
 
-Reservoir loadFrom(ReservoirStore s, uint pixel) {
+// The reservoir at `pixel` whose header `h` was read already (loadHeaderFrom, as it is
+// stored): its beams loaded beside it.
+Reservoir loadWithHeader(ReservoirStore s, uint pixel, ReservoirHeader h) {
     Reservoir r;
-    r.h = loadHeaderFrom(s, pixel);
+    r.h = h;
     r.heroMask = 0u;
     uint count = min(beamCount(r.h), s.beamsPerPixel);
     bool rebuilt = kBeamStorage == kBeamStorageCompact && s.lightSamples;
@@ -277,6 +279,7 @@ Reservoir loadFrom(ReservoirStore s, uint pixel) {
     }
     return r;
 }
+Reservoir loadFrom(ReservoirStore s, uint pixel) { return loadWithHeader(s, pixel, loadHeaderFrom(s, pixel)); }
 
 // The sample as the target function weighs it, read without its beams' polarization,
 // frames and coherence: targetSourceOf(loadFrom(s, pixel)), bit for bit.

@@ -94,6 +94,7 @@ void main() {
     Merge merge = beginMerge();
     float chosenTarget = ownTarget;
     uint chosenPixel = index;
+    ReservoirHeader chosenHeader = own.h;  // as stored
     uint truncated = 0u;
     // Pairwise MIS (Bitterli 2022, with confidence weights M): the receiver's own sample
     // is paired with each neighbour's, each pair splitting its share M_i / ΣM by a balance
@@ -147,6 +148,7 @@ void main() {
         }
         if (streamSource(merge, int(s + 1u), w, nextRandom(rng))) {
             chosenPixel = qIndex;
+            chosenHeader = moved.h;
             chosenTarget = target;
         }
     }
@@ -156,13 +158,14 @@ void main() {
             ownMis += float(slots) * checkedShare * (balance(ownM, ownTarget, nb.M, 0.0) - checkedUnshadowed);
         if (streamSource(merge, 0, ownMis * ownTarget * own.h.W, nextRandom(rng))) {
             chosenPixel = index;
+            chosenHeader = own.h;
             chosenTarget = ownTarget;
         }
         normalization = 1.0;
     }
     // The chosen sample, a neighbour's moved here: x1 and the beams change, not W, M or
     // the target cached at the neighbour.
-    Reservoir chosen = loadFrom(store, chosenPixel);
+    Reservoir chosen = loadWithHeader(store, chosenPixel, chosenHeader);
     if (merge.chosen > 0) repropagate(chosen, rc.position, rc.normal);
     if (kSpatialBias == kBiasUnbiased && merge.chosen >= 0) {
         // 1/Z over the sources that could have produced the chosen sample (the receiver

@@ -28,7 +28,7 @@ void main() {
     if (!pixelReceiver(index, rc, depth)) return;
     // Both sources are weighed as TargetSources; only the chosen one's beams are loaded.
     TargetSource current = loadTargetSourceFrom(store, index);
-    // The candidate was drawn at the sample pass's x1, whose barycentrics the path buffer
+    ReservoirHeader currentStored = current.h;    // The candidate was drawn at the sample pass's x1, whose barycentrics the path buffer
     // keeps at 16 bits: it is the g-buffer's x1 to that precision. Every later pass (and
     // the next frame, as history) compares receivers by position, and a sample that may
     // only stay (x2 not rough) would look moved by the rounding: 1/Z would then leave the
@@ -46,7 +46,7 @@ void main() {
     uint previousIndex = uint(previous.y) * frame.dispatch.imageSize.x + uint(previous.x);
     ReservoirStore past = historyStore(resampling, layer);
     TargetSource history = loadTargetSourceFrom(past, previousIndex);
-    vec3 historyNormal = unpackDirection(history.h.n1);
+    ReservoirHeader historyStored = history.h;    vec3 historyNormal = unpackDirection(history.h.n1);
     if (history.h.M <= 0.0 || sampleAge(history.h) >= resampling.maxAge ||
         !similarReceivers(rc.normal, depth, rc.material, historyNormal, storedReceiverDepth(history.h),
                           history.h.material, resampling)) {
@@ -82,7 +82,8 @@ void main() {
     if (truncated > 0u) atomicAdd(stats.truncatedRays, truncated);
     // The chosen sample's beams: the history's moved here, or the candidate's as the
     // solve stored them.
-    Reservoir r = loadFrom(historyChosen ? past : store, historyChosen ? previousIndex : index);
+    Reservoir r = loadWithHeader(historyChosen ? past : store, historyChosen ? previousIndex : index,
+                                 historyChosen ? historyStored : currentStored);
     if (historyChosen) repropagate(r, rc.position, rc.normal);
     r.h = chosen;
     r.h.W = contributionWeight(merge, normalization, chosenTarget);
