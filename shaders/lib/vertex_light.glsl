@@ -222,10 +222,11 @@ bool sampleLight(VertexData x, inout RandomStream rng, out LightSample ls) {
 }
 
 // NEE's weight at vertex x: MIS against x's non-delta lobes having sampled the same
-// direction, over the light's pdf.
-float nextEventWeight(VertexData x, LightSample ls) {
+// direction, over the light's pdf. At the vertex --max-depth ends a path at (`lastVertex`)
+// no lobe is sampled, so no emitter hit competes with NEE there: its weight is 1.
+float nextEventWeight(VertexData x, LightSample ls, bool lastVertex) {
     float misWeight = 1.0;
-    if (ls.kind == kSampleSurface || (hasEnvironment() && ls.light == kEnvironmentLight)) {
+    if (!lastVertex && (ls.kind == kSampleSurface || (hasEnvironment() && ls.light == kEnvironmentLight))) {
         float pdfLobe = materialPdf(x.material, x.lobes, x.normal, x.toViewer, ls.toLight, wavelengths.lambda_nm.x);
         misWeight = ls.pdf / (ls.pdf + pdfLobe);
     }
@@ -248,7 +249,7 @@ Receiver vertexReceiver(VertexData x1) {
 // noise alike (docs/resampling.md "Wavelengths").
 vec3 directLightAtX1(VertexData x1, LightSample ls) {
     uint invalid = 0u;
-    vec3 rgb = measureLightSample(ls.emission, ls.beam, nextEventWeight(x1, ls), vertexReceiver(x1), sampleWavelengthsU,
+    vec3 rgb = measureLightSample(ls.emission, ls.beam, nextEventWeight(x1, ls, tile.maxDepth == 0u), vertexReceiver(x1), sampleWavelengthsU,
                                   straightView(cameraEye(frame, x1.position)), frame.worldFromCamera[0].xyz, tile,
                                   invalid);
     if (invalid > 0u) atomicAdd(stats.invalidBeams, invalid);

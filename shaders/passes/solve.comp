@@ -302,7 +302,7 @@ bool eventBeam(uint i, VertexData before, VertexData x, VertexData next, bool ne
         LightSample ls;
         if (!sampleLightBeforeShadow(x, rng, ls, shadow)) return false;
         beam = ls.beam;
-        beamScale(beam, vec4(nextEventWeight(x, ls)));
+        beamScale(beam, vec4(nextEventWeight(x, ls, i >= tile.maxDepth)));
         return true;
     }
     if (environmentHitAt(x)) return environmentBeam(i, x, beam);
