@@ -387,6 +387,57 @@ Reservoir candidateFromLight(LightSample ls, vec3 x1) {
     return r;
 }
 
+// The light that the receiver's sampled ray reached — an emitter's front, or the
+// environment where the path left the scene — as a light sample (`receiver`: its vertex;
+// its pdf is NEE's density of that point): the direct layer's second candidate. The
+// path's ray found it, so it needs no shadow ray. False where the ray reached no light
+// or the receiver took a delta lobe (its light is solved per pixel).
+bool lightSampleOfPath(uint receiver, uint count, out LightSample ls) {
+    VertexData x = pathVertex(receiver);
+    if ((x.lobe & kVertexDelta) != 0u) return false;
+    ls.normal = vec3(0.0);
+    ls.emitter = kInvalidIndex;
+    float lightDistance = 0.0;
+    Coherence coherence;
+    if (environmentHitAt(x)) {
+        ls.toLight = unpackDirection(vertices[slotBase + receiver].direction);
+        float pdfDirection = environmentPdf(ls.toLight);
+        ls.pdf = environmentShare() * pdfDirection;
+        ls.emission = environmentEmission(ls.toLight);
+        ls.point = ls.toLight;
+        ls.kind = kSampleDirectional;
+        ls.light = kEnvironmentLight;
+        coherence = environmentCoherence(pdfDirection);
+    } else if (emitterHitAt(x, receiver, count)) {
+        VertexData emitter = pathVertex(receiver + 1u);
+        SurfacePoint light = emitter.surface;
+        lightDistance = distance(light.position, x.position);
+        ls.toLight = (light.position - x.position) / lightDistance;
+        ls.pdf = emitterLightPdf(x, emitter);
+        ls.emission = surfaceEmission(light.material, light.texCoords);
+        ls.point = light.position;
+        ls.normal = light.geometricNormal;
+        ls.emitter = light.triangle;
+        ls.kind = kSampleSurface;
+        coherence = coherenceFromAreaSource(triangleArea(light.triangle));
+    } else {
+        return false;
+    }
+    ls.beam = sourceBeam(emissionSpectrum4(ls.emission, wavelengths.lambda_nm), -ls.toLight, coherence);
+    beamPropagate(ls.beam, lightDistance);
+    return true;
+}
+
+// The receiver's lobes' density of sampling toward a light sample (0 where no lobe is
+// sampled: the vertex --max-depth ends the path at, or a punctual or directional light,
+// which no ray can hit).
+float lobePdfOfLight(uint receiver, LightSample ls) {
+    bool hittable = ls.kind == kSampleSurface || (hasEnvironment() && ls.light == kEnvironmentLight);
+    if (!hittable || receiver >= tile.maxDepth) return 0.0;
+    VertexData x = pathVertex(receiver);
+    return materialPdf(x.material, x.lobes, x.normal, x.toViewer, ls.toLight, wavelengths.lambda_nm.x);
+}
+
 // The indirect layer's candidate before its beams: x2 = the vertex after the receiver
 // (vertex `receiver`). solvePaths adds the beams that arrive at the receiver through x2 —
 // NEE at x2 and beyond, emitter hits beyond (not x2's own emission: the direct layer has
@@ -419,15 +470,16 @@ void finishCandidate(inout Reservoir r, float pdf, Receiver rc, bool light) {
     if (!kept) r.h.info = kSampleNone;
 }
 
-// The indirect candidate of a split path: its base part or its interface part, by RIS
-// between the two (docs/resampling.md "Glossy x2"). They are samples of disjoint parts
-// of the integrand (x2's two lobes), drawn with the same pdf, so each is its own
-// technique and the pair is one candidate: M = 1, W = (w_base + w_interface) / p̂.
-Reservoir pickPart(Reservoir base, Reservoir interfacePart, inout RandomStream rng) {
+// One candidate of two one-sample reservoirs, by RIS between them: M = 1,
+// W = (w_a + w_b) / p̂(chosen), w = p̂ · W. A split path's base and interface parts
+// (docs/resampling.md "Glossy x2": disjoint parts of the integrand, x2's two lobes, drawn
+// with the same pdf, each its own technique) and the direct layer's two light samples
+// (each W already 1 / (p_NEE + p_lobe): multiple importance RIS, "Direct candidates").
+Reservoir pickOneOfTwo(Reservoir a, Reservoir b, inout RandomStream rng) {
     Merge merge = beginMerge();
-    streamSource(merge, 0, base.h.targetValue * base.h.W, 0.0);
-    streamSource(merge, 1, interfacePart.h.targetValue * interfacePart.h.W, nextRandom(rng));
-    Reservoir chosen = merge.chosen == 1 ? interfacePart : base;
+    streamSource(merge, 0, a.h.targetValue * a.h.W, 0.0);
+    streamSource(merge, 1, b.h.targetValue * b.h.W, nextRandom(rng));
+    Reservoir chosen = merge.chosen == 1 ? b : a;
     chosen.h.W = contributionWeight(merge, 1.0, chosen.h.targetValue);
     if (merge.chosen < 0) chosen.h.info = kSampleNone;
     return chosen;
@@ -511,9 +563,13 @@ void main() {
         receiver = receiverFrom(seen, path[1].material, g.position);
         receiver.material |= kMirrorReceiverFlag;
     }
+    // The direct layer's candidates, by multiple importance RIS (balance heuristic): NEE's
+    // light sample and the light the receiver's own sampled ray reached, each weighed
+    // p̂ / (p_NEE + p_lobe) at its direction (docs/resampling.md "Direct candidates").
     Reservoir direct = emptyReservoir();
+    Reservoir directOfPath = emptyReservoir();
     Reservoir indirect = emptyReservoir();
-    float lightPdf = 0.0;
+    float lightPdf = 0.0, pathLightPdf = 0.0;
     for (uint v = 0u; v <= r; ++v) {
         LightSample ls;
         if (!kSolvesAtX1) {
@@ -523,10 +579,15 @@ void main() {
         if (!sampleLight(pathVertex(v), rng, ls)) continue;
         if (candidates && reached && v == r) {
             direct = candidateFromLight(ls, pathVertex(v).position);
-            lightPdf = ls.pdf * reachPdf;
+            lightPdf = reachPdf * (ls.pdf + lobePdfOfLight(r, ls));
         } else {
             rgb += directLightAtX1(path[0], ls);
         }
+    }
+    LightSample reachedLight;
+    if (kSolvesAtX1 && candidates && reached && lightSampleOfPath(r, count, reachedLight)) {
+        directOfPath = candidateFromLight(reachedLight, pathVertex(r).position);
+        pathLightPdf = reachPdf * (reachedLight.pdf + vertices[slotBase + r].pdf);
     }
     bool storesPath = candidates && reached && (pathVertex(r).lobe & kVertexDelta) == 0u;
     bool split = storesPath && splitsAt(r + 1u, count);
@@ -538,10 +599,12 @@ void main() {
     if (candidates) {
         float pathPdf = reachPdf * vertices[slotBase + r].pdf;
         finishCandidate(direct, lightPdf, receiver, true);
+        finishCandidate(directOfPath, pathLightPdf, receiver, true);
+        direct = pickOneOfTwo(direct, directOfPath, rng);
         finishCandidate(indirect, pathPdf, receiver, false);
         if (split) {
             finishCandidate(interfacePart, pathPdf, receiver, false);
-            indirect = pickPart(indirect, interfacePart, rng);
+            indirect = pickOneOfTwo(indirect, interfacePart, rng);
         }
         direct.h.depth = indirect.h.depth =
             receiverDepth(receiver.position, receiver.material, frame.worldFromCamera[3].xyz, g.depth);
