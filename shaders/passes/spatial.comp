@@ -35,10 +35,20 @@ uint neighbourSlots() {
     return min(layerNeighbours, kMaxSpatialNeighbours);
 }
 
+// The least cosine between the receiver's normal and a neighbour's: a glossy lobe with no
+// diffuse base (a rough metal) gathers the camera's light from a cone a few α wide, and
+// a neighbour whose normal turns by α/2 turns that cone by α: its samples, drawn in its
+// own lobe, only add noise here (docs/resampling.md "Narrow lobes").
+float neighbourNormalCosine(Receiver rc) {
+    bool narrowLobe = rc.bsdf.alpha > 0.0 && !hasDiffuseBase(rc.bsdf);
+    return narrowLobe ? max(cos(0.5 * rc.bsdf.alpha), resampling.normalThreshold) : resampling.normalThreshold;
+}
+
 Neighbourhood findNeighbours(uvec2 pixel, float depth, Receiver rc, ReservoirStore store, inout RandomStream rng) {
     Neighbourhood nb;
     nb.count = 0u;
     nb.M = 0.0;
+    float normalCosine = neighbourNormalCosine(rc);
     uint neighbours = neighbourSlots();
     float turn = nextRandom(rng);
     float shrink = nextRandom(rng);
@@ -54,7 +64,8 @@ Neighbourhood findNeighbours(uvec2 pixel, float depth, Receiver rc, ReservoirSto
         float depthQ;
         uint materialQ;
         if (!receiverOutline(qIndex, nq, depthQ, materialQ) ||
-            !similarReceivers(rc.normal, depth, rc.material, nq, depthQ, materialQ, resampling))
+            !similarReceivers(rc.normal, depth, rc.material, nq, depthQ, materialQ, resampling) ||
+            dot(rc.normal, nq) < normalCosine)
             continue;
         float M = loadHeaderFrom(store, qIndex).M;
         if (M <= 0.0) continue;

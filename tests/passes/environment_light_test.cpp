@@ -91,6 +91,58 @@ TEST_F(EnvironmentLightTest, ResamplingModesSeeTheSameSky) {
     }
 }
 
+// RMAE of the disc's pixels (RGB summed) against the same pixels of a reference.
+double discError(const Image& image, const Image& reference, float radius) {
+    double error = 0.0, sum = 0.0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const float dx = x + 0.5f - image.width / 2.0f, dy = y + 0.5f - image.height / 2.0f;
+            if (dx * dx + dy * dy >= radius * radius) continue;
+            for (int c = 0; c < 3; ++c) {
+                const std::size_t i = (std::size_t(y) * image.width + x) * 4 + c;
+                error += std::abs(image.layers[0].pixels[i] - reference.layers[0].pixels[i]);
+                sum += reference.layers[0].pixels[i];
+            }
+        }
+    return error / sum;
+}
+
+// A glossy metal sphere (roughness 0.3: a narrow GGX lobe beside its coherent mirror)
+// under the uniform sky. The resampling modes' direct light must be drawn as plt draws
+// it, by light sampling and by the lobe's own ray, MIS-weighted: with light sampling
+// alone the sky's samples seldom fall into the lobe, and 8 frames of temporal reuse
+// scored an RMAE of 1.40 against plt's 1-spp 0.30. And spatial reuse must not add the
+// noise of neighbours whose normals turn the lobe elsewhere (it scored 0.24 against
+// temporal's 0.11 before "Narrow lobes", docs/resampling.md). Pixel-centre rays in every
+// render, as the frames use.
+TEST_F(EnvironmentLightTest, ResamplingDrawsAGlossyLobesSkyLightAsPltDoes) {
+    Material metal;
+    metal.baseColorFactor = glm::vec4(0.9f, 0.9f, 0.9f, 1.0f);
+    metal.metallicFactor = 1.0f;
+    metal.roughnessFactor = 0.3f;
+    Scene scene = skyFurnace(0.5f);
+    scene.materials = {metal};
+    scene.finalize();
+    auto centred = [](RenderOptions options) {
+        options.jitter = RenderOptions::Jitter::Off;
+        return options;
+    };
+    const Image reference = render(scene, centred(pltOptions(32, 256, 1)));
+    const double plt = discError(render(scene, centred(pltOptions(32, 1, 2))), reference, 8.0f);
+    double temporal = 0.0;
+    for (Mode mode : {Mode::Temporal, Mode::Spatiotemporal}) {
+        RenderOptions options = centred(pltOptions(32, 1, 2));
+        options.mode = mode;
+        options.frames = 8;
+        const double resampled = discError(render(scene, options), reference, 8.0f);
+        RecordProperty(mode == Mode::Temporal ? "temporal_rmae" : "spatiotemporal_rmae", std::to_string(resampled));
+        EXPECT_LT(resampled, plt) << "plt 1 spp: " << plt;
+        if (mode == Mode::Temporal) temporal = resampled;
+        else EXPECT_LE(resampled, 1.05 * temporal) << "temporal: " << temporal;
+    }
+    RecordProperty("plt_rmae", std::to_string(plt));
+}
+
 // The sky seen directly reads its texel's spectrum's RGB (spectrum::emissionRgb) at every
 // pixel and sample, in every mode: no colour noise from the wavelengths drawn.
 TEST_F(EnvironmentLightTest, SkySeenDirectlyIsItsSpectrumsRgbAtEverySample) {
