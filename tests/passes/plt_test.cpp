@@ -790,6 +790,15 @@ TEST_F(PltTest, RoughGoldPlateMatchesTheMicrofacetIntegral) {
 namespace huygens {
 namespace {
 
+// A narrow camera 0.5 m above the origin, looking straight down at the spot there.
+void addCameraLookingDown(Scene& scene) {
+    Camera camera;
+    camera.worldFromCamera =
+        glm::inverse(glm::lookAt(glm::vec3(0.0f, 0.5f, 0.0f), glm::vec3(0.0f), glm::vec3(0, 0, 1)));
+    camera.yfov = 0.01f;
+    scene.cameras.push_back(camera);
+}
+
 // A point light of intensity I (cd, as radiometric units) 1 m above a white Lambertian
 // floor: the spot right below reads ρ I / (π d²), in the light's colour.
 TEST_F(PltTest, PointLightIlluminatesByInverseSquareInItsColour) {
@@ -804,11 +813,7 @@ TEST_F(PltTest, PointLightIlluminatesByInverseSquareInItsColour) {
         light.intensity = 4.0f;
         light.position = {0.0f, 1.0f, 0.0f};
         scene.lights.push_back(light);
-        Camera camera;
-        camera.worldFromCamera =
-            glm::inverse(glm::lookAt(glm::vec3(0.0f, 0.5f, 0.0f), glm::vec3(0.0f), glm::vec3(0, 0, 1)));
-        camera.yfov = 0.01f;
-        scene.cameras.push_back(camera);
+        addCameraLookingDown(scene);
         scene.finalize();
         const glm::dvec3 rendered = meanRgb(render(scene, 8, 16, 1));
         const glm::dvec3 expected = glm::dvec3(colour) * (4.0 / glm::pi<double>());
@@ -817,21 +822,18 @@ TEST_F(PltTest, PointLightIlluminatesByInverseSquareInItsColour) {
 }
 
 // A white Lambertian floor 1 m below a 4 m square emitter of radiance 1 (white, luminance
-// 1): the spot below its centre reads the view factor F = (2/π) (A/√(1+A²)) atan(A/√(1+A²)),
-// A = 2, at every --max-depth (nothing else is in the scene to bounce off). At depth 0 NEE
-// is the only technique; a weight taken against the BSDF sample that the path's last vertex
-// never draws darkens the light (to ~0.3 of F with a light this large).
+// 1): the spot below its centre reads the view factor F = (4/π) (A/√(1+A²)) atan(A/√(1+A²)),
+// A = 2 (half the side over the distance), at every --max-depth (nothing else is in the
+// scene to bounce off). At depth 0 NEE is the only technique; a weight taken against the
+// BSDF sample that the path's last vertex never draws darkens the light (to 0.42 of F
+// with a light this large).
 TEST_F(PltTest, LargeAreaLightGivesTheViewFactorAtEveryDepth) {
     Scene scene;
     scene.name = "floor under a large light";
     scene.materials = {diffuseMaterial(glm::vec3(1.0f)), blackEmitter()};
     addQuad(scene, {-8, 0, -8}, {8, 0, -8}, {8, 0, 8}, {-8, 0, 8}, {0, 1, 0}, 0);
     addQuad(scene, {-2, 1, -2}, {2, 1, -2}, {2, 1, 2}, {-2, 1, 2}, {0, -1, 0}, 1);
-    Camera camera;
-    camera.worldFromCamera =
-        glm::inverse(glm::lookAt(glm::vec3(0.0f, 0.5f, 0.0f), glm::vec3(0.0f), glm::vec3(0, 0, 1)));
-    camera.yfov = 0.01f;
-    scene.cameras.push_back(camera);
+    addCameraLookingDown(scene);
     scene.finalize();
     const double a = 2.0 / std::sqrt(5.0);
     const double viewFactor = 4.0 / glm::pi<double>() * a * std::atan(a);
