@@ -43,22 +43,26 @@ bool mirrorTilePixel(ResampleConstants rs, TileDispatch d, out uvec2 pixel) {
     return all(lessThan(pixel, d.imageSize));
 }
 
-// Whether x1's light is resampled behind its mirror: a smooth interface (no glossy lobe,
-// no clear coat, no refraction or grating) that reflects at least as much as its base
-// diffuses, at three wavelengths across the visible (the film taken as incoherent: the
+// Whether x1's light is resampled behind its mirror: a smooth or nearly smooth interface
+// (α ≤ kMirrorMaxAlpha; no clear coat, no refraction or grating) whose coherent mirror
+// reflects at least as much as its glossy lobe and its base together, at three
+// wavelengths across the visible (the film taken as incoherent: the
 // rule must not flicker with the frame's wavelengths). Deterministic per pixel, so that
 // the receiver stays put from frame to frame.
 bool mirrorReceives(PltMaterial m, vec3 n, vec3 toViewer) {
-    if (!(isCoated(m) || isConductor(m)) || !hasBaseInterface(m) || m.alpha > 0.0 || m.coat > 0.0) return false;
+    if (!(isCoated(m) || isConductor(m)) || !hasBaseInterface(m) || m.alpha > kMirrorMaxAlpha || m.coat > 0.0)
+        return false;
     float cosView = max(dot(n, toViewer), 1e-4);
-    float mirror = 0.0, base = 0.0;
+    float mirror = 0.0, rest = 0.0;
     for (uint i = 0u; i < 3u; ++i) {
         float lambda_nm = 450.0 + 100.0 * float(i);
         float specular = interfaceReflectance(m, cosView, lambda_nm);
-        mirror += specular;
-        if (hasDiffuseBase(m)) base += (1.0 - specular) * sigmoidPolynomial(m.reflectance, lambda_nm);
+        float coherentShare = mirrorFraction(m, cosView, cosView, lambda_nm);
+        mirror += specular * coherentShare;
+        rest += specular * (1.0 - coherentShare);  // the glossy lobe
+        if (hasDiffuseBase(m)) rest += (1.0 - specular) * sigmoidPolynomial(m.reflectance, lambda_nm);
     }
-    return mirror >= base;
+    return mirror >= rest;
 }
 
 // Whether a point of this material can be a mirror receiver: not glass (a receiver would

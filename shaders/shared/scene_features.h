@@ -27,14 +27,18 @@ HD_CONST(uint, kSceneFeatureEnvironment, 1u << 10);  // an environment light (a 
 HD_CONST(uint, kSceneFeatureVertexColors, 1u << 11);  // COLOR_0 other than white
 HD_CONST(uint, kSceneFeatureClearcoat, 1u << 12);  // KHR_materials_clearcoat on a material
 HD_CONST(uint, kSceneFeatureVolume, 1u << 13);     // KHR_materials_volume absorption in glass
-// A smooth coated or conductor interface without a clear coat, not glass or a grating:
-// x1 there may be a mirror receiver's mirror (lib/mirror_receiver.glsl).
+// A coated or conductor interface without a clear coat, not glass or a grating, smooth or
+// with GGX α at most kMirrorMaxAlpha: x1 there may be a mirror receiver's mirror
+// (lib/mirror_receiver.glsl).
 HD_CONST(uint, kSceneFeatureMirrors, 1u << 14);
 HD_CONST(uint, kSceneFeaturesAll, 0x7fffu);
 
 // GGX α below which a rough interface is a mirror (lib/materials/material.glsl): the host
 // needs it to tell whether a scene has a glossy lobe.
 HD_CONST(float, kGlossyMinAlpha, 0.01f);
+// The roughest interface whose coherent mirror may outweigh its glossy lobe and base
+// (α = roughness²: roughness ~0.14, an RMS height of 100 nm).
+HD_CONST(float, kMirrorMaxAlpha, 0.02f);
 
 HD_END_NAMESPACE
 

@@ -43,8 +43,8 @@ std::uint32_t materialFeatures(const gpu::GpuMaterial& m, const gpu::GpuGrating&
     if (canConduct) features |= gpu::kSceneFeatureConductor | glossy;
     if (canBeDielectric && (m.specular > 0.0f || m.filmFactor > 0.0f)) features |= gpu::kSceneFeatureCoated | glossy;
     // A roughness texture scales the roughness by texels in [0, 1]: smooth where one is 0.
-    const bool canBeSmooth = !glossy || scaled;
-    if (interface && canBeSmooth && m.clearcoat <= 0.0f) features |= gpu::kSceneFeatureMirrors;
+    const bool canBeMirror = m.roughness * m.roughness <= gpu::kMirrorMaxAlpha || scaled;
+    if (interface && canBeMirror && m.clearcoat <= 0.0f) features |= gpu::kSceneFeatureMirrors;
     return features;
 }
 

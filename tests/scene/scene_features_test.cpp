@@ -47,7 +47,11 @@ TEST(SceneFeatures, DielectricInterfaceIsCoatedAndGlossyWhenRough) {
     EXPECT_EQ(sceneFeatures(withMaterial(dielectric(1.0f, 1.0f))), kSceneFeatureCoated | kSceneFeatureGlossy);
     // roughness 0.05: α = 0.0025 < kGlossyMinAlpha, a mirror.
     EXPECT_EQ(sceneFeatures(withMaterial(dielectric(1.0f, 0.05f))), kSceneFeatureCoated | kSceneFeatureMirrors);
-    EXPECT_EQ(sceneFeatures(withMaterial(dielectric(1.0f, 0.1f))), kSceneFeatureCoated | kSceneFeatureGlossy);
+    // roughness 0.1: α = 0.01, glossy, but at most kMirrorMaxAlpha: its coherent mirror may
+    // still be a mirror receiver's; roughness 0.2 (α = 0.04) is only glossy.
+    EXPECT_EQ(sceneFeatures(withMaterial(dielectric(1.0f, 0.1f))),
+              kSceneFeatureCoated | kSceneFeatureGlossy | kSceneFeatureMirrors);
+    EXPECT_EQ(sceneFeatures(withMaterial(dielectric(1.0f, 0.2f))), kSceneFeatureCoated | kSceneFeatureGlossy);
 }
 
 TEST(SceneFeatures, MetalIsAConductorAndATextureCanMakeItADielectric) {
