@@ -71,7 +71,7 @@ struct ResamplingOptions {
     int maxAge = 30;                   // frames a sample may be reused
     int neighbours = 4;                // spatial: k of the indirect layer (1..6)
     // spatial: k of the direct layer (0..6; 0: no spatial reuse of light samples)
-    int directNeighbours = 4;
+    int directNeighbours = 1;
     // spatial: disc radius as a fraction of the image height, so that every resolution
     // reuses the same part of the scene (docs/resampling.md "Reuse"); at least
     // kMinSpatialRadiusPixels
