@@ -35,13 +35,14 @@ uint neighbourSlots() {
     return min(layerNeighbours, kMaxSpatialNeighbours);
 }
 
-// The least cosine between the receiver's normal and a neighbour's: a glossy lobe with no
-// diffuse base (a rough metal) gathers the camera's light from a cone a few α wide, and
-// a neighbour whose normal turns by α/2 turns that cone by α: its samples, drawn in its
-// own lobe, only add noise here (docs/resampling.md "Narrow lobes").
+// The least cosine between the receiver's normal and a neighbour's, beside the one every
+// reuse validates (similarReceivers): a glossy lobe with no diffuse base (a rough metal)
+// gathers the camera's light from a cone a few α wide, and a neighbour whose normal turns
+// by α/2 turns that cone by α: its samples, drawn in its own lobe, only add noise here
+// (docs/resampling.md "Narrow lobes").
 float neighbourNormalCosine(Receiver rc) {
     bool narrowLobe = rc.bsdf.alpha > 0.0 && !hasDiffuseBase(rc.bsdf);
-    return narrowLobe ? max(cos(0.5 * rc.bsdf.alpha), resampling.normalThreshold) : resampling.normalThreshold;
+    return narrowLobe ? cos(0.5 * rc.bsdf.alpha) : -1.0;
 }
 
 Neighbourhood findNeighbours(uvec2 pixel, float depth, Receiver rc, ReservoirStore store, inout RandomStream rng) {
