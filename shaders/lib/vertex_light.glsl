@@ -221,15 +221,20 @@ bool sampleLight(VertexData x, inout RandomStream rng, out LightSample ls) {
     return sampleLightBeforeShadow(x, rng, ls, shadow) && shadowRayClear(shadow);
 }
 
+// The density of x's non-delta lobes sampling toward a light sample: 0 toward punctual
+// and directional lights, which no ray can hit, and at the vertex --max-depth ends a path
+// at (`lastVertex`), where no lobe is sampled.
+float lobePdfToward(VertexData x, LightSample ls, bool lastVertex) {
+    bool hittable = ls.kind == kSampleSurface || (hasEnvironment() && ls.light == kEnvironmentLight);
+    if (lastVertex || !hittable) return 0.0;
+    return materialPdf(x.material, x.lobes, x.normal, x.toViewer, ls.toLight, wavelengths.lambda_nm.x);
+}
+
 // NEE's weight at vertex x: MIS against x's non-delta lobes having sampled the same
-// direction, over the light's pdf. At the vertex --max-depth ends a path at (`lastVertex`)
-// no lobe is sampled, so no emitter hit competes with NEE there: its weight is 1.
+// direction, over the light's pdf (1 / pdf where no lobe competes).
 float nextEventWeight(VertexData x, LightSample ls, bool lastVertex) {
-    float misWeight = 1.0;
-    if (!lastVertex && (ls.kind == kSampleSurface || (hasEnvironment() && ls.light == kEnvironmentLight))) {
-        float pdfLobe = materialPdf(x.material, x.lobes, x.normal, x.toViewer, ls.toLight, wavelengths.lambda_nm.x);
-        misWeight = ls.pdf / (ls.pdf + pdfLobe);
-    }
+    float pdfLobe = lobePdfToward(x, ls, lastVertex);
+    float misWeight = pdfLobe > 0.0 ? ls.pdf / (ls.pdf + pdfLobe) : 1.0;
     return misWeight / ls.pdf;
 }
 // x1 as a reservoir receiver: what the final pass rebuilds from the g-buffer.

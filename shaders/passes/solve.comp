@@ -428,16 +428,6 @@ bool lightSampleOfPath(uint receiver, uint count, out LightSample ls) {
     return true;
 }
 
-// The receiver's lobes' density of sampling toward a light sample (0 where no lobe is
-// sampled: the vertex --max-depth ends the path at, or a punctual or directional light,
-// which no ray can hit).
-float lobePdfOfLight(uint receiver, LightSample ls) {
-    bool hittable = ls.kind == kSampleSurface || (hasEnvironment() && ls.light == kEnvironmentLight);
-    if (!hittable || receiver >= tile.maxDepth) return 0.0;
-    VertexData x = pathVertex(receiver);
-    return materialPdf(x.material, x.lobes, x.normal, x.toViewer, ls.toLight, wavelengths.lambda_nm.x);
-}
-
 // The indirect layer's candidate before its beams: x2 = the vertex after the receiver
 // (vertex `receiver`). solvePaths adds the beams that arrive at the receiver through x2 —
 // NEE at x2 and beyond, emitter hits beyond (not x2's own emission: the direct layer has
@@ -579,7 +569,7 @@ void main() {
         if (!sampleLight(pathVertex(v), rng, ls)) continue;
         if (candidates && reached && v == r) {
             direct = candidateFromLight(ls, pathVertex(v).position);
-            lightPdf = reachPdf * (ls.pdf + lobePdfOfLight(r, ls));
+            lightPdf = reachPdf * (ls.pdf + lobePdfToward(pathVertex(r), ls, r >= tile.maxDepth));
         } else {
             rgb += directLightAtX1(path[0], ls);
         }
